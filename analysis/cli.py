@@ -1,0 +1,181 @@
+"""The ``evs`` command.
+
+Every verb that makes numbers has ``--json``, which prints exactly one JSON object on stdout.
+User errors (bad values, unknown names, unwritable paths) print one line on stderr and exit 2,
+with no traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from mjcf_gen.params import PRESETS, normalized_preset, preset
+from models.chain import VARIANTS
+
+EXIT_USER_ERROR = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line, exit 2 (argparse prints usage too)
+        self.exit(EXIT_USER_ERROR, f"evs: error: {message}\n")
+
+
+def _emit(obj: dict, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(obj, allow_nan=True))
+        return
+    width = max(len(k) for k in obj)
+    for k, v in obj.items():
+        print(f"{k:<{width}}  {v:.6g}" if isinstance(v, float) else f"{k:<{width}}  {v}")
+
+
+# ---- verbs ---------------------------------------------------------------------------------
+def cmd_params(args: argparse.Namespace) -> None:
+    p = preset(args.preset)
+    out = {
+        "preset": args.preset,
+        "theta0_deg": math.degrees(p.theta0),
+        "l_m": p.l,
+        "m_kg": p.m,
+        "J_kg_m2": p.J,
+        "k_N_per_m": p.k,
+        "k_theta_N_m_per_rad": p.k_theta,
+        "K": p.K,
+        "alpha": p.alpha,
+        "a_m": p.a,
+        "edge_m": p.edge,
+        "time_scale_s": p.time_scale,
+        "velocity_scale_m_per_s": p.velocity_scale,
+    }
+    _emit(out, args.json)
+
+
+def cmd_soliton(args: argparse.Namespace) -> None:
+    from models.continuum import soliton
+
+    norm = normalized_preset(args.preset)
+    sol = soliton(args.amplitude, norm, args.variant)
+    out = {
+        "c": sol.c,
+        "W": sol.W,
+        "U_max": sol.U_max,
+        "V_max": sol.V_max,
+        "exists": sol.exists,
+        "variant": sol.variant,
+        "A": sol.A,
+        "preset": args.preset,
+        "theta0": norm.theta0,
+        "K": norm.K,
+        "alpha": norm.alpha,
+    }
+    if args.discrete:
+        from analysis.discrete_soliton import run
+
+        res = run(args.amplitude, norm, args.variant)
+        out |= {
+            "c_discrete": res.c,
+            "W_discrete": res.W,
+            "c_discrete_U": res.c_U,
+            "W_discrete_U": res.W_U,
+            "A_discrete": res.amplitude,
+        }
+    _emit(out, args.json)
+
+
+def cmd_existence(args: argparse.Namespace) -> None:
+    from models import continuum
+
+    norm = normalized_preset(args.preset)
+    out = {
+        "theta0_max_deg": math.degrees(continuum.theta0_max(norm, args.variant)),
+        "alpha_min": continuum.alpha_min(norm, args.variant),
+        "K_max": continuum.K_max(norm, args.variant),
+        "variant": args.variant,
+        "preset": args.preset,
+    }
+    _emit(out, args.json)
+
+
+def cmd_dispersion(args: argparse.Namespace) -> None:
+    from models.dispersion import summary
+
+    s = summary(normalized_preset(args.preset), preset(args.preset), args.variant)
+    _emit(s.as_dict() | {"preset": args.preset}, args.json)
+
+
+def cmd_reproduce(args: argparse.Namespace) -> None:
+    from analysis.report import write_report
+
+    path = write_report(Path(args.out), quiet=args.quiet)
+    if args.json:
+        print(json.dumps({"report": str(path)}))
+    elif not args.quiet:
+        print(f"wrote {path}")
+
+
+# ---- parser --------------------------------------------------------------------------------
+def _amplitude(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"amplitude {text!r} is not a number (rad)") from None
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="evs", description="Elastic vector solitons (Deng et al., PRL 2017).")
+    sub = parser.add_subparsers(dest="verb", required=True, parser_class=_Parser)
+
+    def common(p: argparse.ArgumentParser, *, variant: bool = True) -> None:
+        p.add_argument("--preset", default="prl2017", choices=list(PRESETS))
+        if variant:
+            p.add_argument("--variant", default="printed", choices=list(VARIANTS))
+        p.add_argument("--json", action="store_true", help="print one JSON object")
+
+    p = sub.add_parser("params", help="physical parameters of a preset and derived K, alpha, a")
+    common(p, variant=False)
+    p.set_defaults(func=cmd_params)
+
+    p = sub.add_parser("soliton", help="continuum soliton (9)-(11): c, W, U^max, V^max")
+    p.add_argument(
+        "--amplitude", "-A", type=_amplitude, required=True, help="rad, 0 < A < pi/4 - theta0"
+    )
+    p.add_argument("--discrete", action="store_true", help="also drive the chain with it (Fig. 3a)")
+    common(p)
+    p.set_defaults(func=cmd_soliton)
+
+    p = sub.add_parser("existence", help="existence limits theta0_max, alpha_min, K_max (S25)")
+    common(p)
+    p.set_defaults(func=cmd_existence)
+
+    p = sub.add_parser("dispersion", help="linear bands (S29)-(S33): c_g^max, band edges")
+    common(p)
+    p.set_defaults(func=cmd_dispersion)
+
+    p = sub.add_parser("reproduce", help="the main job: every figure and out/report.md")
+    p.add_argument("--out", default="out", help="output directory (default: out)")
+    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_reproduce)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        args.func(args)
+    except ValueError as exc:  # bad user input: one line, no traceback
+        print(f"evs {args.verb}: error: {exc}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except KeyboardInterrupt:
+        print("evs: interrupted", file=sys.stderr)
+        return 130
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

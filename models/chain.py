@@ -1,0 +1,292 @@
+"""The chain model (S8) of Deng et al. (2017), in normalised units, in two variants.
+
+A row of ``n`` squares with displacement ``U_j`` (units of ``a``) and rotation ``theta_j``
+(paper's alternating convention), in time ``T = t sqrt(k/m)``. Rows above and below are tied as
+in (S2) and nothing moves in y, so each square has one vertical hinge of its own (half of the two
+it shares), on which both squares carry the same ``theta``.
+
+The model is written as sums over hinges, so that boundaries need no ghost squares:
+
+- horizontal hinge ``h`` between squares ``L[h]`` and ``R[h] = L[h] + 1`` (and ``(n-1, 0)`` for a
+  ring): stretch ``dx = U_R - U_L - (C_R + C_L - 2 cos theta0) / (2 cos theta0)``, shear
+  ``dy = (S_R - S_L) / (2 cos theta0)``, relative rotation ``dtheta = theta_L + theta_R``, where
+  ``C = cos(theta0 + theta)``, ``S = sin(theta0 + theta)``;
+- vertical hinge of square ``j``: ``dy = -(C_j - cos theta0) / cos theta0``, ``dtheta = 2 theta_j``.
+
+Potential (normalised by ``k a^2``)::
+
+    V = sum_h 1/2 (dx^2 + dy^2) + K/(8 cos^2 theta0) dtheta^2
+
+and kinetic energy ``1/2 U'^2 + theta'^2 / (8 cos^2 theta0 alpha^2)``.
+
+Variants (PHYSICS.md E2, E3):
+
+- ``energy``: Lagrange's equations of ``V``; conservative. This is what a spring network (and
+  MuJoCo) realises.
+- ``printed``: (S8) as printed. It adds to the U equation the term
+  ``-K/(2 cos theta0) (theta_{j+1} - theta_{j-1}) sin(theta_j + theta0)``, which comes from the
+  force ``k_theta dtheta / l^2 (e_z x r_p)`` in (S6); per hinge it is ``-K S_L dtheta/(2 cos)``
+  on the left square and ``+K S_R dtheta/(2 cos)`` on the right one, so it breaks Newton's third
+  law and derives from no potential.
+- ``eq1``: the sign of that term as printed in the main text's Eq. (1). Kept only to show E2:
+  its linearisation disagrees with (S29).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from mjcf_gen.params import Normalized
+from models.drives import Drive
+
+VARIANTS = ("energy", "printed")
+# Coefficient of the non-conservative k_theta term in the U equation, per variant (E2, E3).
+_NONCONSERVATIVE = {"energy": 0.0, "printed": 1.0, "eq1": -1.0}
+METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
+
+
+def check_variant(variant: str, allowed: tuple[str, ...] = VARIANTS) -> str:
+    """Return ``variant`` or raise ValueError naming the allowed ones."""
+    if variant not in allowed:
+        raise ValueError(f"unknown variant {variant!r}: allowed {', '.join(allowed)}")
+    return variant
+
+
+@dataclass(frozen=True)
+class Chain:
+    """A chain of ``n`` squares, (S8), with hinge lists for an open chain or a ring.
+
+    Attributes:
+        n: number of squares, the driven one (index 0) included.
+        norm: dimensionless parameters.
+        variant: ``energy`` or ``printed`` (or ``eq1``, see the module docstring).
+        periodic: add the hinge ``(n-1, 0)`` (a ring; n must be even so signs alternate).
+    """
+
+    n: int
+    norm: Normalized
+    variant: str = "energy"
+    periodic: bool = False
+    left: np.ndarray = field(init=False, repr=False)
+    right: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.n, int | np.integer) and self.n >= 2):
+            raise ValueError(f"n = {self.n!r} squares is out of range: allowed integer >= 2")
+        if self.periodic and self.n % 2:
+            raise ValueError(f"n = {self.n} is odd: a ring needs an even number of squares")
+        check_variant(self.variant, (*VARIANTS, "eq1"))
+        left = np.arange(self.n - 1)
+        right = left + 1
+        if self.periodic:
+            left, right = np.append(left, self.n - 1), np.append(right, 0)
+        object.__setattr__(self, "left", left)
+        object.__setattr__(self, "right", right)
+
+    # ---- building blocks -------------------------------------------------------------------
+    @property
+    def inv_theta_mass(self) -> float:
+        """``4 cos^2(theta0) alpha^2``: the inverse rotational mass, ``theta'' = this * (-dV/dtheta)``."""
+        return 4.0 * np.cos(self.norm.theta0) ** 2 * self.norm.alpha**2
+
+    def _hinge_terms(self, U: np.ndarray, th: np.ndarray):
+        c0 = np.cos(self.norm.theta0)
+        C = np.cos(self.norm.theta0 + th)
+        S = np.sin(self.norm.theta0 + th)
+        L, R = self.left, self.right
+        dx = U[..., R] - U[..., L] - (C[..., R] + C[..., L] - 2.0 * c0) / (2.0 * c0)
+        dy = (S[..., R] - S[..., L]) / (2.0 * c0)
+        dth = th[..., L] + th[..., R]
+        return c0, C, S, dx, dy, dth
+
+    def potential(self, U: np.ndarray, th: np.ndarray) -> np.ndarray:
+        """Potential energy ``V / (k a^2)`` of the ``energy`` variant.
+
+        Args:
+            U: (..., n) displacements in units of a.
+            th: (..., n) rotations, rad, paper convention.
+        """
+        K = self.norm.K
+        c0, C, S, dx, dy, dth = self._hinge_terms(U, th)
+        tors = K / (8.0 * c0**2)
+        horizontal = 0.5 * (dx**2 + dy**2) + tors * dth**2
+        vertical = 0.5 * ((C - c0) / c0) ** 2 + tors * (2.0 * th) ** 2
+        return horizontal.sum(axis=-1) + vertical.sum(axis=-1)
+
+    def kinetic(self, V: np.ndarray, omega: np.ndarray) -> np.ndarray:
+        """Kinetic energy / (k a^2) for velocities ``V = U'`` and ``omega = theta'``: (..., n)."""
+        return 0.5 * (V**2).sum(axis=-1) + 0.5 * (omega**2).sum(axis=-1) / self.inv_theta_mass
+
+    def accelerations(self, U: np.ndarray, th: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Accelerations ``(U'', theta'')`` of (S8) for every square, as sums over hinges.
+
+        Args:
+            U: (..., n) displacements in units of a.
+            th: (..., n) rotations, rad.
+
+        Returns:
+            ``(U'', theta'')``, each (..., n). Entries of prescribed squares are to be ignored.
+        """
+        K = self.norm.K
+        c0, C, S, dx, dy, dth = self._hinge_terms(U, th)
+        L, R = self.left, self.right
+        FU = np.zeros(np.broadcast_shapes(U.shape, th.shape))
+        G = np.zeros_like(FU)  # generalised torque -dV/dtheta
+        # linear springs: dV/dU_R = dx, dV/dU_L = -dx
+        _scatter(FU, L, dx)
+        _scatter(FU, R, -dx)
+        # d(dx)/dtheta = S/(2 c0) at both ends; d(dy)/dtheta = +C_R/(2c0), -C_L/(2c0)
+        _scatter(G, L, -dx * S[..., L] / (2 * c0) + dy * C[..., L] / (2 * c0))
+        _scatter(G, R, -dx * S[..., R] / (2 * c0) - dy * C[..., R] / (2 * c0))
+        tors = K / (4.0 * c0**2) * dth
+        _scatter(G, L, -tors)
+        _scatter(G, R, -tors)
+        # vertical hinge of each square
+        G += (C - c0) * S / c0**2 - K * th / c0**2
+        extra = _NONCONSERVATIVE[self.variant]
+        if extra:
+            f = extra * K / (2.0 * c0) * dth
+            _scatter(FU, L, -f * S[..., L])
+            _scatter(FU, R, f * S[..., R])
+        return FU, self.inv_theta_mass * G
+
+    # ---- integration -----------------------------------------------------------------------
+    def rhs(self, drive: Drive | None) -> Callable[[float, np.ndarray], np.ndarray]:
+        """First-order right-hand side ``y' = f(T, y)`` with ``y = (U, theta, U', theta')`` of the
+        free squares (all of them if ``drive`` is None, else squares 1..n-1)."""
+        n = self.n
+        if drive is None:
+            nf = n
+
+            def f(T: float, y: np.ndarray) -> np.ndarray:
+                U, th, V, om = y[:n], y[n : 2 * n], y[2 * n : 3 * n], y[3 * n :]
+                aU, ath = self.accelerations(U, th)
+                return np.concatenate([V, om, aU, ath])
+
+            return f
+        nf = n - 1
+
+        def f_driven(T: float, y: np.ndarray) -> np.ndarray:
+            U = np.empty(n)
+            th = np.empty(n)
+            U[0] = drive.displacement(T)[0]
+            th[0] = drive.rotation(T)[0]
+            U[1:], th[1:] = y[:nf], y[nf : 2 * nf]
+            aU, ath = self.accelerations(U, th)
+            return np.concatenate([y[2 * nf :], aU[1:], ath[1:]])
+
+        return f_driven
+
+    def simulate(
+        self,
+        T_end: float,
+        *,
+        drive: Drive | None = None,
+        U0: np.ndarray | None = None,
+        theta0: np.ndarray | None = None,
+        V0: np.ndarray | None = None,
+        omega0: np.ndarray | None = None,
+        T_eval: np.ndarray | None = None,
+        method: str = "DOP853",
+        rtol: float = 1e-10,
+        atol: float = 1e-12,
+        max_step: float = np.inf,
+    ) -> ChainSolution:
+        """Integrate (S8) from T = 0 to ``T_end`` with ``scipy.integrate.solve_ivp``.
+
+        Args:
+            T_end: normalised end time, > 0.
+            drive: prescribes square 0 (``drive.displacement`` in units of a and
+                ``drive.rotation`` in rad, both in normalised time); None leaves it free.
+            U0, theta0, V0, omega0: (n,) initial state (default at rest); entries of a
+                driven square are replaced by the drive.
+            T_eval: (nt,) output times; default 201 equally spaced.
+            method, rtol, atol, max_step: passed to ``solve_ivp``.
+        """
+        if not (np.isfinite(T_end) and T_end > 0):
+            raise ValueError(f"T_end = {T_end!r} is out of range: allowed T_end > 0")
+        if method not in METHODS:
+            raise ValueError(f"unknown method {method!r}: allowed {', '.join(METHODS)}")
+        for name, tol in (("rtol", rtol), ("atol", atol)):
+            if not tol > 0:
+                raise ValueError(f"{name} = {tol!r} is out of range: allowed {name} > 0")
+        n = self.n
+        state = [
+            np.zeros(n) if x is None else np.asarray(x, float) for x in (U0, theta0, V0, omega0)
+        ]
+        for name, x in zip(("U0", "theta0", "V0", "omega0"), state, strict=True):
+            if x.shape != (n,):
+                raise ValueError(f"{name} has shape {x.shape}: expected ({n},)")
+        first = 0 if drive is None else 1
+        y0 = np.concatenate([x[first:] for x in state])
+        if T_eval is None:
+            T_eval = np.linspace(0.0, T_end, 201)
+        sol = solve_ivp(
+            self.rhs(drive),
+            (0.0, T_end),
+            y0,
+            method=method,
+            t_eval=T_eval,
+            rtol=rtol,
+            atol=atol,
+            max_step=max_step,
+        )
+        if not sol.success:
+            raise RuntimeError(f"solve_ivp ({method}) failed at T = {sol.t[-1]:.6g}: {sol.message}")
+        nf = n - first
+        Y = sol.y.T
+        U, th, V, om = (np.empty((len(sol.t), n)) for _ in range(4))
+        U[:, first:], th[:, first:] = Y[:, :nf], Y[:, nf : 2 * nf]
+        V[:, first:], om[:, first:] = Y[:, 2 * nf : 3 * nf], Y[:, 3 * nf :]
+        if drive is not None:
+            U[:, 0], V[:, 0], _ = drive.displacement(sol.t)
+            th[:, 0], om[:, 0], _ = drive.rotation(sol.t)
+        energy = None
+        if self.variant == "energy":
+            energy = self.potential(U, th) + self.kinetic(V, om)
+        meta = {
+            "model": "chain",
+            "variant": self.variant,
+            "n": n,
+            "theta0": self.norm.theta0,
+            "K": self.norm.K,
+            "alpha": self.norm.alpha,
+            "periodic": self.periodic,
+            "method": method,
+            "rtol": rtol,
+            "atol": atol,
+            "nfev": int(sol.nfev),
+        }
+        return ChainSolution(T=sol.t, U=U, theta=th, V=V, omega=om, energy=energy, meta=meta)
+
+
+@dataclass(frozen=True)
+class ChainSolution:
+    """Output of :meth:`Chain.simulate`, normalised units.
+
+    Attributes:
+        T: (nt,) normalised time.
+        U, theta, V, omega: (nt, n) displacement (a), rotation (rad), and their T-derivatives.
+        energy: (nt,) total energy / (k a^2), ``energy`` variant only (else None). With a drive it
+            changes by the work the drive does.
+        meta: solver settings and parameters.
+    """
+
+    T: np.ndarray
+    U: np.ndarray
+    theta: np.ndarray
+    V: np.ndarray
+    omega: np.ndarray
+    energy: np.ndarray | None
+    meta: dict[str, Any]
+
+
+def _scatter(out: np.ndarray, idx: np.ndarray, values: np.ndarray) -> None:
+    """``out[..., idx] += values``. Each of ``left`` and ``right`` holds every square at most
+    once, so plain fancy indexing accumulates correctly (and is much faster than ``np.add.at``)."""
+    out[..., idx] += values
