@@ -91,7 +91,10 @@ class Chain:
     # ---- building blocks -------------------------------------------------------------------
     @property
     def inv_theta_mass(self) -> float:
-        """``4 cos^2(theta0) alpha^2``: the inverse rotational mass, ``theta'' = this * (-dV/dtheta)``."""
+        """Inverse rotational mass ``4 cos^2(theta0) alpha^2``.
+
+        ``theta'' = inv_theta_mass * (-dV/dtheta)`` with V normalised by ``k a^2``.
+        """
         return 4.0 * np.cos(self.norm.theta0) ** 2 * self.norm.alpha**2
 
     def _hinge_terms(self, U: np.ndarray, th: np.ndarray):
@@ -112,7 +115,7 @@ class Chain:
             th: (..., n) rotations, rad, paper convention.
         """
         K = self.norm.K
-        c0, C, S, dx, dy, dth = self._hinge_terms(U, th)
+        c0, C, _, dx, dy, dth = self._hinge_terms(U, th)
         tors = K / (8.0 * c0**2)
         horizontal = 0.5 * (dx**2 + dy**2) + tors * dth**2
         vertical = 0.5 * ((C - c0) / c0) ** 2 + tors * (2.0 * th) ** 2

@@ -31,7 +31,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from mjcf_gen.params import Normalized
-from models.chain import VARIANTS, check_variant
+from models.chain import check_variant
 from models.drives import SolitonMatched
 
 ArrayLike = float | np.ndarray
@@ -240,21 +240,3 @@ def K_max(norm: Normalized, variant: str = "printed") -> float:
         return exists_for_all_amplitudes(Normalized(norm.theta0, k, norm.alpha), variant)
 
     return _edge(ok, 1e-6, 1.0)
-
-
-__all__ = [
-    "VARIANTS",
-    "Soliton",
-    "alpha_min",
-    "amplitude_limit",
-    "coupling",
-    "exists_of",
-    "K_max",
-    "PQ_of",
-    "residual",
-    "s27_curve",
-    "soliton",
-    "speed_of",
-    "theta0_max",
-    "width_of",
-]

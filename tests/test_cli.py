@@ -1,0 +1,87 @@
+"""The evs command: --json output, and one-line errors with exit code 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from analysis.cli import main
+
+
+def _run(capsys, *argv):
+    rc = main(list(argv))
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def test_soliton_json(capsys, pv):
+    rc, out, _ = _run(capsys, "soliton", "--amplitude", "0.05", "--json")
+    assert rc == 0
+    obj = json.loads(out)
+    assert {"c", "W", "U_max", "V_max", "exists", "variant"} <= set(obj)
+    assert obj["variant"] == "printed" and obj["exists"] is True
+    assert abs(obj["c"] - pv("continuum.c_A005").value) < 1e-4
+
+
+def test_dispersion_json(capsys):
+    rc, out, _ = _run(capsys, "dispersion", "--variant", "energy", "--json")
+    assert rc == 0
+    keys = {
+        "cg_max",
+        "c_longwave",
+        "lower_band_max",
+        "upper_band_min",
+        "upper_band_max",
+        "upper_band_min_Hz",
+        "upper_band_max_Hz",
+        "variant",
+    }
+    obj = json.loads(out)
+    assert keys <= set(obj) and obj["variant"] == "energy"
+
+
+def test_params_and_existence(capsys):
+    rc, out, _ = _run(capsys, "params", "--preset", "prl2017-printed", "--json")
+    assert rc == 0 and abs(json.loads(out)["alpha"] - 1.8755) < 1e-3
+    rc, out, _ = _run(capsys, "existence", "--json")
+    assert rc == 0 and set(json.loads(out)) >= {"theta0_max_deg", "alpha_min", "K_max"}
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["soliton", "--amplitude", "-0.1"], "amplitude A = -0.1 rad is out of range"),
+        (["soliton", "--amplitude", "0.4"], "allowed 0 < A < pi/4 - theta0"),
+        (["soliton", "--amplitude", "abc"], "not a number"),
+        (["soliton", "--amplitude", "0.05", "--variant", "eq9"], "invalid choice: 'eq9'"),
+        (["dispersion", "--preset", "nope"], "invalid choice: 'nope'"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line(capsys, argv, message):
+    with pytest.raises(SystemExit) as exc:  # argparse errors exit through SystemExit
+        rc = main(argv)
+        raise SystemExit(rc)
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert message in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_console_script_runs():
+    out = subprocess.run(
+        [sys.executable, "-m", "analysis.cli", "soliton", "-A", "0.05", "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert json.loads(out.stdout)["W"] > 0
+
+
+def test_reproduce_unwritable_output(capsys, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    rc, _, err = _run(capsys, "reproduce", "--out", str(blocker / "sub"))
+    assert rc == 2 and "cannot be created" in err and len(err.strip().splitlines()) == 1
