@@ -1,0 +1,213 @@
+"""Scene -> ``mujoco.MjSpec`` -> MJCF, with only the elements the scene calls for.
+
+Each square ``[i, j]`` is a child body of the world at ``(j a, i a, 0)`` with an explicit inertial
+(mass m, rotational inertia J about z, centred), slide joints ``square_i_j_x`` (and ``_y`` if the
+scene's dofs include y) and a hinge ``square_i_j_rz`` about z, and its four vertex sites
+``square_i_j_v0..v3``. Column 0 is driven: it has the x joint (its position is prescribed), no
+y joint (held at 0), and an rz joint only if the drive prescribes a rotation (the soliton drive).
+
+Every hinge has a spatial tendon ``spring_{h|v}_i_j`` between its two vertex sites, stiffness k
+and spring length 0 (an exact linear vector spring, ``F = -k (p_b - p_a)``), and a fixed tendon
+``torsion_{h|v}_i_j`` on the two rz joints (``rz_b - rz_a``, stiffness k_theta). Where a neighbour
+is a driven square with its rotation held, that joint is left out of the torsion tendon.
+``h`` hinges join ``[i, j]`` to ``[i, j+1]``; ``v`` hinges join ``[i, j]`` to ``[i+1, j]``.
+
+Effects: no gravity; contacts disabled; no damping; autoreset disabled (a divergence must be
+seen, not silently reset); energy computed only if the scene records it; visual geoms (a PDMS
+square of edge l sqrt 2 and a copper cylinder) only if asked, in groups 1 and 2, with no
+collision and no mass.
+
+``MjSpec.to_xml()`` writes 6 significant digits, which would leave the vertex sites ~1e-9 m apart
+at rest. :func:`to_xml` therefore rewrites every number this module sets at full precision
+(``repr`` of the double), so that the XML is exactly the model the engine runs.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from mjcf_gen.scene import Scene
+from mjcf_gen.stability import stable_timestep
+
+GROUP_SITES, GROUP_PDMS, GROUP_COPPER = 3, 1, 2
+RGBA_PDMS = (0.80, 0.82, 0.86, 1.0)
+RGBA_COPPER = (0.85, 0.50, 0.25, 1.0)
+INTEGRATOR_ENUM = {
+    "RK4": mujoco.mjtIntegrator.mjINT_RK4,
+    "mujoco-RK4": mujoco.mjtIntegrator.mjINT_RK4,
+    "Euler": mujoco.mjtIntegrator.mjINT_EULER,
+    "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+}
+# The timestep "auto" picks: this fraction of the stability limit, rounded down to divide the
+# record period.
+AUTO_MARGIN = 0.5
+
+
+def body_name(i: int, j: int) -> str:
+    return f"square_{i}_{j}"
+
+
+def hinge_name(kind: str, vertical: bool, i: int, j: int) -> str:
+    return f"{kind}_{'v' if vertical else 'h'}_{i}_{j}"
+
+
+def has_rz(scene: Scene, j: int) -> bool:
+    """Whether square column ``j`` carries an rz joint (driven squares only for a rotating drive)."""
+    return j > 0 or scene.drive.kind == "soliton"
+
+
+@dataclass
+class _Exact:
+    """Full-precision values of the attributes set on named elements: (tag, name) -> attrs."""
+
+    values: dict[tuple[str, str], dict[str, str]] = field(default_factory=dict)
+
+    def set(self, tag: str, name: str, **attrs: float | tuple[float, ...] | np.ndarray) -> None:
+        out = self.values.setdefault((tag, name), {})
+        for key, value in attrs.items():
+            arr = np.atleast_1d(np.asarray(value, dtype=float))
+            out[key] = " ".join(repr(float(x)) for x in arr)
+
+
+def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.MjSpec, _Exact]:
+    """The scene's model as an ``MjSpec``, and the full-precision values for its XML.
+
+    Args:
+        scene: validated scene.
+        timestep: s; default the scene's, or a placeholder if it is "auto" (see
+            :func:`resolve_timestep`).
+    """
+    p = scene.params
+    lat = scene.lattice
+    exact = _Exact()
+    spec = mujoco.MjSpec()
+    spec.modelname = scene.name
+    spec.compiler.degree = False
+    opt = spec.option
+    opt.gravity = [0.0, 0.0, 0.0]
+    opt.integrator = INTEGRATOR_ENUM[scene.run.integrator]
+    dt = timestep if timestep is not None else scene.run.timestep
+    opt.timestep = 1e-5 if dt == "auto" else float(dt)
+    exact.set("option", "", timestep=opt.timestep)
+    dis = mujoco.mjtDisableBit
+    opt.disableflags |= dis.mjDSBL_AUTORESET
+    if not scene.physics.contact:
+        opt.disableflags |= dis.mjDSBL_CONTACT
+    if scene.physics.damping == 0.0:
+        opt.disableflags |= dis.mjDSBL_DAMPER
+    if "energy" in scene.run.fields:
+        opt.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
+
+    centres = lat.centres()
+    verts = lat.vertex_vectors()
+    sign = lat.sign()
+    dofs = scene.physics.dofs
+    for i in range(lat.rows):
+        for j in range(lat.cols):
+            name = body_name(i, j)
+            pos = (centres[i, j, 0], centres[i, j, 1], 0.0)
+            body = spec.worldbody.add_body(name=name, pos=pos)
+            exact.set("body", name, pos=pos)
+            body.explicitinertial = True
+            body.mass = p.m
+            body.ipos = [0.0, 0.0, 0.0]
+            body.iquat = [1.0, 0.0, 0.0, 0.0]
+            inertia = (p.J / 2, p.J / 2, p.J)  # a thin plate: I_xx + I_yy = I_zz
+            body.inertia = list(inertia)
+            exact.set("inertial", name, mass=p.m, diaginertia=inertia)
+            body.add_joint(name=f"{name}_x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
+            if "y" in dofs and j > 0:
+                body.add_joint(name=f"{name}_y", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 1, 0])
+            if has_rz(scene, j):
+                body.add_joint(name=f"{name}_rz", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+            for q in range(4):
+                sname = f"{name}_v{q}"
+                spos = (verts[i, j, q, 0], verts[i, j, q, 1], 0.0)
+                body.add_site(name=sname, pos=spos, size=[0.3e-3, 0, 0], group=GROUP_SITES)
+                exact.set("site", sname, pos=spos)
+            if scene.physics.visual:
+                _add_visual(body, name, sign[i, j] * p.theta0, p, exact)
+
+    hinges, weight = scene.hinges()
+    for h in range(len(hinges)):
+        ia, ja, pa = int(hinges.ia[h]), int(hinges.ja[h]), int(hinges.pa[h])
+        ib, jb, pb = int(hinges.ib[h]), int(hinges.jb[h]), int(hinges.pb[h])
+        vertical = bool(hinges.vertical[h])
+        sname = hinge_name("spring", vertical, ia, ja)
+        k = p.k * weight[h]
+        ten = spec.add_tendon(name=sname, stiffness=k, springlength=[0.0, 0.0])
+        ten.wrap_site(f"{body_name(ia, ja)}_v{pa}")
+        ten.wrap_site(f"{body_name(ib, jb)}_v{pb}")
+        exact.set("spatial", sname, stiffness=k)
+        joints = [(body_name(ib, jb), 1.0), (body_name(ia, ja), -1.0)]
+        joints = [(b, c) for (b, c), jj in zip(joints, (jb, ja), strict=True) if has_rz(scene, jj)]
+        if joints:
+            tname = hinge_name("torsion", vertical, ia, ja)
+            kt = p.k_theta * weight[h]
+            tor = spec.add_tendon(name=tname, stiffness=kt, springlength=[0.0, 0.0])
+            for b, c in joints:
+                tor.wrap_joint(f"{b}_rz", c)
+            exact.set("fixed", tname, stiffness=kt)
+    return spec, exact
+
+
+def _add_visual(body, name: str, angle: float, p, exact: _Exact) -> None:
+    """PDMS square (edge l sqrt 2, vertices at the hinge points) and copper insert."""
+    half = p.edge / 2
+    rot = angle - math.pi / 4  # box corners sit at 45 deg; vertices must sit at s theta0
+    quat = (math.cos(rot / 2), 0.0, 0.0, math.sin(rot / 2))
+    size = (half, half, p.thickness / 2)
+    body.add_geom(
+        name=f"{name}_pdms", type=mujoco.mjtGeom.mjGEOM_BOX, size=list(size), quat=list(quat),
+        rgba=list(RGBA_PDMS), group=GROUP_PDMS, contype=0, conaffinity=0, density=0.0, mass=0.0,
+    )
+    exact.set("geom", f"{name}_pdms", size=size, quat=quat)
+    csize = (p.copper_radius, p.thickness / 2 * 1.02)  # slightly proud of the PDMS face
+    body.add_geom(
+        name=f"{name}_copper", type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[*csize, 0.0],
+        rgba=list(RGBA_COPPER), group=GROUP_COPPER, contype=0, conaffinity=0, density=0.0,
+        mass=0.0,
+    )
+    exact.set("geom", f"{name}_copper", size=csize)
+
+
+def resolve_timestep(scene: Scene) -> float:
+    """The scene's timestep, s; for "auto", ``AUTO_MARGIN`` times the stability limit of the
+    scene's integrator, rounded down so that it divides the record period."""
+    if scene.run.timestep != "auto":
+        return float(scene.run.timestep)
+    spec, _ = build_spec(scene, timestep=1e-5)
+    limit = stable_timestep(spec.compile(), scene.run.integrator)
+    period = 1.0 / scene.run.record_rate_hz
+    return period / math.ceil(period / (AUTO_MARGIN * limit))
+
+
+def to_xml(scene: Scene) -> str:
+    """The scene's MJCF at full precision (see the module docstring)."""
+    spec, exact = build_spec(scene, timestep=resolve_timestep(scene))
+    root = ET.fromstring(spec.to_xml())
+    for el in root.iter():
+        tag = el.tag
+        if tag == "inertial":
+            continue
+        key = (tag, el.get("name", ""))
+        if tag == "option":
+            key = ("option", "")
+        for attr, value in exact.values.get(key, {}).items():
+            el.set(attr, value)
+        if tag == "body":
+            inertial = el.find("inertial")
+            for attr, value in exact.values.get(("inertial", el.get("name", "")), {}).items():
+                inertial.set(attr, value)  # type: ignore[union-attr]
+    ET.indent(root, space="  ")
+    return ET.tostring(root, encoding="unicode") + "\n"
+
+
+def compile_model(scene: Scene) -> mujoco.MjModel:
+    """The model the engine runs: compiled from :func:`to_xml`'s text, as any MuJoCo tool would."""
+    return mujoco.MjModel.from_xml_string(to_xml(scene))

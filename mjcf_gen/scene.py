@@ -1,0 +1,384 @@
+"""Scene: the lattice, its parameters, the effects to simulate, the drive and the run settings.
+
+A scene is read from TOML (stdlib ``tomllib``) and validated: an unknown key, a value without
+its unit, or a value out of range raises :class:`SceneError` naming the file, the key and what
+is allowed. Units are never guessed: dimensional keys carry a unit suffix (``u_max_mm``,
+``duration_ms``, ``record_rate_hz``, ...), and every value is stored in SI.
+
+Sections::
+
+    [lattice]  rows, columns, preset, and parameter overrides (theta0_deg, l_mm, m_g, J_g_mm2,
+               k_N_m, k_theta_N_m_rad, or their SI forms)
+    [physics]  dofs = ["x", "y", "rz"] or ["x", "rz"]; lateral = "free" | "chain";
+               contact (bool); damping (0: none); visual (bool)
+    [drive]    kind = "impact" | "soliton" | "sech" | "table" | "none", and its parameters
+    [run]      duration_ms, integrator, timestep ("auto" or seconds), record_rate_hz, fields
+
+Lateral ``chain`` realises the chain model's constraint (S2): two rows, a row and its mirror
+image, y fixed, and the vertical hinges between them with twice the stiffness, because each
+square of the chain has two vertical hinges (above and below) to squares in the same state.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mjcf_gen.lattice import Hinges, Lattice
+from mjcf_gen.params import PRESETS, Params, preset
+
+DOFS = (("x", "y", "rz"), ("x", "rz"))
+LATERAL = ("free", "chain")
+DRIVES = ("impact", "soliton", "sech", "table", "none")
+INTEGRATORS = ("RK4", "Euler", "implicitfast", "mujoco-RK4")
+FIELDS = ("u", "v", "theta", "energy")
+VARIANTS = ("energy", "printed")
+
+
+class SceneError(ValueError):
+    """A scene that cannot be used, with the file and key that make it so."""
+
+
+# unit suffixes -> factor to SI, per quantity
+_LENGTH = {"m": 1.0, "mm": 1e-3}
+_TIME = {"s": 1.0, "ms": 1e-3}
+_SPEED = {"m_s": 1.0, "mm_s": 1e-3}
+_ANGLE = {"rad": 1.0, "deg": math.pi / 180}
+_MASS = {"kg": 1.0, "g": 1e-3}
+_INERTIA = {"kg_m2": 1.0, "g_mm2": 1e-9}
+_FREQ = {"hz": 1.0}
+
+# [lattice] parameter overrides: base name -> (units, Params field)
+_PARAM_KEYS = {
+    "theta0": (_ANGLE, "theta0"),
+    "l": (_LENGTH, "l"),
+    "m": (_MASS, "m"),
+    "J": (_INERTIA, "J"),
+    "k": ({"N_m": 1.0}, "k"),
+    "k_theta": ({"N_m_rad": 1.0}, "k_theta"),
+}
+
+
+def _spell(units: dict[str, float], base: str) -> str:
+    return ", ".join(f"{base}_{u}" for u in units)
+
+
+class _Reader:
+    """Takes keys out of one TOML table and reports problems with file and dotted key."""
+
+    def __init__(self, source: str, section: str, table: Any):
+        if not isinstance(table, dict):
+            raise SceneError(f"{source}: [{section}] must be a table")
+        self.source, self.section, self.table = source, section, dict(table)
+
+    def err(self, key: str, msg: str) -> SceneError:
+        return SceneError(f"{self.source}: {self.section}.{key}: {msg}")
+
+    def take(self, key: str, kind: type | tuple[type, ...], default: Any = ...) -> Any:
+        if key not in self.table:
+            if default is ...:
+                raise self.err(key, "is missing")
+            return default
+        value = self.table.pop(key)
+        if kind is float and isinstance(value, int) and not isinstance(value, bool):
+            value = float(value)
+        if not isinstance(value, kind) or (kind is not bool and isinstance(value, bool)):
+            names = kind.__name__ if isinstance(kind, type) else "/".join(k.__name__ for k in kind)
+            raise self.err(key, f"{value!r} is not a {names}")
+        return value
+
+    def quantity(self, base: str, units: dict[str, float], default: Any = ...) -> float | None:
+        """A dimensional value given as ``base_<unit>``, converted to SI."""
+        given = [u for u in units if f"{base}_{u}" in self.table]
+        if base in self.table:
+            raise self.err(base, f"has no unit: write one of {_spell(units, base)}")
+        if len(given) > 1:
+            raise self.err(base, f"given twice ({_spell({u: 1 for u in given}, base)})")
+        if not given:
+            if default is ...:
+                raise self.err(base, f"is missing: write one of {_spell(units, base)}")
+            return default
+        key = f"{base}_{given[0]}"
+        value = self.take(key, float)
+        if not math.isfinite(value):
+            raise self.err(key, f"{value!r} is not finite")
+        return value * units[given[0]]
+
+    def choice(self, key: str, allowed: tuple[str, ...], default: Any = ...) -> str:
+        value = self.take(key, str, default)
+        if value not in allowed:
+            raise self.err(key, f"{value!r} is not allowed: allowed {', '.join(allowed)}")
+        return value
+
+    def positive(self, key: str, value: float | None, *, allow_zero: bool = False) -> float | None:
+        if value is None:
+            return None
+        if value < 0 or (value == 0 and not allow_zero):
+            bound = ">= 0" if allow_zero else "> 0"
+            raise self.err(key, f"{value!r} is out of range: allowed {bound}")
+        return value
+
+    def done(self) -> None:
+        if self.table:
+            key = sorted(self.table)[0]
+            raise self.err(key, "unknown key")
+
+
+@dataclass(frozen=True)
+class Physics:
+    """The effects a scene simulates: degrees of freedom, lateral boundary, contact, damping,
+    visual geoms."""
+
+    dofs: tuple[str, ...] = ("x", "y", "rz")
+    lateral: str = "free"
+    contact: bool = False
+    damping: float = 0.0
+    visual: bool = False
+
+
+@dataclass(frozen=True)
+class DriveSpec:
+    """The drive of the first column, as data (SI); ``models.drives.from_spec`` builds it."""
+
+    kind: str = "none"
+    values: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """Run settings. ``timestep`` is seconds or ``"auto"``; ``record_rate_hz`` is the output
+    rate of the recorded ``fields``."""
+
+    duration: float = 20e-3  # s
+    integrator: str = "RK4"
+    timestep: float | str = "auto"  # s
+    record_rate_hz: float = 3000.0
+    fields: tuple[str, ...] = ("u", "v", "theta")
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A validated scene. ``raw`` keeps the TOML content (for hashing, overrides and output)."""
+
+    name: str
+    rows: int
+    columns: int
+    preset: str
+    overrides: dict[str, float]
+    physics: Physics
+    drive: DriveSpec
+    run: RunSpec
+    raw: dict[str, Any]
+    source: str = "<scene>"
+
+    # ---- loading ---------------------------------------------------------------------------
+    @classmethod
+    def load(cls, path: str | Path) -> Scene:
+        """Read and validate a scene file."""
+        p = Path(path)
+        try:
+            with open(p, "rb") as fh:
+                raw = tomllib.load(fh)
+        except FileNotFoundError:
+            raise SceneError(f"{p}: no such scene file") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise SceneError(f"{p}: not valid TOML: {exc}") from None
+        return cls.from_dict(raw, name=p.stem, source=str(p))
+
+    @classmethod
+    def from_dict(cls, raw: dict[str, Any], *, name: str, source: str = "<scene>") -> Scene:
+        """Validate a scene given as the dict TOML would produce."""
+        raw = copy.deepcopy(raw)
+        top = _Reader(source, "scene", {k: v for k, v in raw.items()})
+        for section in ("lattice", "physics", "drive", "run"):
+            top.table.pop(section, None)
+        top.table.pop("description", None)
+        top.done()
+        lat = _Reader(source, "lattice", raw.get("lattice", {}))
+        rows = lat.take("rows", int)
+        cols = lat.take("columns", int)
+        for key, value in (("rows", rows), ("columns", cols)):
+            if value < 1:
+                raise lat.err(key, f"{value} is out of range: allowed integer >= 1")
+        if cols < 2:
+            raise lat.err("columns", f"{cols} is out of range: allowed >= 2 (column 0 is driven)")
+        preset_name = lat.choice("preset", tuple(PRESETS), "prl2017")
+        overrides: dict[str, float] = {}
+        for base, (units, fname) in _PARAM_KEYS.items():
+            value = lat.quantity(base, units, None)
+            if value is not None:
+                overrides[fname] = value
+        lat.done()
+        try:
+            params = preset(preset_name).replace(**overrides)
+        except ValueError as exc:
+            raise SceneError(f"{source}: [lattice]: {exc}") from None
+
+        phy = _Reader(source, "physics", raw.get("physics", {}))
+        dofs = tuple(phy.take("dofs", list, ["x", "y", "rz"]))
+        if dofs not in DOFS:
+            raise phy.err("dofs", f"{list(dofs)} is not allowed: allowed {[list(d) for d in DOFS]}")
+        lateral = phy.choice("lateral", LATERAL, "free")
+        contact = phy.take("contact", bool, False)
+        damping = phy.take("damping", float, 0.0)
+        visual = phy.take("visual", bool, False)
+        phy.done()
+        if contact:
+            raise phy.err("contact", "true is not supported yet: allowed false")
+        if damping != 0.0:
+            raise phy.err("damping", f"{damping!r} is not supported yet: allowed 0 (no damping)")
+        if lateral == "chain":
+            if rows != 2:
+                raise SceneError(
+                    f"{source}: lattice.rows: {rows} is not allowed with lateral = 'chain': "
+                    "allowed 2 (a row and its mirror image, (S2))"
+                )
+            if dofs != ("x", "rz"):
+                raise phy.err("dofs", "lateral = 'chain' needs dofs = ['x', 'rz'] (y is fixed)")
+        physics = Physics(dofs=dofs, lateral=lateral, contact=contact, damping=damping, visual=visual)
+
+        drive = _read_drive(_Reader(source, "drive", raw.get("drive", {"kind": "none"})), source)
+
+        run = _Reader(source, "run", raw.get("run", {}))
+        duration = run.positive("duration", run.quantity("duration", _TIME))
+        integrator = run.choice("integrator", INTEGRATORS, "RK4")
+        timestep = run.table.get("timestep", "auto")
+        run.table.pop("timestep", None)
+        if isinstance(timestep, int) and not isinstance(timestep, bool):
+            timestep = float(timestep)
+        if timestep != "auto" and not (
+            isinstance(timestep, float) and math.isfinite(timestep) and timestep > 0
+        ):
+            raise run.err("timestep", f"{timestep!r} is out of range: allowed 'auto' or seconds > 0")
+        rate = run.positive("record_rate_hz", run.quantity("record_rate", _FREQ, 3000.0))
+        fields = tuple(run.take("fields", list, ["u", "v", "theta"]))
+        bad = [f for f in fields if f not in FIELDS]
+        if bad or not fields:
+            raise run.err("fields", f"{bad or fields!r} is not allowed: allowed {', '.join(FIELDS)}")
+        run.done()
+        if isinstance(timestep, float) and rate > 1.0 / timestep * (1 + 1e-12):
+            raise SceneError(
+                f"{source}: run.record_rate_hz: {rate:g} Hz is above 1/timestep = "
+                f"{1 / timestep:g} Hz: allowed record_rate_hz <= 1/timestep"
+            )
+        if duration * rate < 1:
+            raise SceneError(
+                f"{source}: run.duration: {duration:g} s is shorter than one record period "
+                f"(1/{rate:g} Hz)"
+            )
+        del params
+        return cls(
+            name=name,
+            rows=rows,
+            columns=cols,
+            preset=preset_name,
+            overrides=overrides,
+            physics=physics,
+            drive=drive,
+            run=RunSpec(duration, integrator, timestep, rate, fields),
+            raw=raw,
+            source=source,
+        )
+
+    # ---- overrides -------------------------------------------------------------------------
+    def with_overrides(self, settings: list[str] | dict[str, Any]) -> Scene:
+        """A new scene with ``section.key=value`` settings applied (values parsed as TOML)."""
+        raw = copy.deepcopy(self.raw)
+        items = settings.items() if isinstance(settings, dict) else map(_split_setting, settings)
+        for dotted, value in items:
+            section, _, key = dotted.partition(".")
+            if not key or section not in ("lattice", "physics", "drive", "run"):
+                raise SceneError(
+                    f"--set {dotted}: allowed section.key with section lattice, physics, drive "
+                    "or run"
+                )
+            table = raw.setdefault(section, {})
+            # a new unit suffix replaces the old spelling of the same quantity
+            base = _quantity_base(key)
+            for old in [k for k in table if _quantity_base(k) == base and k != key]:
+                del table[old]
+            table[key] = value
+        return Scene.from_dict(raw, name=self.name, source=f"{self.source} (with --set)")
+
+    # ---- derived ---------------------------------------------------------------------------
+    @property
+    def params(self) -> Params:
+        """The dimensional parameters: the preset with this scene's overrides."""
+        return preset(self.preset).replace(**self.overrides)
+
+    @property
+    def lattice(self) -> Lattice:
+        p = self.params
+        return Lattice(self.rows, self.columns, p.theta0, p.l)
+
+    def hinges(self) -> tuple[Hinges, np.ndarray]:
+        """The hinges this scene builds and their stiffness multipliers (nh,).
+
+        ``free``: every hinge of the lattice, weight 1. ``chain``: the horizontal hinges of both
+        rows and the vertical hinges between them with weight 2 (see the module docstring)."""
+        h = self.lattice.hinges()
+        weight = np.ones(len(h))
+        if self.physics.lateral == "chain":
+            weight[h.vertical] = 2.0
+        return h, weight
+
+    def content_hash(self) -> str:
+        """SHA-256 (first 16 hex digits) of the scene's canonical content."""
+        text = json.dumps(self.raw, sort_keys=True, default=str)
+        return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"name": self.name, "source": self.source, "hash": self.content_hash(), **self.raw}
+
+
+def _split_setting(text: str) -> tuple[str, Any]:
+    if "=" not in text:
+        raise SceneError(f"--set {text!r}: expected section.key=value")
+    key, _, value = text.partition("=")
+    try:
+        parsed = tomllib.loads(f"v = {value}")["v"]
+    except tomllib.TOMLDecodeError:
+        parsed = value  # a bare word: take it as a string
+    return key.strip(), parsed
+
+
+def _quantity_base(key: str) -> str:
+    for units in (_LENGTH, _TIME, _SPEED, _ANGLE, _MASS, _INERTIA, _FREQ, {"N_m": 1, "N_m_rad": 1}):
+        for u in sorted(units, key=len, reverse=True):
+            if key.endswith(f"_{u}"):
+                return key[: -len(u) - 1]
+    return key
+
+
+def _read_drive(r: _Reader, source: str) -> DriveSpec:
+    kind = r.choice("kind", DRIVES)
+    v: dict[str, Any] = {}
+    if kind == "impact":
+        v["u_max"] = r.positive("u_max", r.quantity("u_max", _LENGTH))
+        v["v_max"] = r.positive("v_max", r.quantity("v_max", _SPEED))
+        v["t0"] = r.positive("t0", r.quantity("t0", _TIME, None))
+    elif kind == "soliton":
+        v["amplitude"] = r.positive("amplitude", r.quantity("amplitude", {"rad": 1.0}))
+        v["variant"] = r.choice("variant", VARIANTS, "energy")
+        v["lead_widths"] = r.positive("lead_widths", r.take("lead_widths", float, 8.0))
+    elif kind == "sech":
+        # (S28) is normalised: U_1(T) = amplitude * sech((T - T_peak)/B), U in units of a
+        v["B"] = r.positive("B", r.take("B", float))
+        v["T_peak"] = r.positive("T_peak", r.take("T_peak", float), allow_zero=True)
+        v["amplitude"] = r.positive("amplitude_a", r.take("amplitude_a", float, 1.0))
+    elif kind == "table":
+        rel = r.take("file", str)
+        path = (Path(source).parent / rel) if source != "<scene>" else Path(rel)
+        if not path.is_file():
+            raise r.err("file", f"{str(path)!r} does not exist (a CSV of t_s,u_m)")
+        v["file"] = str(path)
+    r.done()
+    return DriveSpec(kind=kind, values=v)

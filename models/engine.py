@@ -1,0 +1,277 @@
+"""MuJoCo engine: load the scene's MJCF, apply the prescribed drive, step, record a Trajectory.
+
+The driven column's x (and, for the soliton drive, rz) follows the drive; y and rz are otherwise
+held because those joints do not exist. How the drive enters the integration decides the order
+of convergence:
+
+- ``RK4`` (default): a stage-timed classical RK4 built on ``mj_forward``. At each of the four
+  stages the driven joints are set to the drive's position and velocity *at that stage's time*
+  and MuJoCo computes the free dofs' accelerations; the update is RK4's. It converges at 4th
+  order (tests/test_engine.py measures the slope).
+- ``Euler`` and ``implicitfast``: MuJoCo's own ``mj_step``, with the drive set at the start of
+  each step. Both are first order.
+- ``mujoco-RK4``: MuJoCo's built-in RK4, which holds the driven qpos and qvel constant across its
+  stages. Kept to show that it stalls: its error does not fall with the timestep.
+
+Divergence is detected at every recorded step: a non-finite state, a MuJoCo warning, or kinetic
+energy above ``n_squares * k * a^2`` (every square carrying the energy of a spring stretched by a
+whole lattice spacing: far outside the model). The run stops with a :class:`DivergenceError`
+naming the time, the timestep and the largest stable one.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from mjcf_gen.build import body_name, resolve_timestep, to_xml
+from mjcf_gen.scene import Scene
+from mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
+from models.drives import Drive, from_spec
+from models.trajectory import Trajectory, versions
+
+
+class DivergenceError(RuntimeError):
+    """The integration blew up; the message names time, timestep and the stable timestep."""
+
+
+class UnstableTimestepError(ValueError):
+    """The requested timestep is above the integrator's stability limit."""
+
+
+@dataclass
+class Engine:
+    """A compiled scene with the index maps the stepping and recording need."""
+
+    scene: Scene
+    model: mujoco.MjModel
+    data: mujoco.MjData
+    drive: Drive
+    free: np.ndarray  # (nfree,) dof indices (nq == nv for slide/hinge joints)
+    drv_x: np.ndarray  # (rows,) qpos index of the driven x joints
+    drv_rz: np.ndarray | None  # (rows,) driven rz joints, if the drive rotates them
+    drv_sign: np.ndarray  # (rows,) orientation sign of the driven squares
+    x_adr: np.ndarray  # (rows, cols) qpos index of x, y, rz; -1 where the joint is absent
+    y_adr: np.ndarray
+    rz_adr: np.ndarray
+    sign: np.ndarray  # (rows, cols)
+    mass_diag: np.ndarray  # (nv,)
+
+    @classmethod
+    def load(cls, scene: Scene, *, timestep: float | None = None) -> Engine:
+        """Compile the scene's MJCF text (the same text ``evs gen`` ships)."""
+        model = mujoco.MjModel.from_xml_string(to_xml(scene))
+        if timestep is not None:
+            model.opt.timestep = timestep
+        data = mujoco.MjData(model)
+        rows, cols = scene.rows, scene.columns
+        adr = {}
+        for dof in ("x", "y", "rz"):
+            a = -np.ones((rows, cols), dtype=int)
+            for i in range(rows):
+                for j in range(cols):
+                    jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"{body_name(i, j)}_{dof}")
+                    if jid >= 0:
+                        a[i, j] = model.jnt_qposadr[jid]
+            adr[dof] = a
+        mujoco.mj_forward(model, data)
+        M = np.zeros((model.nv, model.nv))
+        mujoco.mj_fullM(model, data, M)
+        sign = scene.lattice.sign()
+        rz0 = adr["rz"][:, 0]
+        return cls(
+            scene=scene,
+            model=model,
+            data=data,
+            drive=from_spec(scene.drive, scene.params),
+            free=free_dof_indices(model),
+            drv_x=adr["x"][:, 0].copy(),
+            drv_rz=rz0.copy() if np.all(rz0 >= 0) else None,
+            drv_sign=sign[:, 0].copy(),
+            x_adr=adr["x"],
+            y_adr=adr["y"],
+            rz_adr=adr["rz"],
+            sign=sign,
+            mass_diag=np.diag(M).copy(),
+        )
+
+    # ---- pieces ----------------------------------------------------------------------------
+    def set_drive(self, t: float) -> None:
+        """Set the driven joints' position and velocity to the drive's at time t."""
+        d = self.data
+        u, v, _ = self.drive.displacement(t)
+        d.qpos[self.drv_x] = u
+        d.qvel[self.drv_x] = v
+        if self.drv_rz is not None:
+            th, om, _ = self.drive.rotation(t)
+            d.qpos[self.drv_rz] = self.drv_sign * th
+            d.qvel[self.drv_rz] = self.drv_sign * om
+
+    def acceleration(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Free dofs' accelerations at (t, q, v) with the drive at t: (nfree,)."""
+        d = self.data
+        d.time = t
+        d.qpos[self.free] = q
+        d.qvel[self.free] = v
+        self.set_drive(t)
+        mujoco.mj_forward(self.model, d)
+        return d.qacc[self.free].copy()
+
+    def rk4_step(self, t: float, h: float) -> None:
+        """One stage-timed RK4 step of the free dofs, from t to t + h."""
+        d = self.data
+        q0, v0 = d.qpos[self.free].copy(), d.qvel[self.free].copy()
+        a1 = self.acceleration(t, q0, v0)
+        q2, v2 = q0 + 0.5 * h * v0, v0 + 0.5 * h * a1
+        a2 = self.acceleration(t + 0.5 * h, q2, v2)
+        q3, v3 = q0 + 0.5 * h * v2, v0 + 0.5 * h * a2
+        a3 = self.acceleration(t + 0.5 * h, q3, v3)
+        q4, v4 = q0 + h * v3, v0 + h * a3
+        a4 = self.acceleration(t + h, q4, v4)
+        d.qpos[self.free] = q0 + h / 6 * (v0 + 2 * v2 + 2 * v3 + v4)
+        d.qvel[self.free] = v0 + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
+        d.time = t + h
+        self.set_drive(t + h)
+
+    def mujoco_step(self, t: float) -> None:
+        """One ``mj_step`` with the drive set at the start of the step."""
+        d = self.data
+        d.time = t
+        self.set_drive(t)
+        mujoco.mj_step(self.model, d)
+
+    def record(self):
+        """Current (u, v, theta) of all squares: each (rows, cols)."""
+        q = self.data.qpos
+        u = q[self.x_adr]
+        v = np.where(self.y_adr >= 0, q[np.maximum(self.y_adr, 0)], 0.0)
+        rz = np.where(self.rz_adr >= 0, q[np.maximum(self.rz_adr, 0)], 0.0)
+        return u, v, self.sign * rz
+
+    def stable_timestep(self, integrator: str | None = None) -> float:
+        """Largest stable timestep of this model for ``integrator`` (s), from omega_max."""
+        integ = integrator or self.scene.run.integrator
+        return LIMIT[integ] / max_frequency(self.model, self.free)
+
+    def kinetic_energy(self) -> float:
+        return float(0.5 * (self.mass_diag * self.data.qvel**2).sum())
+
+
+def simulate(
+    scene: Scene,
+    *,
+    timestep: float | None = None,
+    integrator: str | None = None,
+    check_timestep: bool = True,
+    progress: bool | None = None,
+) -> Trajectory:
+    """Run the scene in MuJoCo and record its fields at its record rate.
+
+    Args:
+        scene: validated scene.
+        timestep: s, overrides the scene's (default: the scene's, "auto" resolved).
+        integrator: overrides the scene's (RK4, Euler, implicitfast, mujoco-RK4).
+        check_timestep: refuse a timestep above the stability limit before running (a
+            :class:`UnstableTimestepError`); if False, run and let divergence detection stop it.
+        progress: show a progress bar (default: when stderr is a terminal).
+
+    Returns:
+        Trajectory with ``meta`` holding the scene, integrator, timestep, steps and wall times.
+    """
+    if integrator is not None and integrator != scene.run.integrator:
+        scene = scene.with_overrides({"run.integrator": integrator})
+    integ = scene.run.integrator
+    wall0 = time.perf_counter()
+    dt = timestep if timestep is not None else resolve_timestep(scene)
+    eng = Engine.load(scene, timestep=dt)
+    build_s = time.perf_counter() - wall0
+    if check_timestep and not (timestep is None and scene.run.timestep == "auto"):
+        limit = eng.stable_timestep()
+        if dt > limit:
+            raise UnstableTimestepError(
+                f"timestep {dt:.4g} s is above the {integ} stability limit {limit:.4g} s "
+                f"(2{'.83' if 'RK4' in integ else ''}/omega_max): allowed timestep <= {limit:.4g} s, "
+                f"e.g. {0.5 * limit:.3g} s or 'auto'"
+            )
+    run = scene.run
+    nsteps = round(run.duration / dt)
+    # record at the step nearest each multiple of the record period (exact if dt divides it)
+    nrec = int(np.floor(run.duration * run.record_rate_hz + 1e-9)) + 1
+    rec_steps = np.minimum(np.round(np.arange(nrec) / (run.record_rate_hz * dt)).astype(int), nsteps)
+    rows, cols = scene.rows, scene.columns
+    U, V, TH = (np.zeros((nrec, rows, cols)) for _ in range(3))
+    T = rec_steps * dt
+    E = np.zeros(nrec) if "energy" in run.fields else None
+    e_bound = rows * cols * scene.params.k * scene.params.a**2
+    model, d = eng.model, eng.data
+    mujoco.mj_resetData(model, d)
+    eng.set_drive(0.0)
+    bar = _progress(nsteps, scene.name, progress)
+    step_wall = time.perf_counter()
+    k = 0
+    for n in range(nsteps + 1):
+        t = n * dt
+        while k < nrec and rec_steps[k] == n:
+            d.time = t
+            eng.set_drive(t)
+            if E is not None:
+                mujoco.mj_forward(model, d)
+                E[k] = d.energy[0] + d.energy[1]
+            U[k], V[k], TH[k] = eng.record()
+            _check(eng, t, dt, e_bound)
+            k += 1
+        if n == nsteps:
+            break
+        if integ == "RK4":
+            eng.rk4_step(t, dt)
+        else:
+            eng.mujoco_step(t)
+        if bar is not None:
+            bar.update(1)
+    step_s = time.perf_counter() - step_wall
+    if bar is not None:
+        bar.close()
+    meta = {
+        "model": "engine",
+        "scene": scene.as_dict(),
+        "integrator": integ,
+        "timestep": dt,
+        "steps": nsteps,
+        "build_s": build_s,
+        "wall_s": step_s,
+        "versions": versions(),
+    }
+    return Trajectory(t=T, u=U, v=V, theta=TH, energy=E, meta=meta)
+
+
+def _check(eng: Engine, t: float, dt: float, e_bound: float) -> None:
+    d = eng.data
+    why = None
+    if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
+        why = "the state is not finite"
+    elif np.any(d.warning.number > 0):
+        names = [mujoco.mjtWarning(int(i)).name for i in np.flatnonzero(d.warning.number)]
+        why = f"MuJoCo warned ({', '.join(names)})"
+    elif eng.kinetic_energy() > e_bound:
+        why = f"kinetic energy {eng.kinetic_energy():.3g} J exceeds the bound {e_bound:.3g} J"
+    if why is not None:
+        limit = eng.stable_timestep()
+        raise DivergenceError(
+            f"simulation diverged at t = {t:.6g} s ({why}) with timestep {dt:.4g} s; the largest "
+            f"stable timestep for {eng.scene.run.integrator} is {limit:.4g} s: use e.g. "
+            f"{0.5 * limit:.3g} s or timestep = 'auto'"
+        )
+
+
+def _progress(total: int, name: str, show: bool | None):
+    if show is None:
+        show = sys.stderr.isatty()
+    if not show:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=name, unit="step", leave=False)

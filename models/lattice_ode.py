@@ -1,0 +1,188 @@
+"""The vertex-spring lattice in numpy: the engine's independent reference (no MuJoCo).
+
+The same energy as the MJCF, written directly:
+
+    V = sum_h w_h [ k/2 |g_h|^2 + k_theta/2 (rz_b - rz_a)^2 ],
+    g_h = (c_b + d_b + R(rz_b) r_b) - (c_a + d_a + R(rz_a) r_a),
+
+with ``c`` the rest centres, ``d`` the displacements, ``r`` the rest vertex vectors of the two
+vertices of hinge ``h`` and ``w_h`` its weight (2 for the mirrored chain's vertical hinges). The
+forces are ``-k w g`` on vertex b and ``+k w g`` on vertex a, and their torques ``R r x F``; all of
+it is vectorised over hinges (``np.bincount`` gathers per square). Column 0 follows the drive
+exactly: its x and rz (and their rates) are known functions of time; its y is 0.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from mjcf_gen.scene import Scene
+from models.drives import from_spec
+from models.trajectory import Trajectory, versions
+
+METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
+
+
+class LatticeODE:
+    """The scene's lattice as a first-order ODE in its free dofs."""
+
+    def __init__(self, scene: Scene):
+        self.scene = scene
+        p = scene.params
+        lat = scene.lattice
+        self.p = p
+        self.rows, self.cols = lat.rows, lat.cols
+        self.sign = lat.sign()
+        self.has_y = "y" in scene.physics.dofs
+        h, w = scene.hinges()
+        self.a_idx = h.ia * self.cols + h.ja  # flat square index of vertex a's square
+        self.b_idx = h.ib * self.cols + h.jb
+        r0 = lat.vertex_vectors()
+        self.ra = r0[h.ia, h.ja, h.pa]  # (nh, 2) rest vertex vectors
+        self.rb = r0[h.ib, h.jb, h.pb]
+        c = lat.centres().reshape(-1, 2)
+        self.rest_gap = (c[self.b_idx] + self.rb) - (c[self.a_idx] + self.ra)  # ~1e-18 m
+        self.kw = p.k * w
+        self.ktw = p.k_theta * w
+        self.n = self.rows * self.cols
+        self.drive = from_spec(scene.drive, p)
+        self.free = np.ones((self.rows, self.cols), bool)
+        self.free[:, 0] = False
+        self.nf = int(self.free.sum())
+        self.ndof = 3 if self.has_y else 2
+
+    # ---- mechanics -------------------------------------------------------------------------
+    def forces(self, X: np.ndarray, Y: np.ndarray, RZ: np.ndarray):
+        """Spring forces and torques on every square: (Fx, Fy, Tz), each (rows*cols,) N, N m.
+
+        Args:
+            X, Y: (rows*cols,) m, centre displacements. RZ: (rows*cols,) rad, rotations.
+        """
+        ra, rb = _rotate(self.ra, RZ[self.a_idx]), _rotate(self.rb, RZ[self.b_idx])
+        g = self.rest_gap + np.stack(
+            [X[self.b_idx] - X[self.a_idx], Y[self.b_idx] - Y[self.a_idx]], axis=1
+        )
+        g += (rb - self.rb) - (ra - self.ra)
+        F = self.kw[:, None] * g  # force on vertex a; -F on vertex b
+        dth = RZ[self.b_idx] - RZ[self.a_idx]
+        tors = self.ktw * dth
+        n = self.n
+        Fx = np.bincount(self.a_idx, F[:, 0], n) - np.bincount(self.b_idx, F[:, 0], n)
+        Fy = np.bincount(self.a_idx, F[:, 1], n) - np.bincount(self.b_idx, F[:, 1], n)
+        ta = ra[:, 0] * F[:, 1] - ra[:, 1] * F[:, 0] + tors
+        tb = -(rb[:, 0] * F[:, 1] - rb[:, 1] * F[:, 0]) - tors
+        Tz = np.bincount(self.a_idx, ta, n) + np.bincount(self.b_idx, tb, n)
+        return Fx, Fy, Tz
+
+    def potential(self, X: np.ndarray, Y: np.ndarray, RZ: np.ndarray) -> float:
+        """Potential energy, J."""
+        ra, rb = _rotate(self.ra, RZ[self.a_idx]), _rotate(self.rb, RZ[self.b_idx])
+        g = self.rest_gap + np.stack(
+            [X[self.b_idx] - X[self.a_idx], Y[self.b_idx] - Y[self.a_idx]], axis=1
+        )
+        g += (rb - self.rb) - (ra - self.ra)
+        dth = RZ[self.b_idx] - RZ[self.a_idx]
+        return float(0.5 * (self.kw * (g**2).sum(axis=1)).sum() + 0.5 * (self.ktw * dth**2).sum())
+
+    # ---- state <-> per-square arrays -------------------------------------------------------
+    def _full(self, t: float, y: np.ndarray):
+        """Positions and velocities of all squares from the free state and the drive at t."""
+        nf = self.nf
+        X, Y, RZ = np.zeros(self.n), np.zeros(self.n), np.zeros(self.n)
+        VX, VY, VRZ = np.zeros(self.n), np.zeros(self.n), np.zeros(self.n)
+        f = self.free.ravel()
+        q, qd = y[: self.ndof * nf], y[self.ndof * nf :]
+        X[f], VX[f] = q[:nf], qd[:nf]
+        if self.has_y:
+            Y[f], VY[f] = q[nf : 2 * nf], qd[nf : 2 * nf]
+        RZ[f], VRZ[f] = q[-nf:], qd[-nf:]
+        u, v, _ = self.drive.displacement(t)
+        th, om, _ = self.drive.rotation(t)
+        d = ~f
+        X[d], VX[d] = u, v
+        RZ[d], VRZ[d] = self.sign.ravel()[d] * th, self.sign.ravel()[d] * om
+        return X, Y, RZ, VX, VY, VRZ
+
+    def rhs(self, t: float, y: np.ndarray) -> np.ndarray:
+        """``y' = f(t, y)``, ``y = (x, [y], rz, vx, [vy], vrz)`` of the free squares."""
+        X, Y, RZ, *_ = self._full(t, y)
+        Fx, Fy, Tz = self.forces(X, Y, RZ)
+        f = self.free.ravel()
+        acc = [Fx[f] / self.p.m]
+        if self.has_y:
+            acc.append(Fy[f] / self.p.m)
+        acc.append(Tz[f] / self.p.J)
+        return np.concatenate([y[self.ndof * self.nf :], *acc])
+
+    def energy(self, t: float, y: np.ndarray) -> float:
+        """Kinetic plus potential energy, J (the driven column's kinetic energy included)."""
+        X, Y, RZ, VX, VY, VRZ = self._full(t, y)
+        kin = 0.5 * self.p.m * (VX**2 + VY**2).sum() + 0.5 * self.p.J * (VRZ**2).sum()
+        return kin + self.potential(X, Y, RZ)
+
+    def simulate(
+        self,
+        *,
+        method: str = "DOP853",
+        rtol: float = 1e-10,
+        atol: float = 1e-14,
+        t_eval: np.ndarray | None = None,
+        y0: np.ndarray | None = None,
+    ) -> Trajectory:
+        """Integrate the scene with ``solve_ivp`` and record at the scene's rate.
+
+        Args:
+            method, rtol, atol: passed to ``solve_ivp``; atol in the state's SI units (m, rad,
+                m/s, rad/s), so 1e-14 is far below the ~1e-3 m pulse.
+            t_eval: (nt,) s; default every record period from 0 to the duration.
+            y0: initial free state (default at rest).
+        """
+        if method not in METHODS:
+            raise ValueError(f"unknown method {method!r}: allowed {', '.join(METHODS)}")
+        run = self.scene.run
+        if t_eval is None:
+            nrec = int(np.floor(run.duration * run.record_rate_hz + 1e-9))
+            t_eval = np.arange(nrec + 1) / run.record_rate_hz
+        if y0 is None:
+            y0 = np.zeros(2 * self.ndof * self.nf)
+        wall = time.perf_counter()
+        sol = solve_ivp(
+            self.rhs, (0.0, float(t_eval[-1])), y0, method=method, t_eval=t_eval, rtol=rtol,
+            atol=atol,
+        )
+        wall = time.perf_counter() - wall
+        if not sol.success:
+            raise RuntimeError(f"solve_ivp ({method}) failed at t = {sol.t[-1]:.6g} s: {sol.message}")
+        shape = (len(sol.t), self.rows, self.cols)
+        U, V, TH = np.zeros(shape), np.zeros(shape), np.zeros(shape)
+        E = np.zeros(len(sol.t)) if "energy" in run.fields else None
+        for k, t in enumerate(sol.t):
+            X, Y, RZ, *_ = self._full(t, sol.y[:, k])
+            U[k], V[k] = X.reshape(self.rows, self.cols), Y.reshape(self.rows, self.cols)
+            TH[k] = self.sign * RZ.reshape(self.rows, self.cols)
+            if E is not None:
+                E[k] = self.energy(t, sol.y[:, k])
+        meta = {
+            "model": "lattice",
+            "scene": self.scene.as_dict(),
+            "method": method,
+            "rtol": rtol,
+            "atol": atol,
+            "nfev": int(sol.nfev),
+            "wall_s": wall,
+            "versions": versions(),
+        }
+        return Trajectory(t=sol.t, u=U, v=V, theta=TH, energy=E, meta=meta)
+
+
+def _rotate(r: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    c, s = np.cos(angle), np.sin(angle)
+    return np.stack([c * r[:, 0] - s * r[:, 1], s * r[:, 0] + c * r[:, 1]], axis=1)
+
+
+def simulate(scene: Scene, **kwargs) -> Trajectory:
+    """``LatticeODE(scene).simulate(**kwargs)``."""
+    return LatticeODE(scene).simulate(**kwargs)

@@ -1,0 +1,95 @@
+"""Trajectory: the common output of every model, and its NPZ file format.
+
+Arrays (SI): ``t`` (nt,) s; ``u``, ``v`` (nt, rows, cols) m, x and y displacement of each square's
+centre; ``theta`` (nt, rows, cols) rad in the paper's convention ``theta = (-1)^(i+j) rz``;
+optionally ``energy`` (nt,) J. ``meta`` holds the scene, parameters, model, variant, integrator,
+timestep, wall time and package versions. Files are written atomically.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import platform
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mjcf_gen.files import atomic_write
+
+ARRAYS = ("t", "u", "v", "theta", "energy")
+
+
+def versions() -> dict[str, str]:
+    """Versions of Python and the packages a result depends on."""
+    out = {"python": platform.python_version()}
+    for name in ("elastic-vector-solitons", "mujoco", "numpy", "scipy"):
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = "not installed"
+    return out
+
+
+@dataclass
+class Trajectory:
+    """Recorded motion of a rows x cols lattice (see the module docstring for units)."""
+
+    t: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    theta: np.ndarray
+    meta: dict[str, Any] = field(default_factory=dict)
+    energy: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        nt = len(self.t)
+        for name in ("u", "v", "theta"):
+            a = getattr(self, name)
+            if a.ndim != 3 or a.shape[0] != nt:
+                raise ValueError(f"Trajectory.{name} has shape {a.shape}: expected ({nt}, rows, cols)")
+        if not (self.u.shape == self.v.shape == self.theta.shape):
+            raise ValueError("Trajectory.u, v and theta must have the same shape")
+        if self.energy is not None and self.energy.shape != (nt,):
+            raise ValueError(f"Trajectory.energy has shape {self.energy.shape}: expected ({nt},)")
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """(rows, cols)."""
+        return self.u.shape[1], self.u.shape[2]
+
+    def save(self, path: str | Path) -> Path:
+        """Write an NPZ (arrays plus ``meta`` as JSON) atomically."""
+        arrays = {k: getattr(self, k) for k in ARRAYS if getattr(self, k) is not None}
+        meta = json.dumps(self.meta, sort_keys=True, default=_jsonable)
+
+        def write(fh) -> None:
+            buf = io.BytesIO()
+            np.savez(buf, meta=np.array(meta), **arrays)
+            fh.write(buf.getvalue())
+
+        return atomic_write(path, write)
+
+    @classmethod
+    def load(cls, path: str | Path) -> Trajectory:
+        """Read a file written by :meth:`save`."""
+        try:
+            with np.load(path, allow_pickle=False) as z:
+                meta = json.loads(str(z["meta"]))
+                arrays = {k: z[k] for k in ARRAYS if k in z.files}
+        except (OSError, KeyError, ValueError) as exc:
+            raise ValueError(f"{path}: not a trajectory file ({exc})") from None
+        return cls(meta=meta, **arrays)
+
+
+def _jsonable(x: Any) -> Any:
+    if isinstance(x, np.generic):
+        return x.item()
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    if isinstance(x, Path):
+        return str(x)
+    raise TypeError(f"cannot store {type(x).__name__} in trajectory metadata")
