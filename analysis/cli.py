@@ -108,6 +108,71 @@ def cmd_dispersion(args: argparse.Namespace) -> None:
     _emit(s.as_dict() | {"preset": args.preset}, args.json)
 
 
+def cmd_gen(args: argparse.Namespace) -> int:
+    from mjcf_gen.__main__ import ROOT, generate
+
+    changed = generate(check=args.check)
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "check": args.check,
+                    "stale" if args.check else "written": [
+                        str(p.relative_to(ROOT)) for p in changed
+                    ],
+                }
+            )
+        )
+    for p in changed:
+        if args.check:
+            print(f"stale: {p.relative_to(ROOT)} (run `evs gen`)", file=sys.stderr)
+        elif not args.json:
+            print(f"wrote {p.relative_to(ROOT)}")
+    return 1 if (args.check and changed) else 0
+
+
+def cmd_run(args: argparse.Namespace) -> None:
+    from mjcf_gen.scene import Scene
+
+    out = Path(args.out)
+    if out.suffix != ".npz":
+        raise ValueError(f"--out {args.out!r}: allowed a path ending in .npz")
+    if not out.parent.is_dir():
+        raise ValueError(f"--out {args.out!r}: directory {str(out.parent)!r} does not exist")
+    scene = Scene.load(args.scene)
+    if args.set:
+        scene = scene.with_overrides(args.set)
+    if args.model == "engine":
+        from models import engine
+
+        traj = engine.simulate(scene, progress=None if not args.quiet else False)
+        dt, integ, steps = traj.meta["timestep"], traj.meta["integrator"], traj.meta["steps"]
+    elif args.model == "lattice":
+        from models import lattice_ode
+
+        traj = lattice_ode.simulate(scene)
+        dt, integ, steps = None, traj.meta["method"], traj.meta["nfev"]
+    else:
+        from models import chain
+
+        traj = chain.simulate_scene(scene, args.variant)
+        dt, integ, steps = None, traj.meta["method"], traj.meta["nfev"]
+    traj.meta["variant"] = args.variant if args.model == "chain" else None
+    traj.save(out)
+    res = {
+        "wall_s": traj.meta["wall_s"],
+        "steps": steps,
+        "dt": dt,
+        "integrator": integ,
+        "model": args.model,
+        "out": str(out),
+    }
+    if args.json:
+        print(json.dumps(res))
+    elif not args.quiet:
+        print(f"{args.model}: {steps} steps ({integ}, dt = {dt}) in {res['wall_s']:.3g} s -> {out}")
+
+
 def cmd_reproduce(args: argparse.Namespace) -> None:
     from analysis.report import write_report
 
@@ -156,6 +221,27 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     p.set_defaults(func=cmd_dispersion)
 
+    p = sub.add_parser("gen", help="write models/mjcf/<scene>.xml for every shipped scene")
+    p.add_argument("--check", action="store_true", help="exit 1 if any shipped MJCF is stale")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_gen)
+
+    p = sub.add_parser("run", help="simulate a scene with a model and save the Trajectory (NPZ)")
+    p.add_argument("scene", help="scene TOML file")
+    p.add_argument("--model", default="engine", choices=["engine", "lattice", "chain"])
+    p.add_argument("--variant", default="energy", choices=list(VARIANTS), help="chain model only")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a scene key by its dotted name, e.g. run.timestep=1e-5",
+    )
+    p.add_argument("--out", required=True, help="output .npz")
+    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_run)
+
     p = sub.add_parser("reproduce", help="the main job: every figure and out/report.md")
     p.add_argument("--out", default="out", help="output directory (default: out)")
     p.add_argument("--quiet", action="store_true")
@@ -167,14 +253,17 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
-        args.func(args)
+        rc = args.func(args)
     except ValueError as exc:  # bad user input: one line, no traceback
         print(f"evs {args.verb}: error: {exc}", file=sys.stderr)
         return EXIT_USER_ERROR
     except KeyboardInterrupt:
         print("evs: interrupted", file=sys.stderr)
         return 130
-    return 0
+    except RuntimeError as exc:  # a run that diverged or a solver that failed: no traceback
+        print(f"evs {args.verb}: error: {exc}", file=sys.stderr)
+        return 1
+    return int(rc or 0)
 
 
 if __name__ == "__main__":

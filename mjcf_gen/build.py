@@ -163,14 +163,28 @@ def _add_visual(body, name: str, angle: float, p, exact: _Exact) -> None:
     quat = (math.cos(rot / 2), 0.0, 0.0, math.sin(rot / 2))
     size = (half, half, p.thickness / 2)
     body.add_geom(
-        name=f"{name}_pdms", type=mujoco.mjtGeom.mjGEOM_BOX, size=list(size), quat=list(quat),
-        rgba=list(RGBA_PDMS), group=GROUP_PDMS, contype=0, conaffinity=0, density=0.0, mass=0.0,
+        name=f"{name}_pdms",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=list(size),
+        quat=list(quat),
+        rgba=list(RGBA_PDMS),
+        group=GROUP_PDMS,
+        contype=0,
+        conaffinity=0,
+        density=0.0,
+        mass=0.0,
     )
     exact.set("geom", f"{name}_pdms", size=size, quat=quat)
     csize = (p.copper_radius, p.thickness / 2 * 1.02)  # slightly proud of the PDMS face
     body.add_geom(
-        name=f"{name}_copper", type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[*csize, 0.0],
-        rgba=list(RGBA_COPPER), group=GROUP_COPPER, contype=0, conaffinity=0, density=0.0,
+        name=f"{name}_copper",
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        size=[*csize, 0.0],
+        rgba=list(RGBA_COPPER),
+        group=GROUP_COPPER,
+        contype=0,
+        conaffinity=0,
+        density=0.0,
         mass=0.0,
     )
     exact.set("geom", f"{name}_copper", size=csize)

@@ -243,7 +243,9 @@ class Scene:
                 )
             if dofs != ("x", "rz"):
                 raise phy.err("dofs", "lateral = 'chain' needs dofs = ['x', 'rz'] (y is fixed)")
-        physics = Physics(dofs=dofs, lateral=lateral, contact=contact, damping=damping, visual=visual)
+        physics = Physics(
+            dofs=dofs, lateral=lateral, contact=contact, damping=damping, visual=visual
+        )
 
         drive = _read_drive(_Reader(source, "drive", raw.get("drive", {"kind": "none"})), source)
 
@@ -257,12 +259,16 @@ class Scene:
         if timestep != "auto" and not (
             isinstance(timestep, float) and math.isfinite(timestep) and timestep > 0
         ):
-            raise run.err("timestep", f"{timestep!r} is out of range: allowed 'auto' or seconds > 0")
+            raise run.err(
+                "timestep", f"{timestep!r} is out of range: allowed 'auto' or seconds > 0"
+            )
         rate = run.positive("record_rate_hz", run.quantity("record_rate", _FREQ, 3000.0))
         fields = tuple(run.take("fields", list, ["u", "v", "theta"]))
         bad = [f for f in fields if f not in FIELDS]
         if bad or not fields:
-            raise run.err("fields", f"{bad or fields!r} is not allowed: allowed {', '.join(FIELDS)}")
+            raise run.err(
+                "fields", f"{bad or fields!r} is not allowed: allowed {', '.join(FIELDS)}"
+            )
         run.done()
         if isinstance(timestep, float) and rate > 1.0 / timestep * (1 + 1e-12):
             raise SceneError(

@@ -20,7 +20,12 @@ import mujoco
 import numpy as np
 from scipy.linalg import eigh
 
-LIMIT = {"Euler": 2.0, "implicitfast": 2.0, "RK4": 2.0 * math.sqrt(2.0), "mujoco-RK4": 2.0 * math.sqrt(2.0)}
+LIMIT = {
+    "Euler": 2.0,
+    "implicitfast": 2.0,
+    "RK4": 2.0 * math.sqrt(2.0),
+    "mujoco-RK4": 2.0 * math.sqrt(2.0),
+}
 
 
 def stiffness_matrix(model: mujoco.MjModel, *, h: float = 1e-7) -> np.ndarray:

@@ -171,8 +171,8 @@ class Table(Drive):
         if bad.size:
             r = bad[0] + 1
             raise ValueError(
-                f"drive table time does not increase at row {r + 1}: t = {t[r]!r} s after "
-                f"{t[r - 1]!r} s (t must be strictly increasing)"
+                f"drive table time does not increase at data row {r + 1}: t = {float(t[r])!r} s "
+                f"after {float(t[r - 1])!r} s (allowed: strictly increasing t)"
             )
         if not (np.all(np.isfinite(t)) and np.all(np.isfinite(u))):
             raise ValueError("drive table holds a non-finite value")

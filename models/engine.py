@@ -74,7 +74,9 @@ class Engine:
             a = -np.ones((rows, cols), dtype=int)
             for i in range(rows):
                 for j in range(cols):
-                    jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"{body_name(i, j)}_{dof}")
+                    jid = mujoco.mj_name2id(
+                        model, mujoco.mjtObj.mjOBJ_JOINT, f"{body_name(i, j)}_{dof}"
+                    )
                     if jid >= 0:
                         a[i, j] = model.jnt_qposadr[jid]
             adr[dof] = a
@@ -201,7 +203,9 @@ def simulate(
     nsteps = round(run.duration / dt)
     # record at the step nearest each multiple of the record period (exact if dt divides it)
     nrec = int(np.floor(run.duration * run.record_rate_hz + 1e-9)) + 1
-    rec_steps = np.minimum(np.round(np.arange(nrec) / (run.record_rate_hz * dt)).astype(int), nsteps)
+    rec_steps = np.minimum(
+        np.round(np.arange(nrec) / (run.record_rate_hz * dt)).astype(int), nsteps
+    )
     rows, cols = scene.rows, scene.columns
     U, V, TH = (np.zeros((nrec, rows, cols)) for _ in range(3))
     T = rec_steps * dt

@@ -150,12 +150,19 @@ class LatticeODE:
             y0 = np.zeros(2 * self.ndof * self.nf)
         wall = time.perf_counter()
         sol = solve_ivp(
-            self.rhs, (0.0, float(t_eval[-1])), y0, method=method, t_eval=t_eval, rtol=rtol,
+            self.rhs,
+            (0.0, float(t_eval[-1])),
+            y0,
+            method=method,
+            t_eval=t_eval,
+            rtol=rtol,
             atol=atol,
         )
         wall = time.perf_counter() - wall
         if not sol.success:
-            raise RuntimeError(f"solve_ivp ({method}) failed at t = {sol.t[-1]:.6g} s: {sol.message}")
+            raise RuntimeError(
+                f"solve_ivp ({method}) failed at t = {sol.t[-1]:.6g} s: {sol.message}"
+            )
         shape = (len(sol.t), self.rows, self.cols)
         U, V, TH = np.zeros(shape), np.zeros(shape), np.zeros(shape)
         E = np.zeros(len(sol.t)) if "energy" in run.fields else None

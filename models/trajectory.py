@@ -50,7 +50,9 @@ class Trajectory:
         for name in ("u", "v", "theta"):
             a = getattr(self, name)
             if a.ndim != 3 or a.shape[0] != nt:
-                raise ValueError(f"Trajectory.{name} has shape {a.shape}: expected ({nt}, rows, cols)")
+                raise ValueError(
+                    f"Trajectory.{name} has shape {a.shape}: expected ({nt}, rows, cols)"
+                )
         if not (self.u.shape == self.v.shape == self.theta.shape):
             raise ValueError("Trajectory.u, v and theta must have the same shape")
         if self.energy is not None and self.energy.shape != (nt,):

@@ -69,7 +69,7 @@ def test_table_interpolates_smoothly(tmp_path):
 def test_table_rejects_non_increasing_time(tmp_path):
     path = tmp_path / "bad.csv"
     path.write_text("t,u\n0,0\n1,1\n2,2\n2,3\n4,4\n")
-    with pytest.raises(ValueError, match="does not increase at row 4"):
+    with pytest.raises(ValueError, match="does not increase at data row 4"):
         Table.from_csv(path)
 
 

@@ -1,0 +1,157 @@
+"""The generated MJCF: up to date, full precision, names, and only the elements asked for."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from mjcf_gen.__main__ import MJCF, generate, shipped_scenes
+from mjcf_gen.build import compile_model, to_xml
+from mjcf_gen.scene import Scene
+from mjcf_gen.stability import free_dof_indices, max_frequency
+from models.lattice_ode import LatticeODE
+
+SCENES = {p.stem: p for p in shipped_scenes()}
+
+
+def _minimal(**physics) -> Scene:
+    raw = {
+        "lattice": {"rows": 2, "columns": 4},
+        "physics": {"dofs": ["x", "rz"]} | physics,
+        "drive": {"kind": "impact", "u_max_mm": 1.0, "v_max_mm_s": 100.0},
+        "run": {"duration_ms": 1.0, "fields": ["u"]},
+    }
+    return Scene.from_dict(raw, name="minimal")
+
+
+def test_shipped_mjcf_is_up_to_date():
+    assert generate(check=True) == [], "run `evs gen`"
+
+
+@pytest.mark.parametrize("name", sorted(SCENES))
+def test_shipped_mjcf_loads_and_is_at_rest(name):
+    """Loads unchanged from the file (as MuJoCo's own tools would), and at rest every spring
+    force is below 1e-9 N (6-digit XML would leave ~1e-4 N)."""
+    model = mujoco.MjModel.from_xml_path(str(MJCF / f"{name}.xml"))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    k = Scene.load(SCENES[name]).params.k
+    spring = [i for i in range(model.ntendon) if model.tendon(i).name.startswith("spring_")]
+    assert np.abs(data.ten_length[spring]).max() * 2 * k < 1e-9
+    assert np.abs(data.qfrc_passive).max() < 1e-9
+    for _ in range(10):
+        mujoco.mj_step(model, data)
+    assert not np.any(data.warning.number), "a shipped scene warns when stepped"
+
+
+def test_names_follow_design():
+    model = compile_model(Scene.load(SCENES["sample_6x40"]))
+    names = {model.body(i).name for i in range(model.nbody)}
+    assert {"square_0_0", "square_5_39"} <= names
+    joints = {model.joint(i).name for i in range(model.njnt)}
+    assert {"square_0_0_x", "square_3_7_x", "square_3_7_y", "square_3_7_rz"} <= joints
+    assert "square_0_0_y" not in joints and "square_0_0_rz" not in joints  # held
+    sites = {model.site(i).name for i in range(model.nsite)}
+    assert {"square_2_3_v0", "square_2_3_v3"} <= sites
+    tendons = {model.tendon(i).name for i in range(model.ntendon)}
+    assert {"spring_h_0_0", "spring_v_4_39", "torsion_h_2_5", "torsion_v_0_1"} <= tendons
+    # explicit inertia from the preset, centred
+    b = model.body("square_2_2")
+    p = Scene.load(SCENES["sample_6x40"]).params
+    assert_allclose(b.mass, p.m, rtol=1e-15)
+    assert_allclose(b.inertia[2], p.J, rtol=1e-15)
+    assert_allclose(b.ipos, 0.0, atol=0)
+
+
+def test_minimal_scene_has_only_what_it_needs():
+    s = _minimal()
+    model = compile_model(s)
+    assert model.ngeom == 0  # no visual, no contact: no geoms
+    assert model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_CONTACT
+    assert model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_AUTORESET
+    assert model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_DAMPER
+    assert not model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_ENERGY
+    assert np.all(model.opt.gravity == 0)
+    assert all(not model.joint(i).name.endswith("_y") for i in range(model.njnt))
+    assert np.all(model.dof_damping == 0) and np.all(model.tendon_damping == 0)
+    assert model.nsensor == 0 and model.nu == 0
+    xml = to_xml(s)
+    assert "<geom" not in xml and "<sensor" not in xml
+
+
+def test_visual_and_energy_only_when_asked():
+    raw = {
+        "lattice": {"rows": 2, "columns": 4},
+        "physics": {"visual": True},
+        "drive": {"kind": "none"},
+        "run": {"duration_ms": 1.0, "fields": ["u", "energy"]},
+    }
+    model = compile_model(Scene.from_dict(raw, name="v"))
+    assert model.ngeom == 2 * 8
+    assert np.all(model.geom_contype == 0) and np.all(model.geom_conaffinity == 0)
+    assert model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_ENERGY
+    # geoms add no mass: bodies keep the preset mass
+    assert_allclose(model.body_mass[1:], Scene.from_dict(raw, name="v").params.m, rtol=1e-15)
+
+
+@pytest.mark.parametrize("name", ["sample_6x40", "chain_40"])
+def test_spring_forces_equal_lattice_gradient(name):
+    """5(c): at random states, MuJoCo's passive forces in the shipped MJCF equal the numpy
+    lattice's forces, which test_lattice_ode checks against minus the energy gradient."""
+    scene = Scene.load(SCENES[name])
+    model = mujoco.MjModel.from_xml_path(str(MJCF / f"{name}.xml"))
+    data = mujoco.MjData(model)
+    ode = LatticeODE(scene)
+    rng = np.random.default_rng(7)
+    rows, cols = scene.rows, scene.columns
+    for _ in range(3):
+        X = rng.normal(0, 1e-3, (rows, cols))
+        Y = rng.normal(0, 1e-3, (rows, cols)) if ode.has_y else np.zeros((rows, cols))
+        RZ = rng.normal(0, 0.1, (rows, cols))
+        Y[:, 0] = 0
+        if scene.drive.kind != "soliton":
+            RZ[:, 0] = 0
+        for i in range(rows):
+            for j in range(cols):
+                for dof, arr in (("x", X), ("y", Y), ("rz", RZ)):
+                    jid = mujoco.mj_name2id(
+                        model, mujoco.mjtObj.mjOBJ_JOINT, f"square_{i}_{j}_{dof}"
+                    )
+                    if jid >= 0:
+                        data.qpos[model.jnt_qposadr[jid]] = arr[i, j]
+        mujoco.mj_forward(model, data)
+        Fx, Fy, Tz = ode.forces(X.ravel(), Y.ravel(), RZ.ravel())
+        for dof, F in (("x", Fx), ("y", Fy), ("rz", Tz)):
+            ours, theirs = [], []
+            for i in range(rows):
+                for j in range(cols):
+                    jid = mujoco.mj_name2id(
+                        model, mujoco.mjtObj.mjOBJ_JOINT, f"square_{i}_{j}_{dof}"
+                    )
+                    if jid >= 0:
+                        ours.append(F[i * cols + j])
+                        theirs.append(data.qfrc_passive[model.jnt_dofadr[jid]])
+            if ours:
+                # two implementations of the same double-precision arithmetic: rounding only
+                scale = np.abs(ours).max()
+                assert_allclose(theirs, ours, rtol=0, atol=1e-8 * scale)
+
+
+def test_max_frequency_close_to_estimate():
+    scene = Scene.load(SCENES["sample_6x40"])
+    model = compile_model(scene)
+    p = scene.params
+    w = max_frequency(model, free_dof_indices(model))
+    # "about l sqrt(8k/J)": the rotational mode of a square held by its 4 hinges; coupling to
+    # translation lowers it (here by 10%)
+    assert 0.8 < w / (p.l * np.sqrt(8 * p.k / p.J)) <= 1.0
+    # The mirrored chain contains the chain's modes (the symmetric ones, up to the upper band
+    # edge of (S33), 3.52 sqrt(k/m)) and antisymmetric ones the chain model has not: its
+    # stability limit must cover both, so it is the higher.
+    chain = compile_model(Scene.load(SCENES["chain_40"]))
+    from models.dispersion import summary
+
+    top = summary(p.normalized(), p, "energy").upper_band_max / p.time_scale
+    assert max_frequency(chain, free_dof_indices(chain)) > top

@@ -1,0 +1,129 @@
+"""MuJoCo engine against the lattice ODE and the chain model, convergence order, divergence."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from mjcf_gen.__main__ import shipped_scenes
+from mjcf_gen.scene import Scene
+from models import chain, engine, lattice_ode
+from models.engine import DivergenceError, Engine, UnstableTimestepError
+from models.trajectory import Trajectory
+
+SCENES = {p.stem: p for p in shipped_scenes()}
+PERIOD = 1 / 3000.0  # record period of the shipped scenes, s
+
+
+@pytest.fixture(scope="module")
+def sample10():
+    """The 6 x 40 sample over 10 ms and its lattice-ODE reference (DOP853, rtol 1e-11)."""
+    scene = Scene.load(SCENES["sample_6x40"]).with_overrides({"run.duration_ms": 10.0})
+    return scene, lattice_ode.simulate(scene, rtol=1e-11, atol=1e-15)
+
+
+def _err(a: Trajectory, b: Trajectory) -> float:
+    return float(np.abs(a.u - b.u).max() / np.abs(b.u).max())
+
+
+def test_engine_matches_lattice_ode_full_sample(sample10):
+    """5(a): RK4 at dt = T_rec/32 = 10.4 us (h omega_max = 0.14) has a global error
+    ~ (h omega)^4 / 120 * omega t ~ 1e-7 of the pulse; the reference's rtol 1e-11 is far below."""
+    scene, ref = sample10
+    traj = engine.simulate(scene, timestep=PERIOD / 32)
+    assert_allclose(traj.t, ref.t, rtol=0, atol=1e-15)
+    assert _err(traj, ref) <= 1e-6
+    assert np.abs(traj.v - ref.v).max() <= 1e-6 * np.abs(ref.u).max()
+    # Rotations carry the upper-band vibrations near the impactor (omega ~ 7e3-1.3e4 rad/s),
+    # whose RK4 phase error is the larger: measured 3.2e-6 of max|theta|.
+    assert np.abs(traj.theta - ref.theta).max() <= 1e-5 * np.abs(ref.theta).max()
+
+
+def test_engine_chain_matches_energy_chain():
+    """5(b): the mirrored chain in MuJoCo against (S8), energy variant. Same RK4 error budget."""
+    scene = Scene.load(SCENES["chain_40"])
+    ref = chain.simulate_scene(scene, "energy", rtol=1e-11, atol=1e-13)
+    traj = engine.simulate(scene, timestep=PERIOD / 32)
+    assert _err(traj, ref) <= 1e-6
+    assert_allclose(traj.u[:, 0], traj.u[:, 1], rtol=0, atol=1e-12)  # mirror rows stay tied
+
+
+def _slope(dts, errs) -> float:
+    return float(np.polyfit(np.log(dts), np.log(errs), 1)[0])
+
+
+def test_rk4_converges_at_fourth_order(sample10):
+    scene, ref = sample10
+    dts = [PERIOD / n for n in (8, 16, 32)]
+    errs = [_err(engine.simulate(scene, timestep=dt), ref) for dt in dts]
+    # measured 16.8x and 16.1x per halving; asymptotically 16
+    assert 3.8 <= _slope(dts, errs) <= 4.3
+
+
+def test_euler_converges_at_first_order(sample10):
+    scene, ref = sample10
+    dts = [PERIOD / n for n in (16, 32, 64)]
+    errs = [_err(engine.simulate(scene, timestep=dt, integrator="Euler"), ref) for dt in dts]
+    assert 0.9 <= _slope(dts, errs) <= 1.1
+
+
+def test_mujoco_rk4_with_start_of_step_drive_is_second_order(sample10):
+    """MuJoCo's own RK4 sees the drive only at the start of each step (its stages move the
+    driven joint with the velocity set there): 2nd order, not 4th."""
+    scene, ref = sample10
+    dts = [PERIOD / n for n in (8, 16, 32)]
+    errs = [_err(engine.simulate(scene, timestep=dt, integrator="mujoco-RK4"), ref) for dt in dts]
+    assert 1.8 <= _slope(dts, errs) <= 2.2
+
+
+def test_timestep_above_limit_is_refused():
+    scene = Scene.load(SCENES["chain_40"]).with_overrides({"run.duration_ms": 2.0})
+    limit = Engine.load(scene).stable_timestep()
+    with pytest.raises(UnstableTimestepError, match="above the RK4 stability limit") as exc:
+        engine.simulate(scene, timestep=1.05 * limit)
+    assert f"{limit:.4g}" in str(exc.value)
+
+
+def test_divergence_is_detected_and_named():
+    scene = Scene.load(SCENES["chain_40"]).with_overrides(
+        {"run.duration_ms": 20.0, "run.record_rate_hz": 1e5}
+    )
+    limit = Engine.load(scene).stable_timestep()
+    with pytest.raises(DivergenceError) as exc:
+        engine.simulate(scene, timestep=1.2 * limit, check_timestep=False)
+    msg = str(exc.value)
+    assert "diverged at t =" in msg and f"{1.2 * limit:.4g}" in msg and f"{limit:.4g}" in msg
+
+
+def test_auto_timestep_is_stable_and_divides_record_period():
+    scene = Scene.load(SCENES["sample_6x40"])
+    traj = engine.simulate(scene)
+    dt = traj.meta["timestep"]
+    n = PERIOD / dt
+    assert abs(n - round(n)) < 1e-9
+    assert dt <= 0.5 * Engine.load(scene).stable_timestep() * (1 + 1e-12)
+    assert np.isfinite(traj.u).all() and len(traj.t) == 61
+
+
+def test_energy_field_is_lattice_energy():
+    scene = Scene.load(SCENES["chain_40"]).with_overrides(
+        {"run.duration_ms": 5.0, "run.fields": ["u", "theta", "energy"]}
+    )
+    traj = engine.simulate(scene, timestep=PERIOD / 16)
+    ref = lattice_ode.simulate(scene, rtol=1e-11, atol=1e-15)
+    assert traj.energy is not None and ref.energy is not None
+    # MuJoCo's energy leaves out the driven column's kinetic energy only if its qvel is unset;
+    # it is set, so both count the same terms
+    assert_allclose(traj.energy, ref.energy, rtol=0, atol=1e-5 * ref.energy.max())
+
+
+def test_trajectory_npz_round_trip(tmp_path):
+    scene = Scene.load(SCENES["chain_40"]).with_overrides({"run.duration_ms": 1.0})
+    traj = engine.simulate(scene)
+    path = traj.save(tmp_path / "t.npz")
+    back = Trajectory.load(path)
+    for k in ("t", "u", "v", "theta"):
+        assert np.array_equal(getattr(back, k), getattr(traj, k))
+    assert back.meta == traj.meta
+    assert not list(tmp_path.glob(".*tmp"))  # nothing half-written left behind

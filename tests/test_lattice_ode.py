@@ -1,0 +1,72 @@
+"""The numpy lattice: forces are minus the energy gradient, energy is conserved, and on the
+chain scene it is the chain model."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from mjcf_gen.__main__ import shipped_scenes
+from mjcf_gen.scene import Scene
+from models import chain, lattice_ode
+from models.lattice_ode import LatticeODE
+
+SCENES = {p.stem: p for p in shipped_scenes()}
+
+
+def _free_scene(rows=3, cols=5, dofs=("x", "y", "rz")):
+    raw = {
+        "lattice": {"rows": rows, "columns": cols},
+        "physics": {"dofs": list(dofs)},
+        "drive": {"kind": "none"},
+        "run": {"duration_ms": 5.0, "fields": ["u", "energy"], "record_rate_hz": 2000.0},
+    }
+    return Scene.from_dict(raw, name="free")
+
+
+def test_forces_are_minus_gradient():
+    ode = LatticeODE(_free_scene())
+    rng = np.random.default_rng(8)
+    n = ode.n
+    X, Y, RZ = rng.normal(0, 1e-3, n), rng.normal(0, 1e-3, n), rng.normal(0, 0.1, n)
+    Fx, Fy, Tz = ode.forces(X, Y, RZ)
+    for arr, F, h in ((X, Fx, 1e-7), (Y, Fy, 1e-7), (RZ, Tz, 1e-6)):
+        g = np.zeros(n)
+        for k in range(n):
+            arr[k] += h
+            vp = ode.potential(X, Y, RZ)
+            arr[k] -= 2 * h
+            vm = ode.potential(X, Y, RZ)
+            arr[k] += h
+            g[k] = (vp - vm) / (2 * h)
+        # central differences: truncation ~ h^2 V''' relative 1e-12..1e-10, rounding ~ eps V/h
+        assert_allclose(F, -g, rtol=0, atol=1e-7 * np.abs(F).max())
+
+
+@pytest.mark.parametrize("dofs", [("x", "y", "rz"), ("x", "rz")])
+def test_free_lattice_conserves_energy(dofs):
+    scene = _free_scene(dofs=dofs)
+    ode = LatticeODE(scene)
+    rng = np.random.default_rng(9)
+    nf = ode.nf
+    y0 = np.concatenate(
+        [rng.normal(0, 2e-4, ode.ndof * nf - nf), rng.normal(0, 0.02, nf), np.zeros(ode.ndof * nf)]
+    )
+    traj = ode.simulate(y0=y0, rtol=1e-12, atol=1e-16)
+    E = traj.energy
+    # DOP853 at rtol 1e-12 over ~70 periods of the highest mode: drift ~1e-11
+    assert_allclose(E, E[0], rtol=1e-9)
+
+
+def test_lattice_on_chain_scene_is_the_energy_chain():
+    """Lattice ODE against the chain model: two rows mirrored with doubled vertical hinges and no
+    y motion are (S8) without the non-conservative term. Both at rtol 1e-11: they agree to
+    ~1e-9 of the pulse."""
+    scene = Scene.load(SCENES["chain_40"]).with_overrides({"run.duration_ms": 10.0})
+    L = lattice_ode.simulate(scene, rtol=1e-11, atol=1e-15)
+    C = chain.simulate_scene(scene, "energy", rtol=1e-11, atol=1e-13)
+    assert_allclose(L.u, C.u, rtol=0, atol=1e-7 * np.abs(C.u).max())
+    assert_allclose(L.theta, C.theta, rtol=0, atol=1e-7 * np.abs(C.theta).max())
+    P = chain.simulate_scene(scene, "printed")
+    assert np.abs(L.u - P.u).max() > 1e-2 * np.abs(C.u).max()  # and it is not the printed one
