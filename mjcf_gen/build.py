@@ -57,7 +57,7 @@ def hinge_name(kind: str, vertical: bool, i: int, j: int) -> str:
 
 
 def has_rz(scene: Scene, j: int) -> bool:
-    """Whether square column ``j`` carries an rz joint (driven squares only for a rotating drive)."""
+    """Whether column ``j`` has rz joints (the driven column only if the drive rotates it)."""
     return j > 0 or scene.drive.kind == "soliton"
 
 

@@ -196,7 +196,7 @@ def simulate(
         if dt > limit:
             raise UnstableTimestepError(
                 f"timestep {dt:.4g} s is above the {integ} stability limit {limit:.4g} s "
-                f"(2{'.83' if 'RK4' in integ else ''}/omega_max): allowed timestep <= {limit:.4g} s, "
+                f"({LIMIT[integ]:.3g}/omega_max): allowed timestep <= {limit:.4g} s, "
                 f"e.g. {0.5 * limit:.3g} s or 'auto'"
             )
     run = scene.run

@@ -83,7 +83,7 @@ def test_overrides_and_hash():
     assert s.with_overrides([]).content_hash() == s.content_hash()
     with pytest.raises(SceneError, match=r"--set 'nope': expected section\.key=value"):
         s.with_overrides(["nope"])
-    with pytest.raises(SceneError, match="allowed section.key"):
+    with pytest.raises(SceneError, match=r"allowed section\.key"):
         s.with_overrides(["foo.bar=1"])
 
 
