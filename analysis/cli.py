@@ -173,6 +173,27 @@ def cmd_run(args: argparse.Namespace) -> None:
         print(f"{args.model}: {steps} steps ({integ}, dt = {dt}) in {res['wall_s']:.3g} s -> {out}")
 
 
+def cmd_crosscheck(args: argparse.Namespace) -> None:
+    from analysis import crosscheck
+
+    checks = crosscheck.crosschecks()
+    if args.json:
+        print(json.dumps({"checks": [c.__dict__ for c in checks]}))
+    else:
+        print(crosscheck.markdown(checks), end="")
+
+
+def cmd_figure(args: argparse.Namespace) -> None:
+    from analysis import figures
+
+    paths = figures.make(args.name, Path(args.out), pdf=args.pdf)
+    if args.json:
+        print(json.dumps({"figures": [str(p) for p in paths]}))
+    else:
+        for p in paths:
+            print(f"wrote {p}")
+
+
 def cmd_reproduce(args: argparse.Namespace) -> None:
     from analysis.report import write_report
 
@@ -241,6 +262,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("crosscheck", help="model-against-model differences (the README table)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_crosscheck)
+
+    p = sub.add_parser("figure", help="draw a figure: NAME or all")
+    p.add_argument("name")
+    p.add_argument("--out", default="out", help="output directory (default: out)")
+    p.add_argument("--pdf", action="store_true", help="write PDF instead of PNG")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_figure)
 
     p = sub.add_parser("reproduce", help="the main job: every figure and out/report.md")
     p.add_argument("--out", default="out", help="output directory (default: out)")

@@ -61,8 +61,8 @@ def test_free_lattice_conserves_energy(dofs):
 
 def test_lattice_on_chain_scene_is_the_energy_chain():
     """Lattice ODE against the chain model: two rows mirrored with doubled vertical hinges and no
-    y motion are (S8) without the non-conservative term. Both at rtol 1e-11: they agree to
-    ~1e-9 of the pulse."""
+    y motion are (S8) without the non-conservative term. Both at rtol 1e-11 (measured 3e-13 of
+    the pulse); 1e-7 leaves room for the solvers' error to accumulate differently."""
     scene = Scene.load(SCENES["chain_40"]).with_overrides({"run.duration_ms": 10.0})
     L = lattice_ode.simulate(scene, rtol=1e-11, atol=1e-15)
     C = chain.simulate_scene(scene, "energy", rtol=1e-11, atol=1e-13)
