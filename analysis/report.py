@@ -11,6 +11,7 @@ import time
 from importlib import metadata
 from pathlib import Path
 
+from analysis import crosscheck, figures
 from analysis.compare import markdown, paper_rows
 from mjcf_gen.files import atomic_write_text, check_writable_dir
 
@@ -28,12 +29,19 @@ def package_versions() -> dict[str, str]:
     return out
 
 
-def report_text(*, quiet: bool = True) -> str:
+def report_text(out_dir: Path, *, quiet: bool = True) -> str:
     """The report as Markdown."""
     timings: dict[str, float] = {}
     t = time.perf_counter()
     table = markdown(paper_rows())
     timings["paper values (continuum, chain, dispersion)"] = time.perf_counter() - t
+    t = time.perf_counter()
+    checks = crosscheck.markdown(crosscheck.crosschecks())
+    timings["cross-checks (engine, lattice ODE, chain, continuum, bands)"] = time.perf_counter() - t
+    t = time.perf_counter()
+    e6 = crosscheck.e6()
+    fig = figures.save(figures.plot_e6(e6), out_dir, "e6_lateral_motion")
+    timings["E6: 6x40 sample with and without y, and the chain"] = time.perf_counter() - t
     lines = [
         "# Reproduction report: Deng et al., PRL 118, 204102 (2017)",
         "",
@@ -45,6 +53,14 @@ def report_text(*, quiet: bool = True) -> str:
         "## Paper values",
         "",
         table,
+        "## Cross-checks between models",
+        "",
+        checks,
+        "## E6: lateral motion of the free 6-row sample",
+        "",
+        crosscheck.e6_markdown(e6),
+        f"![E6]({fig.name})",
+        "",
         "## Wall time per step",
         "",
         "| step | wall time (s) |",
@@ -65,4 +81,4 @@ def report_text(*, quiet: bool = True) -> str:
 def write_report(out_dir: Path, *, quiet: bool = True) -> Path:
     """Write ``out_dir/report.md`` atomically and return its path."""
     out = check_writable_dir(out_dir)
-    return atomic_write_text(out / "report.md", report_text(quiet=quiet))
+    return atomic_write_text(out / "report.md", report_text(out, quiet=quiet))
