@@ -155,7 +155,7 @@ def cmd_run(args: argparse.Namespace) -> None:
     else:
         from models import chain
 
-        traj = chain.simulate_scene(scene, args.variant)
+        traj = chain.simulate(scene, args.variant)
         dt, integ, steps = None, traj.meta["method"], traj.meta["nfev"]
     traj.meta["variant"] = args.variant if args.model == "chain" else None
     traj.save(out)
@@ -192,6 +192,45 @@ def cmd_figure(args: argparse.Namespace) -> None:
     else:
         for p in paths:
             print(f"wrote {p}")
+
+
+def cmd_movie(args: argparse.Namespace) -> None:
+    from analysis import movie
+
+    settings = movie.MovieSettings(
+        fps=args.fps,
+        width=args.width,
+        height=args.height,
+        color=args.color,
+        speed=args.speed,
+        columns=args.columns,
+    )
+    out = Path(args.out)
+    if out.suffix.lower() not in (".mp4", ".gif"):
+        raise ValueError(f"--out {args.out!r}: allowed a name ending in .mp4 or .gif")
+    if not out.parent.is_dir():
+        raise ValueError(f"--out {args.out!r}: directory {str(out.parent)!r} does not exist")
+    movie.select_gl()
+    from mjcf_gen.scene import Scene
+    from models.trajectory import Trajectory
+
+    source = Path(args.source)
+    if source.suffix == ".npz":
+        traj = Trajectory.load(source)
+        scene = Scene.load(args.scene) if args.scene else movie.scene_of(traj)
+    elif source.suffix == ".toml":
+        from models import engine
+
+        scene = Scene.load(source)
+        traj = engine.simulate(scene, progress=None if not args.quiet else False)
+    else:
+        raise ValueError(f"{args.source!r}: allowed a scene .toml or a trajectory .npz")
+    still_at = None if args.still_at_ms is None else args.still_at_ms * 1e-3
+    res = movie.write_movie(traj, scene, out, settings, still=args.still, still_at=still_at)
+    if args.json:
+        print(json.dumps(res))
+    elif not args.quiet:
+        print(f"wrote {res['out']}: {res['frames']} frames in {res['render_s']:.2f} s")
 
 
 def cmd_reproduce(args: argparse.Namespace) -> None:
@@ -273,6 +312,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--pdf", action="store_true", help="write PDF instead of PNG")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_figure)
+
+    p = sub.add_parser("movie", help="headless movie of a scene (simulated) or a trajectory")
+    p.add_argument("source", help="scene .toml (simulated with the engine) or trajectory .npz")
+    p.add_argument("--out", required=True, help="output .mp4 (or .gif)")
+    p.add_argument("--scene", help="with a .npz: the scene it belongs to (default: its metadata)")
+    p.add_argument("--fps", type=float, default=30.0)
+    p.add_argument("--width", type=int, default=960, help="px")
+    p.add_argument("--height", type=int, default=540, help="px")
+    p.add_argument("--color", default="rotation", help="rotation, displacement or none")
+    p.add_argument("--speed", type=float, default=0.01, help="simulated seconds per video second")
+    p.add_argument("--columns", type=int, help="frame only the first N columns")
+    p.add_argument("--still", help="also write one frame as this PNG")
+    p.add_argument("--still-at-ms", type=float, help="time of that frame, ms (default: middle)")
+    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_movie)
 
     p = sub.add_parser("reproduce", help="the main job: every figure and out/report.md")
     p.add_argument("--out", default="out", help="output directory (default: out)")

@@ -59,7 +59,7 @@ def crosschecks() -> list[Check]:
         )
     )
     ch = scene("chain_40")
-    cref = chain.simulate_scene(ch, "energy", rtol=1e-11, atol=1e-13)
+    cref = chain.simulate(ch, "energy", rtol=1e-11, atol=1e-13)
     ceng = engine.simulate(ch, timestep=RECORD_PERIOD / 32)
     out.append(
         Check(
@@ -72,7 +72,7 @@ def crosschecks() -> list[Check]:
     )
     ch10 = scene("chain_40", **{"run.duration_ms": 10.0})
     lat = lattice_ode.simulate(ch10, rtol=1e-11, atol=1e-15)
-    c10 = chain.simulate_scene(ch10, "energy", rtol=1e-11, atol=1e-13)
+    c10 = chain.simulate(ch10, "energy", rtol=1e-11, atol=1e-13)
     out.append(
         Check(
             "lattice ODE (mirrored chain) vs chain model, energy",
@@ -82,7 +82,7 @@ def crosschecks() -> list[Check]:
             "pytest tests/test_lattice_ode.py::test_lattice_on_chain_scene_is_the_energy_chain",
         )
     )
-    cpr = chain.simulate_scene(ch, "printed", rtol=1e-11, atol=1e-13)
+    cpr = chain.simulate(ch, "printed", rtol=1e-11, atol=1e-13)
     out.append(
         Check(
             "engine RK4 (mirrored chain) vs chain model, printed",
@@ -148,7 +148,7 @@ def e6(impact: tuple[float, float] | None = None) -> E6Result:
     over = {} if impact is None else {"drive.u_max_mm": impact[0], "drive.v_max_mm_s": impact[1]}
     full = engine.simulate(scene("sample_6x40", **over), timestep=RECORD_PERIOD / 16)
     noy = engine.simulate(scene("sample_6x40_noy", **over), timestep=RECORD_PERIOD / 16)
-    ch = chain.simulate_scene(scene("chain_40", **over), "energy")
+    ch = chain.simulate(scene("chain_40", **over), "energy")
     r = TRACKED_ROW
     early = full.t <= 10e-3 + 1e-12
     table = []

@@ -296,7 +296,7 @@ def _scatter(out: np.ndarray, idx: np.ndarray, values: np.ndarray) -> None:
     out[..., idx] += values
 
 
-def simulate_scene(
+def simulate(
     scene,
     variant: str = "energy",
     *,

@@ -43,7 +43,7 @@ def test_engine_matches_lattice_ode_full_sample(sample10):
 def test_engine_chain_matches_energy_chain():
     """5(b): the mirrored chain in MuJoCo against (S8), energy variant. Same RK4 error budget."""
     scene = Scene.load(SCENES["chain_40"])
-    ref = chain.simulate_scene(scene, "energy", rtol=1e-11, atol=1e-13)
+    ref = chain.simulate(scene, "energy", rtol=1e-11, atol=1e-13)
     traj = engine.simulate(scene, timestep=PERIOD / 32)
     assert _err(traj, ref) <= 1e-6
     assert_allclose(traj.u[:, 0], traj.u[:, 1], rtol=0, atol=1e-12)  # mirror rows stay tied

@@ -65,8 +65,8 @@ def test_lattice_on_chain_scene_is_the_energy_chain():
     the pulse); 1e-7 leaves room for the solvers' error to accumulate differently."""
     scene = Scene.load(SCENES["chain_40"]).with_overrides({"run.duration_ms": 10.0})
     L = lattice_ode.simulate(scene, rtol=1e-11, atol=1e-15)
-    C = chain.simulate_scene(scene, "energy", rtol=1e-11, atol=1e-13)
+    C = chain.simulate(scene, "energy", rtol=1e-11, atol=1e-13)
     assert_allclose(L.u, C.u, rtol=0, atol=1e-7 * np.abs(C.u).max())
     assert_allclose(L.theta, C.theta, rtol=0, atol=1e-7 * np.abs(C.theta).max())
-    P = chain.simulate_scene(scene, "printed")
+    P = chain.simulate(scene, "printed")
     assert np.abs(L.u - P.u).max() > 1e-2 * np.abs(C.u).max()  # and it is not the printed one

@@ -1,0 +1,387 @@
+"""Headless offscreen movies of a Trajectory, rendered by MuJoCo in the scene's own MJCF.
+
+The scene is built with its visual geoms (PDMS squares, copper inserts), a white backdrop and
+an orthographic top camera framed on the sample. Each frame sets the joints from the
+trajectory (linearly interpolated in time), colours every square by the chosen field on a
+diverging colormap, and adds a header (scene, time in ms), a colour bar and a mark on the
+driven column. Frames are encoded with imageio (imageio-ffmpeg carries its own ffmpeg; a
+``.gif`` name gives a GIF).
+
+Rendering is headless: :func:`select_gl` picks ``MUJOCO_GL`` (egl, then osmesa) before MuJoCo
+is imported. What a frame draws decides the speed on a CPU renderer: sites, tendons, shadows,
+reflections, skybox and multisampling are all off.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+COLOR_FIELDS = ("rotation", "displacement", "none")
+_PROBE = (
+    "import mujoco; m = mujoco.MjModel.from_xml_string('<mujoco/>'); "
+    "r = mujoco.Renderer(m, 8, 8); r.render()"
+)
+_INSTALL = {
+    "egl": "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri",
+    "osmesa": "apt-get install libosmesa6",
+}
+
+
+class RenderingUnavailable(RuntimeError):
+    """Neither EGL nor OSMesa can render here."""
+
+
+def select_gl() -> str:
+    """Choose a headless OpenGL backend for MuJoCo, once per process, and return its name.
+
+    Respects a ``MUJOCO_GL`` already set. Otherwise probes ``egl`` then ``osmesa`` in a
+    subprocess and sets ``MUJOCO_GL`` (and ``PYOPENGL_PLATFORM``) for this process. It must run
+    before ``mujoco`` is first imported, which reads the variable at import time.
+    """
+    chosen = os.environ.get("MUJOCO_GL", "").strip().lower()
+    if chosen:
+        return chosen
+    errors = []
+    for backend in ("egl", "osmesa"):
+        env = dict(os.environ, MUJOCO_GL=backend, PYOPENGL_PLATFORM=backend)
+        res = subprocess.run(
+            [sys.executable, "-c", _PROBE], env=env, capture_output=True, text=True, timeout=120
+        )
+        if res.returncode == 0:
+            os.environ["MUJOCO_GL"] = backend
+            os.environ["PYOPENGL_PLATFORM"] = backend
+            return backend
+        last = (res.stderr.strip().splitlines() or ["failed"])[-1]
+        errors.append(f"{backend}: {last[:120]} (install: {_INSTALL[backend]})")
+    raise RenderingUnavailable("no headless OpenGL for MuJoCo: " + "; ".join(errors))
+
+
+@dataclass(frozen=True)
+class MovieSettings:
+    """Frame size (px), frame rate, colour field, and playback speed (simulated s per video s)."""
+
+    fps: float = 30.0
+    width: int = 960
+    height: int = 540
+    color: str = "rotation"
+    speed: float = 0.01
+    columns: int | None = None  # frame only the first N columns (None: all)
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.fps) and self.fps > 0):
+            raise ValueError(f"fps = {self.fps!r} is out of range: allowed fps > 0")
+        for name in ("width", "height"):
+            v = getattr(self, name)
+            if not (isinstance(v, int) and 16 <= v <= 4096 and v % 2 == 0):
+                raise ValueError(f"{name} = {v!r} px is out of range: allowed even 16..4096")
+        if self.color not in COLOR_FIELDS:
+            raise ValueError(
+                f"unknown colour field {self.color!r}: allowed {', '.join(COLOR_FIELDS)}"
+            )
+        if not (np.isfinite(self.speed) and self.speed > 0):
+            raise ValueError(f"speed = {self.speed!r} is out of range: allowed speed > 0 (s/s)")
+        if self.columns is not None and self.columns < 2:
+            raise ValueError(f"columns = {self.columns!r} is out of range: allowed >= 2")
+
+
+def check_belongs(traj, scene) -> None:
+    """Raise ValueError unless ``traj`` was recorded from ``scene`` (shape, and hash if stored)."""
+    if traj.shape != (scene.rows, scene.columns):
+        raise ValueError(
+            f"trajectory has {traj.shape[0]} x {traj.shape[1]} squares but scene {scene.name!r} "
+            f"has {scene.rows} x {scene.columns}: allowed a trajectory of this scene"
+        )
+    stored = traj.meta.get("scene", {}).get("hash")
+    if stored is not None and stored != scene.content_hash():
+        raise ValueError(
+            f"trajectory was recorded from scene hash {stored}, not {scene.content_hash()} "
+            f"({scene.name!r}): allowed a trajectory of this scene"
+        )
+
+
+def scene_of(traj):
+    """The Scene a trajectory's metadata describes."""
+    from mjcf_gen.scene import Scene
+
+    s = traj.meta.get("scene")
+    if not isinstance(s, dict):
+        raise ValueError("trajectory has no scene in its metadata: pass the scene too")
+    raw = {k: v for k, v in s.items() if k not in ("name", "source", "hash")}
+    return Scene.from_dict(raw, name=s.get("name", "scene"), source=s.get("source", "<npz>"))
+
+
+class Renderer:
+    """Renders a scene's squares at given (u, v, theta) with per-square colours."""
+
+    def __init__(self, scene, width: int, height: int, *, columns: int | None = None):
+        import mujoco
+
+        from mjcf_gen.build import GROUP_COPPER, GROUP_PDMS, build_spec
+
+        vis_scene = (
+            scene.with_overrides({"physics.visual": True}) if not scene.physics.visual else scene
+        )
+        spec, _ = build_spec(vis_scene, timestep=1e-5)
+        p = scene.params
+        a = p.a
+        shown = scene.columns if columns is None else min(columns, scene.columns)
+        x0, x1 = -a, shown * a
+        y0, y1 = -a, scene.rows * a
+        spec.worldbody.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[4 * (x1 - x0), 4 * (y1 - y0) + 1, 1e-4],
+            pos=[(x0 + x1) / 2, (y0 + y1) / 2, -p.thickness],
+            rgba=[1, 1, 1, 1],
+            group=GROUP_PDMS,
+            contype=0,
+            conaffinity=0,
+        )
+        g = spec.visual.global_
+        g.offwidth, g.offheight = width, height
+        g.orthographic = 1
+        spec.visual.quality.offsamples = 0
+        spec.visual.quality.shadowsize = 0
+        spec.visual.headlight.ambient = [0.55, 0.55, 0.55]
+        spec.visual.headlight.diffuse = [0.5, 0.5, 0.5]
+        spec.visual.headlight.specular = [0.0, 0.0, 0.0]
+        self.model = spec.compile()
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        # the sample spans 84% of the frame width, or of the view height above the colour bar
+        self.bar_h = max(48, height // 9)
+        self.view_h = height - self.bar_h
+        span_x, span_y = x1 - x0, y1 - y0
+        ext = max(span_y / 0.7, span_x / 0.84 * self.view_h / width)  # vertical extent, m
+        m.vis.global_.fovy = ext
+        self.cam = mujoco.MjvCamera()
+        self.cam.lookat[:] = [(x0 + x1) / 2, (y0 + y1) / 2, 0.0]
+        self.cam.distance = 1.0
+        self.cam.elevation = -90.0
+        self.cam.azimuth = 90.0
+        self.cam.orthographic = 1  # fovy is then the vertical extent in m
+        self.px_per_m = self.view_h / ext
+        self.opt = mujoco.MjvOption()
+        self.opt.sitegroup[:] = 0
+        self.opt.tendongroup[:] = 0
+        self.opt.geomgroup[:] = 0
+        self.opt.geomgroup[GROUP_PDMS] = 1
+        self.opt.geomgroup[GROUP_COPPER] = 1
+        self.renderer = mujoco.Renderer(m, self.view_h, width)
+        self.width = width
+        self.sign = scene.lattice.sign()
+        rows, cols = scene.rows, scene.columns
+        self.adr = {}
+        for dof in ("x", "y", "rz"):
+            a_ = -np.ones((rows, cols), int)
+            for i in range(rows):
+                for j in range(cols):
+                    jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"square_{i}_{j}_{dof}")
+                    if jid >= 0:
+                        a_[i, j] = m.jnt_qposadr[jid]
+            self.adr[dof] = a_
+        self.pdms = np.array(
+            [
+                [
+                    mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"square_{i}_{j}_pdms")
+                    for j in range(cols)
+                ]
+                for i in range(rows)
+            ]
+        )
+        self._mujoco = mujoco
+
+    def pixel_x(self, x: float) -> float:
+        """Column in the rendered view of world coordinate x (m)."""
+        return self.width / 2 + (x - self.cam.lookat[0]) * self.px_per_m
+
+    def pixel_y(self, y: float) -> float:
+        """Row in the rendered view of world coordinate y (m)."""
+        return self.view_h / 2 - (y - self.cam.lookat[1]) * self.px_per_m
+
+    def render(self, u, v, theta, rgba) -> np.ndarray:
+        """The view, (view_h, width, 3) uint8.
+
+        Args:
+            u, v, theta: (rows, cols) m, m, rad (paper convention).
+            rgba: (rows, cols, 4) colour of each square.
+        """
+        mj, m, d = self._mujoco, self.model, self.data
+        for dof, val in (("x", u), ("y", v), ("rz", self.sign * theta)):
+            a = self.adr[dof]
+            ok = a >= 0
+            d.qpos[a[ok]] = val[ok]
+        mj.mj_kinematics(m, d)
+        m.geom_rgba[self.pdms.ravel()] = rgba.reshape(-1, 4)
+        self.renderer.update_scene(d, camera=self.cam, scene_option=self.opt)
+        flags = self.renderer.scene.flags
+        for f in (
+            mj.mjtRndFlag.mjRND_SHADOW,
+            mj.mjtRndFlag.mjRND_REFLECTION,
+            mj.mjtRndFlag.mjRND_SKYBOX,
+        ):
+            flags[f] = 0
+        return self.renderer.render()
+
+    def close(self) -> None:
+        self.renderer.close()
+
+
+def _field(traj, color: str) -> tuple[np.ndarray | None, str, float]:
+    if color == "rotation":
+        values, label, scale = traj.theta, "rotation θ (rad)", 1.0
+    elif color == "displacement":
+        values, label, scale = traj.u, "displacement u (mm)", 1e3
+    else:
+        return None, "", 1.0
+    return values, label, scale
+
+
+def _colorbar(width: int, height: int, vmax: float, label: str, cmap) -> np.ndarray:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import Normalize
+
+    fig = plt.figure(figsize=(width / 100, height / 100), dpi=100)
+    ax = fig.add_axes([0.3, 0.55, 0.4, 0.22])
+    cb = fig.colorbar(
+        plt.cm.ScalarMappable(norm=Normalize(-vmax, vmax), cmap=cmap),
+        cax=ax,
+        orientation="horizontal",
+    )
+    cb.set_label(label, fontsize=9, labelpad=1)
+    cb.ax.tick_params(labelsize=8)
+    fig.canvas.draw()
+    img = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
+    plt.close(fig)
+    return img
+
+
+def frame_times(traj, settings: MovieSettings) -> np.ndarray:
+    """Simulated time of each frame, s: every ``speed / fps`` over the trajectory."""
+    duration = float(traj.t[-1] - traj.t[0])
+    nframes = int(np.floor(duration / settings.speed * settings.fps + 1e-9)) + 1
+    return traj.t[0] + np.arange(nframes) * settings.speed / settings.fps
+
+
+def frames(traj, scene, settings: MovieSettings):
+    """Yield the movie's frames: (height, width, 3) uint8 each."""
+    import matplotlib
+    from PIL import Image, ImageDraw, ImageFont
+    from scipy.interpolate import interp1d
+
+    cmap = matplotlib.colormaps["coolwarm"]
+    values, label, scale = _field(traj, settings.color)
+    vmax = float(np.abs(values).max() * scale) if values is not None else 1.0
+    vmax = vmax if vmax > 0 else 1.0
+    times = frame_times(traj, settings)
+    interp = {
+        k: interp1d(traj.t, getattr(traj, k), axis=0, assume_sorted=True)
+        for k in ("u", "v", "theta")
+    }
+    ren = Renderer(scene, settings.width, settings.height, columns=settings.columns)
+    from matplotlib import font_manager
+
+    font_path = font_manager.findfont("DejaVu Sans")
+    font = ImageFont.truetype(font_path, max(12, settings.height // 30))
+    bar = _colorbar(settings.width, ren.bar_h, vmax, label, cmap) if values is not None else None
+    pdms = np.array([0.80, 0.82, 0.86, 1.0])
+    driven = np.array([0.30, 0.30, 0.30, 1.0])
+    a = scene.params.a
+    x_drive = ren.pixel_x(-0.6 * a)
+    y_lo, y_hi = ren.pixel_y(-0.6 * a), ren.pixel_y((scene.rows - 0.4) * a)
+    try:
+        for t in times:
+            u, v, th = (interp[k](t) for k in ("u", "v", "theta"))
+            if values is None:
+                rgba = np.broadcast_to(pdms, (*u.shape, 4)).copy()
+            else:
+                field = (th if settings.color == "rotation" else u) * scale
+                rgba = cmap(0.5 + 0.5 * np.clip(field / vmax, -1, 1))
+            rgba[:, 0] = driven
+            view = ren.render(u, v, th, rgba)
+            img = Image.new("RGB", (settings.width, settings.height), "white")
+            img.paste(Image.fromarray(view), (0, 0))
+            if bar is not None:
+                img.paste(Image.fromarray(bar), (0, ren.view_h))
+            draw = ImageDraw.Draw(img)
+            draw.text((10, 8), f"{scene.name}   t = {t * 1e3:7.2f} ms", fill="black", font=font)
+            draw.line([(x_drive, y_hi), (x_drive, y_lo)], fill=(200, 0, 0), width=3)
+            draw.text((x_drive - 4, y_lo + 4), "driven", fill=(200, 0, 0), font=font)
+            yield np.asarray(img)
+    finally:
+        ren.close()
+
+
+def write_movie(
+    traj,
+    scene,
+    path: str | Path,
+    settings: MovieSettings,
+    *,
+    still: str | Path | None = None,
+    still_at: float | None = None,
+) -> dict:
+    """Render ``traj`` in ``scene`` to ``path`` (.mp4 or .gif) atomically.
+
+    Args:
+        still: also write one frame as PNG: the one nearest ``still_at`` (s; default the middle).
+
+    Returns:
+        ``{"out", "frames", "fps", "width", "height", "render_s", "still"}``.
+    """
+    import time
+
+    import imageio.v2 as imageio
+
+    from mjcf_gen.files import atomic_path
+
+    check_belongs(traj, scene)
+    path = Path(path)
+    if path.suffix.lower() not in (".mp4", ".gif"):
+        raise ValueError(f"--out {str(path)!r}: allowed a name ending in .mp4 or .gif")
+    t0 = time.perf_counter()
+    n = 0
+    ft = frame_times(traj, settings)
+    mid = len(ft) // 2 if still_at is None else int(np.argmin(np.abs(ft - still_at)))
+    middle = None
+    with atomic_path(path) as tmp:
+        if path.suffix.lower() == ".gif":
+            writer = imageio.get_writer(
+                tmp, format="GIF", mode="I", duration=1000.0 / settings.fps, loop=0
+            )
+        else:
+            writer = imageio.get_writer(
+                tmp,
+                format="FFMPEG",
+                fps=settings.fps,
+                codec="libx264",
+                quality=7,
+                macro_block_size=2,
+                pixelformat="yuv420p",
+            )
+        with writer as w:
+            for f in frames(traj, scene, settings):
+                if n == mid:
+                    middle = f
+                w.append_data(f)
+                n += 1
+    if still is not None:
+        with atomic_path(Path(still)) as tmp:
+            imageio.imwrite(tmp, middle, format="PNG")
+    return {
+        "out": str(path),
+        "frames": n,
+        "fps": settings.fps,
+        "width": settings.width,
+        "height": settings.height,
+        "render_s": time.perf_counter() - t0,
+        "still": None if still is None else str(still),
+    }
