@@ -4,9 +4,16 @@ VENV    := .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 
-.PHONY: venv test test-slow demo lint format clean
+.PHONY: venv gl test test-slow demo lint format clean
 
 venv: $(STAMP)
+
+# Headless rendering (movies) needs Mesa's EGL, which renders on the CPU. Install it from
+# Debian's packages if the library is missing (CI and a fresh machine run as root).
+gl:
+	@ldconfig -p | grep -q 'libEGL.so.1' && ldconfig -p | grep -q 'libEGL_mesa.so.0' || \
+	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	    libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 >/dev/null; }
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -14,15 +21,15 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-test: venv
+test: venv gl
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 	$(BIN)/pytest
 
-test-slow: venv
+test-slow: venv gl
 	$(BIN)/pytest -m slow
 
-demo: venv
+demo: venv gl
 	$(BIN)/evs reproduce
 
 lint: venv

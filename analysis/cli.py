@@ -234,6 +234,9 @@ def cmd_movie(args: argparse.Namespace) -> None:
 
 
 def cmd_reproduce(args: argparse.Namespace) -> None:
+    from analysis.movie import select_gl
+
+    select_gl()  # before MuJoCo is imported: it reads MUJOCO_GL then
     from analysis.report import write_report
 
     path = write_report(Path(args.out), quiet=args.quiet)

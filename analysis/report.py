@@ -29,6 +29,48 @@ def package_versions() -> dict[str, str]:
     return out
 
 
+MOVIES = (
+    # (scene, output name, still frame time in ms, columns framed, what it shows)
+    (
+        "sample_6x40",
+        "impact_4p10mm",
+        10.0,
+        None,
+        "the 6x40 sample under the (4.10 mm, 1166 mm/s) impact",
+    ),
+    (
+        "soliton_chain",
+        "soliton_chain",
+        28.0,
+        60,
+        "the A = 0.05 soliton in the chain (first 60 of 160 squares)",
+    ),
+)
+
+
+def write_movies(out_dir: Path, *, still_dir: Path | None = None) -> list[tuple[Path, str]]:
+    """Simulate and render the main job's movies into ``out_dir`` (stills into ``still_dir``)."""
+    from analysis import movie
+    from models import engine
+
+    done = []
+    for name, out_name, still_ms, columns, what in MOVIES:
+        scene = crosscheck.scene(name)
+        traj = engine.simulate(scene, progress=False)
+        settings = movie.MovieSettings(columns=columns)
+        still = None if still_dir is None else still_dir / f"{out_name}.png"
+        res = movie.write_movie(
+            traj,
+            scene,
+            out_dir / f"{out_name}.mp4",
+            settings,
+            still=still,
+            still_at=still_ms * 1e-3,
+        )
+        done.append((Path(res["out"]), what))
+    return done
+
+
 def report_text(out_dir: Path, *, quiet: bool = True) -> str:
     """The report as Markdown."""
     timings: dict[str, float] = {}
@@ -38,6 +80,9 @@ def report_text(out_dir: Path, *, quiet: bool = True) -> str:
     t = time.perf_counter()
     checks = crosscheck.markdown(crosscheck.crosschecks())
     timings["cross-checks (engine, lattice ODE, chain, continuum, bands)"] = time.perf_counter() - t
+    t = time.perf_counter()
+    movies = write_movies(out_dir)
+    timings["movies (impact on the 6x40 sample, soliton in the chain)"] = time.perf_counter() - t
     t = time.perf_counter()
     e6 = crosscheck.e6()
     fig = figures.save(figures.plot_e6(e6), out_dir, "e6_lateral_motion")
@@ -60,6 +105,10 @@ def report_text(out_dir: Path, *, quiet: bool = True) -> str:
         "",
         crosscheck.e6_markdown(e6),
         f"![E6]({fig.name})",
+        "",
+        "## Movies",
+        "",
+        *(f"- [{p.name}]({p.name}): {what}" for p, what in movies),
         "",
         "## Wall time per step",
         "",

@@ -4,6 +4,14 @@ from __future__ import annotations
 
 import pytest
 
+from analysis.movie import RenderingUnavailable, select_gl
+
+# MuJoCo reads MUJOCO_GL when it is first imported: choose the headless backend before that.
+try:
+    GL_BACKEND: str | None = select_gl()
+except RenderingUnavailable:
+    GL_BACKEND = None
+
 from analysis.paper import paper_value
 from mjcf_gen.params import Normalized, normalized_preset
 

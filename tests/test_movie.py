@@ -1,0 +1,128 @@
+"""Headless movies: frame count and size, motion of the coloured pulse, and bad input."""
+
+from __future__ import annotations
+
+import imageio.v2 as imageio
+import numpy as np
+import pytest
+
+from analysis import movie
+from mjcf_gen.scene import Scene
+from models import engine
+
+from .conftest import GL_BACKEND
+
+pytestmark = pytest.mark.skipif(GL_BACKEND is None, reason="no headless OpenGL (EGL or OSMesa)")
+
+DURATION = 4e-3  # s
+FPS = 10.0
+SPEED = DURATION * FPS / 9  # 10 frames: t = 0, T/9, ..., T
+
+
+@pytest.fixture(scope="module")
+def small():
+    raw = {
+        "lattice": {"rows": 3, "columns": 16},
+        "physics": {"dofs": ["x", "y", "rz"]},
+        "drive": {"kind": "impact", "u_max_mm": 2.0, "v_max_mm_s": 1200.0, "t0_ms": 1.0},
+        "run": {"duration_ms": DURATION * 1e3, "record_rate_hz": 5000.0},
+    }
+    scene = Scene.from_dict(raw, name="small")
+    return scene, engine.simulate(scene)
+
+
+def test_ten_frame_movie(tmp_path, small):
+    scene, traj = small
+    out = tmp_path / "m.mp4"
+    s = movie.MovieSettings(fps=FPS, width=320, height=180, speed=SPEED)
+    res = movie.write_movie(traj, scene, out, s, still=tmp_path / "still.png")
+    assert res["frames"] == 10
+    frames = [np.asarray(f, dtype=float) for f in imageio.get_reader(out, format="FFMPEG")]
+    assert len(frames) == 10
+    assert frames[0].shape == (180, 320, 3)
+    diffs = [np.abs(f - frames[0]).mean() for f in frames[1:]]
+    assert min(diffs[2:]) > 0.5  # the sample moves: frames differ
+    # centroid (x) of what changed since the first frame, inside the view (below the caption,
+    # above the colour bar): the coloured pulse moves toward +x
+    top, bottom = 40, 180 - max(48, 180 // 9)
+    xs = np.arange(320)
+    cents = []
+    for f in frames[3:]:
+        w = np.abs(f - frames[0])[top:bottom].sum(axis=(0, 2))
+        cents.append((w * xs).sum() / w.sum())
+    assert cents[-1] > cents[0] + 20
+    assert np.all(np.diff(cents) > -5)  # no backward jump beyond compression noise
+    assert (tmp_path / "still.png").stat().st_size > 1000
+
+
+def test_gif_output(tmp_path, small):
+    scene, traj = small
+    out = tmp_path / "m.gif"
+    movie.write_movie(
+        traj, scene, out, movie.MovieSettings(fps=FPS, width=160, height=90, speed=SPEED)
+    )
+    assert len(list(imageio.get_reader(out))) == 10
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        (
+            {"color": "stress"},
+            "unknown colour field 'stress': allowed rotation, displacement, none",
+        ),
+        ({"fps": 0.0}, "fps = 0.0 is out of range: allowed fps > 0"),
+        ({"fps": -3.0}, "allowed fps > 0"),
+        ({"width": 641}, "allowed even"),
+        ({"speed": 0.0}, "speed = 0.0 is out of range"),
+    ],
+)
+def test_bad_settings(kwargs, message):
+    with pytest.raises(ValueError, match=None) as exc:
+        movie.MovieSettings(**kwargs)
+    assert message in str(exc.value)
+
+
+def test_unwritable_path_and_foreign_trajectory(tmp_path, small):
+    scene, traj = small
+    s = movie.MovieSettings(fps=FPS, width=160, height=90, speed=SPEED)
+    with pytest.raises(ValueError, match="does not exist"):
+        movie.write_movie(traj, scene, tmp_path / "nope" / "m.mp4", s)
+    other = scene.with_overrides({"lattice.columns": 17})
+    with pytest.raises(ValueError, match="allowed a trajectory of this scene"):
+        movie.write_movie(traj, other, tmp_path / "m.mp4", s)
+    same_shape = scene.with_overrides({"drive.u_max_mm": 3.0})
+    with pytest.raises(ValueError, match="recorded from scene hash"):
+        movie.write_movie(traj, same_shape, tmp_path / "m.mp4", s)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_failure_mid_movie_leaves_no_file(tmp_path, small, monkeypatch):
+    scene, traj = small
+    calls = {"n": 0}
+    original = movie.Renderer.render
+
+    def flaky(self, *a):
+        calls["n"] += 1
+        if calls["n"] > 3:
+            raise RuntimeError("renderer lost")
+        return original(self, *a)
+
+    monkeypatch.setattr(movie.Renderer, "render", flaky)
+    with pytest.raises(RuntimeError, match="renderer lost"):
+        movie.write_movie(
+            traj,
+            scene,
+            tmp_path / "m.mp4",
+            movie.MovieSettings(fps=FPS, width=160, height=90, speed=SPEED),
+        )
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_scene_of_trajectory_round_trip(tmp_path, small):
+    scene, traj = small
+    path = traj.save(tmp_path / "t.npz")
+    from models.trajectory import Trajectory
+
+    back = movie.scene_of(Trajectory.load(path))
+    assert back.content_hash() == scene.content_hash()
