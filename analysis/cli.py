@@ -239,7 +239,8 @@ def cmd_reproduce(args: argparse.Namespace) -> None:
     select_gl()  # before MuJoCo is imported: it reads MUJOCO_GL then
     from analysis.report import write_report
 
-    path = write_report(Path(args.out), quiet=args.quiet)
+    stills = Path(args.stills) if args.stills else None
+    path = write_report(Path(args.out), quiet=args.quiet, still_dir=stills)
     if args.json:
         print(json.dumps({"report": str(path)}))
     elif not args.quiet:
@@ -334,6 +335,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("reproduce", help="the main job: every figure and out/report.md")
     p.add_argument("--out", default="out", help="output directory (default: out)")
+    p.add_argument("--stills", help="also save a still of each movie in this directory")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_reproduce)

@@ -71,7 +71,7 @@ def write_movies(out_dir: Path, *, still_dir: Path | None = None) -> list[tuple[
     return done
 
 
-def report_text(out_dir: Path, *, quiet: bool = True) -> str:
+def report_text(out_dir: Path, *, quiet: bool = True, still_dir: Path | None = None) -> str:
     """The report as Markdown."""
     timings: dict[str, float] = {}
     t = time.perf_counter()
@@ -81,7 +81,7 @@ def report_text(out_dir: Path, *, quiet: bool = True) -> str:
     checks = crosscheck.markdown(crosscheck.crosschecks())
     timings["cross-checks (engine, lattice ODE, chain, continuum, bands)"] = time.perf_counter() - t
     t = time.perf_counter()
-    movies = write_movies(out_dir)
+    movies = write_movies(out_dir, still_dir=still_dir)
     timings["movies (impact on the 6x40 sample, soliton in the chain)"] = time.perf_counter() - t
     t = time.perf_counter()
     e6 = crosscheck.e6()
@@ -127,7 +127,9 @@ def report_text(out_dir: Path, *, quiet: bool = True) -> str:
     return "\n".join(lines)
 
 
-def write_report(out_dir: Path, *, quiet: bool = True) -> Path:
-    """Write ``out_dir/report.md`` atomically and return its path."""
+def write_report(out_dir: Path, *, quiet: bool = True, still_dir: Path | None = None) -> Path:
+    """Write ``out_dir/report.md`` (and its figures and movies) and return its path."""
     out = check_writable_dir(out_dir)
-    return atomic_write_text(out / "report.md", report_text(out, quiet=quiet))
+    if still_dir is not None:
+        check_writable_dir(still_dir)
+    return atomic_write_text(out / "report.md", report_text(out, quiet=quiet, still_dir=still_dir))
