@@ -145,7 +145,10 @@ class E6Result:
 
 def e6(impact: tuple[float, float] | None = None) -> E6Result:
     """The E6 comparison for the (4.10 mm, 1166 mm/s) impact, or ``impact = (u_mm, v_mm_s)``."""
-    over = {} if impact is None else {"drive.u_max_mm": impact[0], "drive.v_max_mm_s": impact[1]}
+    over = {}
+    if impact is not None:
+        t0_ms = 3.0 * impact[0] / (2.0 * impact[1]) * 1e3  # start from rest, as the scenes do
+        over = {"drive.u_max_mm": impact[0], "drive.v_max_mm_s": impact[1], "drive.t0_ms": t0_ms}
     full = engine.simulate(scene("sample_6x40", **over), timestep=RECORD_PERIOD / 16)
     noy = engine.simulate(scene("sample_6x40_noy", **over), timestep=RECORD_PERIOD / 16)
     ch = chain.simulate(scene("chain_40", **over), "energy")

@@ -16,14 +16,21 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from analysis import crosscheck
+from analysis import cache, crosscheck, discrete_soliton, profiles
+from analysis.paper import paper_value
 from mjcf_gen.files import atomic_write, check_writable_dir
+from mjcf_gen.params import normalized_preset, preset
+from models import continuum, dispersion, statics
+from models.chain import Chain
+from models.drives import Sech
 
 MODEL_STYLE = {
     "full": {"color": "C0", "ls": "-", "label": "engine, dofs (x, y, rz)"},
     "noy": {"color": "C1", "ls": "--", "label": "engine, dofs (x, rz)"},
     "chain": {"color": "k", "ls": ":", "label": "chain model (S8), energy"},
 }
+ROW = crosscheck.TRACKED_ROW  # row 3 (1-based), the row the paper tracks
+FINE_HZ = 30000.0  # record rate where velocities are differentiated from u
 
 
 def save(fig, out_dir: Path, name: str, *, pdf: bool = False) -> Path:
@@ -90,7 +97,470 @@ def figure_e6(out_dir: Path, *, pdf: bool = False) -> Path:
     return save(plot_e6(crosscheck.e6()), out_dir, "e6_lateral_motion", pdf=pdf)
 
 
-FIGURES: dict[str, Callable[..., Path]] = {"e6": figure_e6}
+# ---- data ----------------------------------------------------------------------------------
+def impact_scene(name: str, u_mm: float, v_mm_s: float, **over):
+    """A shipped scene with the impact (u_max, v_max), its peak velocity at t0 = 3 tau so that
+    it starts from rest (u_1(0) = 0.25% of u_max)."""
+    t0_ms = 3.0 * u_mm / (2.0 * v_mm_s) * 1e3
+    drive = {"drive.u_max_mm": u_mm, "drive.v_max_mm_s": v_mm_s, "drive.t0_ms": t0_ms}
+    return crosscheck.scene(name, **drive | over)
+
+
+def run(scene, model: str = "engine", **settings):
+    """The cached trajectory (see analysis.cache)."""
+    return cache.trajectory(scene, model, **settings)
+
+
+def _profile(traj, t_s: float, row: int) -> tuple[np.ndarray, np.ndarray]:
+    k = int(np.argmin(np.abs(traj.t - t_s)))
+    return np.arange(1, traj.u.shape[2] + 1), traj.u[k, row] * 1e3
+
+
+# ---- Fig. 1(b)-(e) ---------------------------------------------------------------------------
+def plot_fig1(trajs: dict[tuple[float, float], object], times_ms=None):
+    """Spatiotemporal u_j(t) of row 3 and profiles at t = 7, 10, 13, 16 ms, per impact."""
+    times_ms = times_ms or paper_value("experiments.fig1_times").value
+    n = len(trajs)
+    fig, axes = plt.subplots(n, 2, figsize=(12, 3.6 * n), constrained_layout=True, squeeze=False)
+    letters = iter("bcde")
+    for (um, vm), traj in trajs.items():
+        ax_st, ax_pr = axes[list(trajs).index((um, vm))]
+        j = np.arange(1, traj.u.shape[2] + 1)
+        mesh = ax_st.pcolormesh(
+            j, traj.t * 1e3, traj.u[:, ROW] * 1e3, shading="nearest", cmap="viridis"
+        )
+        fig.colorbar(mesh, ax=ax_st, label="u_j (mm)")
+        ax_st.set_xlabel("square j (row 3)")
+        ax_st.set_ylabel("t (ms)")
+        ax_st.set_title(f"({next(letters)}) engine, 6x40, impact ({um} mm, {vm:g} mm/s)")
+        for tm in times_ms:
+            ax_pr.plot(*_profile(traj, tm * 1e-3, ROW), marker="o", ms=3, label=f"t = {tm:g} ms")
+        ax_pr.set_xlabel("square j (row 3)")
+        ax_pr.set_ylabel("u_j (mm)")
+        ax_pr.set_title(f"({next(letters)}) profiles, engine (x, y, rz)")
+        ax_pr.legend(fontsize=8)
+    return fig
+
+
+def figure_fig1(out_dir: Path, *, pdf: bool = False) -> Path:
+    impacts = [tuple(x) for x in paper_value("experiments.fig1_impacts").value]
+    trajs = {(u, v): run(impact_scene("sample_6x40", u, v)) for u, v in impacts}
+    return save(plot_fig1(trajs), out_dir, "fig1_impacts", pdf=pdf)
+
+
+# ---- Fig. 2(b), (c) --------------------------------------------------------------------------
+# The paper prints only two of the five impacts of Fig. 2(b); the other three are ours, spread
+# over the same range of (u_max, v_max).
+FIG2_IMPACTS = ((2.5, 400.0), (3.11, 524.0), (3.5, 800.0), (4.10, 1166.0), (4.6, 1400.0))
+
+
+def plot_fig2(engine_runs: dict, chain_runs: dict, noy_run=None):
+    """Profiles at 9.5 ms for several impacts, and at 6.7, 10, 13.3 ms for (4.10, 1166)."""
+    t_b = paper_value("experiments.fig2b_time").value
+    times_c = paper_value("experiments.fig2c_times").value
+    fig, (axb, axc) = plt.subplots(1, 2, figsize=(13, 4.5), constrained_layout=True)
+    for n, key in enumerate(engine_runs):
+        col = f"C{n}"
+        axb.plot(
+            *_profile(engine_runs[key], t_b * 1e-3, ROW),
+            color=col,
+            marker="o",
+            ms=3,
+            label=f"({key[0]} mm, {key[1]:g} mm/s) engine",
+        )
+        axb.plot(*_profile(chain_runs[key], t_b * 1e-3, 0), color=col, ls="--")
+    axb.plot([], [], "k--", label="chain model (S8), energy")
+    axb.set_xlabel("square j (row 3)")
+    axb.set_ylabel("u_j (mm)")
+    axb.set_title(f"(b) t = {t_b:g} ms")
+    axb.legend(fontsize=7)
+    key = (4.10, 1166.0)
+    for n, tm in enumerate(times_c):
+        col = f"C{n}"
+        axc.plot(
+            *_profile(engine_runs[key], tm * 1e-3, ROW),
+            color=col,
+            marker="o",
+            ms=3,
+            label=f"t = {tm:g} ms, engine (x, y, rz)",
+        )
+        axc.plot(
+            *_profile(chain_runs[key], tm * 1e-3, 0),
+            color=col,
+            ls="--",
+            label=f"t = {tm:g} ms, chain (S8), energy",
+        )
+        if noy_run is not None:
+            axc.plot(
+                *_profile(noy_run, tm * 1e-3, ROW),
+                color=col,
+                ls=":",
+                label=f"t = {tm:g} ms, engine (x, rz)",
+            )
+    axc.set_xlabel("square j (row 3)")
+    axc.set_ylabel("u_j (mm)")
+    axc.set_title("(c) impact (4.10 mm, 1166 mm/s)")
+    axc.legend(fontsize=7)
+    return fig
+
+
+def figure_fig2(out_dir: Path, *, pdf: bool = False) -> Path:
+    eng = {k: run(impact_scene("sample_6x40", *k)) for k in FIG2_IMPACTS}
+    ch = {k: run(impact_scene("chain_40", *k), "chain", variant="energy") for k in FIG2_IMPACTS}
+    noy = run(impact_scene("sample_6x40_noy", 4.10, 1166.0))
+    return save(plot_fig2(eng, ch, noy), out_dir, "fig2_profiles", pdf=pdf)
+
+
+# ---- Fig. 3(a) -------------------------------------------------------------------------------
+def plot_fig3a(runs: dict):
+    """Normalised U (left axis) and theta (right axis) at T = 10, 20, 30: continuum (lines) and
+    discrete chain (markers), one panel per variant."""
+    fig, axes = plt.subplots(
+        1, len(runs), figsize=(7 * len(runs), 4.4), constrained_layout=True, squeeze=False
+    )
+    for ax, (variant, r) in zip(axes[0], runs.items(), strict=True):
+        ax2 = ax.twinx()
+        sol = r.continuum
+        n = r.solution.U.shape[1]
+        X = np.arange(n, dtype=float)
+        Xf = np.linspace(0, n - 1, 2000)
+        for k, T in enumerate(r.times):
+            col = f"C{k}"
+            Xc = sol.c * T  # continuum: the peak passes X = 0 at T = 0
+            ax.plot(Xf, sol.U(Xf - Xc), color=col, lw=1.2)
+            ax2.plot(Xf, sol.theta(Xf - Xc), color=col, lw=1.2, ls="--")
+            ax.plot(X, r.solution.U[k], "o", color=col, ms=3, mfc="none")
+            ax2.plot(X, r.solution.theta[k], "s", color=col, ms=3)
+        ax.plot([], [], "k-", label=f"continuum U: c = {sol.c:.4f}, W = {sol.W:.4f}")
+        ax.plot([], [], "k--", label="continuum θ")
+        ax.plot(
+            [],
+            [],
+            "ko",
+            mfc="none",
+            ms=4,
+            label=f"discrete U: c = {r.c_U:.4f}, W = {r.W_U:.4f} (tanh fit)",
+        )
+        ax.plot([], [], "ks", ms=4, label=f"discrete θ: c = {r.c:.4f}, W = {r.W:.4f} (sech² fit)")
+        ax.set_xlim(0, min(n - 1, 50))
+        ax.set_xlabel("X (squares)")
+        ax.set_ylabel("U = u / a")
+        ax2.set_ylabel("θ (rad)")
+        ax.set_title(
+            f"(a) {variant} variant, A = {sol.A}, T = " + ", ".join(f"{t:g}" for t in r.times)
+        )
+        ax.legend(fontsize=7, loc="upper right")
+    return fig
+
+
+def figure_fig3a(out_dir: Path, *, pdf: bool = False) -> Path:
+    norm = normalized_preset("prl2017")
+    runs = {v: discrete_soliton.run(0.05, norm, v) for v in ("printed", "energy")}
+    return save(plot_fig3a(runs), out_dir, "fig3a_soliton_profiles", pdf=pdf)
+
+
+# ---- Fig. 3(b)-(d), S5(a)-(f) ----------------------------------------------------------------
+def contour_data(axis: str, variant: str = "printed", n: int = 160):
+    """c and W over (A, axis) for axis in theta0, K, alpha, the others at the paper's values.
+
+    Returns (A grid, axis grid, c, W, exists) with c and W NaN where (S25) fails or the squares
+    would touch (A >= pi/4 - theta0)."""
+    base = normalized_preset("prl2017")
+    ranges = {"theta0": (np.radians(5.0), np.radians(40.0)), "K": (0.0, 0.4), "alpha": (0.5, 3.0)}
+    lo, hi = ranges[axis]
+    A = np.linspace(0.005, 0.33, n)
+    Y = np.linspace(lo, hi, n)
+    AA, YY = np.meshgrid(A, Y)
+    t0 = YY if axis == "theta0" else base.theta0
+    K = YY if axis == "K" else base.K
+    al = YY if axis == "alpha" else base.alpha
+    f = continuum.coupling(variant, K)
+    c = continuum.speed_of(AA, t0, K, al, f)
+    W = continuum.width_of(AA, t0, K, al, f)
+    ok = continuum.exists_of(AA, t0, K, al, f) & (AA < np.pi / 4 - t0) & np.isfinite(W)
+    return AA, YY, np.where(ok, c, np.nan), np.where(ok, W, np.nan), ok
+
+
+_AXIS_LABEL = {"theta0": "θ0 (deg)", "K": "K", "alpha": "α"}
+
+
+def _contour(ax, fig, axis, field, variant, title):
+    AA, YY, c, W, ok = contour_data(axis, variant)
+    Z = c if field == "c" else np.log10(W)
+    Yp = np.degrees(YY) if axis == "theta0" else YY
+    cs = ax.contourf(AA, Yp, Z, levels=20, cmap="viridis")
+    fig.colorbar(cs, ax=ax, label="c (a sqrt(k/m))" if field == "c" else "log10 W (a)")
+    ax.contourf(AA, Yp, (~ok).astype(float), levels=[0.5, 1.5], colors=["0.85"], hatches=["//"])
+    bad = np.argwhere(~ok)
+    if len(bad):
+        r, q = bad[len(bad) // 2]
+        ax.text(
+            AA[r, q],
+            Yp[r, q],
+            "no soliton",
+            ha="center",
+            va="center",
+            fontsize=8,
+            bbox={"fc": "white", "alpha": 0.7, "lw": 0},
+        )
+    ax.set_xlabel("A (rad)")
+    ax.set_ylabel(_AXIS_LABEL[axis])
+    ax.set_title(title)
+
+
+def plot_contours(panels, variant: str = "printed"):
+    """Contour maps (A, axis) of c or W; grey hatching: (S25) fails or squares touch."""
+    ncol = 3
+    nrow = (len(panels) + ncol - 1) // ncol
+    fig, axes = plt.subplots(
+        nrow, ncol, figsize=(5 * ncol, 4 * nrow), constrained_layout=True, squeeze=False
+    )
+    for ax, (axis, field, title) in zip(axes.ravel(), panels, strict=False):
+        _contour(ax, fig, axis, field, variant, f"{title} ({variant})")
+    for ax in axes.ravel()[len(panels) :]:
+        ax.set_visible(False)
+    return fig
+
+
+def figure_fig3bcd(out_dir: Path, *, pdf: bool = False) -> Path:
+    panels = [("K", "W", "(b) W(A, K)"), ("theta0", "c", "(c) c(A, θ0)"), ("K", "c", "(d) c(A, K)")]
+    return save(plot_contours(panels), out_dir, "fig3bcd_contours", pdf=pdf)
+
+
+def figure_figS5(out_dir: Path, *, pdf: bool = False) -> Path:
+    panels = [
+        ("theta0", "W", "(a) W(A, θ0)"),
+        ("K", "W", "(b) W(A, K)"),
+        ("alpha", "W", "(c) W(A, α)"),
+        ("theta0", "c", "(d) c(A, θ0)"),
+        ("K", "c", "(e) c(A, K)"),
+        ("alpha", "c", "(f) c(A, α)"),
+    ]
+    return save(plot_contours(panels), out_dir, "figS5_contours", pdf=pdf)
+
+
+# ---- Fig. 4 / S6 -----------------------------------------------------------------------------
+FIG4_IMPACTS = tuple((u, v) for u in (2.0, 3.0, 4.0, 5.0) for v in (500.0, 900.0, 1300.0))
+
+
+def fig4_markers(model: str, impacts=FIG4_IMPACTS):
+    """(U^max, V^max) at squares 1, 2, 5, 10, 15, 20 for each impact: dict impact -> (U, V)."""
+    squares = paper_value("experiments.fig4_squares").value
+    out = {}
+    for u, v in impacts:
+        if model == "chain":
+            sc = impact_scene("chain_40", u, v, **{"run.record_rate_hz": FINE_HZ})
+            traj, row = run(sc, "chain", variant="energy"), 0
+        else:
+            sc = impact_scene("sample_6x40", u, v, **{"run.record_rate_hz": FINE_HZ})
+            traj, row = run(sc), ROW
+        p = sc.params
+        try:
+            c = profiles.track_pulse(traj, row=row, time_scale=p.time_scale).c
+        except ValueError:
+            c = None
+        out[(u, v)] = profiles.maxima(traj, squares, row=row, a=p.a, time_scale=p.time_scale, c=c)
+    return out
+
+
+def plot_fig4(markers: dict, norm=None):
+    """The (S27) curve in the U^max - V^max plane and the simulated maxima."""
+    norm = norm or preset().normalized()
+    squares = paper_value("experiments.fig4_squares").value
+    fig, ax = plt.subplots(figsize=(7, 5.5), constrained_layout=True)
+    for variant, ls in (("printed", "-"), ("energy", "--")):
+        _, U, V = continuum.s27_curve(norm, variant)
+        ax.plot(U, V, color="purple", ls=ls, label=f"(S27), {variant}")
+    shapes = "os^vDP"
+    for model, markers_m in markers.items():
+        fill = "full" if model == "chain" else "none"
+        for U, V in markers_m.values():
+            for n, _sq in enumerate(squares):
+                ax.plot(U[n], V[n], shapes[n], color=f"C{n}", fillstyle=fill, ms=5)
+    for n, sq in enumerate(squares):
+        ax.plot([], [], shapes[n], color=f"C{n}", label=f"square {sq}")
+    ax.plot([], [], "ko", label="chain model (S8), energy")
+    ax.plot([], [], "ko", fillstyle="none", label="engine, 6x40 (x, y, rz), row 3")
+    ax.set_xlabel("U^max = max(u) / a")
+    ax.set_ylabel("V^max = max(du/dt) / (a sqrt(k/m))")
+    ax.set_title(f"Fig. 4 / S6: {len(next(iter(markers.values())))} impacts per model")
+    ax.legend(fontsize=7, ncol=2)
+    return fig
+
+
+def figure_fig4(out_dir: Path, *, pdf: bool = False) -> Path:
+    markers = {"chain": fig4_markers("chain"), "engine": fig4_markers("engine")}
+    return save(plot_fig4(markers), out_dir, "fig4_Umax_Vmax", pdf=pdf)
+
+
+# ---- Fig. S7 ---------------------------------------------------------------------------------
+def sech_response(B: float, *, n: int = 220, variant: str = "energy"):
+    """The chain driven by U_1 = sech((T - T_peak)/B) (S28), T_peak = 8 B; its theta pulse
+    tracked with sech^2 fits (one per unit of T)."""
+    norm = normalized_preset("prl2017")
+    T_peak = 8.0 * B
+    T_end = T_peak + 140.0
+    sol = Chain(n, norm, variant).simulate(
+        T_end, drive=Sech(B=B, T_peak=T_peak), T_eval=np.arange(0.0, T_end, 1.0)
+    )
+    return _track_solution(sol)
+
+
+def soliton_response(A: float = 0.05, *, n: int = 220, variant: str = "energy"):
+    norm = normalized_preset("prl2017")
+    s = continuum.soliton(A, norm, variant)
+    T_peak = 8.0 * s.W / s.c
+    T_end = T_peak + 140.0
+    sol = Chain(n, norm, variant).simulate(
+        T_end, drive=s.drive(T_peak), T_eval=np.arange(0.0, T_end, 1.0)
+    )
+    return _track_solution(sol)
+
+
+def _track_solution(sol):
+    from models.trajectory import Trajectory
+
+    th = sol.theta[:, None, :]
+    traj = Trajectory(t=sol.T, u=sol.U[:, None, :], v=np.zeros_like(th), theta=th)
+    return profiles.track_pulse(traj, row=0, time_scale=1.0)
+
+
+def plot_figS7(tracks: dict):
+    """Amplitude and width of the rotation pulse against distance: sech inputs vs the soliton."""
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.4), constrained_layout=True)
+    for label, tr in tracks.items():
+        a1.plot(tr.centre, np.abs(tr.amplitude) / np.abs(tr.amplitude[0]), label=label)
+        a2.plot(tr.centre, tr.width, label=label)
+    a1.set_xlabel("pulse centre X_c (squares)")
+    a1.set_ylabel("|A'(X_c)| / |A'| at first fit")
+    a1.set_title("rotation amplitude along the chain")
+    a2.set_xlabel("pulse centre X_c (squares)")
+    a2.set_ylabel("width W (squares)")
+    a2.set_title("sech² width along the chain")
+    for ax in (a1, a2):
+        ax.legend(fontsize=8)
+    fig.suptitle("Fig. S7: sech inputs U_1 = sech(T/B) form no soliton (chain (S8), energy)")
+    return fig
+
+
+def s7_drift(tr) -> dict[str, float]:
+    """Relative change of amplitude and width over the tracked distance."""
+    return {
+        "distance": float(tr.centre[-1] - tr.centre[0]),
+        "amplitude_change": float(abs(tr.amplitude[-1]) / abs(tr.amplitude[0]) - 1),
+        "width_change": float(tr.width[-1] / tr.width[0] - 1),
+    }
+
+
+def figure_figS7(out_dir: Path, *, pdf: bool = False) -> Path:
+    tracks = {
+        f"sech input, B = {B:g}": sech_response(B) for B in paper_value("sech_input.B_values").value
+    }
+    tracks["soliton-matched, A = 0.05"] = soliton_response()
+    return save(plot_figS7(tracks), out_dir, "figS7_sech_inputs", pdf=pdf)
+
+
+# ---- Fig. S8 ---------------------------------------------------------------------------------
+def plot_figS8(norm=None):
+    norm = norm or normalized_preset("prl2017")
+    mu = np.linspace(0, np.pi, 400)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.4), constrained_layout=True)
+    for variant, ls in (("printed", "-"), ("energy", "--")):
+        w = dispersion.bands(mu, norm, variant)
+        a1.plot(mu, w[:, 0], "C0", ls=ls, label=f"lower band, {variant}")
+        a1.plot(mu, w[:, 1], "C3", ls=ls, label=f"upper band, {variant}")
+        a2.plot(
+            mu,
+            dispersion.group_velocity(mu, norm, variant)[:, 0],
+            "C0",
+            ls=ls,
+            label=f"group velocity, {variant}",
+        )
+        a2.plot(
+            mu,
+            dispersion.phase_velocity(mu, norm, variant)[:, 0],
+            "C2",
+            ls=ls,
+            label=f"phase velocity, {variant}",
+        )
+    a1.set_xlabel("wavenumber μ (rad per square)")
+    a1.set_ylabel("ω / sqrt(k/m)")
+    a1.set_title("(a) dispersion (S33)")
+    a2.set_xlabel("wavenumber μ (rad per square)")
+    a2.set_ylabel("velocity / (a sqrt(k/m))")
+    a2.set_title("(b) lower band (E5: units of a sqrt(k/m))")
+    for ax in (a1, a2):
+        ax.legend(fontsize=8)
+    return fig
+
+
+def figure_figS8(out_dir: Path, *, pdf: bool = False) -> Path:
+    return save(plot_figS8(), out_dir, "figS8_dispersion", pdf=pdf)
+
+
+# ---- Fig. S9 ---------------------------------------------------------------------------------
+def s9_data():
+    """The quasi-static engine run (cached) and its homogeneous window: (theta, F, eps, mask)."""
+    scene = crosscheck.scene("quasistatic_mirror")
+    traj = run(scene)
+    theta, F, eps = statics.measured(traj, scene)
+    return scene, theta, F, eps, statics.homogeneous_window(traj)
+
+
+def plot_figS9(params, theta, F, eps, mask):
+    """Force-strain curve (S36)-(S37) and the engine's quasi-static compression."""
+    th = np.linspace(0, np.pi / 4 - params.theta0, 300)
+    Fa, ea = statics.force_strain(th, params)
+    fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
+    ax.plot(ea, Fa, "k-", label="(S36)-(S37), discrete model")
+    ax.plot(
+        eps[mask],
+        F[mask],
+        "o",
+        ms=4,
+        mfc="none",
+        color="C0",
+        label="engine: slow compression, mirrored rows (homogeneous window)",
+    )
+    if (~mask).any() and mask.any():
+        after = np.arange(len(mask)) > np.flatnonzero(mask)[-1]
+        ax.plot(
+            eps[after],
+            F[after],
+            ".",
+            ms=2,
+            color="C3",
+            alpha=0.5,
+            label="engine: after the homogeneous state buckles",
+        )
+    ax.set_xlim(0, ea.max())
+    ax.set_ylim(min(0, float(np.nanmin(F[mask])) if mask.any() else 0), Fa.max() * 1.05)
+    ax.set_xlabel("strain ε (S37)")
+    ax.set_ylabel("force F (N)")
+    ax.set_title("Fig. S9(b): uniaxial compression")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def figure_figS9(out_dir: Path, *, pdf: bool = False) -> Path:
+    scene, theta, F, eps, mask = s9_data()
+    return save(
+        plot_figS9(scene.params, theta, F, eps, mask), out_dir, "figS9_force_strain", pdf=pdf
+    )
+
+
+FIGURES: dict[str, Callable[..., Path]] = {
+    "fig1": figure_fig1,
+    "fig2": figure_fig2,
+    "fig3a": figure_fig3a,
+    "fig3bcd": figure_fig3bcd,
+    "figS5": figure_figS5,
+    "fig4": figure_fig4,
+    "figS7": figure_figS7,
+    "figS8": figure_figS8,
+    "figS9": figure_figS9,
+    "e6": figure_e6,
+}
 
 
 def make(name: str, out_dir: Path, *, pdf: bool = False) -> list[Path]:

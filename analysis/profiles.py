@@ -15,7 +15,8 @@ from scipy.optimize import curve_fit
 
 def sech2(X: np.ndarray, A: float, Xc: float, W: float) -> np.ndarray:
     """``A sech^2((X - Xc)/W)``, the rotation profile (9)."""
-    return A / np.cosh((X - Xc) / W) ** 2
+    with np.errstate(over="ignore"):  # far tails: cosh overflows to inf, sech^2 to 0, as it should
+        return A / np.cosh((X - Xc) / W) ** 2
 
 
 def tanh_front(X: np.ndarray, B: float, Xc: float, W: float) -> np.ndarray:
@@ -78,3 +79,105 @@ def speed_from_centres(T: np.ndarray, centres: np.ndarray) -> float:
     if len(T) < 2:
         raise ValueError("need the centre at >= 2 times to measure a speed")
     return float(np.polyfit(T, np.asarray(centres, dtype=float), 1)[0])
+
+
+# ---- working on Trajectories -----------------------------------------------------------------
+@dataclass(frozen=True)
+class PulseTrack:
+    """A rotation pulse followed through a trajectory row (normalised units, X = j).
+
+    Attributes:
+        t: (n,) s, times at which the pulse was fitted (the incoming pulse only).
+        amplitude, centre, width: (n,) sech^2 fit of theta at each time (rad, a, a).
+        c: speed, units of a sqrt(k/m), slope of the centre against T = t sqrt(k/m).
+        t_end: s, time at which the pulse's front reaches the free end (fits stop there).
+    """
+
+    t: np.ndarray
+    amplitude: np.ndarray
+    centre: np.ndarray
+    width: np.ndarray
+    c: float
+    t_end: float
+
+
+def track_pulse(
+    traj, *, row: int = 0, time_scale: float, width_guess: float = 6.0, min_amplitude: float = 0.2
+) -> PulseTrack:
+    """Follow the main rotation pulse of one row with sech^2 fits.
+
+    Which fits count (the incoming pulse): the peak of |theta| must lie at least ``width_guess``
+    squares from the driven end (it has left the impactor's vibrations) and its fitted front,
+    centre + 2 W, must not yet have reached the free end; the first time it has is ``t_end``, and
+    every later fit is dropped (it would mix incoming and reflected pulses). Fits whose amplitude
+    is below ``min_amplitude`` times the largest are dropped too.
+
+    Args:
+        traj: a Trajectory; theta is taken in the paper's convention.
+        row: the row to follow (0-based).
+        time_scale: s, sqrt(m/k), to express c in a sqrt(k/m).
+    """
+    th = traj.theta[:, row, :]
+    n = th.shape[1]
+    X = np.arange(n, dtype=float)
+    peak = float(np.abs(th).max())
+    ts, amps, cents, widths = [], [], [], []
+    t_end = float(traj.t[-1])
+    for k, t in enumerate(traj.t):
+        prof = th[k]
+        j = int(np.argmax(np.abs(prof)))
+        if j < width_guess or abs(prof[j]) < min_amplitude * peak:
+            continue
+        try:
+            f = fit_sech2(X, prof, width_guess=width_guess)
+        except (RuntimeError, ValueError):
+            continue
+        if not (np.all(np.isfinite(f.errors)) and f.width > 0.5):
+            continue  # a failed fit (no covariance, or a width below one square)
+        if f.centre + 2 * f.width >= n - 1:
+            t_end = float(t)
+            break
+        ts.append(t)
+        amps.append(f.amplitude)
+        cents.append(f.centre)
+        widths.append(f.width)
+    if len(ts) < 2:
+        raise ValueError("no incoming pulse could be fitted in this row (too short or too small)")
+    T = np.asarray(ts) / time_scale
+    return PulseTrack(
+        t=np.asarray(ts),
+        amplitude=np.asarray(amps),
+        centre=np.asarray(cents),
+        width=np.asarray(widths),
+        c=speed_from_centres(T, cents),
+        t_end=t_end,
+    )
+
+
+def maxima(traj, squares, *, row: int, a: float, time_scale: float, c: float | None = None):
+    """U^max and V^max (normalised: u/a and (du/dt)/(a sqrt(k/m))) of the incoming pulse at
+    each square (1-based numbers, as in Fig. 4).
+
+    The incoming pulse at square j is the signal before the wave reflected by the free end can
+    arrive there: up to ``t_end + (N - j)/c`` with t_end when the pulse front reaches the end
+    (:func:`track_pulse`) and c its speed; without a track (c None) the whole record is used.
+    Velocities are central differences of the recorded u (record the run finely).
+
+    Returns:
+        ``(U_max, V_max)``, each (len(squares),).
+    """
+    u = traj.u[:, row, :] / a
+    T = traj.t / time_scale
+    V = np.gradient(u, T, axis=0)
+    n = u.shape[1]
+    limit = np.full(len(squares), T[-1])
+    if c is not None:
+        tr = track_pulse(traj, row=row, time_scale=time_scale)
+        T_end = tr.t_end / time_scale
+        limit = np.array([T_end + (n - j) / c for j in squares])
+    Um, Vm = [], []
+    for jj, lim in zip(squares, limit, strict=True):
+        m = T <= lim
+        Um.append(u[m, jj - 1].max())
+        Vm.append(V[m, jj - 1].max())
+    return np.array(Um), np.array(Vm)

@@ -57,8 +57,17 @@ def hinge_name(kind: str, vertical: bool, i: int, j: int) -> str:
 
 
 def has_rz(scene: Scene, j: int) -> bool:
-    """Whether column ``j`` has rz joints (the driven column only if the drive rotates it)."""
+    """Whether column ``j`` has rz joints (the driven column only if the drive rotates it; a
+    fixed right end never)."""
+    if scene.physics.right == "fixed" and j == scene.columns - 1:
+        return False
     return j > 0 or scene.drive.kind == "soliton"
+
+
+def has_y(scene: Scene, j: int) -> bool:
+    """Whether column ``j`` has y joints (not the driven column, nor a fixed right end)."""
+    fixed = scene.physics.right == "fixed" and j == scene.columns - 1
+    return "y" in scene.physics.dofs and j > 0 and not fixed
 
 
 @dataclass
@@ -106,7 +115,6 @@ def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.M
     centres = lat.centres()
     verts = lat.vertex_vectors()
     sign = lat.sign()
-    dofs = scene.physics.dofs
     for i in range(lat.rows):
         for j in range(lat.cols):
             name = body_name(i, j)
@@ -120,8 +128,9 @@ def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.M
             inertia = (p.J / 2, p.J / 2, p.J)  # a thin plate: I_xx + I_yy = I_zz
             body.inertia = list(inertia)
             exact.set("inertial", name, mass=p.m, diaginertia=inertia)
-            body.add_joint(name=f"{name}_x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
-            if "y" in dofs and j > 0:
+            if not (scene.physics.right == "fixed" and j == lat.cols - 1):
+                body.add_joint(name=f"{name}_x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
+            if has_y(scene, j):
                 body.add_joint(name=f"{name}_y", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 1, 0])
             if has_rz(scene, j):
                 body.add_joint(name=f"{name}_rz", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])

@@ -9,14 +9,21 @@ Sections::
 
     [lattice]  rows, columns, preset, and parameter overrides (theta0_deg, l_mm, m_g, J_g_mm2,
                k_N_m, k_theta_N_m_rad, or their SI forms)
-    [physics]  dofs = ["x", "y", "rz"] or ["x", "rz"]; lateral = "free" | "chain";
-               contact (bool); damping (0: none); visual (bool)
+    [physics]  dofs = ["x", "y", "rz"] or ["x", "rz"]; lateral = "free" | "chain" | "mirror";
+               right = "free" | "fixed"; contact (bool); damping (0: none); visual (bool)
     [drive]    kind = "impact" | "soliton" | "sech" | "table" | "none", and its parameters
     [run]      duration_ms, integrator, timestep ("auto" or seconds), record_rate_hz, fields
 
 Lateral ``chain`` realises the chain model's constraint (S2): two rows, a row and its mirror
 image, y fixed, and the vertical hinges between them with twice the stiffness, because each
 square of the chain has two vertical hinges (above and below) to squares in the same state.
+Lateral ``mirror`` is the same pair of rows with y free: the laterally periodic lattice in its
+mirror-symmetric motions, which include every homogeneous deformation (the row spacing changes
+by the same amount at both of a square's vertical hinges), laterally stress-free.
+
+``right = "fixed"`` clamps the last column (x, y and rz held: no joints there), as the driven
+column is clamped but for its prescribed x: with it a slow drive compresses the lattice
+quasi-statically (Fig. S9).
 """
 
 from __future__ import annotations
@@ -36,7 +43,8 @@ from mjcf_gen.lattice import Hinges, Lattice
 from mjcf_gen.params import PRESETS, Params, preset
 
 DOFS = (("x", "y", "rz"), ("x", "rz"))
-LATERAL = ("free", "chain")
+LATERAL = ("free", "chain", "mirror")
+RIGHT = ("free", "fixed")
 DRIVES = ("impact", "soliton", "sech", "table", "none")
 INTEGRATORS = ("RK4", "Euler", "implicitfast", "mujoco-RK4")
 FIELDS = ("u", "v", "theta", "energy")
@@ -139,6 +147,7 @@ class Physics:
 
     dofs: tuple[str, ...] = ("x", "y", "rz")
     lateral: str = "free"
+    right: str = "free"
     contact: bool = False
     damping: float = 0.0
     visual: bool = False
@@ -227,6 +236,7 @@ class Scene:
         if dofs not in DOFS:
             raise phy.err("dofs", f"{list(dofs)} is not allowed: allowed {[list(d) for d in DOFS]}")
         lateral = phy.choice("lateral", LATERAL, "free")
+        right = phy.choice("right", RIGHT, "free")
         contact = phy.take("contact", bool, False)
         damping = phy.take("damping", float, 0.0)
         visual = phy.take("visual", bool, False)
@@ -235,16 +245,23 @@ class Scene:
             raise phy.err("contact", "true is not supported yet: allowed false")
         if damping != 0.0:
             raise phy.err("damping", f"{damping!r} is not supported yet: allowed 0 (no damping)")
-        if lateral == "chain":
+        if lateral in ("chain", "mirror"):
             if rows != 2:
                 raise SceneError(
-                    f"{source}: lattice.rows: {rows} is not allowed with lateral = 'chain': "
+                    f"{source}: lattice.rows: {rows} is not allowed with lateral = {lateral!r}: "
                     "allowed 2 (a row and its mirror image, (S2))"
                 )
-            if dofs != ("x", "rz"):
+            if lateral == "chain" and dofs != ("x", "rz"):
                 raise phy.err("dofs", "lateral = 'chain' needs dofs = ['x', 'rz'] (y is fixed)")
+            if lateral == "mirror" and dofs != ("x", "y", "rz"):
+                raise phy.err("dofs", "lateral = 'mirror' needs dofs = ['x', 'y', 'rz']")
         physics = Physics(
-            dofs=dofs, lateral=lateral, contact=contact, damping=damping, visual=visual
+            dofs=dofs,
+            lateral=lateral,
+            right=right,
+            contact=contact,
+            damping=damping,
+            visual=visual,
         )
 
         drive = _read_drive(_Reader(source, "drive", raw.get("drive", {"kind": "none"})), source)
@@ -332,7 +349,7 @@ class Scene:
         rows and the vertical hinges between them with weight 2 (see the module docstring)."""
         h = self.lattice.hinges()
         weight = np.ones(len(h))
-        if self.physics.lateral == "chain":
+        if self.physics.lateral in ("chain", "mirror"):
             weight[h.vertical] = 2.0
         return h, weight
 

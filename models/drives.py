@@ -234,7 +234,7 @@ def from_spec(spec, params) -> Drive:
         return Drive()
     if spec.kind == "impact":
         tau = v["u_max"] / (2.0 * v["v_max"])
-        t0 = v["t0"] if v["t0"] is not None else 5.0 * tau
+        t0 = v["t0"] if v["t0"] is not None else 3.0 * tau  # u_1(0) = 0.25% of u_max
         return Impact(u_max=v["u_max"], v_max=v["v_max"], t0=t0)
     if spec.kind == "soliton":
         from models.continuum import soliton

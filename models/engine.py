@@ -149,7 +149,7 @@ class Engine:
     def record(self):
         """Current (u, v, theta) of all squares: each (rows, cols)."""
         q = self.data.qpos
-        u = q[self.x_adr]
+        u = np.where(self.x_adr >= 0, q[np.maximum(self.x_adr, 0)], 0.0)
         v = np.where(self.y_adr >= 0, q[np.maximum(self.y_adr, 0)], 0.0)
         rz = np.where(self.rz_adr >= 0, q[np.maximum(self.rz_adr, 0)], 0.0)
         return u, v, self.sign * rz

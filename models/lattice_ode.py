@@ -49,10 +49,27 @@ class LatticeODE:
         self.ktw = p.k_theta * w
         self.n = self.rows * self.cols
         self.drive = from_spec(scene.drive, p)
-        self.free = np.ones((self.rows, self.cols), bool)
-        self.free[:, 0] = False
-        self.nf = int(self.free.sum())
-        self.ndof = 3 if self.has_y else 2
+        # free dofs per kind, flat over squares: column 0 is driven (x prescribed, y held, rz
+        # prescribed or held); a fixed right end holds the last column
+        shape = (self.rows, self.cols)
+        fx = np.ones(shape, bool)
+        fx[:, 0] = False
+        if scene.physics.right == "fixed":
+            fx[:, -1] = False
+        fy = np.zeros(shape, bool)
+        if self.has_y:
+            fy[:, 1:] = True
+        frz = np.ones(shape, bool)
+        frz[:, 0] = False
+        if scene.physics.right == "fixed":  # clamped: x, y and rz held
+            fy[:, -1] = False
+            frz[:, -1] = False
+        self.fx, self.fy, self.frz = fx.ravel(), fy.ravel(), frz.ravel()
+        self.nx, self.ny, self.nrz = int(fx.sum()), int(fy.sum()), int(frz.sum())
+        self.nq = self.nx + self.ny + self.nrz
+        self.driven = np.zeros(shape, bool)
+        self.driven[:, 0] = True
+        self.driven = self.driven.ravel()
 
     # ---- mechanics -------------------------------------------------------------------------
     def forces(self, X: np.ndarray, Y: np.ndarray, RZ: np.ndarray):
@@ -90,32 +107,26 @@ class LatticeODE:
     # ---- state <-> per-square arrays -------------------------------------------------------
     def _full(self, t: float, y: np.ndarray):
         """Positions and velocities of all squares from the free state and the drive at t."""
-        nf = self.nf
+        nx, ny, nq = self.nx, self.ny, self.nq
         X, Y, RZ = np.zeros(self.n), np.zeros(self.n), np.zeros(self.n)
         VX, VY, VRZ = np.zeros(self.n), np.zeros(self.n), np.zeros(self.n)
-        f = self.free.ravel()
-        q, qd = y[: self.ndof * nf], y[self.ndof * nf :]
-        X[f], VX[f] = q[:nf], qd[:nf]
-        if self.has_y:
-            Y[f], VY[f] = q[nf : 2 * nf], qd[nf : 2 * nf]
-        RZ[f], VRZ[f] = q[-nf:], qd[-nf:]
+        q, qd = y[:nq], y[nq:]
+        X[self.fx], VX[self.fx] = q[:nx], qd[:nx]
+        Y[self.fy], VY[self.fy] = q[nx : nx + ny], qd[nx : nx + ny]
+        RZ[self.frz], VRZ[self.frz] = q[nx + ny :], qd[nx + ny :]
         u, v, _ = self.drive.displacement(t)
         th, om, _ = self.drive.rotation(t)
-        d = ~f
+        d = self.driven
         X[d], VX[d] = u, v
         RZ[d], VRZ[d] = self.sign.ravel()[d] * th, self.sign.ravel()[d] * om
         return X, Y, RZ, VX, VY, VRZ
 
     def rhs(self, t: float, y: np.ndarray) -> np.ndarray:
-        """``y' = f(t, y)``, ``y = (x, [y], rz, vx, [vy], vrz)`` of the free squares."""
+        """``y' = f(t, y)``, ``y = (x, y, rz, vx, vy, vrz)`` of the free dofs."""
         X, Y, RZ, *_ = self._full(t, y)
         Fx, Fy, Tz = self.forces(X, Y, RZ)
-        f = self.free.ravel()
-        acc = [Fx[f] / self.p.m]
-        if self.has_y:
-            acc.append(Fy[f] / self.p.m)
-        acc.append(Tz[f] / self.p.J)
-        return np.concatenate([y[self.ndof * self.nf :], *acc])
+        acc = (Fx[self.fx] / self.p.m, Fy[self.fy] / self.p.m, Tz[self.frz] / self.p.J)
+        return np.concatenate([y[self.nq :], *acc])
 
     def energy(self, t: float, y: np.ndarray) -> float:
         """Kinetic plus potential energy, J (the driven column's kinetic energy included)."""
@@ -147,7 +158,7 @@ class LatticeODE:
             nrec = int(np.floor(run.duration * run.record_rate_hz + 1e-9))
             t_eval = np.arange(nrec + 1) / run.record_rate_hz
         if y0 is None:
-            y0 = np.zeros(2 * self.ndof * self.nf)
+            y0 = np.zeros(2 * self.nq)
         wall = time.perf_counter()
         sol = solve_ivp(
             self.rhs,

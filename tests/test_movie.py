@@ -14,7 +14,7 @@ from .conftest import GL_BACKEND
 
 pytestmark = pytest.mark.skipif(GL_BACKEND is None, reason="no headless OpenGL (EGL or OSMesa)")
 
-DURATION = 4e-3  # s
+DURATION = 5e-3  # s
 FPS = 10.0
 SPEED = DURATION * FPS / 9  # 10 frames: t = 0, T/9, ..., T
 
@@ -24,7 +24,7 @@ def small():
     raw = {
         "lattice": {"rows": 3, "columns": 16},
         "physics": {"dofs": ["x", "y", "rz"]},
-        "drive": {"kind": "impact", "u_max_mm": 2.0, "v_max_mm_s": 1200.0, "t0_ms": 1.0},
+        "drive": {"kind": "impact", "u_max_mm": 2.0, "v_max_mm_s": 2000.0, "t0_ms": 1.5},
         "run": {"duration_ms": DURATION * 1e3, "record_rate_hz": 5000.0},
     }
     scene = Scene.from_dict(raw, name="small")
