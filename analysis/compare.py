@@ -211,3 +211,56 @@ def markdown(rows: list[Row]) -> str:
             f"`{r.command}` |"
         )
     return "\n".join(lines) + "\n"
+
+
+def report_rows(rows: list[Row]) -> list[dict[str, object]]:
+    """One line per (quantity, variant): paper, ours, variant/model, deviation, tolerance,
+    pass?, command."""
+    out = []
+    for r in rows:
+        tol = f"rtol {r.paper.rtol:g}" if r.paper.rtol is not None else f"atol {r.paper.atol:g}"
+        for v in VARIANTS[::-1]:
+            ours = r.ours[v]
+            dev = (
+                (ours - r.paper_value) / r.paper_value
+                if r.paper.rtol is not None
+                else (ours - r.paper_value)
+            )
+            out.append(
+                {
+                    "quantity": r.label,
+                    "key": r.paper.key,
+                    "paper": r.paper_value,
+                    "ours": ours,
+                    "variant": v,
+                    "deviation": dev,
+                    "relative": r.paper.rtol is not None,
+                    "tolerance": tol,
+                    "pass": r.agrees(v),
+                    "command": r.command.replace(" V ", f" {v} ").replace(
+                        "--preset P",
+                        f"--preset {'prl2017-printed' if v == 'printed' else 'prl2017'}",
+                    ),
+                }
+            )
+    return out
+
+
+def report_markdown(rows: list[Row]) -> str:
+    """The report's table: paper, ours, variant/model, deviation, tolerance, pass?, command."""
+    lines = [
+        "| quantity | paper | ours | variant/model | deviation | tolerance | pass? | command |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for d in report_rows(rows):
+        dev = f"{d['deviation']:+.2%}" if d["relative"] else f"{d['deviation']:+.3g}"
+        model = (
+            d["variant"]
+            if not str(d["key"]).startswith("parameters.")
+            else ("prl2017-printed" if d["variant"] == "printed" else "prl2017")
+        )
+        lines.append(
+            f"| {d['quantity']} | {_fmt(d['paper'])} | {_fmt(d['ours'])} | {model} | {dev} | "
+            f"{d['tolerance']} | {'yes' if d['pass'] else 'no'} | `{d['command']}` |"
+        )
+    return "\n".join(lines) + "\n"

@@ -7,10 +7,11 @@ and a reflection from the far end do not bias them.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import curve_fit
+from scipy.optimize import OptimizeWarning, curve_fit
 
 
 def sech2(X: np.ndarray, A: float, Xc: float, W: float) -> np.ndarray:
@@ -39,7 +40,9 @@ class PulseFit:
 def _fit(model, X: np.ndarray, y: np.ndarray, p0: tuple[float, float, float], mask) -> PulseFit:
     if mask.sum() < 4:
         raise ValueError(f"only {int(mask.sum())} points near the pulse: need >= 4 to fit")
-    p, cov = curve_fit(model, X[mask], y[mask], p0=p0, maxfev=20000)
+    with warnings.catch_warnings():  # a degenerate fit reports inf errors; callers check them
+        warnings.simplefilter("ignore", OptimizeWarning)
+        p, cov = curve_fit(model, X[mask], y[mask], p0=p0, maxfev=20000)
     err = tuple(float(e) for e in np.sqrt(np.diag(cov)))
     return PulseFit(float(p[0]), float(p[1]), abs(float(p[2])), err, int(mask.sum()))  # type: ignore[arg-type]
 
@@ -159,8 +162,10 @@ def maxima(traj, squares, *, row: int, a: float, time_scale: float, c: float | N
     each square (1-based numbers, as in Fig. 4).
 
     The incoming pulse at square j is the signal before the wave reflected by the free end can
-    arrive there: up to ``t_end + (N - j)/c`` with t_end when the pulse front reaches the end
-    (:func:`track_pulse`) and c its speed; without a track (c None) the whole record is used.
+    arrive there: up to ``t_end + (N - 1 - j - 2 W)/c``, with t_end when the pulse front
+    (centre + 2 W) reaches the end (:func:`track_pulse`). The reflected front then needs
+    ``(N - 1 - j)/c`` to come back; stopping 2 W earlier keeps its leading tail (which carries
+    ``1 - tanh 2`` of its displacement) out. Without a speed (c None) the whole record is used.
     Velocities are central differences of the recorded u (record the run finely).
 
     Returns:
@@ -174,7 +179,8 @@ def maxima(traj, squares, *, row: int, a: float, time_scale: float, c: float | N
     if c is not None:
         tr = track_pulse(traj, row=row, time_scale=time_scale)
         T_end = tr.t_end / time_scale
-        limit = np.array([T_end + (n - j) / c for j in squares])
+        W = float(np.mean(tr.width))
+        limit = np.array([T_end + (n - j - 2 * W) / c for j in squares])  # j 1-based
     Um, Vm = [], []
     for jj, lim in zip(squares, limit, strict=True):
         m = T <= lim

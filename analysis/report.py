@@ -12,7 +12,7 @@ from importlib import metadata
 from pathlib import Path
 
 from analysis import crosscheck, figures
-from analysis.compare import markdown, paper_rows
+from analysis.compare import paper_rows, report_markdown
 from mjcf_gen.files import atomic_write_text, check_writable_dir
 
 PACKAGES = ("elastic-vector-solitons", "mujoco", "numpy", "scipy", "matplotlib")
@@ -28,6 +28,15 @@ def package_versions() -> dict[str, str]:
             out[name] = "not installed"
     return out
 
+
+# Entries of paper_values.toml that are inputs or experimental settings, not model outputs
+UNPRODUCED = {
+    "parameters.theta0, l, m, J, k, k_theta, copper_radius, rows, columns": "inputs (the presets)",
+    "continuum.A_contact": "a definition (pi/4 - theta0), used as the amplitude limit",
+    "experiments.*": "experimental settings (impacts, times, camera rate), used as inputs",
+    "sech_input.B_values": "inputs of Fig. S7",
+    "quasistatic.shear_modulus": "the FE model's material (ABAQUS); this project has no FE model",
+}
 
 MOVIES = (
     # (scene, output name, still frame time in ms, columns framed, what it shows)
@@ -75,7 +84,8 @@ def report_text(out_dir: Path, *, quiet: bool = True, still_dir: Path | None = N
     """The report as Markdown."""
     timings: dict[str, float] = {}
     t = time.perf_counter()
-    table = markdown(paper_rows())
+    rows = paper_rows()
+    table = report_markdown(rows)
     timings["paper values (continuum, chain, dispersion)"] = time.perf_counter() - t
     t = time.perf_counter()
     checks = crosscheck.markdown(crosscheck.crosschecks())
@@ -83,10 +93,12 @@ def report_text(out_dir: Path, *, quiet: bool = True, still_dir: Path | None = N
     t = time.perf_counter()
     movies = write_movies(out_dir, still_dir=still_dir)
     timings["movies (impact on the 6x40 sample, soliton in the chain)"] = time.perf_counter() - t
-    t = time.perf_counter()
+    figs = []
+    for name in figures.FIGURES:
+        t = time.perf_counter()
+        figs.extend(figures.make(name, out_dir))
+        timings[f"figure {name}"] = time.perf_counter() - t
     e6 = crosscheck.e6()
-    fig = figures.save(figures.plot_e6(e6), out_dir, "e6_lateral_motion")
-    timings["E6: 6x40 sample with and without y, and the chain"] = time.perf_counter() - t
     lines = [
         "# Reproduction report: Deng et al., PRL 118, 204102 (2017)",
         "",
@@ -104,7 +116,12 @@ def report_text(out_dir: Path, *, quiet: bool = True, still_dir: Path | None = N
         "## E6: lateral motion of the free 6-row sample",
         "",
         crosscheck.e6_markdown(e6),
-        f"![E6]({fig.name})",
+        "## Figures",
+        "",
+        *(f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in figs),
+        "## Paper values no model produces",
+        "",
+        *(f"- `{k}`: {why}" for k, why in UNPRODUCED.items()),
         "",
         "## Movies",
         "",

@@ -49,9 +49,8 @@ def test_free_lattice_conserves_energy(dofs):
     scene = _free_scene(dofs=dofs)
     ode = LatticeODE(scene)
     rng = np.random.default_rng(9)
-    nf = ode.nf
     y0 = np.concatenate(
-        [rng.normal(0, 2e-4, ode.ndof * nf - nf), rng.normal(0, 0.02, nf), np.zeros(ode.ndof * nf)]
+        [rng.normal(0, 2e-4, ode.nx + ode.ny), rng.normal(0, 0.02, ode.nrz), np.zeros(ode.nq)]
     )
     traj = ode.simulate(y0=y0, rtol=1e-12, atol=1e-16)
     E = traj.energy

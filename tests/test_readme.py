@@ -47,3 +47,22 @@ def test_readme_e6_table_is_current():
     from analysis import crosscheck
 
     assert _block("e6") == crosscheck.e6_markdown(crosscheck.e6())
+
+
+@pytest.mark.slow
+def test_reproduce_writes_everything(tmp_path, monkeypatch):
+    """`evs reproduce` end to end: the report, every figure, both movies (about 1 minute)."""
+    from analysis import figures
+    from analysis.cli import main
+
+    monkeypatch.setenv("EVS_CACHE", str(tmp_path / "cache"))
+    assert main(["reproduce", "--out", str(tmp_path / "out"), "--quiet"]) == 0
+    out = tmp_path / "out"
+    report = (out / "report.md").read_text()
+    assert (
+        "| quantity | paper | ours | variant/model | deviation | tolerance | pass? | command |"
+        in report
+    )
+    assert len(list(out.glob("*.png"))) == len(figures.FIGURES)
+    assert (out / "impact_4p10mm.mp4").stat().st_size > 10_000
+    assert (out / "soliton_chain.mp4").stat().st_size > 10_000
