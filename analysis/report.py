@@ -33,7 +33,8 @@ def package_versions() -> dict[str, str]:
 UNPRODUCED = {
     "parameters.theta0, l, m, J, k, k_theta, copper_radius, rows, columns": "inputs (the presets)",
     "continuum.A_contact": "a definition (pi/4 - theta0), used as the amplitude limit",
-    "experiments.*": "experimental settings (impacts, times, camera rate), used as inputs",
+    "experiments.* but damping_effect": "experimental settings (impacts, times, camera rate)",
+    "experiments.damping_effect": "needs material damping, which scenes refuse so far",
     "sech_input.B_values": "inputs of Fig. S7",
     "quasistatic.shear_modulus": "the FE model's material (ABAQUS); this project has no FE model",
 }
