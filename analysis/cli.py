@@ -233,6 +233,30 @@ def cmd_movie(args: argparse.Namespace) -> None:
         print(f"wrote {res['out']}: {res['frames']} frames in {res['render_s']:.2f} s")
 
 
+def cmd_bench(args: argparse.Namespace) -> None:
+    from analysis import bench
+
+    scenes = bench.SCENES if args.scene == "all" else (args.scene,)
+    out = {}
+    for name in scenes:
+        say = (
+            None if args.json or args.quiet else (lambda m, n=name: print(f"[{n}] {m}", flush=True))
+        )
+        res = bench.study(name, repeats=args.repeats, progress=say)
+        path, png = bench.write(res, results_dir=args.results, out_dir=args.out)
+        out[name] = {
+            "json": str(path),
+            "plot": str(png),
+            "order": res["order"],
+            "cheapest": res["cheapest"],
+        }
+        if not args.json:
+            print(bench.markdown(res), end="")
+            print(f"orders: {bench.order_markdown(res)}\nwrote {path} and {png}")
+    if args.json:
+        print(json.dumps(out))
+
+
 def cmd_reproduce(args: argparse.Namespace) -> None:
     from analysis.movie import select_gl
 
@@ -332,6 +356,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_movie)
+
+    p = sub.add_parser("bench", help="benchmarks: `accuracy` (work-precision study)")
+    p.add_argument("study", choices=["accuracy"])
+    p.add_argument("--scene", default="all", choices=["all", "sample_6x40", "soliton_chain"])
+    p.add_argument("--repeats", type=int, default=5, help="timed runs per setting (median)")
+    p.add_argument("--results", default="benchmarks/results", help="where the JSON goes")
+    p.add_argument("--out", default="out", help="where the plot goes")
+    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_bench)
 
     p = sub.add_parser("reproduce", help="the main job: every figure and out/report.md")
     p.add_argument("--out", default="out", help="output directory (default: out)")

@@ -34,7 +34,14 @@ import numpy as np
 from mjcf_gen.scene import Scene
 from mjcf_gen.stability import stable_timestep
 
-GROUP_SITES, GROUP_PDMS, GROUP_COPPER = 3, 1, 2
+GROUP_SITES, GROUP_PDMS, GROUP_COPPER, GROUP_COLLISION = 3, 1, 2, 4
+# Collision boxes are this fraction of the square's edge: hinge neighbours meet at a vertex at
+# rest, and full-size boxes would collide there. Shrunk, they collide only once their facing
+# edges close, i.e. past the contact limit theta = pi/4 - theta0 (for the rigid squares).
+COLLISION_SCALE = 0.98
+# Contact: normal force only (condim 1), stiff on the pulse's time scale (0.2 ms, critically
+# damped): MuJoCo's default 20 ms would let squares sink far into each other.
+CONTACT_SOLREF = (2e-4, 1.0)
 RGBA_PDMS = (0.80, 0.82, 0.86, 1.0)
 RGBA_COPPER = (0.85, 0.50, 0.25, 1.0)
 INTEGRATOR_ENUM = {
@@ -114,6 +121,7 @@ def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.M
 
     centres = lat.centres()
     verts = lat.vertex_vectors()
+    factor = scene.mass_factors()
     sign = lat.sign()
     for i in range(lat.rows):
         for j in range(lat.cols):
@@ -122,12 +130,13 @@ def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.M
             body = spec.worldbody.add_body(name=name, pos=pos)
             exact.set("body", name, pos=pos)
             body.explicitinertial = True
-            body.mass = p.m
+            mass, J = p.m * factor[i, j], p.J * factor[i, j]
+            body.mass = mass
             body.ipos = [0.0, 0.0, 0.0]
             body.iquat = [1.0, 0.0, 0.0, 0.0]
-            inertia = (p.J / 2, p.J / 2, p.J)  # a thin plate: I_xx + I_yy = I_zz
+            inertia = (J / 2, J / 2, J)  # a thin plate: I_xx + I_yy = I_zz
             body.inertia = list(inertia)
-            exact.set("inertial", name, mass=p.m, diaginertia=inertia)
+            exact.set("inertial", name, mass=mass, diaginertia=inertia)
             if not (scene.physics.right == "fixed" and j == lat.cols - 1):
                 body.add_joint(name=f"{name}_x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
             if has_y(scene, j):
@@ -141,6 +150,8 @@ def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.M
                 exact.set("site", sname, pos=spos)
             if scene.physics.visual:
                 _add_visual(body, name, sign[i, j] * p.theta0, p, exact)
+            if scene.physics.contact:
+                _add_collision(body, name, sign[i, j] * p.theta0, p, exact)
 
     hinges, weight = scene.hinges()
     for h in range(len(hinges)):
@@ -162,6 +173,10 @@ def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.M
             for b, c in joints:
                 tor.wrap_joint(f"{b}_rz", c)
             exact.set("fixed", tname, stiffness=kt)
+            if scene.physics.damping > 0:
+                ct = scene.physics.damping * weight[h]
+                tor.damping = [ct, 0.0, 0.0]  # linear viscous term only
+                exact.set("fixed", tname, damping=ct)
     return spec, exact
 
 
@@ -197,6 +212,29 @@ def _add_visual(body, name: str, angle: float, p, exact: _Exact) -> None:
         mass=0.0,
     )
     exact.set("geom", f"{name}_copper", size=csize)
+
+
+def _add_collision(body, name: str, angle: float, p, exact: _Exact) -> None:
+    """A frictionless collision box, ``COLLISION_SCALE`` of the square, with no mass."""
+    half = COLLISION_SCALE * p.edge / 2
+    rot = angle - math.pi / 4
+    quat = (math.cos(rot / 2), 0.0, 0.0, math.sin(rot / 2))
+    size = (half, half, p.thickness / 2)
+    body.add_geom(
+        name=f"{name}_collision",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=list(size),
+        quat=list(quat),
+        group=GROUP_COLLISION,
+        contype=1,
+        conaffinity=1,
+        condim=1,
+        solref=list(CONTACT_SOLREF),
+        density=0.0,
+        mass=0.0,
+        rgba=[0.5, 0.5, 0.5, 0.3],
+    )
+    exact.set("geom", f"{name}_collision", size=size, quat=quat)
 
 
 def resolve_timestep(scene: Scene) -> float:

@@ -7,10 +7,12 @@ is allowed. Units are never guessed: dimensional keys carry a unit suffix (``u_m
 
 Sections::
 
-    [lattice]  rows, columns, preset, and parameter overrides (theta0_deg, l_mm, m_g, J_g_mm2,
-               k_N_m, k_theta_N_m_rad, or their SI forms)
+    [lattice]  rows, columns, preset, parameter overrides (theta0_deg, l_mm, m_g, J_g_mm2,
+               k_N_m, k_theta_N_m_rad, or their SI forms), and defects (heavier or lighter
+               squares: [{row, column, mass_factor}])
     [physics]  dofs = ["x", "y", "rz"] or ["x", "rz"]; lateral = "free" | "chain" | "mirror";
-               right = "free" | "fixed"; contact (bool); damping (0: none); visual (bool)
+               right = "free" | "fixed"; contact (bool); damping_N_m_s_rad (or damping = 0:
+               none); visual (bool)
     [drive]    kind = "impact" | "soliton" | "sech" | "table" | "none", and its parameters
     [run]      duration_ms, integrator, timestep ("auto" or seconds), record_rate_hz, fields
 
@@ -187,6 +189,7 @@ class Scene:
     run: RunSpec
     raw: dict[str, Any]
     source: str = "<scene>"
+    defects: tuple[tuple[int, int, float], ...] = ()  # (row, column, mass factor)
 
     # ---- loading ---------------------------------------------------------------------------
     @classmethod
@@ -225,6 +228,7 @@ class Scene:
             value = lat.quantity(base, units, None)
             if value is not None:
                 overrides[fname] = value
+        defects = tuple(_read_defects(lat, rows, cols))
         lat.done()
         try:
             params = preset(preset_name).replace(**overrides)
@@ -238,13 +242,15 @@ class Scene:
         lateral = phy.choice("lateral", LATERAL, "free")
         right = phy.choice("right", RIGHT, "free")
         contact = phy.take("contact", bool, False)
-        damping = phy.take("damping", float, 0.0)
+        # material damping: a viscous moment at each hinge, -c d(rz_b - rz_a)/dt (N m s/rad);
+        # a bare `damping = 0` means none and needs no unit
+        if "damping" in phy.table and phy.table["damping"] == 0:
+            phy.table.pop("damping")
+        damping = phy.positive(
+            "damping", phy.quantity("damping", {"N_m_s_rad": 1.0}, 0.0), allow_zero=True
+        )
         visual = phy.take("visual", bool, False)
         phy.done()
-        if contact:
-            raise phy.err("contact", "true is not supported yet: allowed false")
-        if damping != 0.0:
-            raise phy.err("damping", f"{damping!r} is not supported yet: allowed 0 (no damping)")
         if lateral in ("chain", "mirror"):
             if rows != 2:
                 raise SceneError(
@@ -304,6 +310,7 @@ class Scene:
             columns=cols,
             preset=preset_name,
             overrides=overrides,
+            defects=defects,
             physics=physics,
             drive=drive,
             run=RunSpec(duration, integrator, timestep, rate, fields),
@@ -342,6 +349,13 @@ class Scene:
         p = self.params
         return Lattice(self.rows, self.columns, p.theta0, p.l)
 
+    def mass_factors(self) -> np.ndarray:
+        """(rows, cols) factor on each square's mass and rotational inertia (defects)."""
+        f = np.ones((self.rows, self.columns))
+        for i, j, factor in self.defects:
+            f[i, j] = factor
+        return f
+
     def hinges(self) -> tuple[Hinges, np.ndarray]:
         """The hinges this scene builds and their stiffness multipliers (nh,).
 
@@ -374,11 +388,40 @@ def _split_setting(text: str) -> tuple[str, Any]:
 
 
 def _quantity_base(key: str) -> str:
-    for units in (_LENGTH, _TIME, _SPEED, _ANGLE, _MASS, _INERTIA, _FREQ, {"N_m": 1, "N_m_rad": 1}):
+    for units in (
+        _LENGTH,
+        _TIME,
+        _SPEED,
+        _ANGLE,
+        _MASS,
+        _INERTIA,
+        _FREQ,
+        {"N_m": 1, "N_m_rad": 1, "N_m_s_rad": 1},
+    ):
         for u in sorted(units, key=len, reverse=True):
             if key.endswith(f"_{u}"):
                 return key[: -len(u) - 1]
     return key
+
+
+def _read_defects(lat: _Reader, rows: int, cols: int):
+    """``defects = [{row = i, column = j, mass_factor = f}, ...]``: square [i, j] gets f times
+    the preset's mass and rotational inertia (a heavier or lighter square)."""
+    items = lat.take("defects", list, [])
+    for n, d in enumerate(items):
+        key = f"defects[{n}]"
+        if not isinstance(d, dict) or set(d) != {"row", "column", "mass_factor"}:
+            raise lat.err(key, "must be a table {row, column, mass_factor}")
+        i, j, f = d["row"], d["column"], d["mass_factor"]
+        if not (isinstance(i, int) and 0 <= i < rows and isinstance(j, int) and 1 <= j < cols):
+            raise lat.err(
+                key,
+                f"square [{i}, {j}] is out of range: allowed row 0..{rows - 1}, "
+                f"column 1..{cols - 1} (column 0 is driven)",
+            )
+        if not (isinstance(f, int | float) and math.isfinite(f) and f > 0):
+            raise lat.err(key, f"mass_factor = {f!r} is out of range: allowed > 0")
+        yield (i, j, float(f))
 
 
 def _read_drive(r: _Reader, source: str) -> DriveSpec:

@@ -67,6 +67,8 @@ class LatticeODE:
         self.fx, self.fy, self.frz = fx.ravel(), fy.ravel(), frz.ravel()
         self.nx, self.ny, self.nrz = int(fx.sum()), int(fy.sum()), int(frz.sum())
         self.nq = self.nx + self.ny + self.nrz
+        f = scene.mass_factors().ravel()
+        self.mass, self.inertia = p.m * f, p.J * f  # (rows*cols,) kg, kg m^2
         self.driven = np.zeros(shape, bool)
         self.driven[:, 0] = True
         self.driven = self.driven.ravel()
@@ -125,13 +127,14 @@ class LatticeODE:
         """``y' = f(t, y)``, ``y = (x, y, rz, vx, vy, vrz)`` of the free dofs."""
         X, Y, RZ, *_ = self._full(t, y)
         Fx, Fy, Tz = self.forces(X, Y, RZ)
-        acc = (Fx[self.fx] / self.p.m, Fy[self.fy] / self.p.m, Tz[self.frz] / self.p.J)
+        m, J = self.mass, self.inertia
+        acc = (Fx[self.fx] / m[self.fx], Fy[self.fy] / m[self.fy], Tz[self.frz] / J[self.frz])
         return np.concatenate([y[self.nq :], *acc])
 
     def energy(self, t: float, y: np.ndarray) -> float:
         """Kinetic plus potential energy, J (the driven column's kinetic energy included)."""
         X, Y, RZ, VX, VY, VRZ = self._full(t, y)
-        kin = 0.5 * self.p.m * (VX**2 + VY**2).sum() + 0.5 * self.p.J * (VRZ**2).sum()
+        kin = 0.5 * (self.mass * (VX**2 + VY**2)).sum() + 0.5 * (self.inertia * VRZ**2).sum()
         return kin + self.potential(X, Y, RZ)
 
     def simulate(

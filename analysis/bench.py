@@ -1,0 +1,274 @@
+"""What accuracy costs in time: a work-precision study of every integrator on two scenes.
+
+For a scene, every method runs at several settings (fixed-step engine integrators at several
+timesteps; ``solve_ivp`` methods at several tolerances), each timed as the median of
+``repeats`` runs in the same process, with model building timed apart from stepping. The error
+is ``max |u - u_ref| / max |u_ref|`` over every square and record. The reference is converged:
+two references from different models and integrators must agree to ``REFERENCE_AGREEMENT``.
+
+Scenes: ``sample_6x40`` (the full sample, impact (4.10 mm, 1166 mm/s), 20 ms) and
+``soliton_chain`` (the chain soliton, A = 0.05). ``evs bench accuracy`` runs it and writes
+``benchmarks/results/accuracy_<scene>.json`` and ``out/work_precision_<scene>.png``.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from analysis import crosscheck
+from models import chain, engine, lattice_ode
+from models.trajectory import Trajectory, versions
+
+REFERENCE_AGREEMENT = 1e-10
+TARGETS = (1e-2, 1e-4, 1e-6)
+SCENES = ("sample_6x40", "soliton_chain")
+PERIOD = {"sample_6x40": 1 / 3000.0, "soliton_chain": 1 / 30000.0}  # record period, s
+# timestep = record period / n
+STEPS = {
+    "RK4": (2, 4, 8, 16, 32),
+    "mujoco-RK4": (2, 4, 8, 16, 32),
+    "Euler": (8, 16, 32, 64, 128),
+    "implicitfast": (8, 16, 32, 64, 128),
+}
+RTOLS = (1e-3, 1e-4, 1e-5, 1e-6, 1e-7)
+ODE_METHODS = ("RK45", "DOP853", "LSODA")
+
+
+@dataclass
+class Point:
+    method: str  # e.g. "engine RK4", "lattice DOP853", "chain LSODA"
+    setting: str  # "dt = ..." or "rtol = ..."
+    value: float  # dt (s) or rtol
+    error: float
+    wall_s: float  # median stepping time
+    build_s: float
+    repeats: list[float] = field(default_factory=list)
+
+
+def error(traj: Trajectory, ref: Trajectory) -> float:
+    """``max |u - u_ref| / max |u_ref|``; the record times must match."""
+    if traj.u.shape != ref.u.shape or np.abs(traj.t - ref.t).max() > 1e-12:
+        raise ValueError("trajectories are not recorded at the same times and squares")
+    return crosscheck.relative(traj.u, ref.u)
+
+
+def references(scene_name: str) -> tuple[Trajectory, Trajectory, float]:
+    """Two references from different models/integrators and their disagreement."""
+    scene = crosscheck.scene(scene_name)
+    period = PERIOD[scene_name]
+    if scene_name == "sample_6x40":
+        # atol far below the 4e-13 m the error target allows, but not at the rounding of the
+        # fast rotation rates (1e-16 there stalls the step-size control: 1.7M evaluations)
+        a = lattice_ode.simulate(scene, rtol=1e-11, atol=1e-15)
+        b = engine.simulate(scene, timestep=period / 128, progress=False)
+    else:
+        a = chain.simulate(scene, "energy", rtol=1e-12, atol=1e-13)  # U ~ 0.8: 1e-13 << 1e-10
+        b = lattice_ode.simulate(scene, rtol=1e-12, atol=1e-14)  # u ~ 8e-3 m
+    return a, b, error(b, a)
+
+
+# A setting whose first run takes longer than this is timed once (LSODA on the full sample
+# takes ~40 s a run; five would make the study hours long). The JSON lists every repeat.
+SLOW_S = 10.0
+
+
+def _timed(fn: Callable[[], Trajectory], repeats: int) -> tuple[Trajectory, list[float], float]:
+    times, build, traj = [], 0.0, None
+    for _ in range(repeats):
+        traj = fn()
+        times.append(float(traj.meta["wall_s"]))
+        build = float(traj.meta.get("build_s", 0.0))
+        if times[0] > SLOW_S:
+            break
+    assert traj is not None
+    return traj, times, build
+
+
+def study(
+    scene_name: str,
+    *,
+    repeats: int = 5,
+    progress: Callable[[str], None] | None = None,
+    methods: tuple[str, ...] | None = None,
+) -> dict[str, Any]:
+    """Run the study on one scene; returns the JSON-able result."""
+    if scene_name not in SCENES:
+        raise ValueError(f"unknown scene {scene_name!r}: allowed {', '.join(SCENES)}")
+    if repeats < 1:
+        raise ValueError(f"repeats = {repeats} is out of range: allowed >= 1")
+    say = progress or (lambda _m: None)
+    scene = crosscheck.scene(scene_name)
+    period = PERIOD[scene_name]
+    t0 = time.perf_counter()
+    ref, ref2, agree = references(scene_name)
+    say(f"references agree to {agree:.2e} ({time.perf_counter() - t0:.1f} s)")
+    if agree > REFERENCE_AGREEMENT:
+        raise RuntimeError(f"references disagree by {agree:.2e} > {REFERENCE_AGREEMENT:g}")
+    points: list[Point] = []
+    for integ, ns in STEPS.items():
+        name = f"engine {integ}"
+        if methods and name not in methods:
+            continue
+        for n in ns:
+            dt = period / n
+            traj, times, build = _timed(
+                lambda dt=dt, integ=integ: engine.simulate(
+                    scene, timestep=dt, integrator=integ, progress=False
+                ),
+                repeats,
+            )
+            p = Point(
+                name,
+                f"dt = T_rec/{n} = {dt * 1e6:.3g} us",
+                dt,
+                error(traj, ref),
+                statistics.median(times),
+                build,
+                times,
+            )
+            points.append(p)
+            say(f"{name:18s} {p.setting:28s} error {p.error:.2e}  {p.wall_s * 1e3:8.1f} ms")
+    odes = [("lattice", lambda **kw: lattice_ode.simulate(scene, **kw))]
+    if scene.physics.lateral == "chain":
+        odes.append(("chain", lambda **kw: chain.simulate(scene, "energy", **kw)))
+    scale = float(np.abs(ref.u).max())
+    for model, run in odes:
+        for meth in ODE_METHODS:
+            name = f"{model} {meth}"
+            if methods and name not in methods:
+                continue
+            for rtol in RTOLS:
+                # atol in the state's units: the pulse scale times rtol (m for the lattice, a
+                # for the chain), so that quiet squares do not force steps on rounding noise
+                atol = rtol * (scale if model == "lattice" else scale / scene.params.a) * 1e-2
+                build_t = time.perf_counter()
+                if model == "lattice":
+                    lattice_ode.LatticeODE(scene)
+                build_s = time.perf_counter() - build_t
+                traj, times, _ = _timed(
+                    lambda rtol=rtol, atol=atol, meth=meth, run=run: run(
+                        method=meth, rtol=rtol, atol=atol
+                    ),
+                    repeats,
+                )
+                p = Point(
+                    name,
+                    f"rtol = {rtol:g}",
+                    rtol,
+                    error(traj, ref),
+                    statistics.median(times),
+                    build_s,
+                    times,
+                )
+                points.append(p)
+                say(f"{name:18s} {p.setting:28s} error {p.error:.2e}  {p.wall_s * 1e3:8.1f} ms")
+    orders = {}
+    for integ in STEPS:
+        pts = [p for p in points if p.method == f"engine {integ}" and 1e-12 < p.error < 0.1]
+        if len(pts) >= 3:
+            orders[f"engine {integ}"] = float(
+                np.polyfit(np.log([p.value for p in pts]), np.log([p.error for p in pts]), 1)[0]
+            )
+    return {
+        "scene": scene_name,
+        "scene_hash": scene.content_hash(),
+        "error": "max|u - u_ref| / max|u_ref|",
+        "reference": {
+            "a": ref.meta.get("method", ref.meta.get("integrator")),
+            "b": ref2.meta.get("method", ref2.meta.get("integrator")),
+            "agreement": agree,
+        },
+        "repeats": repeats,
+        "points": [p.__dict__ for p in points],
+        "order": orders,
+        "cheapest": cheapest(points),
+        "versions": versions(),
+    }
+
+
+def cheapest(points: list[Point], targets=TARGETS) -> dict[str, dict[str, Any] | None]:
+    """For each target error, the fastest (method, setting) that reaches it."""
+    out: dict[str, dict[str, Any] | None] = {}
+    for eps in targets:
+        ok = [p for p in points if p.error <= eps]
+        best = min(ok, key=lambda p: p.wall_s) if ok else None
+        out[f"{eps:g}"] = (
+            None
+            if best is None
+            else {
+                "method": best.method,
+                "setting": best.setting,
+                "wall_ms": best.wall_s * 1e3,
+                "error": best.error,
+            }
+        )
+    return out
+
+
+def plot(result: dict[str, Any]):
+    """Log-log work-precision plot: error against median wall time, one line per method."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 6), constrained_layout=True)
+    methods = sorted({p["method"] for p in result["points"]})
+    for k, m in enumerate(methods):
+        pts = sorted((p for p in result["points"] if p["method"] == m), key=lambda p: p["wall_s"])
+        label = m + (f" (order {result['order'][m]:.2f})" if m in result["order"] else "")
+        ax.loglog(
+            [p["wall_s"] for p in pts],
+            [max(p["error"], 1e-16) for p in pts],
+            marker="os^vD<>ph"[k % 9],
+            label=label,
+        )
+    for eps in TARGETS:
+        ax.axhline(eps, color="0.8", lw=0.8, zorder=0)
+    ax.set_xlabel("wall time, median of repeats (s)")
+    ax.set_ylabel("error max|u - u_ref| / max|u_ref|")
+    ax.set_title(
+        f"work-precision, {result['scene']} "
+        f"(reference agreement {result['reference']['agreement']:.1e})"
+    )
+    ax.legend(fontsize=8)
+    return fig
+
+
+def markdown(result: dict[str, Any]) -> str:
+    """README table: to reach error eps use method M at setting s: t ms."""
+    lines = ["| to reach error | use | at | wall time (ms) |", "|---|---|---|---|"]
+    for eps, best in result["cheapest"].items():
+        if best is None:
+            lines.append(f"| {eps} | (none of the settings) | | |")
+        else:
+            lines.append(
+                f"| {eps} | {best['method']} | {best['setting']} | {best['wall_ms']:.1f} |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def order_markdown(result: dict[str, Any]) -> str:
+    return ", ".join(f"{m}: {o:.2f}" for m, o in result["order"].items())
+
+
+def write(result: dict[str, Any], *, results_dir, out_dir) -> tuple[Any, Any]:
+    """Write the JSON and the plot; returns their paths."""
+    import json
+    from pathlib import Path
+
+    from analysis.figures import save
+    from mjcf_gen.files import atomic_write_text, check_writable_dir
+
+    rd = check_writable_dir(Path(results_dir))
+    path = atomic_write_text(
+        rd / f"accuracy_{result['scene']}.json", json.dumps(result, indent=1, default=float) + "\n"
+    )
+    png = save(plot(result), Path(out_dir), f"work_precision_{result['scene']}")
+    return path, png
