@@ -28,7 +28,7 @@ from models.trajectory import Trajectory, versions
 REFERENCE_AGREEMENT = 1e-10
 TARGETS = (1e-2, 1e-4, 1e-6)
 SCENES = ("sample_6x40", "soliton_chain")
-PERIOD = {"sample_6x40": 1 / 3000.0, "soliton_chain": 1 / 30000.0}  # record period, s
+PERIOD = {"sample_6x40": 1 / 3000.0, "soliton_chain": 1 / 3000.0}  # record period, s
 # timestep = record period / n
 STEPS = {
     "RK4": (2, 4, 8, 16, 32),
@@ -58,9 +58,15 @@ def error(traj: Trajectory, ref: Trajectory) -> float:
     return crosscheck.relative(traj.u, ref.u)
 
 
+def bench_scene(scene_name: str):
+    """The scene as benchmarked: recorded at 3000 Hz (the camera's rate) so that timesteps up
+    to the record period can be compared at the same times."""
+    return crosscheck.scene(scene_name, **{"run.record_rate_hz": 1.0 / PERIOD[scene_name]})
+
+
 def references(scene_name: str) -> tuple[Trajectory, Trajectory, float]:
     """Two references from different models/integrators and their disagreement."""
-    scene = crosscheck.scene(scene_name)
+    scene = bench_scene(scene_name)
     period = PERIOD[scene_name]
     if scene_name == "sample_6x40":
         # atol far below the 4e-13 m the error target allows, but not at the rounding of the
@@ -103,7 +109,7 @@ def study(
     if repeats < 1:
         raise ValueError(f"repeats = {repeats} is out of range: allowed >= 1")
     say = progress or (lambda _m: None)
-    scene = crosscheck.scene(scene_name)
+    scene = bench_scene(scene_name)
     period = PERIOD[scene_name]
     t0 = time.perf_counter()
     ref, ref2, agree = references(scene_name)

@@ -388,7 +388,8 @@ def _split_setting(text: str) -> tuple[str, Any]:
 
 
 def _quantity_base(key: str) -> str:
-    for units in (
+    """``u_max_mm`` -> ``u_max``; the longest matching unit suffix wins (``_m_s`` over ``_s``)."""
+    groups = (
         _LENGTH,
         _TIME,
         _SPEED,
@@ -397,10 +398,10 @@ def _quantity_base(key: str) -> str:
         _INERTIA,
         _FREQ,
         {"N_m": 1, "N_m_rad": 1, "N_m_s_rad": 1},
-    ):
-        for u in sorted(units, key=len, reverse=True):
-            if key.endswith(f"_{u}"):
-                return key[: -len(u) - 1]
+    )
+    for u in sorted({u for g in groups for u in g}, key=len, reverse=True):
+        if key.endswith(f"_{u}"):
+            return key[: -len(u) - 1]
     return key
 
 
