@@ -74,37 +74,44 @@ class LatticeODE:
         self.driven = self.driven.ravel()
 
     # ---- mechanics -------------------------------------------------------------------------
+    def _gaps(self, X: np.ndarray, Y: np.ndarray, RZ: np.ndarray):
+        """Hinge gaps (gx, gy) and the current vertex vectors (rax, ray, rbx, rby), each (nh,).
+
+        Written component by component: on 434 hinges numpy's per-call overhead, not
+        arithmetic, is the cost, so fewer and simpler calls are what makes it fast."""
+        a, b = self.a_idx, self.b_idx
+        c, s = np.cos(RZ), np.sin(RZ)
+        ca, sa, cb, sb = c[a], s[a], c[b], s[b]
+        rax = ca * self.ra[:, 0] - sa * self.ra[:, 1]
+        ray = sa * self.ra[:, 0] + ca * self.ra[:, 1]
+        rbx = cb * self.rb[:, 0] - sb * self.rb[:, 1]
+        rby = sb * self.rb[:, 0] + cb * self.rb[:, 1]
+        gx = self.rest_gap[:, 0] + (X[b] - X[a]) + (rbx - self.rb[:, 0]) - (rax - self.ra[:, 0])
+        gy = self.rest_gap[:, 1] + (Y[b] - Y[a]) + (rby - self.rb[:, 1]) - (ray - self.ra[:, 1])
+        return gx, gy, rax, ray, rbx, rby
+
     def forces(self, X: np.ndarray, Y: np.ndarray, RZ: np.ndarray):
         """Spring forces and torques on every square: (Fx, Fy, Tz), each (rows*cols,) N, N m.
 
         Args:
             X, Y: (rows*cols,) m, centre displacements. RZ: (rows*cols,) rad, rotations.
         """
-        ra, rb = _rotate(self.ra, RZ[self.a_idx]), _rotate(self.rb, RZ[self.b_idx])
-        g = self.rest_gap + np.stack(
-            [X[self.b_idx] - X[self.a_idx], Y[self.b_idx] - Y[self.a_idx]], axis=1
+        a, b, n = self.a_idx, self.b_idx, self.n
+        gx, gy, rax, ray, rbx, rby = self._gaps(X, Y, RZ)
+        fx, fy = self.kw * gx, self.kw * gy  # force on vertex a; minus that on vertex b
+        tors = self.ktw * (RZ[b] - RZ[a])
+        Fx = np.bincount(a, fx, n) - np.bincount(b, fx, n)
+        Fy = np.bincount(a, fy, n) - np.bincount(b, fy, n)
+        Tz = np.bincount(a, rax * fy - ray * fx + tors, n) - np.bincount(
+            b, rbx * fy - rby * fx + tors, n
         )
-        g += (rb - self.rb) - (ra - self.ra)
-        F = self.kw[:, None] * g  # force on vertex a; -F on vertex b
-        dth = RZ[self.b_idx] - RZ[self.a_idx]
-        tors = self.ktw * dth
-        n = self.n
-        Fx = np.bincount(self.a_idx, F[:, 0], n) - np.bincount(self.b_idx, F[:, 0], n)
-        Fy = np.bincount(self.a_idx, F[:, 1], n) - np.bincount(self.b_idx, F[:, 1], n)
-        ta = ra[:, 0] * F[:, 1] - ra[:, 1] * F[:, 0] + tors
-        tb = -(rb[:, 0] * F[:, 1] - rb[:, 1] * F[:, 0]) - tors
-        Tz = np.bincount(self.a_idx, ta, n) + np.bincount(self.b_idx, tb, n)
         return Fx, Fy, Tz
 
     def potential(self, X: np.ndarray, Y: np.ndarray, RZ: np.ndarray) -> float:
         """Potential energy, J."""
-        ra, rb = _rotate(self.ra, RZ[self.a_idx]), _rotate(self.rb, RZ[self.b_idx])
-        g = self.rest_gap + np.stack(
-            [X[self.b_idx] - X[self.a_idx], Y[self.b_idx] - Y[self.a_idx]], axis=1
-        )
-        g += (rb - self.rb) - (ra - self.ra)
+        gx, gy, *_ = self._gaps(X, Y, RZ)
         dth = RZ[self.b_idx] - RZ[self.a_idx]
-        return float(0.5 * (self.kw * (g**2).sum(axis=1)).sum() + 0.5 * (self.ktw * dth**2).sum())
+        return float(0.5 * (self.kw * (gx**2 + gy**2)).sum() + 0.5 * (self.ktw * dth**2).sum())
 
     # ---- state <-> per-square arrays -------------------------------------------------------
     def _full(self, t: float, y: np.ndarray):
@@ -197,11 +204,6 @@ class LatticeODE:
             "versions": versions(),
         }
         return Trajectory(t=sol.t, u=U, v=V, theta=TH, energy=E, meta=meta)
-
-
-def _rotate(r: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    c, s = np.cos(angle), np.sin(angle)
-    return np.stack([c * r[:, 0] - s * r[:, 1], s * r[:, 0] + c * r[:, 1]], axis=1)
 
 
 def simulate(scene: Scene, **kwargs) -> Trajectory:
