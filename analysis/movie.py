@@ -122,7 +122,7 @@ class Renderer:
     def __init__(self, scene, width: int, height: int, *, columns: int | None = None):
         import mujoco
 
-        from mjcf_gen.build import GROUP_COPPER, GROUP_PDMS, build_spec
+        from mjcf_gen.build import GROUP_COPPER, GROUP_PDMS, build_spec, joint_addresses
 
         vis_scene = (
             scene.with_overrides({"physics.visual": True}) if not scene.physics.visual else scene
@@ -176,15 +176,7 @@ class Renderer:
         self.width = width
         self.sign = scene.lattice.sign()
         rows, cols = scene.rows, scene.columns
-        self.adr = {}
-        for dof in ("x", "y", "rz"):
-            a_ = -np.ones((rows, cols), int)
-            for i in range(rows):
-                for j in range(cols):
-                    jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"square_{i}_{j}_{dof}")
-                    if jid >= 0:
-                        a_[i, j] = m.jnt_qposadr[jid]
-            self.adr[dof] = a_
+        self.adr = joint_addresses(m, rows, cols)
         self.pdms = np.array(
             [
                 [

@@ -269,6 +269,23 @@ def to_xml(scene: Scene) -> str:
     return ET.tostring(root, encoding="unicode") + "\n"
 
 
+def joint_addresses(model: mujoco.MjModel, rows: int, cols: int) -> dict[str, np.ndarray]:
+    """qpos address of each square's ``x``, ``y`` and ``rz`` joint: (rows, cols) int arrays,
+    -1 where the square has no such joint (a held dof)."""
+    out = {}
+    for dof in ("x", "y", "rz"):
+        a = -np.ones((rows, cols), dtype=int)
+        for i in range(rows):
+            for j in range(cols):
+                jid = mujoco.mj_name2id(
+                    model, mujoco.mjtObj.mjOBJ_JOINT, f"{body_name(i, j)}_{dof}"
+                )
+                if jid >= 0:
+                    a[i, j] = model.jnt_qposadr[jid]
+        out[dof] = a
+    return out
+
+
 def compile_model(scene: Scene) -> mujoco.MjModel:
     """The model the engine runs: compiled from :func:`to_xml`'s text, as any MuJoCo tool would."""
     return mujoco.MjModel.from_xml_string(to_xml(scene))

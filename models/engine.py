@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from mjcf_gen.build import body_name, resolve_timestep, to_xml
+from mjcf_gen.build import joint_addresses, resolve_timestep, to_xml
 from mjcf_gen.scene import Scene
 from mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
 from models.drives import Drive, from_spec
@@ -68,18 +68,7 @@ class Engine:
         if timestep is not None:
             model.opt.timestep = timestep
         data = mujoco.MjData(model)
-        rows, cols = scene.rows, scene.columns
-        adr = {}
-        for dof in ("x", "y", "rz"):
-            a = -np.ones((rows, cols), dtype=int)
-            for i in range(rows):
-                for j in range(cols):
-                    jid = mujoco.mj_name2id(
-                        model, mujoco.mjtObj.mjOBJ_JOINT, f"{body_name(i, j)}_{dof}"
-                    )
-                    if jid >= 0:
-                        a[i, j] = model.jnt_qposadr[jid]
-            adr[dof] = a
+        adr = joint_addresses(model, scene.rows, scene.columns)
         mujoco.mj_forward(model, data)
         M = np.zeros((model.nv, model.nv))
         mujoco.mj_fullM(model, data, M)

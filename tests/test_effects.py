@@ -6,7 +6,7 @@ import mujoco
 import numpy as np
 
 from analysis import crosscheck
-from mjcf_gen.build import compile_model
+from mjcf_gen.build import compile_model, joint_addresses
 from models import engine
 
 
@@ -36,13 +36,11 @@ def _contacts(traj, scene):
     d = mujoco.MjData(m)
     sign = sc.lattice.sign()
     fields = {"x": traj.u, "y": traj.v, "rz": traj.theta * sign}
-    adr = []
-    for dof, arr in fields.items():
-        for i in range(sc.rows):
-            for j in range(sc.columns):
-                jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"square_{i}_{j}_{dof}")
-                if jid >= 0:
-                    adr.append((m.jnt_qposadr[jid], arr, i, j))
+    adr = [
+        (a[i, j], fields[dof], i, j)
+        for dof, a in joint_addresses(m, sc.rows, sc.columns).items()
+        for i, j in zip(*np.nonzero(a >= 0), strict=True)
+    ]
     dist, force = [], []
     for k in range(len(traj.t)):
         for a, arr, i, j in adr:
