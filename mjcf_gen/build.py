@@ -180,25 +180,39 @@ def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.M
     return spec, exact
 
 
-def _add_visual(body, name: str, angle: float, p, exact: _Exact) -> None:
-    """PDMS square (edge l sqrt 2, vertices at the hinge points) and copper insert."""
-    half = p.edge / 2
-    rot = angle - math.pi / 4  # box corners sit at 45 deg; vertices must sit at s theta0
+def _add_square_box(body, gname: str, angle: float, p, exact: _Exact, scale: float, **kw) -> None:
+    """A massless box of edge ``scale * l sqrt 2`` with its corners on the square's vertex
+    directions (box corners sit at 45 deg, the vertices at ``s theta0``)."""
+    half = scale * p.edge / 2
+    rot = angle - math.pi / 4
     quat = (math.cos(rot / 2), 0.0, 0.0, math.sin(rot / 2))
     size = (half, half, p.thickness / 2)
     body.add_geom(
-        name=f"{name}_pdms",
+        name=gname,
         type=mujoco.mjtGeom.mjGEOM_BOX,
         size=list(size),
         quat=list(quat),
+        density=0.0,
+        mass=0.0,
+        **kw,
+    )
+    exact.set("geom", gname, size=size, quat=quat)
+
+
+def _add_visual(body, name: str, angle: float, p, exact: _Exact) -> None:
+    """PDMS square (edge l sqrt 2, vertices at the hinge points) and copper insert."""
+    _add_square_box(
+        body,
+        f"{name}_pdms",
+        angle,
+        p,
+        exact,
+        1.0,
         rgba=list(RGBA_PDMS),
         group=GROUP_PDMS,
         contype=0,
         conaffinity=0,
-        density=0.0,
-        mass=0.0,
     )
-    exact.set("geom", f"{name}_pdms", size=size, quat=quat)
     csize = (p.copper_radius, p.thickness / 2 * 1.02)  # slightly proud of the PDMS face
     body.add_geom(
         name=f"{name}_copper",
@@ -216,25 +230,20 @@ def _add_visual(body, name: str, angle: float, p, exact: _Exact) -> None:
 
 def _add_collision(body, name: str, angle: float, p, exact: _Exact) -> None:
     """A frictionless collision box, ``COLLISION_SCALE`` of the square, with no mass."""
-    half = COLLISION_SCALE * p.edge / 2
-    rot = angle - math.pi / 4
-    quat = (math.cos(rot / 2), 0.0, 0.0, math.sin(rot / 2))
-    size = (half, half, p.thickness / 2)
-    body.add_geom(
-        name=f"{name}_collision",
-        type=mujoco.mjtGeom.mjGEOM_BOX,
-        size=list(size),
-        quat=list(quat),
+    _add_square_box(
+        body,
+        f"{name}_collision",
+        angle,
+        p,
+        exact,
+        COLLISION_SCALE,
         group=GROUP_COLLISION,
         contype=1,
         conaffinity=1,
         condim=1,
         solref=list(CONTACT_SOLREF),
-        density=0.0,
-        mass=0.0,
         rgba=[0.5, 0.5, 0.5, 0.3],
     )
-    exact.set("geom", f"{name}_collision", size=size, quat=quat)
 
 
 def resolve_timestep(scene: Scene) -> float:
