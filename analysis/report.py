@@ -96,10 +96,15 @@ def report_text(out_dir: Path, *, quiet: bool = True, still_dir: Path | None = N
     timings["movies (impact on the 6x40 sample, soliton in the chain)"] = time.perf_counter() - t
     figs = []
     for name in figures.FIGURES:
+        if name == "e6":
+            continue  # drawn below from the same runs as its table
         t = time.perf_counter()
         figs.extend(figures.make(name, out_dir))
         timings[f"figure {name}"] = time.perf_counter() - t
+    t = time.perf_counter()
     e6 = crosscheck.e6()
+    figs.append(figures.save(figures.plot_e6(e6), out_dir, "e6_lateral_motion"))
+    timings["figure e6 (and its table)"] = time.perf_counter() - t
     lines = [
         "# Reproduction report: Deng et al., PRL 118, 204102 (2017)",
         "",
