@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from analysis import crosscheck
-from models import chain, engine, lattice_ode
+from models.runs import MODELS, simulate
 from models.trajectory import Trajectory, versions
 
 REFERENCE_AGREEMENT = 1e-10
@@ -71,11 +71,12 @@ def references(scene_name: str) -> tuple[Trajectory, Trajectory, float]:
     if scene_name == "sample_6x40":
         # atol far below the 4e-13 m the error target allows, but not at the rounding of the
         # fast rotation rates (1e-16 there stalls the step-size control: 1.7M evaluations)
-        a = lattice_ode.simulate(scene, rtol=1e-11, atol=1e-15)
-        b = engine.simulate(scene, timestep=period / 128, progress=False)
+        a = simulate(scene, model="lattice", rtol=1e-11, atol=1e-15)
+        b = simulate(scene, timestep=period / 128)
     else:
-        a = chain.simulate(scene, "energy", rtol=1e-12, atol=1e-13)  # U ~ 0.8: 1e-13 << 1e-10
-        b = lattice_ode.simulate(scene, rtol=1e-12, atol=1e-14)  # u ~ 8e-3 m
+        # U ~ 0.8: 1e-13 << 1e-10; u ~ 8e-3 m: 1e-14 << 1e-10
+        a = simulate(scene, model="chain", variant="energy", rtol=1e-12, atol=1e-13)
+        b = simulate(scene, model="lattice", rtol=1e-12, atol=1e-14)
     return a, b, error(b, a)
 
 
@@ -124,9 +125,7 @@ def study(
         for n in ns:
             dt = period / n
             traj, times, build = _timed(
-                lambda dt=dt, integ=integ: engine.simulate(
-                    scene, timestep=dt, integrator=integ, progress=False
-                ),
+                lambda dt=dt, integ=integ: simulate(scene, timestep=dt, method=integ),
                 repeats,
             )
             p = Point(
@@ -140,9 +139,9 @@ def study(
             )
             points.append(p)
             say(f"{name:18s} {p.setting:28s} error {p.error:.2e}  {p.wall_s * 1e3:8.1f} ms")
-    odes = [("lattice", lambda **kw: lattice_ode.simulate(scene, **kw))]
+    odes = [("lattice", lambda **kw: simulate(scene, model="lattice", **kw))]
     if scene.physics.lateral == "chain":
-        odes.append(("chain", lambda **kw: chain.simulate(scene, "energy", **kw)))
+        odes.append(("chain", lambda **kw: simulate(scene, model="chain", variant="energy", **kw)))
     scale = float(np.abs(ref.u).max())
     for model, run in odes:
         for meth in ODE_METHODS:
@@ -152,12 +151,8 @@ def study(
             for rtol in RTOLS:
                 # atol in the state's units: the pulse scale times rtol (m for the lattice, a
                 # for the chain), so that quiet squares do not force steps on rounding noise
-                atol = rtol * (scale if model == "lattice" else scale / scene.params.a) * 1e-2
-                build_t = time.perf_counter()
-                if model == "lattice":
-                    lattice_ode.LatticeODE(scene)
-                build_s = time.perf_counter() - build_t
-                traj, times, _ = _timed(
+                atol = rtol * scale / MODELS[model].length_unit(scene) * 1e-2
+                traj, times, build_s = _timed(
                     lambda rtol=rtol, atol=atol, meth=meth, run=run: run(
                         method=meth, rtol=rtol, atol=atol
                     ),
@@ -186,8 +181,8 @@ def study(
         "scene_hash": scene.content_hash(),
         "error": "max|u - u_ref| / max|u_ref|",
         "reference": {
-            "a": ref.meta.get("method", ref.meta.get("integrator")),
-            "b": ref2.meta.get("method", ref2.meta.get("integrator")),
+            "a": f"{ref.meta['model']} {ref.meta['method']}",
+            "b": f"{ref2.meta['model']} {ref2.meta['method']}",
             "agreement": agree,
         },
         "repeats": repeats,

@@ -109,68 +109,78 @@ def cmd_dispersion(args: argparse.Namespace) -> None:
 
 
 def cmd_gen(args: argparse.Namespace) -> int:
-    from mjcf_gen.__main__ import ROOT, generate
+    from mjcf_gen.__main__ import generate
+    from models.runs import MJCF_DIR, shipped_scenes
 
-    changed = generate(check=args.check)
+    changed = generate(shipped_scenes(), MJCF_DIR, check=args.check)
+    names = [f"models/mjcf/{p.name}" for p in changed]
     if args.json:
-        print(
-            json.dumps(
-                {
-                    "check": args.check,
-                    "stale" if args.check else "written": [
-                        str(p.relative_to(ROOT)) for p in changed
-                    ],
-                }
-            )
-        )
-    for p in changed:
+        print(json.dumps({"check": args.check, "stale" if args.check else "written": names}))
+    for name in names:
         if args.check:
-            print(f"stale: {p.relative_to(ROOT)} (run `evs gen`)", file=sys.stderr)
+            print(f"stale: {name} (run `evs gen`)", file=sys.stderr)
         elif not args.json:
-            print(f"wrote {p.relative_to(ROOT)}")
+            print(f"wrote {name}")
     return 1 if (args.check and changed) else 0
 
 
+def _settings(args: argparse.Namespace):
+    """The model settings a verb's --model/--method/... options give."""
+    from models.runs import Settings
+
+    given = {
+        "model": args.model,
+        "method": args.method,
+        "timestep": args.timestep,
+        "rtol": args.rtol,
+        "atol": args.atol,
+        "variant": args.variant,
+        "rhs": args.rhs,
+    }
+    return Settings(**{k: v for k, v in given.items() if v is not None})
+
+
+def _add_model_options(p: argparse.ArgumentParser) -> None:
+    from models.runs import MODELS
+
+    p.add_argument("--model", default="engine", choices=list(MODELS))
+    p.add_argument("--method", help="engine integrator, or solve_ivp method / RK4 (lattice)")
+    p.add_argument("--timestep", type=float, help="s: engine, or lattice with --method RK4")
+    p.add_argument("--rtol", type=float, help="solve_ivp relative tolerance (lattice, chain)")
+    p.add_argument("--atol", type=float, help="solve_ivp absolute tolerance (lattice, chain)")
+    p.add_argument("--variant", choices=list(VARIANTS), help="chain model only (default energy)")
+    p.add_argument("--rhs", choices=["numba", "numpy"], help="lattice right-hand side")
+
+
 def cmd_run(args: argparse.Namespace) -> None:
-    from mjcf_gen.scene import Scene
+    from models import runs
 
     out = Path(args.out)
     if out.suffix != ".npz":
         raise ValueError(f"--out {args.out!r}: allowed a path ending in .npz")
     if not out.parent.is_dir():
         raise ValueError(f"--out {args.out!r}: directory {str(out.parent)!r} does not exist")
-    scene = Scene.load(args.scene)
+    settings = _settings(args)
+    scene = runs.load_scene(args.scene)
     if args.set:
         scene = scene.with_overrides(args.set)
-    if args.model == "engine":
-        from models import engine
-
-        traj = engine.simulate(scene, progress=None if not args.quiet else False)
-        dt, integ, steps = traj.meta["timestep"], traj.meta["integrator"], traj.meta["steps"]
-    elif args.model == "lattice":
-        from models import lattice_ode
-
-        traj = lattice_ode.simulate(scene)
-        dt, integ, steps = None, traj.meta["method"], traj.meta["nfev"]
-    else:
-        from models import chain
-
-        traj = chain.simulate(scene, args.variant)
-        dt, integ, steps = None, traj.meta["method"], traj.meta["nfev"]
-    traj.meta["variant"] = args.variant if args.model == "chain" else None
+    traj = runs.simulate(scene, settings=settings, progress=None if not args.quiet else False)
     traj.save(out)
-    res = {
-        "wall_s": traj.meta["wall_s"],
-        "steps": steps,
-        "dt": dt,
-        "integrator": integ,
-        "model": args.model,
-        "out": str(out),
-    }
+    m = traj.meta
+    res = {k: m[k] for k in ("model", "method", "variant", "timestep", "rtol", "steps", "nfev")}
+    res |= {"build_s": m["build_s"], "wall_s": m["wall_s"], "out": str(out)}
     if args.json:
         print(json.dumps(res))
     elif not args.quiet:
-        print(f"{args.model}: {steps} steps ({integ}, dt = {dt}) in {res['wall_s']:.3g} s -> {out}")
+        work = (
+            f"{m['steps']} steps, dt = {m['timestep']:.4g} s"
+            if m["steps"]
+            else (f"{m['nfev']} evaluations, rtol = {m['rtol']:g}")
+        )
+        print(
+            f"{m['model']} ({m['method']}): {work}; build {m['build_s']:.3g} s, "
+            f"stepping {m['wall_s']:.3g} s -> {out}"
+        )
 
 
 def cmd_crosscheck(args: argparse.Namespace) -> None:
@@ -218,13 +228,11 @@ def cmd_movie(args: argparse.Namespace) -> None:
     if source.suffix == ".npz":
         traj = Trajectory.load(source)
         scene = Scene.load(args.scene) if args.scene else movie.scene_of(traj)
-    elif source.suffix == ".toml":
-        from models import engine
-
-        scene = Scene.load(source)
-        traj = engine.simulate(scene, progress=None if not args.quiet else False)
     else:
-        raise ValueError(f"{args.source!r}: allowed a scene .toml or a trajectory .npz")
+        from models import runs
+
+        scene = runs.load_scene(source)
+        traj = runs.simulate(scene, progress=None if not args.quiet else False)
     still_at = None if args.still_at_ms is None else args.still_at_ms * 1e-3
     res = movie.write_movie(traj, scene, out, settings, still=args.still, still_at=still_at)
     if args.json:
@@ -315,9 +323,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_gen)
 
     p = sub.add_parser("run", help="simulate a scene with a model and save the Trajectory (NPZ)")
-    p.add_argument("scene", help="scene TOML file")
-    p.add_argument("--model", default="engine", choices=["engine", "lattice", "chain"])
-    p.add_argument("--variant", default="energy", choices=list(VARIANTS), help="chain model only")
+    p.add_argument("scene", help="scene TOML file, or the name of a shipped scene")
+    _add_model_options(p)
     p.add_argument(
         "--set",
         action="append",
@@ -342,7 +349,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_figure)
 
     p = sub.add_parser("movie", help="headless movie of a scene (simulated) or a trajectory")
-    p.add_argument("source", help="scene .toml (simulated with the engine) or trajectory .npz")
+    p.add_argument(
+        "source", help="scene .toml or shipped name (run by the engine), or a trajectory .npz"
+    )
     p.add_argument("--out", required=True, help="output .mp4 (or .gif)")
     p.add_argument("--scene", help="with a .npz: the scene it belongs to (default: its metadata)")
     p.add_argument("--fps", type=float, default=30.0)

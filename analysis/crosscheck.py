@@ -14,19 +14,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis import discrete_soliton
-from mjcf_gen.__main__ import SCENES
 from mjcf_gen.scene import Scene
-from models import chain, dispersion, engine, lattice_ode
+from models import dispersion
+from models.runs import load_scene, simulate
 from models.trajectory import Trajectory
 
 RECORD_PERIOD = 1 / 3000.0  # s, of the shipped scenes
 TRACKED_ROW = 2  # row 3 of the paper (1-based), p.2
 
 
-def scene(name: str, **overrides) -> Scene:
+def scene(name: str, overrides: dict | None = None, **kw) -> Scene:
     """A shipped scene, with ``section.key`` overrides."""
-    s = Scene.load(SCENES / f"{name}.toml")
-    return s.with_overrides(overrides) if overrides else s
+    return load_scene(name, (overrides or {}) | kw)
 
 
 def relative(a: np.ndarray, b: np.ndarray) -> float:
@@ -47,8 +46,8 @@ def crosschecks() -> list[Check]:
     """Run every cross-check (about 10 s on 2 cores)."""
     out: list[Check] = []
     s10 = scene("sample_6x40", **{"run.duration_ms": 10.0})
-    ref = lattice_ode.simulate(s10, rtol=1e-11, atol=1e-15)
-    eng = engine.simulate(s10, timestep=RECORD_PERIOD / 32)
+    ref = simulate(s10, model="lattice", rtol=1e-11, atol=1e-15)
+    eng = simulate(s10, timestep=RECORD_PERIOD / 32)
     out.append(
         Check(
             "engine RK4 (dt 10.4 us) vs lattice ODE (DOP853, rtol 1e-11)",
@@ -59,8 +58,8 @@ def crosschecks() -> list[Check]:
         )
     )
     ch = scene("chain_40")
-    cref = chain.simulate(ch, "energy", rtol=1e-11, atol=1e-13)
-    ceng = engine.simulate(ch, timestep=RECORD_PERIOD / 32)
+    cref = simulate(ch, model="chain", variant="energy", rtol=1e-11, atol=1e-13)
+    ceng = simulate(ch, timestep=RECORD_PERIOD / 32)
     out.append(
         Check(
             "engine RK4 (mirrored chain) vs chain model, energy",
@@ -71,8 +70,8 @@ def crosschecks() -> list[Check]:
         )
     )
     ch10 = scene("chain_40", **{"run.duration_ms": 10.0})
-    lat = lattice_ode.simulate(ch10, rtol=1e-11, atol=1e-15)
-    c10 = chain.simulate(ch10, "energy", rtol=1e-11, atol=1e-13)
+    lat = simulate(ch10, model="lattice", rtol=1e-11, atol=1e-15)
+    c10 = simulate(ch10, model="chain", variant="energy", rtol=1e-11, atol=1e-13)
     out.append(
         Check(
             "lattice ODE (mirrored chain) vs chain model, energy",
@@ -82,7 +81,7 @@ def crosschecks() -> list[Check]:
             "pytest tests/test_lattice_ode.py::test_lattice_on_chain_scene_is_the_energy_chain",
         )
     )
-    cpr = chain.simulate(ch, "printed", rtol=1e-11, atol=1e-13)
+    cpr = simulate(ch, model="chain", variant="printed", rtol=1e-11, atol=1e-13)
     out.append(
         Check(
             "engine RK4 (mirrored chain) vs chain model, printed",
@@ -149,9 +148,9 @@ def e6(impact: tuple[float, float] | None = None) -> E6Result:
     if impact is not None:
         t0_ms = 3.0 * impact[0] / (2.0 * impact[1]) * 1e3  # start from rest, as the scenes do
         over = {"drive.u_max_mm": impact[0], "drive.v_max_mm_s": impact[1], "drive.t0_ms": t0_ms}
-    full = engine.simulate(scene("sample_6x40", **over), timestep=RECORD_PERIOD / 16)
-    noy = engine.simulate(scene("sample_6x40_noy", **over), timestep=RECORD_PERIOD / 16)
-    ch = chain.simulate(scene("chain_40", **over), "energy")
+    full = simulate(scene("sample_6x40", over), timestep=RECORD_PERIOD / 16)
+    noy = simulate(scene("sample_6x40_noy", over), timestep=RECORD_PERIOD / 16)
+    ch = simulate(scene("chain_40", over), model="chain", variant="energy")
     r = TRACKED_ROW
     early = full.t <= 10e-3 + 1e-12
     table = []

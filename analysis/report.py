@@ -61,12 +61,12 @@ MOVIES = (
 def write_movies(out_dir: Path, *, still_dir: Path | None = None) -> list[tuple[Path, str]]:
     """Simulate and render the main job's movies into ``out_dir`` (stills into ``still_dir``)."""
     from analysis import movie
-    from models import engine
+    from models import runs
 
     done = []
     for name, out_name, still_ms, columns, what in MOVIES:
         scene = crosscheck.scene(name)
-        traj = engine.simulate(scene, progress=False)
+        traj = runs.simulate(scene)
         settings = movie.MovieSettings(columns=columns)
         still = None if still_dir is None else still_dir / f"{out_name}.png"
         res = movie.write_movie(

@@ -24,6 +24,8 @@ at rest. :func:`to_xml` therefore rewrites every number this module sets at full
 
 from __future__ import annotations
 
+import hashlib
+import json
 import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -246,15 +248,21 @@ def _add_collision(body, name: str, angle: float, p, exact: _Exact) -> None:
     )
 
 
+def auto_timestep(limit: float, record_rate_hz: float) -> float:
+    """The timestep "auto" picks, s: ``AUTO_MARGIN`` times the stability ``limit`` (s), rounded
+    down so that it divides the record period."""
+    period = 1.0 / record_rate_hz
+    return period / math.ceil(period / (AUTO_MARGIN * limit))
+
+
 def resolve_timestep(scene: Scene) -> float:
-    """The scene's timestep, s; for "auto", ``AUTO_MARGIN`` times the stability limit of the
-    scene's integrator, rounded down so that it divides the record period."""
+    """The scene's timestep, s; for "auto", :func:`auto_timestep` of the stability limit of the
+    scene's integrator."""
     if scene.run.timestep != "auto":
         return float(scene.run.timestep)
     spec, _ = build_spec(scene, timestep=1e-5)
     limit = stable_timestep(spec.compile(), scene.run.integrator)
-    period = 1.0 / scene.run.record_rate_hz
-    return period / math.ceil(period / (AUTO_MARGIN * limit))
+    return auto_timestep(limit, scene.run.record_rate_hz)
 
 
 def to_xml(scene: Scene) -> str:
@@ -298,3 +306,104 @@ def joint_addresses(model: mujoco.MjModel, rows: int, cols: int) -> dict[str, np
 def compile_model(scene: Scene) -> mujoco.MjModel:
     """The model the engine runs: compiled from :func:`to_xml`'s text, as any MuJoCo tool would."""
     return mujoco.MjModel.from_xml_string(to_xml(scene))
+
+
+# ---- compile once ------------------------------------------------------------------------------
+def structure_key(scene: Scene) -> str:
+    """Hash of what decides the compiled model's elements and geometry: size, rest geometry
+    (theta0, l), dofs, lateral and right boundaries, contact and visual geoms, and whether the
+    driven column rotates. Two scenes with the same key compile to the same bodies, joints,
+    sites, tendons and geoms; they differ at most in the values :func:`set_fields` writes."""
+    p = scene.params
+    text = json.dumps(
+        {
+            "rows": scene.rows,
+            "columns": scene.columns,
+            "theta0": p.theta0.hex(),
+            "l": p.l.hex(),
+            "dofs": scene.physics.dofs,
+            "lateral": scene.physics.lateral,
+            "right": scene.physics.right,
+            "contact": scene.physics.contact,
+            "visual": scene.physics.visual,
+            "driven_rz": has_rz(scene, 0),
+        },
+        sort_keys=True,
+    )
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+@dataclass(frozen=True)
+class FieldMap:
+    """Where a scene's values sit in a compiled model: body ids (rows, cols) and, per hinge, the
+    spring and torsion tendon ids (-1 where a hinge has no torsion tendon) and its weight."""
+
+    body: np.ndarray
+    spring: np.ndarray
+    torsion: np.ndarray
+    weight: np.ndarray
+
+    @classmethod
+    def of(cls, model: mujoco.MjModel, scene: Scene) -> FieldMap:
+        obj = mujoco.mjtObj
+        body = np.array(
+            [
+                [
+                    mujoco.mj_name2id(model, obj.mjOBJ_BODY, body_name(i, j))
+                    for j in range(scene.columns)
+                ]
+                for i in range(scene.rows)
+            ]
+        )
+        hinges, weight = scene.hinges()
+        names = [
+            (bool(v), int(i), int(j))
+            for v, i, j in zip(hinges.vertical, hinges.ia, hinges.ja, strict=True)
+        ]
+        spring = np.array(
+            [mujoco.mj_name2id(model, obj.mjOBJ_TENDON, hinge_name("spring", *n)) for n in names]
+        )
+        torsion = np.array(
+            [mujoco.mj_name2id(model, obj.mjOBJ_TENDON, hinge_name("torsion", *n)) for n in names]
+        )
+        return cls(body=body, spring=spring, torsion=torsion, weight=weight)
+
+
+def set_fields(model: mujoco.MjModel, scene: Scene, fields: FieldMap) -> bool:
+    """Write the values of ``scene`` that MuJoCo keeps as model fields into ``model``, compiled
+    from a scene with the same :func:`structure_key`: masses and inertias (defects included),
+    tendon stiffness (k, k_theta), hinge damping, the integrator and the energy flag. The
+    timestep is the caller's (it may depend on the stability limit of these values).
+
+    Returns:
+        Whether masses changed; then ``mujoco.mj_setConst`` has updated the constants derived
+        from them (``dof_M0``, subtree masses, inverse weights)."""
+    p = scene.params
+    f = scene.mass_factors()
+    mass = p.m * f
+    inertia = np.stack([p.J / 2 * f, p.J / 2 * f, p.J * f], axis=-1)  # thin plate, as built
+    b = fields.body
+    w = fields.weight
+    model.tendon_stiffness[fields.spring] = p.k * w
+    has_t = fields.torsion >= 0
+    model.tendon_stiffness[fields.torsion[has_t]] = p.k_theta * w[has_t]
+    model.tendon_damping[fields.torsion[has_t]] = scene.physics.damping * w[has_t]
+    dis = int(mujoco.mjtDisableBit.mjDSBL_DAMPER)
+    en = int(mujoco.mjtEnableBit.mjENBL_ENERGY)
+    if scene.physics.damping == 0.0:
+        model.opt.disableflags |= dis
+    else:
+        model.opt.disableflags &= ~dis
+    if "energy" in scene.run.fields:
+        model.opt.enableflags |= en
+    else:
+        model.opt.enableflags &= ~en
+    model.opt.integrator = INTEGRATOR_ENUM[scene.run.integrator]
+    changed = not (
+        np.array_equal(model.body_mass[b], mass) and np.array_equal(model.body_inertia[b], inertia)
+    )
+    if changed:
+        model.body_mass[b] = mass
+        model.body_inertia[b] = inertia
+        mujoco.mj_setConst(model, mujoco.MjData(model))
+    return changed

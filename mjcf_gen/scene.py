@@ -174,6 +174,12 @@ class RunSpec:
     record_rate_hz: float = 3000.0
     fields: tuple[str, ...] = ("u", "v", "theta")
 
+    def record_times(self) -> np.ndarray:
+        """The record grid every model writes, s: every record period from 0 to the duration
+        (the last record at or just before it)."""
+        nrec = int(np.floor(self.duration * self.record_rate_hz + 1e-9))
+        return np.arange(nrec + 1) / self.record_rate_hz
+
 
 @dataclass(frozen=True)
 class Scene:

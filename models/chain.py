@@ -43,7 +43,6 @@ from scipy.integrate import solve_ivp
 
 from mjcf_gen.params import Normalized
 from models.drives import Drive
-from models.trajectory import Trajectory
 
 VARIANTS = ("energy", "printed")
 # Coefficient of the non-conservative k_theta term in the U equation, per variant (E2, E3).
@@ -294,57 +293,3 @@ def _scatter(out: np.ndarray, idx: np.ndarray, values: np.ndarray) -> None:
     """``out[..., idx] += values``. Each of ``left`` and ``right`` holds every square at most
     once, so plain fancy indexing accumulates correctly (and is much faster than ``np.add.at``)."""
     out[..., idx] += values
-
-
-def simulate(
-    scene,
-    variant: str = "energy",
-    *,
-    method: str = "DOP853",
-    rtol: float = 1e-10,
-    atol: float = 1e-12,
-    t_eval: np.ndarray | None = None,
-) -> Trajectory:
-    """The chain model for a scene: one row of ``scene.columns`` squares with the scene's drive.
-
-    Uses the scene's own derived ``params.normalized()`` (PHYSICS.md, "Rounding"). Every row of
-    the returned Trajectory is the chain's row, as (S2) ties them; ``v`` is 0 (no y motion).
-
-    Args:
-        scene: a ``mjcf_gen.scene.Scene``.
-        variant: ``energy`` or ``printed``.
-        t_eval: (nt,) s; default every record period of the scene.
-    """
-    import time as _time
-
-    from models.drives import Scaled, from_spec
-    from models.trajectory import versions
-
-    p = scene.params
-    run = scene.run
-    if t_eval is None:
-        nrec = int(np.floor(run.duration * run.record_rate_hz + 1e-9))
-        t_eval = np.arange(nrec + 1) / run.record_rate_hz
-    chain = Chain(n=scene.columns, norm=p.normalized(), variant=check_variant(variant))
-    drive = Scaled(from_spec(scene.drive, p), length=p.a, time=p.time_scale)
-    T = np.asarray(t_eval) / p.time_scale
-    wall = _time.perf_counter()
-    sol = chain.simulate(float(T[-1]), drive=drive, T_eval=T, method=method, rtol=rtol, atol=atol)
-    wall = _time.perf_counter() - wall
-    rows = scene.rows
-    sign = scene.lattice.sign()
-    u = np.repeat(sol.U[:, None, :] * p.a, rows, axis=1)
-    theta = np.repeat(sol.theta[:, None, :], rows, axis=1)
-    meta = sol.meta | {
-        "model": "chain",
-        "scene": scene.as_dict(),
-        "wall_s": wall,
-        "versions": versions(),
-    }
-    energy = None
-    if "energy" in run.fields and sol.energy is not None:
-        energy = sol.energy * p.k * p.a**2 * rows  # per row (k a^2 units) times rows
-    del sign
-    return Trajectory(
-        t=np.asarray(t_eval, float), u=u, v=np.zeros_like(u), theta=theta, meta=meta, energy=energy
-    )

@@ -221,28 +221,3 @@ class Scaled(Drive):
     def rotation(self, t: ArrayLike) -> Triple:
         th, w, al = self.drive.rotation(np.asarray(t, dtype=float) * self.time)
         return th, w * self.time, al * self.time**2
-
-
-def from_spec(spec, params) -> Drive:
-    """The SI drive of a scene's ``[drive]`` (a ``mjcf_gen.scene.DriveSpec``) for ``params``.
-
-    Normalised drives (soliton, sech) are scaled with the scene's own ``a`` and ``sqrt(m/k)``;
-    the soliton uses the scene's derived ``params.normalized()`` (PHYSICS.md, "Rounding")."""
-    v = spec.values
-    to_si = {"length": 1.0 / params.a, "time": 1.0 / params.time_scale}
-    if spec.kind == "none":
-        return Drive()
-    if spec.kind == "impact":
-        tau = v["u_max"] / (2.0 * v["v_max"])
-        t0 = v["t0"] if v["t0"] is not None else 3.0 * tau  # u_1(0) = 0.25% of u_max
-        return Impact(u_max=v["u_max"], v_max=v["v_max"], t0=t0)
-    if spec.kind == "soliton":
-        from models.continuum import soliton
-
-        sol = soliton(v["amplitude"], params.normalized(), v["variant"])
-        return Scaled(sol.drive(T_peak=v["lead_widths"] * sol.W / sol.c), **to_si)
-    if spec.kind == "sech":
-        return Scaled(Sech(B=v["B"], T_peak=v["T_peak"], amplitude=v["amplitude"]), **to_si)
-    if spec.kind == "table":
-        return Table.from_csv(v["file"])
-    raise ValueError(f"unknown drive kind {spec.kind!r}")

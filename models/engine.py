@@ -11,7 +11,13 @@ of convergence:
 - ``Euler`` and ``implicitfast``: MuJoCo's own ``mj_step``, with the drive set at the start of
   each step. Both are first order.
 - ``mujoco-RK4``: MuJoCo's built-in RK4, which holds the driven qpos and qvel constant across its
-  stages. Kept to show that it stalls: its error does not fall with the timestep.
+  stages. It converges at 2nd order only (the drive enters at the step's start).
+
+Compile once: the compiled model of a scene is kept per :func:`mjcf_gen.build.structure_key`
+(size, rest geometry, dofs, boundaries, contact, visual geoms). A later scene with the same
+structure reuses it; :func:`mjcf_gen.build.set_fields` writes what differs (masses, inertias,
+stiffnesses, damping, integrator, energy flag) and the timestep into the model. The stability
+limit omega_max is cached per structure and those values.
 
 Divergence is detected at every recorded step: a non-finite state, a MuJoCo warning, or kinetic
 energy above ``n_squares * k * a^2`` (every square carrying the energy of a spring stretched by a
@@ -21,18 +27,32 @@ naming the time, the timestep and the largest stable one.
 
 from __future__ import annotations
 
+import hashlib
+import json
 import sys
 import time
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
-from mjcf_gen.build import joint_addresses, resolve_timestep, to_xml
+from mjcf_gen.build import (
+    FieldMap,
+    auto_timestep,
+    build_spec,
+    joint_addresses,
+    set_fields,
+    structure_key,
+)
 from mjcf_gen.scene import Scene
 from mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
-from models.drives import Drive, from_spec
-from models.trajectory import Trajectory, versions
+from models.drives import Drive
+from models.scene_drive import drive_of
+from models.trajectory import Trajectory
+
+# compiled structures kept per process (a sweep worker keeps the few it meets)
+CACHE_SIZE = 8
 
 
 class DivergenceError(RuntimeError):
@@ -44,51 +64,122 @@ class UnstableTimestepError(ValueError):
 
 
 @dataclass
-class Engine:
-    """A compiled scene with the index maps the stepping and recording need."""
+class Structure:
+    """A compiled model and the index maps that do not change with its field values."""
 
-    scene: Scene
+    key: str
     model: mujoco.MjModel
     data: mujoco.MjData
-    drive: Drive
+    fields: FieldMap
     free: np.ndarray  # (nfree,) dof indices (nq == nv for slide/hinge joints)
-    drv_x: np.ndarray  # (rows,) qpos index of the driven x joints
-    drv_rz: np.ndarray | None  # (rows,) driven rz joints, if the drive rotates them
-    drv_sign: np.ndarray  # (rows,) orientation sign of the driven squares
     x_adr: np.ndarray  # (rows, cols) qpos index of x, y, rz; -1 where the joint is absent
     y_adr: np.ndarray
     rz_adr: np.ndarray
-    sign: np.ndarray  # (rows, cols)
-    mass_diag: np.ndarray  # (nv,)
+    compile_s: float
 
     @classmethod
-    def load(cls, scene: Scene, *, timestep: float | None = None) -> Engine:
-        """Compile the scene's MJCF text (the same text ``evs gen`` ships)."""
-        model = mujoco.MjModel.from_xml_string(to_xml(scene))
-        if timestep is not None:
-            model.opt.timestep = timestep
-        data = mujoco.MjData(model)
+    def compile(cls, scene: Scene) -> Structure:
+        """Build and compile the scene's MjSpec (the same model ``evs gen`` writes as MJCF)."""
+        t0 = time.perf_counter()
+        model = build_spec(scene, timestep=1e-5)[0].compile()
         adr = joint_addresses(model, scene.rows, scene.columns)
-        mujoco.mj_forward(model, data)
-        M = np.zeros((model.nv, model.nv))
-        mujoco.mj_fullM(model, data, M)
-        sign = scene.lattice.sign()
-        rz0 = adr["rz"][:, 0]
         return cls(
-            scene=scene,
+            key=structure_key(scene),
             model=model,
-            data=data,
-            drive=from_spec(scene.drive, scene.params),
+            data=mujoco.MjData(model),
+            fields=FieldMap.of(model, scene),
             free=free_dof_indices(model),
-            drv_x=adr["x"][:, 0].copy(),
-            drv_rz=rz0.copy() if np.all(rz0 >= 0) else None,
-            drv_sign=sign[:, 0].copy(),
             x_adr=adr["x"],
             y_adr=adr["y"],
             rz_adr=adr["rz"],
-            sign=sign,
-            mass_diag=np.diag(M).copy(),
+            compile_s=time.perf_counter() - t0,
         )
+
+
+_STRUCTURES: OrderedDict[str, Structure] = OrderedDict()
+_OMEGA: dict[str, float] = {}
+
+
+def structure(scene: Scene) -> tuple[Structure, bool]:
+    """The compiled structure of ``scene`` and whether it came from the cache."""
+    key = structure_key(scene)
+    if key in _STRUCTURES:
+        _STRUCTURES.move_to_end(key)
+        return _STRUCTURES[key], True
+    st = Structure.compile(scene)
+    _STRUCTURES[key] = st
+    while len(_STRUCTURES) > CACHE_SIZE:
+        _STRUCTURES.popitem(last=False)
+    return st, False
+
+
+def _stability_key(scene: Scene) -> str:
+    p = scene.params
+    text = json.dumps(
+        [structure_key(scene), p.k, p.k_theta, p.m, p.J, scene.defects], default=float
+    )
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+@dataclass
+class Engine:
+    """A scene on its compiled structure: the drive, the timestep and the per-scene arrays."""
+
+    scene: Scene
+    structure: Structure
+    drive: Drive
+    drv_x: np.ndarray  # (rows,) qpos index of the driven x joints
+    drv_rz: np.ndarray | None  # (rows,) driven rz joints, if the drive rotates them
+    drv_sign: np.ndarray  # (rows,) orientation sign of the driven squares
+    sign: np.ndarray  # (rows, cols)
+    omega_max: float  # rad/s, largest linear frequency of the free dofs
+    reused: bool  # the structure came from the cache
+
+    @property
+    def model(self) -> mujoco.MjModel:
+        return self.structure.model
+
+    @property
+    def data(self) -> mujoco.MjData:
+        return self.structure.data
+
+    @property
+    def free(self) -> np.ndarray:
+        return self.structure.free
+
+    @classmethod
+    def load(cls, scene: Scene, *, timestep: float | None = None) -> Engine:
+        """The scene on its (cached) compiled structure, with the timestep set: ``timestep``
+        if given, else the scene's ("auto" resolved from the cached omega_max)."""
+        st, reused = structure(scene)
+        set_fields(st.model, scene, st.fields)
+        skey = _stability_key(scene)
+        if skey not in _OMEGA:
+            _OMEGA[skey] = max_frequency(st.model, st.free)
+        omega = _OMEGA[skey]
+        if timestep is None:
+            timestep = scene.run.timestep
+            if timestep == "auto":
+                limit = LIMIT[scene.run.integrator] / omega
+                timestep = auto_timestep(limit, scene.run.record_rate_hz)
+        st.model.opt.timestep = float(timestep)
+        sign = scene.lattice.sign()
+        rz0 = st.rz_adr[:, 0]
+        return cls(
+            scene=scene,
+            structure=st,
+            drive=drive_of(scene),
+            drv_x=st.x_adr[:, 0].copy(),
+            drv_rz=rz0.copy() if np.all(rz0 >= 0) else None,
+            drv_sign=sign[:, 0].copy(),
+            sign=sign,
+            omega_max=omega,
+            reused=reused,
+        )
+
+    @property
+    def timestep(self) -> float:
+        return float(self.model.opt.timestep)
 
     # ---- pieces ----------------------------------------------------------------------------
     def set_drive(self, t: float) -> None:
@@ -110,12 +201,12 @@ class Engine:
         d.qvel[self.free] = v
         self.set_drive(t)
         mujoco.mj_forward(self.model, d)
-        return d.qacc[self.free].copy()
+        return d.qacc[self.free]
 
     def rk4_step(self, t: float, h: float) -> None:
         """One stage-timed RK4 step of the free dofs, from t to t + h."""
         d = self.data
-        q0, v0 = d.qpos[self.free].copy(), d.qvel[self.free].copy()
+        q0, v0 = d.qpos[self.free], d.qvel[self.free]
         a1 = self.acceleration(t, q0, v0)
         q2, v2 = q0 + 0.5 * h * v0, v0 + 0.5 * h * a1
         a2 = self.acceleration(t + 0.5 * h, q2, v2)
@@ -138,18 +229,19 @@ class Engine:
     def record(self):
         """Current (u, v, theta) of all squares: each (rows, cols)."""
         q = self.data.qpos
-        u = np.where(self.x_adr >= 0, q[np.maximum(self.x_adr, 0)], 0.0)
-        v = np.where(self.y_adr >= 0, q[np.maximum(self.y_adr, 0)], 0.0)
-        rz = np.where(self.rz_adr >= 0, q[np.maximum(self.rz_adr, 0)], 0.0)
+        st = self.structure
+        u = np.where(st.x_adr >= 0, q[np.maximum(st.x_adr, 0)], 0.0)
+        v = np.where(st.y_adr >= 0, q[np.maximum(st.y_adr, 0)], 0.0)
+        rz = np.where(st.rz_adr >= 0, q[np.maximum(st.rz_adr, 0)], 0.0)
         return u, v, self.sign * rz
 
     def stable_timestep(self, integrator: str | None = None) -> float:
         """Largest stable timestep of this model for ``integrator`` (s), from omega_max."""
         integ = integrator or self.scene.run.integrator
-        return LIMIT[integ] / max_frequency(self.model, self.free)
+        return LIMIT[integ] / self.omega_max
 
     def kinetic_energy(self) -> float:
-        return float(0.5 * (self.mass_diag * self.data.qvel**2).sum())
+        return float(0.5 * (self.model.dof_M0 * self.data.qvel**2).sum())
 
 
 def simulate(
@@ -171,15 +263,15 @@ def simulate(
         progress: show a progress bar (default: when stderr is a terminal).
 
     Returns:
-        Trajectory with ``meta`` holding the scene, integrator, timestep, steps and wall times.
+        Trajectory with ``meta`` holding the integrator, timestep, steps, build and wall times
+        (the common schema is written by ``models.runs``).
     """
     if integrator is not None and integrator != scene.run.integrator:
         scene = scene.with_overrides({"run.integrator": integrator})
     integ = scene.run.integrator
     wall0 = time.perf_counter()
-    dt = timestep if timestep is not None else resolve_timestep(scene)
-    eng = Engine.load(scene, timestep=dt)
-    build_s = time.perf_counter() - wall0
+    eng = Engine.load(scene, timestep=timestep)
+    dt = eng.timestep
     if check_timestep and not (timestep is None and scene.run.timestep == "auto"):
         limit = eng.stable_timestep()
         if dt > limit:
@@ -190,11 +282,9 @@ def simulate(
             )
     run = scene.run
     nsteps = round(run.duration / dt)
-    # record at the step nearest each multiple of the record period (exact if dt divides it)
-    nrec = int(np.floor(run.duration * run.record_rate_hz + 1e-9)) + 1
-    rec_steps = np.minimum(
-        np.round(np.arange(nrec) / (run.record_rate_hz * dt)).astype(int), nsteps
-    )
+    # record at the step nearest each record time (exact if dt divides the record period)
+    rec_steps = np.minimum(np.round(run.record_times() / dt).astype(int), nsteps)
+    nrec = len(rec_steps)
     rows, cols = scene.rows, scene.columns
     U, V, TH = (np.zeros((nrec, rows, cols)) for _ in range(3))
     T = rec_steps * dt
@@ -203,6 +293,7 @@ def simulate(
     model, d = eng.model, eng.data
     mujoco.mj_resetData(model, d)
     eng.set_drive(0.0)
+    build_s = time.perf_counter() - wall0
     bar = _progress(nsteps, scene.name, progress)
     step_wall = time.perf_counter()
     k = 0
@@ -230,13 +321,14 @@ def simulate(
         bar.close()
     meta = {
         "model": "engine",
-        "scene": scene.as_dict(),
-        "integrator": integ,
+        "method": integ,
         "timestep": dt,
         "steps": nsteps,
+        "stages": 4 if integ == "RK4" else 1,
         "build_s": build_s,
         "wall_s": step_s,
-        "versions": versions(),
+        "compiled": not eng.reused,
+        "omega_max": eng.omega_max,
     }
     return Trajectory(t=T, u=U, v=V, theta=TH, energy=E, meta=meta)
 

@@ -8,6 +8,7 @@ timestep, wall time and package versions. Files are written atomically.
 
 from __future__ import annotations
 
+import functools
 import io
 import json
 import platform
@@ -23,15 +24,20 @@ from mjcf_gen.files import atomic_write
 ARRAYS = ("t", "u", "v", "theta", "energy")
 
 
-def versions() -> dict[str, str]:
-    """Versions of Python and the packages a result depends on."""
+@functools.cache
+def _versions() -> tuple[tuple[str, str], ...]:
     out = {"python": platform.python_version()}
-    for name in ("elastic-vector-solitons", "mujoco", "numpy", "scipy"):
+    for name in ("elastic-vector-solitons", "mujoco", "numpy", "scipy", "numba"):
         try:
             out[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             out[name] = "not installed"
-    return out
+    return tuple(out.items())
+
+
+def versions() -> dict[str, str]:
+    """Versions of Python and the packages a result depends on (read once per process)."""
+    return dict(_versions())
 
 
 @dataclass

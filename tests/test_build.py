@@ -7,11 +7,13 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from mjcf_gen.__main__ import MJCF, generate, shipped_scenes
+from mjcf_gen.__main__ import generate
 from mjcf_gen.build import compile_model, to_xml
 from mjcf_gen.scene import Scene
 from mjcf_gen.stability import free_dof_indices, max_frequency
 from models.lattice_ode import LatticeODE
+from models.runs import MJCF_DIR as MJCF
+from models.runs import shipped_scenes
 
 SCENES = {p.stem: p for p in shipped_scenes()}
 
@@ -27,7 +29,7 @@ def _minimal(**physics) -> Scene:
 
 
 def test_shipped_mjcf_is_up_to_date():
-    assert generate(check=True) == [], "run `evs gen`"
+    assert generate(shipped_scenes(), MJCF, check=True) == [], "run `evs gen`"
 
 
 @pytest.mark.parametrize("name", sorted(SCENES))

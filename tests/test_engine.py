@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from mjcf_gen.__main__ import shipped_scenes
 from mjcf_gen.scene import Scene
-from models import chain, engine, lattice_ode
+from models import engine, lattice_ode, runs
 from models.engine import DivergenceError, Engine, UnstableTimestepError
+from models.runs import shipped_scenes
 from models.trajectory import Trajectory
 
 SCENES = {p.stem: p for p in shipped_scenes()}
@@ -43,7 +43,7 @@ def test_engine_matches_lattice_ode_full_sample(sample10):
 def test_engine_chain_matches_energy_chain():
     """5(b): the mirrored chain in MuJoCo against (S8), energy variant. Same RK4 error budget."""
     scene = Scene.load(SCENES["chain_40"])
-    ref = chain.simulate(scene, "energy", rtol=1e-11, atol=1e-13)
+    ref = runs.simulate(scene, model="chain", variant="energy", rtol=1e-11, atol=1e-13)
     traj = engine.simulate(scene, timestep=PERIOD / 32)
     assert _err(traj, ref) <= 1e-6
     assert_allclose(traj.u[:, 0], traj.u[:, 1], rtol=0, atol=1e-12)  # mirror rows stay tied

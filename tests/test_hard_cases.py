@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from analysis import crosscheck
-from mjcf_gen.build import compile_model
+from mjcf_gen.build import compile_model, resolve_timestep
 from mjcf_gen.scene import Scene
 from models import engine
 from models.engine import DivergenceError, Engine
@@ -42,7 +42,7 @@ def test_a_amplitude_near_contact_limit():
 def test_b_step_drive_excites_high_frequencies():
     """(b) a tanh step whose tau is one timestep."""
     scene = crosscheck.scene("sample_6x40", **{"run.duration_ms": 5.0})
-    dt = engine.resolve_timestep(scene)
+    dt = resolve_timestep(scene)
     u = 1e-3
     stepped = scene.with_overrides(
         {"drive.u_max_m": u, "drive.v_max_m_s": u / (2 * dt), "drive.t0_ms": 0.5}
@@ -154,7 +154,7 @@ def test_f_heavy_and_light_defects():
             ]
         }
     )
-    dt0, dt1 = engine.resolve_timestep(base), engine.resolve_timestep(scene)
+    dt0, dt1 = resolve_timestep(base), resolve_timestep(scene)
     assert 5 < dt0 / dt1 < 15
     traj = engine.simulate(scene)
     _bounded(traj, scene)

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from mjcf_gen.__main__ import shipped_scenes
 from mjcf_gen.scene import Scene
-from models import chain, lattice_ode
+from models import lattice_ode, runs
 from models.lattice_ode import LatticeODE
+from models.runs import shipped_scenes
 
 SCENES = {p.stem: p for p in shipped_scenes()}
 
@@ -64,8 +64,8 @@ def test_lattice_on_chain_scene_is_the_energy_chain():
     the pulse); 1e-7 leaves room for the solvers' error to accumulate differently."""
     scene = Scene.load(SCENES["chain_40"]).with_overrides({"run.duration_ms": 10.0})
     L = lattice_ode.simulate(scene, rtol=1e-11, atol=1e-15)
-    C = chain.simulate(scene, "energy", rtol=1e-11, atol=1e-13)
+    C = runs.simulate(scene, model="chain", variant="energy", rtol=1e-11, atol=1e-13)
     assert_allclose(L.u, C.u, rtol=0, atol=1e-7 * np.abs(C.u).max())
     assert_allclose(L.theta, C.theta, rtol=0, atol=1e-7 * np.abs(C.theta).max())
-    P = chain.simulate(scene, "printed")
+    P = runs.simulate(scene, model="chain", variant="printed")
     assert np.abs(L.u - P.u).max() > 1e-2 * np.abs(C.u).max()  # and it is not the printed one

@@ -1,0 +1,288 @@
+"""The front door to the models: one ``simulate(scene, *, settings)`` for every model.
+
+This module owns:
+
+- the table of models (:data:`MODELS`: ``engine``, ``lattice``, ``chain``), with the methods and
+  options each accepts;
+- :class:`Settings`, the model and its solver settings, validated against that table;
+- the common ``meta`` schema of every Trajectory (:data:`META_KEYS`): model, method, variant,
+  timestep or rtol/atol, steps or nfev, build_s, wall_s, versions, scene, settings;
+- finding the shipped scenes by name (:func:`load_scene`, :func:`shipped_scenes`).
+
+The record grid is ``scene.run.record_times()``, the same for every model.
+
+Example::
+
+    from models.runs import load_scene, simulate
+    scene = load_scene("sample_6x40", {"drive.u_max_mm": 3.11, "drive.v_max_mm_s": 524})
+    traj = simulate(scene, model="lattice", method="RK4")
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mjcf_gen.scene import INTEGRATORS, Scene, SceneError
+from models import chain, engine, lattice_ode
+from models.drives import Scaled
+from models.scene_drive import drive_of
+from models.trajectory import Trajectory, versions
+
+SCENES_DIR = Path(__file__).resolve().parent / "scenes"
+MJCF_DIR = Path(__file__).resolve().parent / "mjcf"
+
+# Every Trajectory's meta holds these keys (None where a key does not apply to the model).
+META_KEYS = (
+    "model",
+    "method",
+    "variant",
+    "timestep",
+    "rtol",
+    "atol",
+    "steps",
+    "nfev",
+    "build_s",
+    "wall_s",
+    "versions",
+    "scene",
+    "settings",
+)
+
+
+# ---- shipped scenes ------------------------------------------------------------------------
+def shipped_scenes() -> list[Path]:
+    """The scene files the project ships (``models/scenes/*.toml``), sorted by name."""
+    return sorted(SCENES_DIR.glob("*.toml"))
+
+
+def scene_path(name_or_path: str | Path) -> Path:
+    """A scene file: an existing path as given, else the shipped scene of that name."""
+    p = Path(name_or_path)
+    if p.is_file():
+        return p
+    if p.suffix in ("", ".toml") and p.parent == Path("."):
+        shipped = SCENES_DIR / f"{p.stem}.toml"
+        if shipped.is_file():
+            return shipped
+    names = ", ".join(s.stem for s in shipped_scenes())
+    raise SceneError(f"{str(name_or_path)!r}: no such scene file or shipped scene: allowed {names}")
+
+
+def load_scene(name_or_path: str | Path, overrides: dict[str, Any] | None = None) -> Scene:
+    """A scene by path or shipped name, with dotted ``section.key`` overrides (unit suffixes as
+    in the TOML, e.g. ``{"drive.u_max_mm": 3.11}``)."""
+    scene = Scene.load(scene_path(name_or_path))
+    return scene.with_overrides(overrides) if overrides else scene
+
+
+# ---- the table of models -------------------------------------------------------------------
+@dataclass(frozen=True)
+class Settings:
+    """A model and its solver settings. ``None`` means the model's default.
+
+    Attributes:
+        model: ``engine``, ``lattice`` or ``chain``.
+        method: engine: integrator (default the scene's ``run.integrator``); lattice:
+            ``solve_ivp`` method or ``RK4`` (compiled fixed step); chain: ``solve_ivp`` method.
+        timestep: s; engine (default the scene's, "auto" resolved) and lattice ``RK4``.
+        rtol, atol: ``solve_ivp`` tolerances (atol in the state's units: SI for the lattice,
+            normalised for the chain).
+        variant: chain only, ``energy`` or ``printed`` (default ``energy``).
+        rhs: lattice only, ``numba`` (compiled, default) or ``numpy`` (the reference).
+        check_timestep: engine: refuse a timestep above the stability limit.
+    """
+
+    model: str = "engine"
+    method: str | None = None
+    timestep: float | None = None
+    rtol: float | None = None
+    atol: float | None = None
+    variant: str | None = None
+    rhs: str | None = None
+    check_timestep: bool = True
+
+    def __post_init__(self) -> None:
+        if self.model not in MODELS:
+            raise ValueError(f"unknown model {self.model!r}: allowed {', '.join(MODELS)}")
+        info = MODELS[self.model]
+        for name in ("method", "timestep", "rtol", "atol", "variant", "rhs"):
+            if getattr(self, name) is not None and name not in info.options:
+                users = [m for m, i in MODELS.items() if name in i.options]
+                raise ValueError(
+                    f"{name} = {getattr(self, name)!r} does not apply to the {self.model} model: "
+                    f"allowed with {', '.join(users)}"
+                )
+        if self.method is not None and self.method not in info.methods:
+            raise ValueError(
+                f"method {self.method!r} is not a {self.model} method: allowed "
+                f"{', '.join(info.methods)}"
+            )
+        for name in ("timestep", "rtol", "atol"):
+            value = getattr(self, name)
+            if value is not None and not (isinstance(value, int | float) and 0 < value < np.inf):
+                raise ValueError(f"{name} = {value!r} is out of range: allowed > 0")
+        if self.variant is not None:
+            chain.check_variant(self.variant)
+        if self.rhs is not None and self.rhs not in ("numba", "numpy"):
+            raise ValueError(f"rhs {self.rhs!r}: allowed numba, numpy")
+        if self.model == "lattice" and (self.method == "RK4") != (self.timestep is not None):
+            raise ValueError(
+                "the lattice model takes a timestep with method 'RK4' only, and RK4 needs one"
+            )
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> Settings:
+        """Settings from a dict (e.g. a sweep spec's ``[model]``); unknown keys are errors."""
+        fields = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(d) - fields)
+        if unknown:
+            raise ValueError(f"unknown setting {unknown[0]!r}: allowed {', '.join(sorted(fields))}")
+        return cls(**d)
+
+    def as_dict(self) -> dict[str, Any]:
+        """The settings that were given (defaults left out), JSON-able."""
+        return {k: v for k, v in dataclasses.asdict(self).items() if v is not None}
+
+
+@dataclass(frozen=True)
+class Model:
+    """One row of the table of models."""
+
+    name: str
+    methods: tuple[str, ...]
+    options: frozenset[str]
+    run: Callable[[Scene, Settings, bool | None], Trajectory]
+    summary: str
+    # the unit of length of the model's state (atol is in it): SI for engine and lattice, a for
+    # the chain
+    length_unit: Callable[[Scene], float] = lambda scene: 1.0
+
+
+def _run_engine(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
+    return engine.simulate(
+        scene,
+        timestep=s.timestep,
+        integrator=s.method,
+        check_timestep=s.check_timestep,
+        progress=progress,
+    )
+
+
+def _run_lattice(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
+    t0 = time.perf_counter()
+    ode = lattice_ode.LatticeODE(scene)
+    build_s = time.perf_counter() - t0
+    kw: dict[str, Any] = {"method": s.method or "DOP853", "rhs": s.rhs or "numba"}
+    if s.method == "RK4":  # records on the scene's grid itself
+        kw["timestep"] = s.timestep
+    else:
+        kw["rtol"] = s.rtol if s.rtol is not None else 1e-10
+        kw["atol"] = s.atol if s.atol is not None else 1e-14
+        kw["t_eval"] = scene.run.record_times()
+    traj = ode.simulate(**kw)
+    traj.meta["build_s"] = build_s + float(traj.meta.get("compile_s", 0.0))
+    return traj
+
+
+def _run_chain(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
+    """The chain model (S8) for a scene: one row of ``scene.columns`` squares with the scene's
+    drive, in the scene's own derived ``params.normalized()``. Every row of the Trajectory is the
+    chain's row, as (S2) ties them; ``v`` is 0 (no y motion)."""
+    t0 = time.perf_counter()
+    p = scene.params
+    t_eval = scene.run.record_times()
+    ch = chain.Chain(n=scene.columns, norm=p.normalized(), variant=s.variant or "energy")
+    drive = Scaled(drive_of(scene), length=p.a, time=p.time_scale)
+    T = t_eval / p.time_scale
+    build_s = time.perf_counter() - t0
+    wall = time.perf_counter()
+    sol = ch.simulate(
+        float(T[-1]),
+        drive=drive,
+        T_eval=T,
+        method=s.method or "DOP853",
+        rtol=s.rtol if s.rtol is not None else 1e-10,
+        atol=s.atol if s.atol is not None else 1e-12,
+    )
+    wall = time.perf_counter() - wall
+    rows = scene.rows
+    u = np.repeat(sol.U[:, None, :] * p.a, rows, axis=1)
+    theta = np.repeat(sol.theta[:, None, :], rows, axis=1)
+    energy = None
+    if "energy" in scene.run.fields and sol.energy is not None:
+        energy = sol.energy * p.k * p.a**2 * rows  # per row (k a^2 units) times rows
+    meta = sol.meta | {"build_s": build_s, "wall_s": wall}
+    return Trajectory(t=t_eval, u=u, v=np.zeros_like(u), theta=theta, meta=meta, energy=energy)
+
+
+MODELS: dict[str, Model] = {
+    m.name: m
+    for m in (
+        Model(
+            "engine",
+            INTEGRATORS,
+            frozenset({"method", "timestep"}),
+            _run_engine,
+            "MuJoCo: the scene's MJCF with the prescribed drive",
+        ),
+        Model(
+            "lattice",
+            (*lattice_ode.METHODS, "RK4"),
+            frozenset({"method", "timestep", "rtol", "atol", "rhs"}),
+            _run_lattice,
+            "the same vertex-spring lattice in numpy/numba (the engine's reference)",
+        ),
+        Model(
+            "chain",
+            chain.METHODS,
+            frozenset({"method", "rtol", "atol", "variant"}),
+            _run_chain,
+            "the chain model (S8), energy or printed variant",
+            lambda scene: scene.params.a,
+        ),
+    )
+}
+
+
+def simulate(
+    scene: Scene,
+    *,
+    settings: Settings | None = None,
+    progress: bool | None = False,
+    **kwargs: Any,
+) -> Trajectory:
+    """Simulate ``scene`` with the model and settings given, recorded on the scene's grid.
+
+    Args:
+        scene: a validated scene (see :func:`load_scene`).
+        settings: the model and its settings; or give them as keywords
+            (``simulate(scene, model="chain", variant="printed")``), not both.
+        progress: show a progress bar (engine; None: when stderr is a terminal).
+
+    Returns:
+        A Trajectory whose ``meta`` has every key of :data:`META_KEYS`.
+    """
+    if settings is None:
+        settings = Settings(**kwargs)
+    elif kwargs:
+        raise TypeError("give either settings or keyword settings, not both")
+    traj = MODELS[settings.model].run(scene, settings, progress)
+    raw = traj.meta
+    meta = {k: raw.get(k) for k in META_KEYS}
+    meta |= {
+        "model": settings.model,
+        "variant": raw.get("variant") if settings.model == "chain" else None,
+        "versions": versions(),
+        "scene": scene.as_dict(),
+        "settings": settings.as_dict(),
+    }
+    meta |= {k: v for k, v in raw.items() if k not in meta}  # model-specific extras
+    traj.meta = meta
+    return traj

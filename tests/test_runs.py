@@ -1,0 +1,172 @@
+"""The front door (models/runs.py): one signature, one meta schema, scenes by name, and
+compile-once reuse that gives the same numbers as a fresh compile."""
+
+from __future__ import annotations
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from mjcf_gen.build import FieldMap, build_spec, set_fields, structure_key
+from mjcf_gen.scene import SceneError
+from models import engine, runs
+from models.runs import META_KEYS, Settings, load_scene, simulate
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _short(name: str = "sample_6x40", **over):
+    return load_scene(name, {"run.duration_ms": 2.0} | over)
+
+
+@pytest.mark.parametrize(
+    ("scene_name", "settings"),
+    [
+        ("sample_6x40", {}),
+        ("sample_6x40", {"model": "lattice", "rtol": 1e-6, "atol": 1e-12}),
+        ("sample_6x40", {"model": "lattice", "method": "RK4", "timestep": 1 / 3000 / 4}),
+        ("chain_40", {"model": "chain", "variant": "printed"}),
+    ],
+)
+def test_every_model_has_one_meta_schema_and_one_record_grid(scene_name, settings):
+    scene = _short(scene_name)
+    traj = simulate(scene, **settings)
+    assert set(META_KEYS) <= set(traj.meta)
+    assert traj.meta["model"] == settings.get("model", "engine")
+    assert traj.meta["scene"]["hash"] == scene.content_hash()
+    assert traj.meta["settings"] == Settings(**settings).as_dict()
+    assert traj.meta["wall_s"] > 0 and traj.meta["build_s"] >= 0
+    # one grid for all: every record period from 0 to the duration (engine: dt divides it)
+    np.testing.assert_allclose(traj.t, scene.run.record_times(), rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("settings", "message"),
+    [
+        ({"model": "engine", "variant": "printed"}, "variant = 'printed' does not apply"),
+        ({"model": "engine", "rtol": 1e-6}, "rtol = 1e-06 does not apply to the engine"),
+        ({"model": "chain", "method": "RK4"}, "method 'RK4' is not a chain method"),
+        ({"model": "lattice", "method": "RK4"}, "RK4 needs one"),
+        ({"model": "nope"}, "unknown model 'nope': allowed engine, lattice, chain"),
+        ({"model": "lattice", "rtol": -1.0}, "rtol = -1.0 is out of range"),
+    ],
+)
+def test_settings_that_do_not_apply_are_errors(settings, message):
+    with pytest.raises(ValueError, match=message):
+        Settings(**settings)
+
+
+def test_shipped_scene_by_bare_name_from_any_directory(tmp_path):
+    code = (
+        "from models.runs import load_scene; s = load_scene('sample_6x40'); "
+        "print(s.rows, s.columns)"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, check=True
+    )
+    assert out.stdout.split() == ["6", "40"]
+    with pytest.raises(SceneError, match="no such scene file or shipped scene: allowed .*chain_40"):
+        load_scene("sample_6x41")
+
+
+def _fresh(scene):
+    """The engine trajectory of ``scene`` with the structure cache emptied first."""
+    engine._STRUCTURES.clear()
+    engine._OMEGA.clear()
+    traj = simulate(scene)
+    assert traj.meta["compiled"]
+    return traj
+
+
+@pytest.mark.parametrize(
+    "over",
+    [
+        {"drive.u_max_mm": 3.11, "drive.v_max_mm_s": 524.0, "drive.t0_ms": 8.9},
+        {"lattice.k_N_m": 15000.0, "lattice.k_theta_N_m_rad": 0.05},
+        {"lattice.m_g": 2.5, "lattice.J_g_mm2": 20.0},
+        {"lattice.defects": [{"row": 2, "column": 5, "mass_factor": 3.0}]},
+        {"physics.damping_N_m_s_rad": 5e-6, "run.fields": ["u", "v", "theta", "energy"]},
+        {"run.timestep": 1 / 3000 / 8},
+    ],
+)
+def test_reused_structure_gives_the_numbers_of_a_fresh_compile(over):
+    """A scene that differs from the cached one only in the drive or in model fields reuses the
+    compiled model, and its trajectory is bit-for-bit that of a fresh compile."""
+    base = _short()
+    changed = base.with_overrides(over)
+    assert structure_key(changed) == structure_key(base)
+    fresh = _fresh(changed)
+    _fresh(base)  # now the cache holds the base scene's values
+    reused = simulate(changed)
+    assert not reused.meta["compiled"]
+    assert reused.meta["timestep"] == fresh.meta["timestep"]
+    assert np.array_equal(reused.u, fresh.u) and np.array_equal(reused.theta, fresh.theta)
+    if fresh.energy is not None:
+        assert np.array_equal(reused.energy, fresh.energy)
+
+
+def test_set_fields_reproduces_the_compiled_fields():
+    """set_fields on a model compiled from another scene of the same structure gives exactly
+    the fields (and derived constants) of the scene's own compile."""
+    a = _short()
+    b = a.with_overrides(
+        {
+            "lattice.k_N_m": 12000.0,
+            "lattice.m_g": 3.0,
+            "lattice.defects": [{"row": 0, "column": 3, "mass_factor": 0.5}],
+            "physics.damping_N_m_s_rad": 1e-5,
+        }
+    )
+    own = build_spec(b, timestep=1e-5)[0].compile()
+    other = build_spec(a, timestep=1e-5)[0].compile()
+    assert set_fields(other, b, FieldMap.of(other, b))
+    for name in ("tendon_stiffness", "tendon_damping", "body_mass", "body_inertia", "dof_M0"):
+        np.testing.assert_array_equal(getattr(other, name), getattr(own, name), err_msg=name)
+    assert other.opt.disableflags == own.opt.disableflags
+    assert other.opt.enableflags == own.opt.enableflags
+    # the model's own values: nothing to change, no mj_setConst
+    assert not set_fields(own, b, FieldMap.of(own, b))
+
+
+def test_structure_changes_recompile():
+    base = _short()
+    for over in ({"lattice.rows": 4}, {"physics.dofs": ["x", "rz"]}, {"lattice.theta0_deg": 20}):
+        assert structure_key(base.with_overrides(over)) != structure_key(base)
+
+
+def test_spec_compiled_model_equals_the_shipped_mjcf():
+    """The engine compiles the MjSpec directly; the shipped MJCF (full-precision text) is the
+    same model."""
+    scene = load_scene("sample_6x40")
+    st = engine.Structure.compile(scene)
+    xml = mujoco.MjModel.from_xml_path(str(runs.MJCF_DIR / "sample_6x40.xml"))
+    for name in ("body_pos", "site_pos", "body_mass", "body_inertia", "tendon_stiffness"):
+        np.testing.assert_array_equal(getattr(st.model, name), getattr(xml, name), err_msg=name)
+
+
+def _imports(path: Path) -> set[str]:
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module:
+            out.add(node.module)
+        elif isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+    return out
+
+
+def test_drives_and_chain_import_nothing_that_imports_them_back():
+    """drives depends on nothing else in models/, and chain only on drives: the old circle
+    chain -> drives -> continuum -> chain is gone."""
+    models = ROOT / "models"
+    assert not {m for m in _imports(models / "drives.py") if m.startswith("models")}
+    assert {m for m in _imports(models / "chain.py") if m.startswith("models")} == {
+        "models.drives"
+    }
+    # no module outside runs.py branches on the model's name
+    for path in [*ROOT.glob("analysis/*.py"), *ROOT.glob("benchmarks/*.py")]:
+        assert 'model == "' not in path.read_text(), path
