@@ -265,6 +265,54 @@ def cmd_bench(args: argparse.Namespace) -> None:
         print(json.dumps(out))
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from analysis import sweep
+
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers {args.workers}: allowed >= 1")
+    spec = sweep.load_spec(args.spec)
+    quiet = args.quiet or args.json
+    try:
+        res = sweep.run_sweep(
+            spec,
+            args.out,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            progress=False if quiet else None,
+        )
+    except sweep.Interrupted as exc:
+        print(
+            f"evs sweep: interrupted by {exc}; {args.out}/results.csv holds the runs done so far"
+            " (rerun to resume)",
+            file=sys.stderr,
+        )
+        return 128 + exc.signum
+    summary = {
+        "out": str(res.out),
+        "runs": res.total,
+        "done_now": res.done,
+        "skipped": res.total - res.done,
+        "ok": res.ok,
+        "failed": res.failed,
+        "wall_s": res.wall_s,
+        "runs_per_s": res.runs_per_s,
+    }
+    if args.json:
+        print(json.dumps(summary))
+    elif not args.quiet:
+        print(
+            f"{res.done} runs in {res.wall_s:.3g} s ({res.runs_per_s:.3g} runs/s), "
+            f"{res.total - res.done} already done; {res.ok} ok -> {res.out}/results.csv"
+        )
+    if res.failed:
+        print(
+            f"evs sweep: {res.failed} runs failed (see status and message in results.csv)",
+            file=sys.stderr,
+        )
+        return 1
+    return 0
+
+
 def cmd_reproduce(args: argparse.Namespace) -> None:
     from analysis.movie import select_gl
 
@@ -375,6 +423,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_bench)
+
+    p = sub.add_parser("sweep", help="run a sweep spec: one results.csv row per run")
+    p.add_argument("spec", help="sweep spec TOML")
+    p.add_argument("--out", required=True, help="output directory (resumed if it has results)")
+    p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    p.add_argument("--scheduler", help="dask.distributed scheduler address, e.g. tcp://host:8786")
+    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_sweep)
 
     p = sub.add_parser("reproduce", help="the main job: every figure and out/report.md")
     p.add_argument("--out", default="out", help="output directory (default: out)")

@@ -342,7 +342,10 @@ class Scene:
             for old in [k for k in table if _quantity_base(k) == base and k != key]:
                 del table[old]
             table[key] = value
-        return Scene.from_dict(raw, name=self.name, source=f"{self.source} (with --set)")
+        source = (
+            self.source if self.source.endswith(" (with --set)") else f"{self.source} (with --set)"
+        )
+        return Scene.from_dict(raw, name=self.name, source=source)
 
     # ---- derived ---------------------------------------------------------------------------
     @property

@@ -30,6 +30,7 @@ from __future__ import annotations
 import hashlib
 import json
 import sys
+import threading
 import time
 from collections import OrderedDict
 from dataclasses import dataclass
@@ -96,20 +97,35 @@ class Structure:
         )
 
 
-_STRUCTURES: OrderedDict[str, Structure] = OrderedDict()
-_OMEGA: dict[str, float] = {}
+class _Cache(threading.local):
+    """Per thread (a structure's MjData is its state): compiled structures, least recently
+    used last out, and omega_max per structure and field values."""
+
+    def __init__(self) -> None:
+        self.structures: OrderedDict[str, Structure] = OrderedDict()
+        self.omega: dict[str, float] = {}
+
+
+_CACHE = _Cache()
+
+
+def clear_cache() -> None:
+    """Forget this thread's compiled structures and stability limits."""
+    _CACHE.structures.clear()
+    _CACHE.omega.clear()
 
 
 def structure(scene: Scene) -> tuple[Structure, bool]:
     """The compiled structure of ``scene`` and whether it came from the cache."""
     key = structure_key(scene)
-    if key in _STRUCTURES:
-        _STRUCTURES.move_to_end(key)
-        return _STRUCTURES[key], True
+    cache = _CACHE.structures
+    if key in cache:
+        cache.move_to_end(key)
+        return cache[key], True
     st = Structure.compile(scene)
-    _STRUCTURES[key] = st
-    while len(_STRUCTURES) > CACHE_SIZE:
-        _STRUCTURES.popitem(last=False)
+    cache[key] = st
+    while len(cache) > CACHE_SIZE:
+        cache.popitem(last=False)
     return st, False
 
 
@@ -154,9 +170,9 @@ class Engine:
         st, reused = structure(scene)
         set_fields(st.model, scene, st.fields)
         skey = _stability_key(scene)
-        if skey not in _OMEGA:
-            _OMEGA[skey] = max_frequency(st.model, st.free)
-        omega = _OMEGA[skey]
+        if skey not in _CACHE.omega:
+            _CACHE.omega[skey] = max_frequency(st.model, st.free)
+        omega = _CACHE.omega[skey]
         if timestep is None:
             timestep = scene.run.timestep
             if timestep == "auto":

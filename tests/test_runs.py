@@ -70,14 +70,13 @@ def test_shipped_scene_by_bare_name_from_any_directory(tmp_path):
         [sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, check=True
     )
     assert out.stdout.split() == ["6", "40"]
-    with pytest.raises(SceneError, match="no such scene file or shipped scene: allowed .*chain_40"):
+    with pytest.raises(SceneError, match=r"no such scene file or shipped scene: allowed .*chain"):
         load_scene("sample_6x41")
 
 
 def _fresh(scene):
     """The engine trajectory of ``scene`` with the structure cache emptied first."""
-    engine._STRUCTURES.clear()
-    engine._OMEGA.clear()
+    engine.clear_cache()
     traj = simulate(scene)
     assert traj.meta["compiled"]
     return traj

@@ -1,0 +1,573 @@
+"""Sweeps: a spec of scene overrides x model settings -> one CSV row of metrics per run.
+
+A spec (TOML, or the dict TOML gives)::
+
+    base = "sample_6x40"                 # a shipped scene name, or a path (relative to the spec)
+    [model]                              # models.runs.Settings: model, method, timestep, rtol...
+    model = "engine"
+    [set]                                # overrides for every run (optional)
+    "run.duration_ms" = 20.0
+    [axes]                               # any scene key, dotted, with its unit suffix
+    "drive.u_max_mm" = [3.11, 4.10]      # a list, or a range:
+    "drive.v_max_mm_s" = {start = 500.0, stop = 1200.0, num = 8, spacing = "linear"}
+    [[runs]]                             # explicit cases (optional), after the product
+    "drive.u_max_mm" = 2.0
+    "drive.v_max_mm_s" = 300.0
+    [[metrics]]                          # analysis.metrics: name and parameters
+    name = "maxima"
+    squares = [1, 20, 40]
+    [output]
+    trajectories = false                 # true: DIR/runs/<key>.npz for every run
+
+The runs are the product of the axes (the last axis fastest), then the explicit runs. The whole
+spec, every run's scene included, is validated before anything runs.
+
+Output in DIR: ``results.csv`` (a row per run: index, key, the varied keys, the metric columns,
+status ok|diverged|error, message, wall_s), ``sweep.json`` (the spec, versions, totals) and,
+if asked, ``runs/<key>.npz``. Rows are written in run order as soon as every earlier run is
+done, each in one write, so the file is always a consistent prefix of the sweep: a rerun skips
+the runs already there (by key: the run's scene hash and model settings), and its results do
+not depend on the backend or the number of workers (wall times apart).
+
+Backends: local worker processes (default, one per core) or a ``dask.distributed`` scheduler
+(``scheduler="tcp://HOST:PORT"``). Each worker keeps its compiled structures between runs
+(``models.engine``), so runs that differ only in the drive or model fields do not recompile.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import csv
+import hashlib
+import io
+import itertools
+import json
+import math
+import multiprocessing
+import os
+import signal
+import sys
+import time
+import tomllib
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from analysis import metrics
+from mjcf_gen.files import atomic_write_text, check_writable_dir
+from mjcf_gen.scene import Scene, SceneError
+from models.engine import DivergenceError
+from models.runs import Settings, load_scene, scene_path, simulate
+from models.trajectory import versions
+
+SPEC_KEYS = ("base", "model", "set", "axes", "runs", "metrics", "output", "description")
+RANGE_KEYS = {"start", "stop", "num", "spacing"}
+SECTIONS = ("lattice", "physics", "drive", "run")
+FIXED_COLUMNS = ("index", "key")
+TAIL_COLUMNS = ("status", "message", "wall_s")
+
+
+class SweepError(ValueError):
+    """A sweep spec that cannot run, with the key that makes it so."""
+
+
+class Interrupted(Exception):
+    """SIGINT or SIGTERM during a sweep (results.csv is consistent)."""
+
+    def __init__(self, signum: int):
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+
+# ---- the spec --------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Run:
+    """One run of a sweep: its place, its varied values, its scene and its key."""
+
+    index: int
+    values: dict[str, Any]
+    scene: Scene
+    key: str
+
+
+@dataclass
+class Spec:
+    """A validated sweep spec and its runs."""
+
+    raw: dict[str, Any]
+    source: str
+    base: Path
+    settings: Settings
+    varied: list[str]  # the keys that vary (axes, then keys only explicit runs set)
+    metrics: list[dict[str, Any]]
+    columns: list[str]  # the CSV header
+    save_trajectories: bool
+    runs: list[Run] = field(default_factory=list)
+
+
+def _flatten(table: dict[str, Any], where: str) -> dict[str, Any]:
+    """``{"drive": {"u_max_mm": x}}`` (TOML's dotted keys) or ``{"drive.u_max_mm": x}`` ->
+    ``{"drive.u_max_mm": x}``; a range table is a value, not a section."""
+    if not isinstance(table, dict):
+        raise SweepError(f"{where} must be a table of dotted scene keys")
+    out = {}
+    for k, v in table.items():
+        if "." not in k and k in SECTIONS and isinstance(v, dict) and not set(v) <= RANGE_KEYS:
+            out |= {f"{k}.{kk}": vv for kk, vv in v.items()}
+        elif "." in k:
+            out[k] = v
+        else:
+            raise SweepError(
+                f"{where}: {k!r} is not a dotted scene key: allowed section.key with section "
+                f"{', '.join(SECTIONS)}"
+            )
+    return out
+
+
+def _axis_values(key: str, value: Any) -> list[Any]:
+    where = f"axes.{key}"
+    if isinstance(value, list):
+        if not value:
+            raise SweepError(f"{where}: an empty list: allowed at least one value")
+        return value
+    if not isinstance(value, dict):
+        raise SweepError(f"{where}: {value!r}: allowed a list or {{start, stop, num, spacing}}")
+    unknown = sorted(set(value) - RANGE_KEYS)
+    if unknown:
+        raise SweepError(f"{where}.{unknown[0]}: unknown key: allowed start, stop, num, spacing")
+    missing = [k for k in ("start", "stop", "num") if k not in value]
+    if missing:
+        raise SweepError(f"{where}.{missing[0]}: is missing")
+    start, stop, num = value["start"], value["stop"], value["num"]
+    spacing = value.get("spacing", "linear")
+    if not (isinstance(num, int) and not isinstance(num, bool) and num >= 1):
+        raise SweepError(f"{where}.num: {num!r} is out of range: allowed an integer >= 1")
+    for name, x in (("start", start), ("stop", stop)):
+        if not (isinstance(x, int | float) and not isinstance(x, bool) and math.isfinite(x)):
+            raise SweepError(f"{where}.{name}: {x!r} is not a finite number")
+    if spacing == "linear":
+        return [float(x) for x in np.linspace(start, stop, num)]
+    if spacing == "log":
+        if start <= 0 or stop <= 0:
+            raise SweepError(f"{where}: spacing = 'log' needs start > 0 and stop > 0")
+        return [float(x) for x in np.geomspace(start, stop, num)]
+    raise SweepError(f"{where}.spacing: {spacing!r} is not allowed: allowed linear, log")
+
+
+def run_key(scene: Scene, settings: Settings) -> str:
+    """A run's key: its scene's content hash and its model settings."""
+    text = json.dumps([scene.content_hash(), settings.as_dict()], sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def load_spec(spec: str | Path | dict[str, Any], *, source: str | None = None) -> Spec:
+    """Read (if a path) and validate a sweep spec, building every run's scene."""
+    if isinstance(spec, str | Path):
+        path = Path(spec)
+        try:
+            raw = tomllib.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise SweepError(f"{path}: no such sweep spec") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise SweepError(f"{path}: not valid TOML: {exc}") from None
+        source, root = str(path), path.parent
+    else:
+        raw, source, root = spec, source or "<sweep>", Path(".")
+    try:
+        return _validate(raw, source, root)
+    except (SceneError, ValueError) as exc:
+        msg = str(exc)
+        raise SweepError(msg if msg.startswith(source) else f"{source}: {msg}") from None
+
+
+def _validate(raw: dict[str, Any], source: str, root: Path) -> Spec:
+    unknown = sorted(set(raw) - set(SPEC_KEYS))
+    if unknown:
+        raise SweepError(f"{unknown[0]!r}: unknown key: allowed {', '.join(SPEC_KEYS)}")
+    if "base" not in raw:
+        raise SweepError("base: is missing (a shipped scene name or a scene path)")
+    base_text = str(raw["base"])
+    base = root / base_text if (root / base_text).is_file() else Path(base_text)
+    base = scene_path(base)
+    model = raw.get("model", {})
+    if not isinstance(model, dict):
+        raise SweepError("[model] must be a table of settings (model, method, timestep, ...)")
+    settings = Settings.from_dict(model)
+    fixed = _flatten(raw.get("set", {}), "[set]")
+    axes = _flatten(raw.get("axes", {}), "[axes]")
+    values = {k: _axis_values(k, v) for k, v in axes.items()}
+    explicit = raw.get("runs", [])
+    if not isinstance(explicit, list) or not all(isinstance(r, dict) for r in explicit):
+        raise SweepError("[[runs]] must be an array of tables of dotted scene keys")
+    explicit = [_flatten(r, f"runs[{n}]") for n, r in enumerate(explicit)]
+    if not values and not explicit:
+        raise SweepError("nothing to run: give [axes] or [[runs]]")
+    varied = list(values) + sorted({k for r in explicit for k in r} - set(values))
+    mspecs = raw.get("metrics", [])
+    if not isinstance(mspecs, list) or not mspecs:
+        raise SweepError("[[metrics]]: give at least one metric (name and parameters)")
+    mspecs = [m if isinstance(m, dict) else {"name": m} for m in mspecs]
+    output = raw.get("output", {})
+    if not isinstance(output, dict) or set(output) - {"trajectories"}:
+        raise SweepError("[output]: allowed key trajectories (bool)")
+    save = output.get("trajectories", False)
+    if not isinstance(save, bool):
+        raise SweepError(f"output.trajectories: {save!r} is not a bool")
+    base_scene = load_scene(base, fixed)
+    for m in mspecs:
+        metrics.check(m, base_scene)
+    mcols = [c for m in mspecs for c in metrics.columns(m)]
+    dup = sorted({c for c in mcols if mcols.count(c) > 1})
+    if dup:
+        raise SweepError(f"metrics: column {dup[0]!r} twice: give each metric once")
+    spec = Spec(
+        raw=raw,
+        source=source,
+        base=base,
+        settings=settings,
+        varied=varied,
+        metrics=mspecs,
+        columns=[*FIXED_COLUMNS, *varied, *mcols, *TAIL_COLUMNS],
+        save_trajectories=save,
+    )
+    product = [
+        dict(zip(values, combo, strict=True)) for combo in itertools.product(*values.values())
+    ]
+    for index, over in enumerate([*product, *explicit]):
+        try:
+            scene = base_scene.with_overrides(over) if over else base_scene
+        except SceneError as exc:
+            shown = ", ".join(f"{k} = {v!r}" for k, v in over.items())
+            raise SweepError(f"run {index} ({shown}): {exc}") from None
+        for m in mspecs:
+            metrics.check(m, scene)
+        spec.runs.append(Run(index, over, scene, run_key(scene, settings)))
+    keys = [r.key for r in spec.runs]
+    if len(set(keys)) != len(keys):
+        raise SweepError("two runs are the same scene and settings: make every run different")
+    return spec
+
+
+# ---- one run (in a worker) -----------------------------------------------------------------
+def run_one(task: tuple[Run, Settings, list[dict[str, Any]], str | None]) -> dict[str, Any]:
+    """Simulate one run and compute its metrics: the CSV row's values (no index/key)."""
+    run, settings, mspecs, traj_path = task
+    t0 = time.perf_counter()
+    out: dict[str, Any] = {}
+    status, message = "ok", ""
+    try:
+        traj = simulate(run.scene, settings=settings)
+        if traj_path is not None:
+            traj.save(traj_path)
+        for m in mspecs:
+            out |= metrics.compute(m, traj, run.scene)
+    except DivergenceError as exc:
+        status, message = "diverged", str(exc)
+    except Exception as exc:  # recorded in the row; the sweep goes on
+        status, message = "error", f"{type(exc).__name__}: {exc}"
+    return out | {"status": status, "message": message, "wall_s": time.perf_counter() - t0}
+
+
+# ---- backends --------------------------------------------------------------------------------
+class _Local:
+    """Worker processes on this machine (forked: they start with the modules imported)."""
+
+    def __init__(self, workers: int):
+        self.workers = workers
+        ctx = multiprocessing.get_context("fork" if os.name == "posix" else "spawn")
+        self.pool = cf.ProcessPoolExecutor(
+            max_workers=workers, mp_context=ctx, initializer=_worker_signals
+        )
+
+    def submit(self, fn: Callable, arg: Any):
+        return self.pool.submit(fn, arg)
+
+    def wait(self, futures: set) -> set:
+        done, _ = cf.wait(futures, return_when=cf.FIRST_COMPLETED)
+        return done
+
+    def close(self, *, cancel: bool = False) -> None:
+        if cancel:
+            for p in list(getattr(self.pool, "_processes", {}).values()):
+                p.terminate()
+        self.pool.shutdown(wait=not cancel, cancel_futures=cancel)
+
+
+def _worker_signals() -> None:
+    """Workers leave SIGINT to the driver (a Ctrl-C reaches the whole process group) and die
+    plainly on SIGTERM: the driver stops them and keeps results.csv consistent."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+class _Serial:
+    """One worker: the runs in this process, in order (no pickling; easiest to debug)."""
+
+    workers = 1
+
+    def submit(self, fn: Callable, arg: Any):
+        f: cf.Future = cf.Future()
+        f.set_result(fn(arg))
+        return f
+
+    def wait(self, futures: set) -> set:
+        return set(futures)
+
+    def close(self, *, cancel: bool = False) -> None:
+        pass
+
+
+class _Dask:
+    """A running ``dask.distributed`` scheduler (any cluster: local, SSH, dask-jobqueue...)."""
+
+    def __init__(self, address: str):
+        from distributed import Client
+
+        try:
+            self.client = Client(address, timeout="10s")
+        except OSError as exc:
+            raise SweepError(f"--scheduler {address!r}: cannot connect ({exc})") from None
+        self.workers = max(1, sum(self.client.nthreads().values()))
+
+    def submit(self, fn: Callable, arg: Any):
+        return self.client.submit(fn, arg, pure=False)
+
+    def wait(self, futures: set) -> set:
+        from distributed import wait
+
+        return set(wait(list(futures), return_when="FIRST_COMPLETED").done)
+
+    def close(self, *, cancel: bool = False) -> None:
+        self.client.close()
+
+
+# ---- the driver --------------------------------------------------------------------------------
+@dataclass
+class Result:
+    """A sweep's outcome: the output directory, the counts, and the results table."""
+
+    out: Path
+    total: int
+    done: int  # runs done by this call (the rest were in results.csv already)
+    ok: int  # of all runs in results.csv
+    failed: int  # diverged or error, of all runs
+    wall_s: float
+    table: dict[str, np.ndarray]
+
+    @property
+    def runs_per_s(self) -> float:
+        return self.done / self.wall_s if self.wall_s > 0 else math.nan
+
+
+def read_results(path: str | Path) -> dict[str, np.ndarray]:
+    """``results.csv`` as columns: numbers as float arrays, status/message/key as strings."""
+    with open(path, newline="", encoding="utf-8") as fh:
+        rows = list(csv.DictReader(fh))
+    if not rows:
+        return {}
+    out = {}
+    for name in rows[0]:
+        col = [r[name] for r in rows]
+        try:
+            out[name] = np.array([float(x) if x != "" else math.nan for x in col])
+        except ValueError:
+            out[name] = np.array(col)
+    return out
+
+
+def _existing(path: Path, header: list[str]) -> set[str]:
+    """Keys already in results.csv; a torn last line (a kill mid-write) is cut off."""
+    if not path.exists():
+        return set()
+    data = path.read_bytes()
+    if data and not data.endswith(b"\n"):
+        data = data[: data.rfind(b"\n") + 1]
+        path.write_bytes(data)
+    rows = list(csv.reader(io.StringIO(data.decode("utf-8"))))
+    if not rows:
+        return set()
+    if rows[0] != header:
+        raise SweepError(
+            f"{path} holds the results of another spec (its columns differ): use another --out "
+            "or remove the file"
+        )
+    return {r[1] for r in rows[1:] if len(r) == len(header)}
+
+
+def _format(value: Any) -> str:
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, list | dict):
+        return json.dumps(value)
+    return str(value)
+
+
+def run_sweep(
+    spec: str | Path | dict[str, Any] | Spec,
+    out: str | Path,
+    *,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    progress: bool | None = None,
+) -> Result:
+    """Run (or resume) a sweep into ``out``; see the module docstring.
+
+    Args:
+        spec: a spec file, its dict, or a validated :class:`Spec`.
+        out: the output directory (created).
+        workers: local worker processes (default: one per core; 1 runs in this process).
+        scheduler: a ``dask.distributed`` scheduler address; then ``workers`` is ignored.
+        progress: a progress bar (default: when stderr is a terminal).
+
+    Raises:
+        SweepError: a bad spec or output directory, before anything runs.
+        Interrupted: on SIGINT/SIGTERM, after the workers are stopped and partial files removed.
+    """
+    spec = spec if isinstance(spec, Spec) else load_spec(spec)
+    out = _output_dir(out)
+    csv_path = out / "results.csv"
+    done_keys = _existing(csv_path, spec.columns)
+    todo = [r for r in spec.runs if r.key not in done_keys]
+    runs_dir = out / "runs"
+    if spec.save_trajectories:
+        runs_dir.mkdir(exist_ok=True)
+    n_cpu = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    workers = workers or n_cpu or 1
+    if scheduler is not None:
+        backend: Any = _Dask(scheduler)
+    elif workers == 1 or len(todo) <= 1:
+        backend = _Serial()
+    else:
+        backend = _Local(min(workers, len(todo)))
+    _write_json(out, spec, backend, None)
+    counts = {"ok": 0, "diverged": 0, "error": 0}
+    t0 = time.perf_counter()
+    bar = _bar(len(spec.runs), len(spec.runs) - len(todo), progress)
+    old = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+
+    def stop(signum, _frame):
+        raise Interrupted(signum)
+
+    for s in old:
+        signal.signal(s, stop)
+    try:
+        new_file = not csv_path.exists() or csv_path.stat().st_size == 0
+        with open(csv_path, "a", newline="", encoding="utf-8") as fh:
+            if new_file:
+                _write_row(fh, spec.columns)
+            for run, row in _ordered(backend, spec, todo, runs_dir):
+                counts[row["status"]] += 1
+                cells = {"index": run.index, "key": run.key, **run.values, **row}
+                _write_row(fh, [_format(cells.get(c, "")) for c in spec.columns])
+                if bar is not None:
+                    bar.update(1)
+                    bar.set_postfix(failed=counts["diverged"] + counts["error"], refresh=False)
+    except BaseException:
+        backend.close(cancel=True)
+        _remove_partial(runs_dir)
+        raise
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+        if bar is not None:
+            bar.close()
+    backend.close()
+    wall = time.perf_counter() - t0
+    table = read_results(csv_path)
+    n_ok = int(np.sum(table["status"] == "ok")) if table else 0
+    result = Result(
+        out=out,
+        total=len(spec.runs),
+        done=len(todo),
+        ok=n_ok,
+        failed=len(spec.runs) - n_ok,
+        wall_s=wall,
+        table=table,
+    )
+    _write_json(out, spec, backend, (result, counts))
+    return result
+
+
+def _output_dir(out: str | Path) -> Path:
+    try:
+        return check_writable_dir(out)
+    except ValueError as exc:
+        raise SweepError(f"--out: {exc}") from None
+
+
+def _ordered(backend, spec: Spec, todo: list[Run], runs_dir: Path) -> Iterator[tuple[Run, dict]]:
+    """Results of ``todo`` in run order, with at most a few runs per worker in flight (memory
+    stays flat however long the sweep)."""
+    window = 4 * backend.workers
+    pending: dict[Any, int] = {}
+    ready: dict[int, dict] = {}
+    nxt = 0  # next position of todo to yield
+    queue = iter(enumerate(todo))
+    exhausted = False
+    while nxt < len(todo):
+        while not exhausted and len(pending) + len(ready) < window:
+            item = next(queue, None)
+            if item is None:
+                exhausted = True
+                break
+            pos, run = item
+            path = str(runs_dir / f"{run.key}.npz") if spec.save_trajectories else None
+            pending[backend.submit(run_one, (run, spec.settings, spec.metrics, path))] = pos
+        if nxt not in ready:
+            for f in backend.wait(set(pending)):
+                ready[pending.pop(f)] = f.result()
+        while nxt in ready:
+            yield todo[nxt], ready.pop(nxt)
+            nxt += 1
+
+
+def _write_row(fh, cells: list[str]) -> None:
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerow(cells)
+    fh.write(buf.getvalue())  # one write per row: a kill leaves whole rows (or a torn last one)
+    fh.flush()
+
+
+def _remove_partial(runs_dir: Path) -> None:
+    """Remove the temporary files of trajectories being written when the sweep stopped."""
+    if runs_dir.is_dir():
+        for p in runs_dir.glob(".*"):
+            p.unlink(missing_ok=True)
+
+
+def _write_json(out: Path, spec: Spec, backend, finished) -> None:
+    info: dict[str, Any] = {
+        "spec": spec.raw,
+        "source": spec.source,
+        "base": str(spec.base),
+        "settings": spec.settings.as_dict(),
+        "columns": spec.columns,
+        "runs": len(spec.runs),
+        "backend": type(backend).__name__.strip("_").lower(),
+        "workers": backend.workers,
+        "versions": versions(),
+        "finished": finished is not None,
+    }
+    if finished is not None:
+        result, counts = finished
+        info["totals"] = {
+            "done_now": result.done,
+            "skipped": result.total - result.done,
+            **counts,
+            "wall_s": result.wall_s,
+            "runs_per_s": result.runs_per_s,
+        }
+    atomic_write_text(out / "sweep.json", json.dumps(info, indent=2, default=str) + "\n")
+
+
+def _bar(total: int, initial: int, show: bool | None):
+    if show is None:
+        show = sys.stderr.isatty()
+    if not show:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, desc="sweep", unit="run")

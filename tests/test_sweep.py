@@ -1,0 +1,255 @@
+"""`evs sweep`: validation before anything runs, the same results on every backend, resuming,
+clean stops on SIGTERM, failed runs recorded, and the metrics."""
+
+from __future__ import annotations
+
+import csv
+import json
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from analysis import metrics, sweep
+from analysis.crosscheck import relative
+from models.runs import load_scene, simulate
+from models.trajectory import Trajectory
+
+EVS = [sys.executable, "-m", "analysis.cli"]
+
+SPEC = """
+base = "chain_40"
+[model]
+model = "engine"
+[set]
+"run.duration_ms" = 12.0
+[axes]
+"drive.u_max_mm" = {start = 3.0, stop = 4.5, num = 3}
+"drive.v_max_mm_s" = [600.0, 1166.0]
+[[runs]]
+"drive.u_max_mm" = 4.10
+"drive.v_max_mm_s" = 1166.0
+"drive.t0_ms" = 5.3
+[[metrics]]
+name = "maxima"
+squares = [1, 10]
+row = 0
+[[metrics]]
+name = "arrival"
+square = 10
+row = 0
+[[metrics]]
+name = "lateral"
+"""
+
+
+def _spec(tmp_path: Path, text: str = SPEC, name: str = "spec.toml") -> Path:
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def _rows(path: Path) -> list[dict[str, str]]:
+    with open(path, newline="") as fh:
+        return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(fh)]
+
+
+def _evs(*args: str, **kw) -> subprocess.CompletedProcess:
+    return subprocess.run([*EVS, *args], capture_output=True, text=True, **kw)
+
+
+def test_runs_are_the_product_then_the_explicit_runs(tmp_path):
+    spec = sweep.load_spec(_spec(tmp_path))
+    values = [r.values for r in spec.runs]
+    assert len(values) == 3 * 2 + 1
+    assert values[:2] == [
+        {"drive.u_max_mm": 3.0, "drive.v_max_mm_s": 600.0},
+        {"drive.u_max_mm": 3.0, "drive.v_max_mm_s": 1166.0},
+    ]  # the last axis fastest
+    assert values[-1]["drive.t0_ms"] == 5.3
+    assert spec.varied == ["drive.u_max_mm", "drive.v_max_mm_s", "drive.t0_ms"]
+    assert spec.columns[-3:] == ["status", "message", "wall_s"]
+    log = sweep._axis_values("x.y", {"start": 1.0, "stop": 100.0, "num": 3, "spacing": "log"})
+    np.testing.assert_allclose(log, [1.0, 10.0, 100.0], rtol=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (("[model]", "[model]\nsteps = 3"), "unknown setting 'steps'"),
+        (('"drive.u_max_mm" = {', '"u_max_mm" = {'), "'u_max_mm' is not a dotted scene key"),
+        (("num = 3", "num = 0"), "axes.drive.u_max_mm.num: 0 is out of range"),
+        (("num = 3}", 'num = 3, spacing = "cubic"}'), "'cubic' is not allowed: allowed linear"),
+        (("[600.0, 1166.0]", "[600.0, -5.0]"), r"run 1 \(.*v_max_mm_s = -5.0\).*out of range"),
+        (('"drive.v_max_mm_s" = [', '"drive.v_max_inch_s" = ['), "v_max_inch_s: unknown key"),
+        (('name = "lateral"', 'name = "speed"'), "metric 'speed' is not known: allowed pulse"),
+        (("squares = [1, 10]", "squares = [1, 41]"), "square 41 is out of range: allowed 1..40"),
+        (('name = "lateral"', 'name = "energy_drift"'), "needs run.fields to include 'energy'"),
+        (('base = "chain_40"', 'base = "chain_41"'), "no such scene file or shipped scene"),
+        (
+            (
+                '4.10\n"drive.v_max_mm_s" = 1166.0\n"drive.t0_ms" = 5.3',
+                '4.5\n"drive.v_max_mm_s" = 1166.0',
+            ),
+            "two runs are the same scene and settings",
+        ),
+    ],
+)
+def test_bad_spec_is_one_line_exit_2_and_nothing_written(tmp_path, change, message):
+    text = SPEC.replace(*change)
+    assert text != SPEC
+    out = tmp_path / "out"
+    res = _evs("sweep", str(_spec(tmp_path, text)), "--out", str(out))
+    assert res.returncode == 2, res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1 and "Traceback" not in res.stderr
+    assert re.search(message, res.stderr), res.stderr
+    assert not out.exists()
+
+
+def test_same_results_with_one_worker_two_workers_and_dask(tmp_path):
+    """results.csv, wall times apart, does not depend on the backend. The Dask backend runs on
+    a LocalCluster with 2 worker processes (any dask.distributed scheduler works the same)."""
+    from distributed import LocalCluster
+
+    spec = _spec(tmp_path)
+    one = sweep.run_sweep(spec, tmp_path / "one", workers=1)
+    two = sweep.run_sweep(spec, tmp_path / "two", workers=2)
+    with LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        dask = sweep.run_sweep(spec, tmp_path / "dask", scheduler=cluster.scheduler_address)
+    assert one.ok == two.ok == dask.ok == 7
+    rows = _rows(tmp_path / "one" / "results.csv")
+    assert (
+        rows == _rows(tmp_path / "two" / "results.csv") == _rows(tmp_path / "dask" / "results.csv")
+    )
+    info = json.loads((tmp_path / "dask" / "sweep.json").read_text())
+    assert info["backend"] == "dask" and info["finished"] and info["totals"]["ok"] == 7
+    # the metric columns are the metrics of each run's own trajectory
+    scene = load_scene(
+        "chain_40", {"run.duration_ms": 12.0, "drive.u_max_mm": 4.5, "drive.v_max_mm_s": 1166.0}
+    )
+    traj = simulate(scene)
+    want = metrics.compute({"name": "maxima", "squares": [1, 10], "row": 0}, traj, scene)
+    row = next(
+        r for r in rows if r["drive.u_max_mm"] == "4.5" and r["drive.v_max_mm_s"] == "1166.0"
+    )
+    assert float(row["U_max_10"]) == want["U_max_10"]
+
+
+def test_resume_skips_done_runs_and_mends_a_torn_line(tmp_path):
+    spec = _spec(tmp_path)
+    full = sweep.run_sweep(spec, tmp_path / "full", workers=1)
+    part = tmp_path / "part"
+    part.mkdir()
+    lines = (tmp_path / "full" / "results.csv").read_text().splitlines(keepends=True)
+    (part / "results.csv").write_text("".join(lines[:3]) + lines[3][:25])  # 2 runs + a torn one
+    res = sweep.run_sweep(spec, part, workers=2)
+    assert res.done == full.total - 2 and res.ok == full.total
+    assert _rows(part / "results.csv") == _rows(tmp_path / "full" / "results.csv")
+    again = sweep.run_sweep(spec, part, workers=2)
+    assert again.done == 0
+    other = _spec(tmp_path, SPEC.replace('name = "lateral"', 'name = "pulse"\nrow = 0'), "b.toml")
+    with pytest.raises(sweep.SweepError, match="holds the results of another spec"):
+        sweep.run_sweep(other, part)
+
+
+def test_failed_runs_are_recorded_and_the_sweep_goes_on(tmp_path):
+    """A timestep far above the stability limit (checks off) diverges; the other runs finish."""
+    text = SPEC.replace("[model]", "[model]\ncheck_timestep = false").replace(
+        "[[runs]]", '[[runs]]\n"run.timestep" = 3.3333333333333335e-4\n'
+    )
+    res = _evs("sweep", str(_spec(tmp_path, text)), "--out", str(tmp_path / "o"), "--workers", "2")
+    assert res.returncode == 1
+    assert "1 runs failed" in res.stderr
+    rows = _rows(tmp_path / "o" / "results.csv")
+    assert [r["status"] for r in rows] == ["ok"] * 6 + ["diverged"]
+    assert "simulation diverged at t =" in rows[-1]["message"]
+
+
+def test_sigterm_leaves_consistent_results_and_no_partial_files(tmp_path):
+    many = SPEC.replace("num = 3}", "num = 40}").replace(
+        "[[metrics]]", "[output]\ntrajectories = true\n[[metrics]]", 1
+    )
+    spec = _spec(tmp_path, many)
+    out = tmp_path / "o"
+    proc = subprocess.Popen(
+        [*EVS, "sweep", str(spec), "--out", str(out), "--workers", "2"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    csv_path = out / "results.csv"
+    deadline = time.time() + 60
+    while time.time() < deadline and (not csv_path.exists() or len(_rows(csv_path)) < 3):
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=30)
+    assert proc.returncode == 143, err
+    assert "interrupted by SIGTERM" in err and "Traceback" not in err
+    rows = _rows(csv_path)
+    assert 3 <= len(rows) < 81
+    assert [int(r["index"]) for r in rows] == list(range(len(rows)))  # a prefix, in order
+    assert csv_path.read_text().endswith("\n")
+    assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".")]
+    res = sweep.run_sweep(spec, out, workers=2)
+    assert res.done == 81 - len(rows) and res.ok == 81
+    assert len(list((out / "runs").glob("*.npz"))) == 81
+
+
+def test_unwritable_out_is_found_before_any_run(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    res = _evs("sweep", str(_spec(tmp_path)), "--out", str(blocker / "sub"))
+    assert res.returncode == 2 and "--out" in res.stderr
+
+
+# ---- metrics -------------------------------------------------------------------------------
+def _synthetic(u_row: np.ndarray, t: np.ndarray) -> Trajectory:
+    u = np.zeros((len(t), 1, u_row.shape[1]))
+    u[:, 0] = u_row
+    return Trajectory(t=t, u=u, v=np.zeros_like(u), theta=np.zeros_like(u))
+
+
+def test_arrival_interpolates_the_crossing():
+    t = np.linspace(0, 1e-2, 11)
+    u = np.zeros((11, 3))
+    u[:, 0] = 1.0
+    u[:, 2] = np.clip((t - 3e-3) / 2e-3, 0, 1)  # reaches 0.5 at t = 4 ms
+    scene = load_scene("chain_40")
+    got = metrics.arrival(_synthetic(u, t), scene, square=3, row=0)
+    assert got == {"arrival_ms_3": pytest.approx(4.0, rel=1e-12)}
+    u[:, 2] = 0.0
+    assert np.isnan(metrics.arrival(_synthetic(u, t), scene, square=3, row=0)["arrival_ms_3"])
+
+
+def test_diff_metric_is_the_e6_comparison():
+    """diff against dofs (x, rz) is max |u - u_noy| / max |u_noy| over the row."""
+    scene = load_scene("sample_6x40", {"run.duration_ms": 6.0})
+    traj = simulate(scene)
+    noy = simulate(scene.with_overrides({"physics.dofs": ["x", "rz"]}))
+    got = metrics.diff(traj, scene, set={"physics.dofs": ["x", "rz"]}, row=2)
+    assert got["diff_row2"] == relative(traj.u[:, 2], noy.u[:, 2])
+    assert got["diff_row2"] > 1e-3  # y freedom changes the pulse (E6)
+
+
+def test_energy_drift_is_small_for_the_conservative_chain():
+    """The energy chain conserves energy once the drive stops working: the drift measures the
+    solver (DOP853, rtol 1e-10), so it sits near rtol."""
+    scene = load_scene(
+        "chain_40",
+        {
+            "run.duration_ms": 30.0,
+            "run.fields": ["u", "v", "theta", "energy"],
+            "drive.u_max_mm": 2.0,
+            "drive.v_max_mm_s": 2000.0,
+        },
+    )
+    traj = simulate(scene, model="chain")
+    drift = metrics.energy_drift(traj, scene)["energy_drift"]
+    assert 0 <= drift < 1e-6
