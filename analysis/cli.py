@@ -313,6 +313,24 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_plot(args: argparse.Namespace) -> None:
+    from analysis import figures, sweep
+
+    src = Path(args.results)
+    path = src / "results.csv" if src.is_dir() else src
+    if not path.is_file():
+        raise ValueError(f"{args.results!r}: no results.csv there (run `evs sweep` first)")
+    out = Path(args.out)
+    if out.suffix not in (".png", ".pdf"):
+        raise ValueError(f"--out {args.out!r}: allowed a name ending in .png or .pdf")
+    fig = figures.plot_sweep(sweep.read_results(path), args.x, args.y, args.z, log_z=args.log)
+    written = figures.save(fig, out.parent, out.stem, pdf=out.suffix == ".pdf")
+    if args.json:
+        print(json.dumps({"figure": str(written)}))
+    elif not args.quiet:
+        print(f"wrote {written}")
+
+
 def cmd_reproduce(args: argparse.Namespace) -> None:
     from analysis.movie import select_gl
 
@@ -432,6 +450,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_sweep)
+
+    p = sub.add_parser("plot", help="plot a sweep's metric over two varied keys")
+    p.add_argument("results", help="a sweep's output directory or its results.csv")
+    p.add_argument("--x", required=True, help="column on the x axis, e.g. drive.u_max_mm")
+    p.add_argument("--y", required=True, help="column on the y axis")
+    p.add_argument("--z", required=True, help="the metric column to colour by")
+    p.add_argument("--log", action="store_true", help="logarithmic colour scale")
+    p.add_argument("--out", required=True, help="output .png or .pdf")
+    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_plot)
 
     p = sub.add_parser("reproduce", help="the main job: every figure and out/report.md")
     p.add_argument("--out", default="out", help="output directory (default: out)")

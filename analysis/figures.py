@@ -7,6 +7,8 @@ functions only draw, so a test can draw from a small trajectory.
 
 from __future__ import annotations
 
+import hashlib
+import json
 from collections.abc import Callable
 from pathlib import Path
 
@@ -16,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from analysis import cache, crosscheck, discrete_soliton, profiles
+from analysis import cache, crosscheck, discrete_soliton, profiles, sweep
 from analysis.paper import paper_value
 from mjcf_gen.files import atomic_write, check_writable_dir
 from mjcf_gen.params import normalized_preset, preset
@@ -343,24 +345,41 @@ def figure_figS5(out_dir: Path, *, pdf: bool = False) -> Path:
 FIG4_IMPACTS = tuple((u, v) for u in (2.0, 3.0, 4.0, 5.0) for v in (500.0, 900.0, 1300.0))
 
 
+# the scene, the tracked row and the settings of each model Fig. 4 compares
+FIG4_MODELS = {
+    "chain": ("chain_40", 0, {"model": "chain", "variant": "energy"}),
+    "engine": ("sample_6x40", ROW, {"model": "engine"}),
+}
+
+
+def fig4_spec(model: str, impacts=FIG4_IMPACTS) -> dict:
+    """The sweep behind Fig. 4 for one model: one run per impact (each starting from rest,
+    t0 = 3 tau), recorded finely, U^max and V^max at the paper's squares."""
+    base, row, settings = FIG4_MODELS[model]
+    squares = list(paper_value("experiments.fig4_squares").value)
+    return {
+        "base": base,
+        "model": settings,
+        "set": {"run.record_rate_hz": FINE_HZ, "drive.t0_ms": "auto"},
+        "runs": [{"drive.u_max_mm": u, "drive.v_max_mm_s": v} for u, v in impacts],
+        "metrics": [{"name": "maxima", "squares": squares, "row": row}],
+    }
+
+
 def fig4_markers(model: str, impacts=FIG4_IMPACTS):
-    """(U^max, V^max) at squares 1, 2, 5, 10, 15, 20 for each impact: dict impact -> (U, V)."""
-    squares = paper_value("experiments.fig4_squares").value
-    out = {}
-    for u, v in impacts:
-        if model == "chain":
-            sc = impact_scene("chain_40", u, v, **{"run.record_rate_hz": FINE_HZ})
-            traj, row = run(sc, "chain", variant="energy"), 0
-        else:
-            sc = impact_scene("sample_6x40", u, v, **{"run.record_rate_hz": FINE_HZ})
-            traj, row = run(sc), ROW
-        p = sc.params
-        try:
-            c = profiles.track_pulse(traj, row=row, time_scale=p.time_scale).c
-        except ValueError:
-            c = None
-        out[(u, v)] = profiles.maxima(traj, squares, row=row, a=p.a, time_scale=p.time_scale, c=c)
-    return out
+    """(U^max, V^max) at squares 1, 2, 5, 10, 15, 20 for each impact: dict impact -> (U, V).
+    Run as a sweep (all cores), kept under the cache directory as its results.csv."""
+    spec = fig4_spec(model, impacts)
+    digest = hashlib.sha256(json.dumps(spec, sort_keys=True).encode()).hexdigest()[:12]
+    res = sweep.run_sweep(spec, cache.cache_dir() / "sweeps" / f"fig4-{model}-{digest}")
+    if res.failed:
+        raise RuntimeError(f"Fig. 4 sweep: {res.failed} runs failed (see {res.out}/results.csv)")
+    squares = spec["metrics"][0]["squares"]
+    t = res.table  # rows in run order
+    return {
+        imp: tuple(np.array([t[f"{q}_max_{sq}"][n] for sq in squares]) for q in "UV")
+        for n, imp in enumerate(impacts)
+    }
 
 
 def plot_fig4(markers: dict, norm=None):
@@ -547,6 +566,34 @@ def figure_figS9(out_dir: Path, *, pdf: bool = False) -> Path:
     return save(
         plot_figS9(scene.params, theta, F, eps, mask), out_dir, "figS9_force_strain", pdf=pdf
     )
+
+
+# ---- sweeps ---------------------------------------------------------------------------------
+def plot_sweep(table: dict[str, np.ndarray], x: str, y: str, z: str, *, log_z: bool = False):
+    """A sweep's metric ``z`` over two varied keys ``x`` and ``y``: a colour map if the runs
+    form a full grid, else coloured markers. Runs that did not finish ok are crossed out."""
+    for name in (x, y, z):
+        if name not in table:
+            raise ValueError(f"column {name!r} is not in the results: allowed {', '.join(table)}")
+    ok = table["status"] == "ok"
+    X, Y, Z = (np.asarray(table[n], float) for n in (x, y, z))
+    fig, ax = plt.subplots(figsize=(6.4, 4.8), constrained_layout=True)
+    xs, ys = np.unique(X), np.unique(Y)
+    norm = matplotlib.colors.LogNorm() if log_z else None
+    if len(xs) * len(ys) == len(X) and len(xs) > 1 and len(ys) > 1:
+        grid = np.full((len(ys), len(xs)), np.nan)
+        grid[np.searchsorted(ys, Y), np.searchsorted(xs, X)] = np.where(ok, Z, np.nan)
+        art = ax.pcolormesh(xs, ys, grid, shading="nearest", cmap="viridis", norm=norm)
+    else:
+        art = ax.scatter(X[ok], Y[ok], c=Z[ok], cmap="viridis", norm=norm, s=25)
+    if (~ok).any():
+        ax.plot(X[~ok], Y[~ok], "rx", label=f"{int((~ok).sum())} runs failed")
+        ax.legend(fontsize=8)
+    fig.colorbar(art, ax=ax, label=z)
+    ax.set_xlabel(x)
+    ax.set_ylabel(y)
+    ax.set_title(f"{z} over {len(X)} runs")
+    return fig
 
 
 FIGURES: dict[str, Callable[..., Path]] = {

@@ -378,7 +378,7 @@ def read_results(path: str | Path) -> dict[str, np.ndarray]:
     return out
 
 
-def _existing(path: Path, header: list[str]) -> set[str]:
+def _existing(path: Path, header: list[str], spec_keys: list[str]) -> set[str]:
     """Keys already in results.csv; a torn last line (a kill mid-write) is cut off."""
     if not path.exists():
         return set()
@@ -394,7 +394,14 @@ def _existing(path: Path, header: list[str]) -> set[str]:
             f"{path} holds the results of another spec (its columns differ): use another --out "
             "or remove the file"
         )
-    return {r[1] for r in rows[1:] if len(r) == len(header)}
+    keys = {r[1] for r in rows[1:] if len(r) == len(header)}
+    foreign = keys - set(spec_keys)
+    if foreign:
+        raise SweepError(
+            f"{path} holds runs that are not in this spec (e.g. key {sorted(foreign)[0]}): use "
+            "another --out or remove the file"
+        )
+    return keys
 
 
 def _format(value: Any) -> str:
@@ -429,7 +436,7 @@ def run_sweep(
     spec = spec if isinstance(spec, Spec) else load_spec(spec)
     out = _output_dir(out)
     csv_path = out / "results.csv"
-    done_keys = _existing(csv_path, spec.columns)
+    done_keys = _existing(csv_path, spec.columns, [r.key for r in spec.runs])
     todo = [r for r in spec.runs if r.key not in done_keys]
     runs_dir = out / "runs"
     if spec.save_trajectories:

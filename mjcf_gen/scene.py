@@ -440,7 +440,14 @@ def _read_drive(r: _Reader, source: str) -> DriveSpec:
     if kind == "impact":
         v["u_max"] = r.positive("u_max", r.quantity("u_max", _LENGTH))
         v["v_max"] = r.positive("v_max", r.quantity("v_max", _SPEED))
-        v["t0"] = r.positive("t0", r.quantity("t0", _TIME, None))
+        # the time of peak velocity; "auto" (and the default) is 3 tau, tau = u_max/(2 v_max),
+        # so that the drive starts from rest (u_1(0) = 0.25% of u_max)
+        auto = [k for k in ("t0_ms", "t0_s") if r.table.get(k) == "auto"]
+        if auto:
+            r.table.pop(auto[0])
+            v["t0"] = None
+        else:
+            v["t0"] = r.positive("t0", r.quantity("t0", _TIME, None))
     elif kind == "soliton":
         v["amplitude"] = r.positive("amplitude", r.quantity("amplitude", {"rad": 1.0}))
         v["variant"] = r.choice("variant", VARIANTS, "energy")

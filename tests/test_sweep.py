@@ -253,3 +253,33 @@ def test_energy_drift_is_small_for_the_conservative_chain():
     traj = simulate(scene, model="chain")
     drift = metrics.energy_drift(traj, scene)["energy_drift"]
     assert 0 <= drift < 1e-6
+
+
+def test_plot_of_a_results_table(tmp_path):
+    """A full grid is drawn as a colour map, failed runs are crossed out; the CLI writes it."""
+    from analysis import figures
+
+    X, Y = np.meshgrid([1.0, 2.0, 3.0], [10.0, 20.0])
+    table = {
+        "a.x": X.ravel(),
+        "b.y": Y.ravel(),
+        "m": (X * Y).ravel(),
+        "status": np.array(["ok"] * 5 + ["diverged"]),
+    }
+    fig = figures.plot_sweep(table, "a.x", "b.y", "m")
+    ax = fig.axes[0]
+    assert ax.get_xlabel() == "a.x" and ax.get_ylabel() == "b.y"
+    grid = ax.collections[0].get_array()
+    assert np.ma.count_masked(grid) == 1 and grid.max() == 40.0
+    assert "1 runs failed" in ax.get_legend().get_texts()[0].get_text()
+    with pytest.raises(ValueError, match="column 'zz' is not in the results"):
+        figures.plot_sweep(table, "a.x", "b.y", "zz")
+    spec = _spec(tmp_path)
+    sweep.run_sweep(spec, tmp_path / "o", workers=1)
+    png = tmp_path / "map.png"
+    args = ["plot", str(tmp_path / "o"), "--x", "drive.u_max_mm", "--y", "drive.v_max_mm_s"]
+    res = _evs(*args, "--z", "V_max_10", "--out", str(png))
+    assert res.returncode == 0, res.stderr
+    assert png.stat().st_size > 10_000
+    bad = _evs(*args, "--z", "nope", "--out", str(png))
+    assert bad.returncode == 2 and "column 'nope'" in bad.stderr
