@@ -1,4 +1,4 @@
-"""The vertex-spring lattice in numpy: the engine's independent reference (no MuJoCo).
+"""The vertex-spring lattice without MuJoCo: the engine's independent reference, and a fast path.
 
 The same energy as the MJCF, written directly:
 
@@ -7,23 +7,236 @@ The same energy as the MJCF, written directly:
 
 with ``c`` the rest centres, ``d`` the displacements, ``r`` the rest vertex vectors of the two
 vertices of hinge ``h`` and ``w_h`` its weight (2 for the mirrored chain's vertical hinges). The
-forces are ``-k w g`` on vertex b and ``+k w g`` on vertex a, and their torques ``R r x F``; all of
-it is vectorised over hinges (``np.bincount`` gathers per square). Column 0 follows the drive
-exactly: its x and rz (and their rates) are known functions of time; its y is 0.
+forces are ``-k w g`` on vertex b and ``+k w g`` on vertex a, and their torques ``R r x F``.
+Column 0 follows the drive exactly: its x and rz (and their rates) are known functions of time;
+its y is 0. The lattice has no damping (a scene's ``damping`` is not modelled here).
+
+Two right-hand sides compute the same forces:
+
+* ``rhs="numpy"`` (:meth:`LatticeODE.rhs`): vectorised over hinges (``np.bincount`` gathers per
+  square). It stays the reference: the compiled path is tested against it (to 1e-12; they
+  differ by rounding, ~4e-16).
+* ``rhs="numba"`` (:meth:`LatticeODE.rhs_numba`, the default): ``@numba.njit(cache=True)``
+  kernels with plain loops over squares and hinges, the same arithmetic hinge by hinge, with a
+  vectorisable sin/cos (:func:`_sincos_into`) and reciprocal masses. The drive is a Python
+  object, so the wrapper evaluates it at ``t`` with numpy and hands the kernel the driven
+  column's ``u`` and ``theta``.
+
+Integrators: the ``solve_ivp`` methods (:data:`METHODS`) with either right-hand side, and
+``method="RK4"`` (compiled only): classical fixed-step Runge-Kutta whose whole time loop runs
+in numba. Before the loop the drive is evaluated, vectorised, at every stage time ``t_n``,
+``t_n + h/2``, ``t_n + h`` (the forces need only the driven column's position; its velocity
+enters the energy, computed afterwards from the records). The timestep must divide the record
+period (:func:`record_substeps`), and the state is recorded at the scene's record times.
+Compilation, or loading numba's on-disk cache, happens once per process in a warm-up call timed
+apart from the stepping (``meta["compile_s"]``; ``meta["wall_s"]`` is the stepping alone).
 """
 
 from __future__ import annotations
 
+import math
 import time
+from collections import namedtuple
 
+import numba
 import numpy as np
 from scipy.integrate import solve_ivp
 
 from mjcf_gen.scene import Scene
-from models.drives import from_spec
+from models.drives import Drive
+from models.scene_drive import from_spec
 from models.trajectory import Trajectory, versions
 
 METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
+FIXED_STEP = ("RK4",)
+RHS = ("numba", "numpy")
+# a timestep divides the record period when period/timestep is an integer to this relative error
+DIVIDES_RTOL = 1e-9
+
+# The lattice as the compiled kernels see it (every field a contiguous array):
+#   a, b (nh,) uint64: flat square index of each hinge's vertex a and b; ra, rb, gap (nh, 2):
+#   rest vertex vectors and rest gap; kw, ktw (nh,): k w and k_theta w; sx, sy, srz (nx,),
+#   (ny,), (nrz,) uint64: the square of each free x, y, rz dof in state order; imx, imy, ijz:
+#   the reciprocals of their mass or inertia; drv (rows,) uint64: the driven squares, sdrv their
+#   orientation sign; ws (8, n): scratch (X, Y, RZ, cos, sin, Fx, Fy, Tz).
+_Lattice = namedtuple("_Lattice", "a b ra rb gap kw ktw sx sy srz imx imy ijz drv sdrv ws")
+
+
+# sin and cos for the compiled kernel: fdlibm's reduction by pi/2 (Cody-Waite with 33 + 53 bits
+# of pi/2: k pi/2 is exact for |k| < 2**20, here |k| < 7e4) and its minimax polynomials on
+# [-pi/4, pi/4], branch-free so that the loop over squares vectorises (libm's scalar calls took
+# 1.4 of the ~5 us of the 6x40 sample's RHS; this takes 0.45). Within SINCOS_MAX it agrees with
+# numpy to 1.1e-16 (tests/test_lattice_fast.py); beyond it, or on a NaN, libm is used.
+SINCOS_MAX = 1e5
+_TWO_OVER_PI = 6.36619772367581382433e-01
+_PIO2_1 = 1.57079632673412561417e00
+_PIO2_1T = 6.07710050650619224932e-11
+_S1, _S2, _S3 = -1.66666666666666324348e-01, 8.33333333332248946124e-03, -1.98412698298579493134e-04
+_S4, _S5, _S6 = 2.75573137070700676789e-06, -2.50507602534068634195e-08, 1.58969099521155010221e-10
+_C1, _C2, _C3 = 4.16666666666666019037e-02, -1.38888888888741095749e-03, 2.48015872894767294178e-05
+_C4, _C5, _C6 = -2.75573143513906633035e-07, 2.08757232129817482790e-09, -1.13596475577881948265e-11
+
+
+@numba.njit(cache=True)
+def _sincos_into(x, C, S):  # pragma: no cover - compiled
+    """``C[:] = cos(x)``, ``S[:] = sin(x)``; libm's when some ``|x|`` exceeds
+    :data:`SINCOS_MAX` (or is NaN)."""
+    bad = 0
+    for s in range(x.shape[0]):
+        xs = x[s]
+        bad += not abs(xs) <= SINCOS_MAX
+        k = math.floor(xs * _TWO_OVER_PI + 0.5)
+        r = (xs - k * _PIO2_1) - k * _PIO2_1T
+        z = r * r
+        sn = r + r * z * (_S1 + z * (_S2 + z * (_S3 + z * (_S4 + z * (_S5 + z * _S6)))))
+        cs = 1.0 - 0.5 * z + z * z * (_C1 + z * (_C2 + z * (_C3 + z * (_C4 + z * (_C5 + z * _C6)))))
+        quad = k - 4.0 * math.floor(0.25 * k)  # x = k pi/2 + r, quadrant k mod 4
+        odd = quad == 1.0 or quad == 3.0
+        s1 = cs if odd else sn
+        c1 = sn if odd else cs
+        S[s] = -s1 if quad >= 2.0 else s1
+        C[s] = -c1 if (quad == 1.0 or quad == 2.0) else c1
+    if bad:
+        for s in range(x.shape[0]):
+            C[s] = math.cos(x[s])
+            S[s] = math.sin(x[s])
+
+
+@numba.njit(cache=True)
+def _accelerations(q, u, th, acc, off, lat):  # pragma: no cover - compiled
+    """``acc[off:off + nq]`` = the accelerations of the free dofs at positions ``q[:nq]``, the
+    driven column at displacement ``u`` (m) and paper-convention rotation ``th`` (rad).
+
+    The same arithmetic as :meth:`LatticeODE.forces`, hinge by hinge; multiplying by the
+    reciprocal mass instead of dividing differs from it by at most an ulp."""
+    nx, ny, nrz = lat.sx.shape[0], lat.sy.shape[0], lat.srz.shape[0]
+    ws = lat.ws
+    X, Y, RZ, C, S, Fx, Fy, Tz = ws[0], ws[1], ws[2], ws[3], ws[4], ws[5], ws[6], ws[7]
+    n = X.shape[0]
+    for s in range(n):
+        X[s] = 0.0
+        Y[s] = 0.0
+        RZ[s] = 0.0
+        Fx[s] = 0.0
+        Fy[s] = 0.0
+        Tz[s] = 0.0
+    for i in range(lat.drv.shape[0]):
+        s = lat.drv[i]
+        X[s] = u
+        RZ[s] = lat.sdrv[i] * th
+    for k in range(nx):
+        X[lat.sx[k]] = q[k]
+    for k in range(ny):
+        Y[lat.sy[k]] = q[nx + k]
+    for k in range(nrz):
+        RZ[lat.srz[k]] = q[nx + ny + k]
+    _sincos_into(RZ, C, S)
+    ra, rb, gap, kw, ktw = lat.ra, lat.rb, lat.gap, lat.kw, lat.ktw
+    for h in range(lat.a.shape[0]):
+        a = lat.a[h]
+        b = lat.b[h]
+        ra0, ra1, rb0, rb1 = ra[h, 0], ra[h, 1], rb[h, 0], rb[h, 1]
+        rax = C[a] * ra0 - S[a] * ra1
+        ray = S[a] * ra0 + C[a] * ra1
+        rbx = C[b] * rb0 - S[b] * rb1
+        rby = S[b] * rb0 + C[b] * rb1
+        gx = gap[h, 0] + (X[b] - X[a]) + (rbx - rb0) - (rax - ra0)
+        gy = gap[h, 1] + (Y[b] - Y[a]) + (rby - rb1) - (ray - ra1)
+        fx = kw[h] * gx  # on vertex a; minus that on vertex b
+        fy = kw[h] * gy
+        tors = ktw[h] * (RZ[b] - RZ[a])
+        Fx[a] += fx
+        Fx[b] -= fx
+        Fy[a] += fy
+        Fy[b] -= fy
+        Tz[a] += rax * fy - ray * fx + tors
+        Tz[b] -= rbx * fy - rby * fx + tors
+    for k in range(nx):
+        acc[off + k] = Fx[lat.sx[k]] * lat.imx[k]
+    for k in range(ny):
+        acc[off + nx + k] = Fy[lat.sy[k]] * lat.imy[k]
+    for k in range(nrz):
+        acc[off + nx + ny + k] = Tz[lat.srz[k]] * lat.ijz[k]
+
+
+@numba.njit(cache=True)
+def _rhs_kernel(y, u, th, lat):  # pragma: no cover - compiled
+    """``f(y) = (velocities, accelerations)`` as a new array (what ``solve_ivp`` wants)."""
+    m = y.shape[0]
+    nq = m // 2
+    out = np.empty(m)
+    for k in range(nq):
+        out[k] = y[nq + k]
+    _accelerations(y, u, th, out, nq, lat)
+    return out
+
+
+@numba.njit(cache=True)
+def _rk4_kernel(y0, h, nsteps, rec_every, u_half, th_half, lat, yrec):  # pragma: no cover
+    """Classical RK4 from ``y0 = (q, v)`` over ``nsteps`` steps of ``h``; ``yrec[r]`` is the
+    state after ``r * rec_every`` steps. ``u_half[i]``, ``th_half[i]``: the drive at
+    ``t = i h / 2``.
+
+    Written for ``q' = v, v' = a(q)``: the stage values ``y + c h k`` are ``(q + c h V,
+    v + c h A)``, the same operations as RK4 on the first-order state, without copying the
+    velocity half of each ``k``."""
+    nq = y0.shape[0] // 2
+    q, v = y0[:nq].copy(), y0[nq:].copy()
+    a1, a2, a3, a4 = np.empty(nq), np.empty(nq), np.empty(nq), np.empty(nq)
+    v2, v3, v4, qs = np.empty(nq), np.empty(nq), np.empty(nq), np.empty(nq)
+    half, sixth = 0.5 * h, h / 6.0
+    yrec[0, :] = y0
+    r = 1
+    for n in range(nsteps):
+        i = 2 * n
+        _accelerations(q, u_half[i], th_half[i], a1, 0, lat)
+        for j in range(nq):
+            qs[j] = q[j] + half * v[j]
+            v2[j] = v[j] + half * a1[j]
+        _accelerations(qs, u_half[i + 1], th_half[i + 1], a2, 0, lat)
+        for j in range(nq):
+            qs[j] = q[j] + half * v2[j]
+            v3[j] = v[j] + half * a2[j]
+        _accelerations(qs, u_half[i + 1], th_half[i + 1], a3, 0, lat)
+        for j in range(nq):
+            qs[j] = q[j] + h * v3[j]
+            v4[j] = v[j] + h * a3[j]
+        _accelerations(qs, u_half[i + 2], th_half[i + 2], a4, 0, lat)
+        for j in range(nq):
+            q[j] += sixth * (v[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j])
+            v[j] += sixth * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j])
+        if (n + 1) % rec_every == 0:
+            yrec[r, :nq] = q
+            yrec[r, nq:] = v
+            r += 1
+
+
+def _compile_time(kernel, call) -> float:
+    """Run ``call()`` (a warm-up of ``kernel``); its time if it compiled or loaded ``kernel``
+    from numba's cache in this process, else 0."""
+    before = len(kernel.signatures)
+    t = time.perf_counter()
+    call()
+    t = time.perf_counter() - t
+    return t if len(kernel.signatures) > before else 0.0
+
+
+def record_substeps(timestep: float, period: float) -> int:
+    """``period / timestep`` when it is an integer to :data:`DIVIDES_RTOL`, else ValueError
+    naming the nearest timesteps that divide the record period."""
+    if not (math.isfinite(timestep) and timestep > 0):
+        raise ValueError(f"timestep = {timestep!r} s is out of range: allowed > 0")
+    ratio = period / timestep
+    n = max(1, round(ratio))
+    if abs(ratio - n) <= DIVIDES_RTOL * n:
+        return n
+    lo, hi = max(1, math.floor(ratio)), max(1, math.ceil(ratio))
+    near = sorted({period / lo, period / hi})
+    raise ValueError(
+        f"timestep = {timestep:.6g} s does not divide the record period {period:.6g} s: "
+        f"nearest timesteps that do: {' or '.join(f'{d:.6g} s' for d in near)} "
+        f"(period/{lo}{'' if lo == hi else f', period/{hi}'})"
+    )
 
 
 class LatticeODE:
@@ -72,6 +285,39 @@ class LatticeODE:
         self.driven = np.zeros(shape, bool)
         self.driven[:, 0] = True
         self.driven = self.driven.ravel()
+        self._lat = self._compiled_lattice()
+        # the base class's rotation is identically 0: skip evaluating it per RHS call
+        self._rotates = type(self.drive).rotation is not Drive.rotation
+
+    def _compiled_lattice(self) -> _Lattice:
+        """The arrays the compiled kernels read (see :data:`_Lattice`)."""
+
+        def idx(x) -> np.ndarray:  # unsigned: numba then skips the negative-index wraparound
+            return np.ascontiguousarray(x, dtype=np.uint64)
+
+        def f64(x) -> np.ndarray:
+            return np.ascontiguousarray(x, dtype=np.float64)
+
+        sx, sy, srz = np.flatnonzero(self.fx), np.flatnonzero(self.fy), np.flatnonzero(self.frz)
+        drv = np.flatnonzero(self.driven)
+        return _Lattice(
+            a=idx(self.a_idx),
+            b=idx(self.b_idx),
+            ra=f64(self.ra),
+            rb=f64(self.rb),
+            gap=f64(self.rest_gap),
+            kw=f64(self.kw),
+            ktw=f64(self.ktw),
+            sx=idx(sx),
+            sy=idx(sy),
+            srz=idx(srz),
+            imx=f64(1.0 / self.mass[sx]),
+            imy=f64(1.0 / self.mass[sy]),
+            ijz=f64(1.0 / self.inertia[srz]),
+            drv=idx(drv),
+            sdrv=f64(self.sign.ravel()[drv]),
+            ws=np.zeros((8, self.n)),
+        )
 
     # ---- mechanics -------------------------------------------------------------------------
     def _gaps(self, X: np.ndarray, Y: np.ndarray, RZ: np.ndarray):
@@ -144,6 +390,47 @@ class LatticeODE:
         kin = 0.5 * (self.mass * (VX**2 + VY**2)).sum() + 0.5 * (self.inertia * VRZ**2).sum()
         return kin + self.potential(X, Y, RZ)
 
+    # ---- the compiled right-hand side ------------------------------------------------------
+    def _drive_at(self, t: float) -> tuple[float, float]:
+        """The driven column's displacement (m) and paper-convention rotation (rad) at ``t``."""
+        u = float(self.drive.displacement(t)[0])
+        th = float(self.drive.rotation(t)[0]) if self._rotates else 0.0
+        return u, th
+
+    def rhs_numba(self, t: float, y: np.ndarray) -> np.ndarray:
+        """:meth:`rhs` computed by the compiled kernel (the same forces, to rounding)."""
+        u, th = self._drive_at(t)
+        return _rhs_kernel(np.ascontiguousarray(y, dtype=np.float64), u, th, self._lat)
+
+    def compile(self) -> dict[str, float]:
+        """Compile (or load from numba's cache) both kernels; seconds each took, 0 when they
+        were already compiled in this process."""
+        y = np.zeros(2 * self.nq)
+        return {
+            "rhs": _compile_time(_rhs_kernel, lambda: self.rhs_numba(0.0, y)),
+            "rk4": _compile_time(_rk4_kernel, lambda: self._rk4_run(y, 1e-9, 1, 1)),
+        }
+
+    def _rk4_run(self, y0: np.ndarray, h: float, nsteps: int, rec_every: int) -> np.ndarray:
+        """The compiled RK4 loop: states (nsteps // rec_every + 1, 2 nq) every ``rec_every``
+        steps of ``h`` from ``t = 0``. The drive is evaluated here, vectorised, at all the
+        stage times ``i h / 2``, i = 0 .. 2 nsteps."""
+        times = np.arange(2 * nsteps + 1) * (0.5 * h)
+        u = np.array(
+            np.broadcast_to(self.drive.displacement(times)[0], times.shape), dtype=np.float64
+        )
+        if self._rotates:
+            th = np.array(
+                np.broadcast_to(self.drive.rotation(times)[0], times.shape), dtype=np.float64
+            )
+        else:
+            th = np.zeros_like(times)
+        yrec = np.empty((nsteps // rec_every + 1, len(y0)))
+        y0 = np.ascontiguousarray(y0, dtype=np.float64)
+        _rk4_kernel(y0, float(h), int(nsteps), int(rec_every), u, th, self._lat, yrec)
+        return yrec
+
+    # ---- integration -----------------------------------------------------------------------
     def simulate(
         self,
         *,
@@ -152,58 +439,106 @@ class LatticeODE:
         atol: float = 1e-14,
         t_eval: np.ndarray | None = None,
         y0: np.ndarray | None = None,
+        rhs: str = "numba",
+        timestep: float | None = None,
     ) -> Trajectory:
-        """Integrate the scene with ``solve_ivp`` and record at the scene's rate.
+        """Integrate the scene and record at the scene's rate.
 
         Args:
-            method, rtol, atol: passed to ``solve_ivp``; atol in the state's SI units (m, rad,
-                m/s, rad/s), so 1e-14 is far below the ~1e-3 m pulse.
-            t_eval: (nt,) s; default every record period from 0 to the duration.
+            method: a ``solve_ivp`` method (:data:`METHODS`) or ``"RK4"``, the compiled
+                fixed-step classical Runge-Kutta.
+            rtol, atol: passed to ``solve_ivp``; atol in the state's SI units (m, rad, m/s,
+                rad/s), so 1e-14 is far below the ~1e-3 m pulse. Unused by RK4.
+            t_eval: (nt,) s; default every record period from 0 to the duration. ``solve_ivp``
+                methods only: RK4 records at the scene's record times.
             y0: initial free state (default at rest).
+            rhs: ``"numba"`` (compiled) or ``"numpy"`` (the reference); RK4 is compiled only.
+            timestep: s, RK4's step (required there, not allowed otherwise); it must divide
+                the record period to :data:`DIVIDES_RTOL` (the step used is exactly
+                ``period / round(period / timestep)``).
+
+        Returns:
+            The trajectory; ``meta`` has ``model``, ``method``, ``rhs``, ``nfev`` (RHS
+            evaluations), ``wall_s`` (stepping only), ``compile_s`` (this call's JIT compile
+            or cache load, 0 if already compiled), and ``rtol``, ``atol`` (``solve_ivp``) or
+            ``timestep``, ``steps`` (RK4).
         """
-        if method not in METHODS:
-            raise ValueError(f"unknown method {method!r}: allowed {', '.join(METHODS)}")
+        if method not in METHODS + FIXED_STEP:
+            allowed = ", ".join(METHODS + FIXED_STEP)
+            raise ValueError(f"unknown method {method!r}: allowed {allowed}")
+        if rhs not in RHS:
+            raise ValueError(f"unknown rhs {rhs!r}: allowed {', '.join(RHS)}")
         run = self.scene.run
-        if t_eval is None:
-            nrec = int(np.floor(run.duration * run.record_rate_hz + 1e-9))
-            t_eval = np.arange(nrec + 1) / run.record_rate_hz
         if y0 is None:
             y0 = np.zeros(2 * self.nq)
-        wall = time.perf_counter()
-        sol = solve_ivp(
-            self.rhs,
-            (0.0, float(t_eval[-1])),
-            y0,
-            method=method,
-            t_eval=t_eval,
-            rtol=rtol,
-            atol=atol,
-        )
-        wall = time.perf_counter() - wall
-        if not sol.success:
-            raise RuntimeError(
-                f"solve_ivp ({method}) failed at t = {sol.t[-1]:.6g} s: {sol.message}"
+        y0 = np.asarray(y0, dtype=float)
+        if y0.shape != (2 * self.nq,):
+            raise ValueError(f"y0 has shape {y0.shape}: expected ({2 * self.nq},)")
+        period = 1.0 / run.record_rate_hz
+        record_t = run.record_times()
+        nrec = len(record_t) - 1
+        meta = {"model": "lattice", "scene": self.scene.as_dict(), "method": method, "rhs": rhs}
+        if method == "RK4":
+            if rhs != "numba":
+                raise ValueError("method 'RK4' runs compiled: allowed rhs = 'numba'")
+            if timestep is None:
+                raise ValueError("method 'RK4' needs a timestep (s)")
+            if t_eval is not None:
+                raise ValueError("method 'RK4' records at the scene's record times: no t_eval")
+            sub = record_substeps(float(timestep), period)
+            h, steps = period / sub, nrec * sub
+            compile_s = _compile_time(_rk4_kernel, lambda: self._rk4_run(y0, h, 1, 1))
+            wall = time.perf_counter()
+            states = self._rk4_run(y0, h, steps, sub)
+            wall = time.perf_counter() - wall
+            t = record_t
+            meta |= {"timestep": h, "steps": steps, "nfev": 4 * steps}
+        else:
+            if timestep is not None:
+                raise ValueError(f"timestep is for method 'RK4', not {method!r}")
+            if t_eval is None:
+                t_eval = record_t
+            fun = self.rhs
+            compile_s = 0.0
+            if rhs == "numba":
+                fun = self.rhs_numba
+                compile_s = _compile_time(_rhs_kernel, lambda: fun(0.0, y0))
+            wall = time.perf_counter()
+            sol = solve_ivp(
+                fun,
+                (0.0, float(t_eval[-1])),
+                y0,
+                method=method,
+                t_eval=t_eval,
+                rtol=rtol,
+                atol=atol,
             )
-        shape = (len(sol.t), self.rows, self.cols)
+            wall = time.perf_counter() - wall
+            if not sol.success:
+                raise RuntimeError(
+                    f"solve_ivp ({method}) failed at t = {sol.t[-1]:.6g} s: {sol.message}"
+                )
+            t, states = sol.t, sol.y.T
+            meta |= {"rtol": rtol, "atol": atol, "nfev": int(sol.nfev)}
+        meta |= {
+            "wall_s": wall,
+            "compile_s": compile_s,
+            "versions": versions(),
+        }
+        return self._trajectory(t, states, meta)
+
+    def _trajectory(self, t: np.ndarray, states: np.ndarray, meta: dict) -> Trajectory:
+        """Per-square records from the free states (nt, 2 nq) at times ``t``."""
+        shape = (len(t), self.rows, self.cols)
         U, V, TH = np.zeros(shape), np.zeros(shape), np.zeros(shape)
-        E = np.zeros(len(sol.t)) if "energy" in run.fields else None
-        for k, t in enumerate(sol.t):
-            X, Y, RZ, *_ = self._full(t, sol.y[:, k])
+        E = np.zeros(len(t)) if "energy" in self.scene.run.fields else None
+        for k, tk in enumerate(t):
+            X, Y, RZ, *_ = self._full(tk, states[k])
             U[k], V[k] = X.reshape(self.rows, self.cols), Y.reshape(self.rows, self.cols)
             TH[k] = self.sign * RZ.reshape(self.rows, self.cols)
             if E is not None:
-                E[k] = self.energy(t, sol.y[:, k])
-        meta = {
-            "model": "lattice",
-            "scene": self.scene.as_dict(),
-            "method": method,
-            "rtol": rtol,
-            "atol": atol,
-            "nfev": int(sol.nfev),
-            "wall_s": wall,
-            "versions": versions(),
-        }
-        return Trajectory(t=sol.t, u=U, v=V, theta=TH, energy=E, meta=meta)
+                E[k] = self.energy(tk, states[k])
+        return Trajectory(t=np.asarray(t, dtype=float), u=U, v=V, theta=TH, energy=E, meta=meta)
 
 
 def simulate(scene: Scene, **kwargs) -> Trajectory:

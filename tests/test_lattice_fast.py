@@ -1,0 +1,233 @@
+"""The compiled lattice path (models/lattice_ode.py): the numba right-hand side is the numpy
+one, the compiled RK4 is fourth order and converges to the solve_ivp reference, and a free
+lattice keeps its energy."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from mjcf_gen.scene import Scene
+from models import lattice_ode
+from models.lattice_ode import LatticeODE, record_substeps
+
+SCENES = Path(__file__).resolve().parents[1] / "models" / "scenes"
+PERIOD = 1 / 3000.0  # record period of the shipped scenes and of _small, s
+IMPACT = {"kind": "impact", "u_max_mm": 4.10, "v_max_mm_s": 1166.0, "t0_ms": 3.0}
+
+
+def _small(
+    rows: int = 3,
+    cols: int = 10,
+    *,
+    dofs=("x", "y", "rz"),
+    drive: dict | None = None,
+    duration_ms: float = 6.0,
+    fields=("u",),
+    lattice: dict | None = None,
+    **physics,
+) -> Scene:
+    """A small scene recorded at 3000 Hz (impact drive unless ``drive`` is given)."""
+    raw = {
+        "lattice": {"rows": rows, "columns": cols, **(lattice or {})},
+        "physics": {"dofs": list(dofs), **physics},
+        "drive": drive or IMPACT,
+        "run": {"duration_ms": duration_ms, "fields": list(fields), "record_rate_hz": 3000.0},
+    }
+    return Scene.from_dict(raw, name="small")
+
+
+def _err(a, b) -> float:
+    """``max |u_a - u_b| / max |u_b|`` (analysis.crosscheck.relative)."""
+    return float(np.abs(a.u - b.u).max() / np.abs(b.u).max())
+
+
+DEFECTS = [
+    {"row": 1, "column": 3, "mass_factor": 3.0},
+    {"row": 2, "column": 8, "mass_factor": 0.25},
+]
+RHS_SCENES = {
+    "free x y rz": _small(),
+    "no y": _small(dofs=("x", "rz")),
+    "chain": Scene.load(SCENES / "chain_40.toml"),
+    "mirror": _small(2, 8, lateral="mirror"),
+    "defects": _small(4, 9, lattice={"defects": DEFECTS}),
+    "right fixed": _small(3, 7, right="fixed"),
+    "soliton drive": _small(
+        2,
+        12,
+        dofs=("x", "rz"),
+        lateral="chain",
+        drive={"kind": "soliton", "amplitude_rad": 0.1},
+        duration_ms=20.0,  # the rotation peaks at 14.6 ms
+    ),
+    "sample": Scene.load(SCENES / "sample_6x40.toml"),
+}
+
+
+@pytest.mark.parametrize("name", list(RHS_SCENES))
+def test_compiled_rhs_is_the_numpy_rhs(name):
+    """Random states and times; each block (velocities, x, y, rz accelerations) to 1e-12 of its
+    own size. Measured: <= 9.4e-16 (the kernel does the numpy arithmetic hinge by hinge, with
+    its own sin/cos and reciprocal masses)."""
+    ode = LatticeODE(RHS_SCENES[name])
+    rng = np.random.default_rng(list(RHS_SCENES).index(name))
+    nx, ny, nq = ode.nx, ode.ny, ode.nq
+    blocks = {
+        "x": slice(nq, nq + nx),
+        "y": slice(nq + nx, nq + nx + ny),
+        "rz": slice(nq + nx + ny, None),
+    }
+    for _ in range(5):
+        t = rng.uniform(0, ode.scene.run.duration)
+        q = np.concatenate([rng.normal(0, 5e-4, nx + ny), rng.normal(0, 0.1, ode.nrz)])
+        y = np.concatenate([q, rng.normal(0, 0.3, nq)])
+        ref, got = ode.rhs(t, y), ode.rhs_numba(t, y)
+        assert got.shape == ref.shape
+        assert np.array_equal(got[:nq], ref[:nq])
+        for key, sl in blocks.items():
+            if ref[sl].size:
+                scale = np.abs(ref[sl]).max()
+                assert np.abs(got[sl] - ref[sl]).max() <= 1e-12 * scale, key
+    if name == "soliton drive":  # the driven column rotates: its forces reach column 1
+        d = ode.drive.rotation(np.linspace(0, ode.scene.run.duration, 50))[0]
+        assert np.abs(d).max() > 0.05
+
+
+def test_compiled_sincos_is_numpys():
+    """The kernel's own sin/cos against numpy's: measured 1.1e-16 at most (an ulp of 1)."""
+    rng = np.random.default_rng(3)
+    x = np.concatenate(
+        [
+            rng.normal(0, 0.1, 5000),
+            rng.uniform(-10, 10, 5000),
+            rng.uniform(-lattice_ode.SINCOS_MAX, lattice_ode.SINCOS_MAX, 5000),
+            np.arange(-8, 9) * np.pi / 4,  # the quadrant edges
+            [0.0, -0.0, 1e-300],
+        ]
+    )
+    C, S = np.empty_like(x), np.empty_like(x)
+    lattice_ode._sincos_into(x, C, S)
+    assert np.abs(C - np.cos(x)).max() <= 4.5e-16
+    assert np.abs(S - np.sin(x)).max() <= 4.5e-16
+    big = np.array([0.3, 2 * lattice_ode.SINCOS_MAX, np.nan])  # libm's then
+    C, S = np.empty(3), np.empty(3)
+    lattice_ode._sincos_into(big, C, S)
+    assert_allclose(C[:2], np.cos(big[:2]), rtol=0, atol=1e-15)
+    assert_allclose(S[:2], np.sin(big[:2]), rtol=0, atol=1e-15)
+    assert np.isnan(C[2]) and np.isnan(S[2])
+
+
+def test_solve_ivp_with_either_rhs():
+    """The same problem through solve_ivp: the step sequences may part at rounding level, so
+    agreement to ~rtol; measured 8.0e-15 at rtol 1e-10, both with 1457 evaluations."""
+    scene = _small(duration_ms=4.0)
+    a = lattice_ode.simulate(scene, rhs="numpy")
+    b = lattice_ode.simulate(scene, rhs="numba")
+    assert _err(b, a) <= 1e-9
+    assert a.meta["rhs"] == "numpy" and b.meta["rhs"] == "numba"
+    assert a.meta["compile_s"] == 0.0
+    for key in ("model", "method", "nfev", "wall_s", "rtol", "atol"):
+        assert key in b.meta
+    assert b.meta["model"] == "lattice" and b.meta["method"] == "DOP853"
+
+
+def test_rk4_meta_and_compile_once():
+    """Meta keys and counts; the kernel compiles (or loads) once per process, for any scene."""
+    scene = _small(duration_ms=2.0)
+    ode = LatticeODE(scene)
+    first = ode.simulate(method="RK4", timestep=PERIOD / 4)
+    again = ode.simulate(method="RK4", timestep=PERIOD / 4)
+    steps = 6 * 4  # 2 ms at 3000 Hz = 6 records, 4 steps each
+    for tr in (first, again):
+        m = tr.meta
+        assert (m["model"], m["method"], m["rhs"]) == ("lattice", "RK4", "numba")
+        assert m["steps"] == steps and m["nfev"] == 4 * steps
+        assert m["timestep"] == pytest.approx(PERIOD / 4, rel=1e-15)
+        assert m["wall_s"] > 0 and m["compile_s"] >= 0
+        assert_allclose(tr.t, np.arange(7) * PERIOD, rtol=0, atol=1e-15)
+    assert again.meta["compile_s"] == 0.0  # compiled once per process
+    assert np.array_equal(first.u, again.u)
+    # another lattice and drive reuse the compiled kernel: one signature, no recompilation
+    other = LatticeODE(_small(2, 5, dofs=("x", "rz"), drive={"kind": "none"}, duration_ms=1.0))
+    assert other.simulate(method="RK4", timestep=PERIOD / 2).meta["compile_s"] == 0.0
+    assert len(lattice_ode._rk4_kernel.signatures) == 1
+
+
+def test_rk4_timestep_must_divide_the_record_period():
+    assert record_substeps(PERIOD / 8 * (1 + 1e-12), PERIOD) == 8
+    with pytest.raises(
+        ValueError, match=r"nearest timesteps that do: 4\.16667e-05 s or 4\.7619e-05 s"
+    ):
+        record_substeps(45e-6, PERIOD)
+    ode = LatticeODE(_small(duration_ms=1.0))
+    with pytest.raises(ValueError, match="does not divide the record period"):
+        ode.simulate(method="RK4", timestep=45e-6)
+    with pytest.raises(ValueError, match="needs a timestep"):
+        ode.simulate(method="RK4")
+    with pytest.raises(ValueError, match="rhs = 'numba'"):
+        ode.simulate(method="RK4", timestep=PERIOD / 4, rhs="numpy")
+    with pytest.raises(ValueError, match="timestep is for method 'RK4'"):
+        ode.simulate(timestep=PERIOD / 4)
+    with pytest.raises(ValueError, match="unknown rhs"):
+        ode.simulate(rhs="fortran")
+
+
+@pytest.fixture(scope="module")
+def small_ref():
+    """3 x 10, impact at 3 ms, 6 ms; DOP853 with the numpy RHS at rtol 1e-12 (agrees with
+    rtol 1e-11 to 9e-14 of the pulse, far below the RK4 errors compared against it)."""
+    scene = _small()
+    return scene, lattice_ode.simulate(scene, rhs="numpy", rtol=1e-12, atol=1e-15)
+
+
+def test_rk4_is_fourth_order(small_ref):
+    scene, ref = small_ref
+    ns = (8, 16, 32, 64)
+    errs = [_err(lattice_ode.simulate(scene, method="RK4", timestep=PERIOD / n), ref) for n in ns]
+    slopes = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    # measured errors 8.6e-6, 5.3e-7, 3.3e-8, 2.0e-9: slopes 4.011, 4.022, 4.015, within 0.022 of
+    # 4; 0.15 is about 7x that. A mid-step drive taken at the wrong time or a dropped stage
+    # gives 2 or less.
+    assert np.all(np.abs(slopes - 4.0) < 0.15), slopes
+    assert errs[-1] > 1e3 * 1e-13  # still far above the reference's own error
+
+
+@pytest.fixture(scope="module")
+def sample_ref():
+    """The full 6 x 40 sample, 20 ms: DOP853 with the numpy RHS at rtol 1e-11 (the converged
+    reference of analysis/bench.py; 7193 evaluations, 0.5 s)."""
+    scene = Scene.load(SCENES / "sample_6x40.toml")
+    return scene, lattice_ode.simulate(scene, rhs="numpy", rtol=1e-11, atol=1e-15)
+
+
+def test_rk4_at_the_target_timestep(sample_ref):
+    """RK4 at dt = T_rec/8 = 41.7 us, the setting that reaches 1e-6 fastest
+    (benchmarks/lattice_fast.py). Measured error 6.28e-7 of max|u|
+    (`.venv/bin/python benchmarks/lattice_fast.py`); 1e-5 is 16x that."""
+    scene, ref = sample_ref
+    traj = lattice_ode.simulate(scene, method="RK4", timestep=PERIOD / 8)
+    assert_allclose(traj.t, ref.t, rtol=0, atol=1e-15)
+    assert _err(traj, ref) <= 1e-5
+    assert traj.meta["steps"] == 480 and traj.meta["nfev"] == 1920
+
+
+def test_rk4_conserves_energy_of_a_free_lattice():
+    """No drive, a random initial state (every band excited), energy recorded. RK4's energy
+    error falls as dt^5 here (measured 1.3e-4 at T_rec/16, 4.2e-6 at T_rec/32: 32x)."""
+    scene = _small(3, 5, drive={"kind": "none"}, duration_ms=5.0, fields=("u", "energy"))
+    ode = LatticeODE(scene)
+    rng = np.random.default_rng(9)
+    y0 = np.concatenate(
+        [rng.normal(0, 2e-4, ode.nx + ode.ny), rng.normal(0, 0.02, ode.nrz), np.zeros(ode.nq)]
+    )
+    drift = []
+    for n in (16, 32):
+        E = ode.simulate(method="RK4", timestep=PERIOD / n, y0=y0).energy
+        assert E is not None and E[0] > 0
+        drift.append(np.abs(E - E[0]).max() / E[0])
+    assert drift[1] <= 1e-4  # 24x the measured 4.2e-6
+    assert drift[0] / drift[1] > 16  # at least fourth order
