@@ -391,8 +391,9 @@ def plot_fig4(markers: dict, norm=None):
         _, U, V = continuum.s27_curve(norm, variant)
         ax.plot(U, V, color="purple", ls=ls, label=f"(S27), {variant}")
     shapes = "os^vDP"
+    fills = {"chain": "full", "engine": "none"}  # filled markers: the chain model
     for model, markers_m in markers.items():
-        fill = "full" if model == "chain" else "none"
+        fill = fills[model]
         for U, V in markers_m.values():
             for n, _sq in enumerate(squares):
                 ax.plot(U[n], V[n], shapes[n], color=f"C{n}", fillstyle=fill, ms=5)
