@@ -31,10 +31,11 @@ SCENES = ("sample_6x40", "soliton_chain")
 PERIOD = {"sample_6x40": 1 / 3000.0, "soliton_chain": 1 / 3000.0}  # record period, s
 # timestep = record period / n
 STEPS = {
-    "RK4": (2, 4, 8, 16, 32),
-    "mujoco-RK4": (2, 4, 8, 16, 32),
-    "Euler": (8, 16, 32, 64, 128),
-    "implicitfast": (8, 16, 32, 64, 128),
+    "engine RK4": (2, 4, 8, 16, 32),
+    "engine mujoco-RK4": (2, 4, 8, 16, 32),
+    "engine Euler": (8, 16, 32, 64, 128),
+    "engine implicitfast": (8, 16, 32, 64, 128),
+    "lattice RK4": (2, 4, 8, 16, 32),  # the compiled fast path (numba)
 }
 RTOLS = (1e-3, 1e-4, 1e-5, 1e-6, 1e-7)
 ODE_METHODS = ("RK45", "DOP853", "LSODA")
@@ -118,14 +119,16 @@ def study(
     if agree > REFERENCE_AGREEMENT:
         raise RuntimeError(f"references disagree by {agree:.2e} > {REFERENCE_AGREEMENT:g}")
     points: list[Point] = []
-    for integ, ns in STEPS.items():
-        name = f"engine {integ}"
+    for name, ns in STEPS.items():
+        model, integ = name.split(" ")
         if methods and name not in methods:
             continue
         for n in ns:
             dt = period / n
             traj, times, build = _timed(
-                lambda dt=dt, integ=integ: simulate(scene, timestep=dt, method=integ),
+                lambda dt=dt, model=model, integ=integ: simulate(
+                    scene, model=model, timestep=dt, method=integ
+                ),
                 repeats,
             )
             p = Point(
@@ -170,10 +173,10 @@ def study(
                 points.append(p)
                 say(f"{name:18s} {p.setting:28s} error {p.error:.2e}  {p.wall_s * 1e3:8.1f} ms")
     orders = {}
-    for integ in STEPS:
-        pts = [p for p in points if p.method == f"engine {integ}" and 1e-12 < p.error < 0.1]
+    for name in STEPS:
+        pts = [p for p in points if p.method == name and 1e-12 < p.error < 0.1]
         if len(pts) >= 3:
-            orders[f"engine {integ}"] = float(
+            orders[name] = float(
                 np.polyfit(np.log([p.value for p in pts]), np.log([p.error for p in pts]), 1)[0]
             )
     return {

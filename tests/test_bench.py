@@ -12,7 +12,7 @@ from analysis import bench
 def test_study_on_one_method(tmp_path):
     res = bench.study("soliton_chain", repeats=1, methods=("engine RK4",))
     assert res["reference"]["agreement"] <= bench.REFERENCE_AGREEMENT
-    assert len(res["points"]) == len(bench.STEPS["RK4"])
+    assert len(res["points"]) == len(bench.STEPS["engine RK4"])
     assert 3.8 < res["order"]["engine RK4"] < 4.2  # stage-timed RK4 is 4th order
     path, png = bench.write(res, results_dir=tmp_path, out_dir=tmp_path)
     back = json.loads(path.read_text())

@@ -1,0 +1,218 @@
+"""Runs at scale: sweep throughput, worker scaling, compile-once setup, and Fig. 4 before/after.
+
+    python benchmarks/sweep.py [--quick] [--before COMMIT]
+
+writes ``benchmarks/results/sweep.json``. In one run, on this machine:
+
+1. 1000 impacts on the 6x40 sample (``benchmarks/sweeps/impacts_engine.toml``, engine RK4)
+   and the same grid with the lattice fast path (``impacts_lattice.toml``, numba RK4), each with
+   1 and with 2 workers: wall time, runs/s, the scaling 1 -> 2.
+2. Accuracy: a seeded sample of the runs against converged references (lattice ODE, DOP853,
+   rtol 1e-11), error ``max |u - u_ref| / max |u_ref|``.
+3. The engine's per-run floor: ``mj_forward`` time x 4 stages x steps.
+4. Setup against stepping for a repeated 6x40 engine run (compile once).
+5. Whole-process time of ``evs run sample_6x40 --model lattice`` at error <= 1e-6.
+6. ``evs figure fig4`` from a cold cache, whole process, with this tree and (``--before``) with
+   an earlier commit checked out in a temporary git worktree.
+
+``--quick`` runs 100 impacts instead of 1000 (a smoke test of the script).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from analysis import sweep  # noqa: E402
+from analysis.crosscheck import relative  # noqa: E402
+from mjcf_gen.files import atomic_write_text  # noqa: E402
+from models import engine  # noqa: E402
+from models.runs import load_scene, simulate  # noqa: E402
+from models.trajectory import versions  # noqa: E402
+
+SPECS = ROOT / "benchmarks" / "sweeps"
+OUT = ROOT / "benchmarks" / "results" / "sweep.json"
+# the lattice fast path at error <= 1e-6 (benchmarks/lattice_fast.py picks it)
+FAST_1E6 = ["--model", "lattice", "--method", "RK4", "--timestep", str(1 / 3000 / 8)]
+
+
+def _spec(name: str, quick: bool) -> sweep.Spec:
+    spec = sweep.load_spec(SPECS / name)
+    if quick:
+        spec.runs = spec.runs[::10]
+    return spec
+
+
+def throughput(name: str, quick: bool, tmp: Path) -> dict:
+    out = {}
+    for workers in (1, 2):
+        spec = _spec(name, quick)
+        res = sweep.run_sweep(spec, tmp / f"{name}-{workers}", workers=workers, progress=False)
+        assert res.failed == 0, f"{name}: {res.failed} runs failed"
+        per_run = res.table["wall_s"]
+        out[f"workers_{workers}"] = {
+            "runs": res.done,
+            "wall_s": res.wall_s,
+            "runs_per_s": res.runs_per_s,
+            "median_run_s": float(np.median(per_run)),
+        }
+        print(f"{name}: {workers} worker(s): {res.done} runs in {res.wall_s:.1f} s", flush=True)
+    out["scaling_1_to_2"] = out["workers_2"]["runs_per_s"] / out["workers_1"]["runs_per_s"]
+    return out
+
+
+def accuracy(name: str, n: int, seed: int = 20171) -> dict:
+    """Errors of ``n`` runs of the spec (seeded choice) against converged references."""
+    spec = sweep.load_spec(SPECS / name)
+    rng = np.random.default_rng(seed)
+    picks = sorted(rng.choice(len(spec.runs), size=n, replace=False).tolist())
+    errors = []
+    for i in picks:
+        run = spec.runs[i]
+        ref = simulate(run.scene, model="lattice", rtol=1e-11, atol=1e-15)
+        errors.append(relative(simulate(run.scene, settings=spec.settings).u, ref.u))
+    return {
+        "runs": picks,
+        "values": [spec.runs[i].values for i in picks],
+        "errors": errors,
+        "max_error": max(errors),
+        "reference": "lattice DOP853, rtol 1e-11, atol 1e-15",
+        "seed": seed,
+    }
+
+
+def floor(name: str) -> dict:
+    """MuJoCo's own cost of one run: mj_forward time x stages x steps."""
+    spec = sweep.load_spec(SPECS / name)
+    scene = spec.runs[0].scene
+    eng = engine.Engine.load(scene, timestep=spec.settings.timestep)
+    m, d = eng.model, eng.data
+    times = []
+    for _ in range(7):
+        t = time.perf_counter()
+        for _ in range(200):
+            mujoco.mj_forward(m, d)
+        times.append((time.perf_counter() - t) / 200)
+    steps = round(scene.run.duration / eng.timestep)
+    fwd = statistics.median(times)
+    return {"mj_forward_s": fwd, "stages": 4, "steps": steps, "floor_s": fwd * 4 * steps}
+
+
+def setup_vs_stepping(repeats: int = 9) -> dict:
+    """A repeated 6x40 engine run (the drive changes each time): build_s against wall_s."""
+    base = load_scene("sample_6x40", {"drive.t0_ms": "auto"})
+    simulate(base)  # compile the structure once
+    build, wall = [], []
+    for k in range(repeats):
+        traj = simulate(base.with_overrides({"drive.u_max_mm": 3.0 + 0.1 * k}))
+        assert not traj.meta["compiled"]
+        build.append(traj.meta["build_s"])
+        wall.append(traj.meta["wall_s"])
+    b, w = statistics.median(build), statistics.median(wall)
+    return {"build_s": b, "wall_s": w, "setup_fraction": b / w, "repeats": repeats}
+
+
+def _process(cmd: list[str], env: dict | None = None, repeats: int = 1) -> float:
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        subprocess.run(cmd, check=True, capture_output=True, env=env)
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def whole_process(tmp: Path) -> dict:
+    evs = [sys.executable, "-m", "analysis.cli"]
+    out = tmp / "x.npz"
+    cmd = [*evs, "run", "sample_6x40", *FAST_1E6, "--out", str(out), "--quiet"]
+    _process(cmd)  # numba's cache filled
+    wall = _process(cmd, repeats=5)
+    from models.trajectory import Trajectory
+
+    traj = Trajectory.load(out)
+    scene = load_scene("sample_6x40")
+    ref = simulate(scene, model="lattice", rtol=1e-11, atol=1e-15)
+    return {
+        "command": " ".join(["evs", *cmd[3:]]),
+        "wall_s": wall,
+        "error": relative(traj.u, ref.u),
+        "stepping_s": traj.meta["wall_s"],
+    }
+
+
+def fig4(tmp: Path, before: str | None) -> dict:
+    def timed(pythonpath: Path, tag: str) -> float:
+        env = os.environ | {"PYTHONPATH": str(pythonpath), "EVS_CACHE": str(tmp / f"cache-{tag}")}
+        cmd = [sys.executable, "-m", "analysis.cli", "figure", "fig4", "--out", str(tmp / tag)]
+        return _process(cmd, env=env)
+
+    out = {"after_s": timed(ROOT, "after"), "after_commit": _commit("HEAD")}
+    if before:
+        tree = tmp / "before"
+        subprocess.run(
+            ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(tree), before],
+            check=True,
+            capture_output=True,
+        )
+        try:
+            out["before_s"] = timed(tree, "before")
+            out["before_commit"] = _commit(before)
+        finally:
+            subprocess.run(
+                ["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)],
+                check=True,
+                capture_output=True,
+            )
+    return out
+
+
+def _commit(ref: str) -> str:
+    return subprocess.run(
+        ["git", "-C", str(ROOT), "rev-parse", "--short", ref], capture_output=True, text=True
+    ).stdout.strip()
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="100 impacts instead of 1000")
+    ap.add_argument("--before", help="commit to time `evs figure fig4` on, for comparison")
+    ap.add_argument("--out", default=str(OUT))
+    args = ap.parse_args()
+    res: dict = {
+        "command": "python benchmarks/sweep.py"
+        + (" --quick" if args.quick else "")
+        + (f" --before {args.before}" if args.before else ""),
+        "machine": {"cpus": os.cpu_count()},
+        "versions": versions(),
+    }
+    with tempfile.TemporaryDirectory() as d:
+        tmp = Path(d)
+        res["engine"] = throughput("impacts_engine.toml", args.quick, tmp)
+        res["lattice_fast"] = throughput("impacts_lattice.toml", args.quick, tmp)
+        res["engine"]["accuracy"] = accuracy("impacts_engine.toml", 3 if args.quick else 10)
+        res["lattice_fast"]["accuracy"] = accuracy("impacts_lattice.toml", 3 if args.quick else 10)
+        res["engine"]["floor"] = floor("impacts_engine.toml")
+        res["setup"] = setup_vs_stepping()
+        res["evs_run_lattice"] = whole_process(tmp)
+        res["fig4"] = fig4(tmp, args.before)
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(args.out, json.dumps(res, indent=2, default=float) + "\n")
+    print(json.dumps({k: res[k] for k in ("setup", "evs_run_lattice", "fig4")}, indent=2))
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
