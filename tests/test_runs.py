@@ -169,3 +169,17 @@ def test_drives_and_chain_import_nothing_that_imports_them_back():
     # no module outside runs.py branches on the model's name
     for path in [*ROOT.glob("analysis/*.py"), *ROOT.glob("benchmarks/*.py")]:
         assert 'model == "' not in path.read_text(), path
+
+
+def test_engine_rk4_and_compiled_lattice_rk4_are_one_integrator():
+    """The stage-timed engine RK4 and the numba lattice RK4 take the same steps on the same
+    equations: at dt = T_rec/2 each is ~1e-4 from the converged solution, yet they agree to
+    rounding. Measured on the 20 ms sample: u 2.2e-12, theta 3.5e-12, v 3.0e-12 (this test's
+    command); the bound is ~20x that."""
+    scene = load_scene("sample_6x40")
+    dt = 1 / 3000 / 2
+    eng = simulate(scene, timestep=dt)
+    lat = simulate(scene, model="lattice", method="RK4", timestep=dt)
+    for name in ("u", "v", "theta"):
+        a, b = getattr(eng, name), getattr(lat, name)
+        assert np.abs(a - b).max() / np.abs(b).max() < 7e-11, name
