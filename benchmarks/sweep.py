@@ -71,6 +71,10 @@ def throughput(name: str, quick: bool, tmp: Path) -> dict:
         }
         print(f"{name}: {workers} worker(s): {res.done} runs in {res.wall_s:.1f} s", flush=True)
     out["scaling_1_to_2"] = out["workers_2"]["runs_per_s"] / out["workers_1"]["runs_per_s"]
+    if not quick:  # the README's sweep plot is drawn from this table
+        table = OUT.parent / f"sweep_{Path(name).stem}.csv"
+        atomic_write_text(table, (tmp / f"{name}-2" / "results.csv").read_text())
+        out["results_csv"] = str(table.relative_to(ROOT))
     return out
 
 

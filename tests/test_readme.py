@@ -66,3 +66,17 @@ def test_reproduce_writes_everything(tmp_path, monkeypatch):
     assert len(list(out.glob("*.png"))) == len(figures.FIGURES)
     assert (out / "impact_4p10mm.mp4").stat().st_size > 10_000
     assert (out / "soliton_chain.mp4").stat().st_size > 10_000
+
+
+def test_python_blocks_run(tmp_path, monkeypatch):
+    """Every ```python block of the README runs, in order, from a fresh directory."""
+    import re
+
+    blocks = re.findall(r"```python\n(.*?)```", README.read_text(encoding="utf-8"), re.S)
+    assert len(blocks) >= 2
+    monkeypatch.chdir(tmp_path)
+    namespace: dict = {}
+    for code in blocks:
+        exec(compile(code, "README.md", "exec"), namespace)
+    assert (tmp_path / "out" / "api_sweep" / "results.csv").is_file()
+    assert namespace["res"].ok == 6
