@@ -21,7 +21,7 @@ import mujoco
 
 from analysis import crosscheck
 from mjcf_gen.build import compile_model
-from models import engine
+from models.runs import simulate
 from models.trajectory import versions
 
 VARIANTS = {
@@ -37,7 +37,7 @@ VARIANTS = {
 def per_step(scene, repeats: int = 5) -> dict:
     times, steps = [], 0
     for _ in range(repeats):
-        traj = engine.simulate(scene, progress=False)
+        traj = simulate(scene)
         times.append(traj.meta["wall_s"])
         steps = traj.meta["steps"]
     return {

@@ -30,10 +30,8 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from analysis import movie  # noqa: E402
-from mjcf_gen.__main__ import SCENES  # noqa: E402
 from mjcf_gen.build import compile_model  # noqa: E402
-from mjcf_gen.scene import Scene  # noqa: E402
-from models import engine  # noqa: E402
+from models.runs import load_scene, simulate  # noqa: E402
 from models.trajectory import versions  # noqa: E402
 
 W, H, N, REPEATS = 640, 480, 60, 5
@@ -50,8 +48,8 @@ def fps(fn) -> dict:
 
 
 def main() -> int:
-    scene = Scene.load(SCENES / "sample_6x40.toml")
-    traj = engine.simulate(scene)
+    scene = load_scene("sample_6x40")
+    traj = simulate(scene)
     ren = movie.Renderer(scene, W, H)
     u, v, th = traj.u[30], traj.v[30], traj.theta[30]
     rgba = np.ones((*u.shape, 4))

@@ -8,7 +8,7 @@ import pytest
 
 from analysis import movie
 from mjcf_gen.scene import Scene
-from models import engine
+from models import runs
 
 from .conftest import GL_BACKEND
 
@@ -28,7 +28,7 @@ def small():
         "run": {"duration_ms": DURATION * 1e3, "record_rate_hz": 5000.0},
     }
     scene = Scene.from_dict(raw, name="small")
-    return scene, engine.simulate(scene)
+    return scene, runs.simulate(scene)
 
 
 def test_ten_frame_movie(tmp_path, small):
