@@ -283,3 +283,18 @@ def test_plot_of_a_results_table(tmp_path):
     assert png.stat().st_size > 10_000
     bad = _evs(*args, "--z", "nope", "--out", str(png))
     assert bad.returncode == 2 and "column 'nope'" in bad.stderr
+
+
+def test_a_worker_compiles_each_structure_once(tmp_path, monkeypatch):
+    """Runs that differ in the drive (and model fields) reuse the worker's compiled model."""
+    from models import engine
+
+    engine.clear_cache()
+    calls = []
+    compile_ = engine.Structure.compile
+    monkeypatch.setattr(
+        engine.Structure, "compile", classmethod(lambda cls, s: calls.append(1) or compile_(s))
+    )
+    text = SPEC.replace("[[runs]]", '[[runs]]\n"lattice.k_N_m" = 15000.0\n')
+    res = sweep.run_sweep(_spec(tmp_path, text), tmp_path / "o", workers=1)  # in this process
+    assert res.ok == 7 and len(calls) == 1
