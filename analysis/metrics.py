@@ -53,10 +53,11 @@ def maxima(traj: Trajectory, scene: Scene, *, squares: list[int], row: int = 2) 
     and without a trackable pulse the whole record is used (as Fig. 4 does)."""
     p = scene.params
     try:
-        c = profiles.track_pulse(traj, row=row, time_scale=p.time_scale).c
+        track = profiles.track_pulse(traj, row=row, time_scale=p.time_scale)
     except ValueError:
-        c = None
-    U, V = profiles.maxima(traj, squares, row=row, a=p.a, time_scale=p.time_scale, c=c)
+        track = None
+    c = None if track is None else track.c
+    U, V = profiles.maxima(traj, squares, row=row, a=p.a, time_scale=p.time_scale, c=c, track=track)
     out = {f"U_max_{sq}": float(u) for sq, u in zip(squares, U, strict=True)}
     return out | {f"V_max_{sq}": float(v) for sq, v in zip(squares, V, strict=True)}
 

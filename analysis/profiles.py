@@ -157,7 +157,16 @@ def track_pulse(
     )
 
 
-def maxima(traj, squares, *, row: int, a: float, time_scale: float, c: float | None = None):
+def maxima(
+    traj,
+    squares,
+    *,
+    row: int,
+    a: float,
+    time_scale: float,
+    c: float | None = None,
+    track: PulseTrack | None = None,
+):
     """U^max and V^max (normalised: u/a and (du/dt)/(a sqrt(k/m))) of the incoming pulse at
     each square (1-based numbers, as in Fig. 4).
 
@@ -166,7 +175,8 @@ def maxima(traj, squares, *, row: int, a: float, time_scale: float, c: float | N
     (centre + 2 W) reaches the end (:func:`track_pulse`). The reflected front then needs
     ``(N - 1 - j)/c`` to come back; stopping 2 W earlier keeps its leading tail (which carries
     ``1 - tanh 2`` of its displacement) out. Without a speed (c None) the whole record is used.
-    Velocities are central differences of the recorded u (record the run finely).
+    Velocities are central differences of the recorded u (record the run finely). ``track``:
+    the row's :func:`track_pulse`, if the caller has it already.
 
     Returns:
         ``(U_max, V_max)``, each (len(squares),).
@@ -177,7 +187,7 @@ def maxima(traj, squares, *, row: int, a: float, time_scale: float, c: float | N
     n = u.shape[1]
     limit = np.full(len(squares), T[-1])
     if c is not None:
-        tr = track_pulse(traj, row=row, time_scale=time_scale)
+        tr = track if track is not None else track_pulse(traj, row=row, time_scale=time_scale)
         T_end = tr.t_end / time_scale
         W = float(np.mean(tr.width))
         limit = np.array([T_end + (n - j - 2 * W) / c for j in squares])  # j 1-based

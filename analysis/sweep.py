@@ -233,9 +233,11 @@ def _validate(raw: dict[str, Any], source: str, root: Path) -> Spec:
         columns=[*FIXED_COLUMNS, *varied, *mcols, *TAIL_COLUMNS],
         save_trajectories=save,
     )
-    product = [
-        dict(zip(values, combo, strict=True)) for combo in itertools.product(*values.values())
-    ]
+    product = (
+        [dict(zip(values, combo, strict=True)) for combo in itertools.product(*values.values())]
+        if values
+        else []  # (the product of no axes would be one run of the base scene)
+    )
     for index, over in enumerate([*product, *explicit]):
         try:
             scene = base_scene.with_overrides(over) if over else base_scene

@@ -74,6 +74,10 @@ def test_runs_are_the_product_then_the_explicit_runs(tmp_path):
     assert values[-1]["drive.t0_ms"] == 5.3
     assert spec.varied == ["drive.u_max_mm", "drive.v_max_mm_s", "drive.t0_ms"]
     assert spec.columns[-3:] == ["status", "message", "wall_s"]
+    only = sweep.load_spec(
+        {"base": "chain_40", "runs": [{"drive.u_max_mm": 2.0}], "metrics": ["lateral"]}
+    )
+    assert [r.values for r in only.runs] == [{"drive.u_max_mm": 2.0}]  # no axes: no base run
     log = sweep._axis_values("x.y", {"start": 1.0, "stop": 100.0, "num": 3, "spacing": "log"})
     np.testing.assert_allclose(log, [1.0, 10.0, 100.0], rtol=1e-15)
 
