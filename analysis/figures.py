@@ -593,7 +593,9 @@ def plot_sweep(table: dict[str, np.ndarray], x: str, y: str, z: str, *, log_z: b
     fig.colorbar(art, ax=ax, label=z)
     ax.set_xlabel(x)
     ax.set_ylabel(y)
-    ax.set_title(f"{z} over {len(X)} runs")
+    undefined = int((ok & ~np.isfinite(Z)).sum())
+    note = f"; blank: {undefined} runs where it is undefined (NaN)" if undefined else ""
+    ax.set_title(f"{z} over {len(X)} runs{note}", fontsize=10)
     return fig
 
 
