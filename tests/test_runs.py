@@ -163,9 +163,7 @@ def test_drives_and_chain_import_nothing_that_imports_them_back():
     chain -> drives -> continuum -> chain is gone."""
     models = ROOT / "models"
     assert not {m for m in _imports(models / "drives.py") if m.startswith("models")}
-    assert {m for m in _imports(models / "chain.py") if m.startswith("models")} == {
-        "models.drives"
-    }
+    assert {m for m in _imports(models / "chain.py") if m.startswith("models")} == {"models.drives"}
     # no module outside runs.py branches on the model's name
     for path in [*ROOT.glob("analysis/*.py"), *ROOT.glob("benchmarks/*.py")]:
         assert 'model == "' not in path.read_text(), path
