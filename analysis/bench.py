@@ -192,6 +192,7 @@ def study(
         "points": [p.__dict__ for p in points],
         "order": orders,
         "cheapest": cheapest(points),
+        "cheapest_engine": cheapest([p for p in points if p.method.startswith("engine ")]),
         "versions": versions(),
     }
 
@@ -246,15 +247,35 @@ def plot(result: dict[str, Any]):
 
 
 def markdown(result: dict[str, Any]) -> str:
-    """README table: to reach error eps use method M at setting s: t ms."""
-    lines = ["| to reach error | use | at | wall time (ms) |", "|---|---|---|---|"]
+    """README table: to reach error eps use method M at setting s: t ms (and the cheapest
+    engine method, the model with every effect)."""
+    lines = [
+        "| to reach error | use | at | wall time (ms) | cheapest engine method | at | ms |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    engine = result.get("cheapest_engine", {})
     for eps, best in result["cheapest"].items():
-        if best is None:
-            lines.append(f"| {eps} | (none of the settings) | | |")
-        else:
-            lines.append(
-                f"| {eps} | {best['method']} | {best['setting']} | {best['wall_ms']:.1f} |"
+        cells = []
+        for b in (best, engine.get(eps)):
+            cells += (
+                ["(none of the settings)", "", ""]
+                if b is None
+                else [b["method"], b["setting"], f"{b['wall_ms']:.1f}"]
             )
+        lines.append(f"| {eps} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def steps_markdown(result: dict[str, Any], duration_s: float = 20e-3) -> str:
+    """README table: steps per second of each fixed-step method at its middle timestep."""
+    lines = ["| fixed-step method | dt | steps/s | error |", "|---|---|---|---|"]
+    for name in STEPS:
+        pts = sorted((p for p in result["points"] if p["method"] == name), key=lambda p: p["value"])
+        if not pts:
+            continue
+        p = pts[len(pts) // 2]
+        steps_s = duration_s / p["value"] / p["wall_s"]
+        lines.append(f"| {name} | {p['value'] * 1e6:.3g} us | {steps_s:.0f} | {p['error']:.1e} |")
     return "\n".join(lines) + "\n"
 
 

@@ -260,6 +260,7 @@ def cmd_bench(args: argparse.Namespace) -> None:
         }
         if not args.json:
             print(bench.markdown(res), end="")
+            print(bench.steps_markdown(res), end="")
             print(f"orders: {bench.order_markdown(res)}\nwrote {path} and {png}")
     if args.json:
         print(json.dumps(out))

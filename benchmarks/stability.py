@@ -16,10 +16,13 @@ Peak memory is the stage process's maximum resident set size (``getrusage``).
 Writes ``benchmarks/results/stability.json``. Run::
 
     .venv/bin/python benchmarks/stability.py [--sizes 6x40,20x100] [--repeats 3] [--cache DIR]
+        [--build-limit-s SECONDS]
 
 ``--cache DIR`` keeps each size's compiled model (``sample_RxC.mjb``) and its build timings
 (``sample_RxC.json``) in DIR and reuses them on a later run (the JSON then says so and when
-they were measured): building 100x1000 takes most of an hour.
+they were measured). ``--build-limit-s`` gives up a size whose build does not finish in time and
+records it as failed: building is superlinear in the number of squares (MuJoCo's MjSpec; 40x200
+takes ~30 s), and 100x1000 takes most of an hour.
 """
 
 from __future__ import annotations
@@ -39,7 +42,7 @@ from pathlib import Path
 
 import numpy as np
 
-SIZES = ((6, 40), (10, 100), (20, 100), (40, 200), (100, 1000))
+SIZES = ((6, 40), (10, 100), (20, 100), (40, 200), (60, 300), (100, 1000))
 DENSE_MAX_NV = 3000
 CHEAP_S = 5.0
 OUT = Path(__file__).with_name("results") / "stability.json"
@@ -158,11 +161,22 @@ def _stage_dense(mjb: Path, repeats: int) -> dict:
     }
 
 
-def _child(stage: str, size: str, mjb: str, repeats: int) -> dict:
+def _child(stage: str, size: str, mjb: str, repeats: int, limit_s: float | None = None) -> dict:
+    """Run one stage in its own process; ``{"failed": why, "after_s": ...}`` if it did not
+    finish (over ``limit_s``, or ended by a signal or an error)."""
     cmd = [sys.executable, __file__, "--stage", stage, size, mjb, "--repeats", str(repeats)]
     root = Path(__file__).resolve().parents[1]
     env = dict(os.environ, PYTHONPATH=str(root) + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True, env=env, cwd=root)
+    t = time.perf_counter()
+    try:
+        out = subprocess.run(
+            cmd, capture_output=True, text=True, env=env, cwd=root, timeout=limit_s
+        )
+    except subprocess.TimeoutExpired:
+        return {"failed": f"not finished within {limit_s:g} s", "after_s": limit_s}
+    if out.returncode != 0:
+        why = out.stderr.strip().splitlines()[-1:] or [f"exit status {out.returncode}"]
+        return {"failed": why[0], "returncode": out.returncode, "after_s": time.perf_counter() - t}
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -183,6 +197,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sizes", default=",".join(f"{r}x{c}" for r, c in SIZES))
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--cache", type=Path, default=None)
+    ap.add_argument(
+        "--build-limit-s",
+        type=float,
+        default=None,
+        help="give up a size whose build and compile take longer (recorded as failed)",
+    )
     ap.add_argument("--stage", nargs=3, metavar=("STAGE", "RxC", "MJB"), help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.stage:
@@ -210,16 +230,24 @@ def main(argv: list[str] | None = None) -> int:
             if args.cache is not None and mjb.exists() and meta.exists():
                 entry["build"] = json.loads(meta.read_text()) | {"from_cache": True}
             else:
-                entry["build"] = _child("build", size, str(mjb), args.repeats)
+                entry["build"] = _child("build", size, str(mjb), args.repeats, args.build_limit_s)
                 entry["build"]["from_cache"] = False
-                meta.write_text(json.dumps(entry["build"]) + "\n")
+                if "failed" not in entry["build"]:
+                    meta.write_text(json.dumps(entry["build"]) + "\n")
+            build = entry["build"]
+            if "failed" in build:
+                print(f"{size}: build failed: {build['failed']}", flush=True)
+                results.append(entry)
+                continue
             print(
-                f"{size}: build {entry['build']['build_spec_s']:.3g} s + compile "
-                f"{entry['build']['compile_s']:.3g} s",
+                f"{size}: build {build['build_spec_s']:.3g} s + compile {build['compile_s']:.3g} s",
                 flush=True,
             )
-            entry["sparse"] = _child("sparse", size, str(mjb), args.repeats)
-            sparse = entry["sparse"]
+            entry["sparse"] = sparse = _child("sparse", size, str(mjb), args.repeats)
+            if "failed" in sparse:
+                print(f"{size}: sparse failed: {sparse['failed']}", flush=True)
+                results.append(entry)
+                continue
             print(
                 f"{size}: nv {sparse['nv']}, sparse omega_max {sparse['omega_max_rad_s']:.12g} "
                 f"in {sparse['sparse_s']:.3g} s ({sparse['colours']} colours, "
@@ -228,15 +256,17 @@ def main(argv: list[str] | None = None) -> int:
                 flush=True,
             )
             if sparse["nv"] <= DENSE_MAX_NV:
-                entry["dense"] = _child("dense", size, str(mjb), args.repeats)
-                dense = entry["dense"]
-                entry["omega_relative_difference"] = (
-                    sparse["omega_max_rad_s"] / dense["omega_max_rad_s"] - 1
-                )
+                entry["dense"] = dense = _child("dense", size, str(mjb), args.repeats)
+                if "failed" in dense:
+                    print(f"{size}: dense failed: {dense['failed']}", flush=True)
+                    results.append(entry)
+                    continue
+                rel = sparse["omega_max_rad_s"] / dense["omega_max_rad_s"] - 1
+                entry["omega_relative_difference"] = rel
                 print(
                     f"{size}: dense omega_max {dense['omega_max_rad_s']:.12g} in "
                     f"{dense['dense_s']:.3g} s ({dense['peak_rss_mib']:.0f} MiB), relative "
-                    f"difference {entry['omega_relative_difference']:.3g}",
+                    f"difference {rel:.3g}",
                     flush=True,
                 )
             results.append(entry)
@@ -247,6 +277,7 @@ def main(argv: list[str] | None = None) -> int:
         "versions": versions(),
         "repeats": args.repeats,
         "dense_max_nv": DENSE_MAX_NV,
+        "build_limit_s": args.build_limit_s,
         "results": results,
     }
     OUT.parent.mkdir(exist_ok=True)

@@ -129,11 +129,13 @@ def setup_vs_stepping(repeats: int = 9) -> dict:
     return {"build_s": b, "wall_s": w, "setup_fraction": b / w, "repeats": repeats}
 
 
-def _process(cmd: list[str], env: dict | None = None, repeats: int = 1) -> float:
+def _process(
+    cmd: list[str], env: dict | None = None, repeats: int = 1, cwd: Path | None = None
+) -> float:
     times = []
     for _ in range(repeats):
         t = time.perf_counter()
-        subprocess.run(cmd, check=True, capture_output=True, env=env)
+        subprocess.run(cmd, check=True, capture_output=True, env=env, cwd=cwd)
         times.append(time.perf_counter() - t)
     return statistics.median(times)
 
@@ -161,7 +163,7 @@ def fig4(tmp: Path, before: str | None) -> dict:
     def timed(pythonpath: Path, tag: str) -> float:
         env = os.environ | {"PYTHONPATH": str(pythonpath), "EVS_CACHE": str(tmp / f"cache-{tag}")}
         cmd = [sys.executable, "-m", "analysis.cli", "figure", "fig4", "--out", str(tmp / tag)]
-        return _process(cmd, env=env)
+        return _process(cmd, env=env, cwd=pythonpath)  # -m imports from the working directory
 
     out = {"after_s": timed(ROOT, "after"), "after_commit": _commit("HEAD")}
     if before:
@@ -194,6 +196,7 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="100 impacts instead of 1000")
     ap.add_argument("--before", help="commit to time `evs figure fig4` on, for comparison")
     ap.add_argument("--out", default=str(OUT))
+    ap.add_argument("--only", choices=["fig4"], help="rerun one part into the existing JSON")
     args = ap.parse_args()
     res: dict = {
         "command": "python benchmarks/sweep.py"
@@ -202,6 +205,13 @@ def main() -> None:
         "machine": {"cpus": os.cpu_count()},
         "versions": versions(),
     }
+    if args.only == "fig4":  # rerun the Fig. 4 timing alone, into the existing results
+        res = json.loads(Path(args.out).read_text())
+        with tempfile.TemporaryDirectory() as d:
+            res["fig4"] = fig4(Path(d), args.before)
+        atomic_write_text(args.out, json.dumps(res, indent=2, default=float) + "\n")
+        print(json.dumps(res["fig4"], indent=2))
+        return
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
         res["engine"] = throughput("impacts_engine.toml", args.quick, tmp)

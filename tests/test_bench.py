@@ -18,7 +18,9 @@ def test_study_on_one_method(tmp_path):
     back = json.loads(path.read_text())
     assert set(back) >= {"points", "order", "cheapest", "reference", "versions"}
     assert png.stat().st_size > 10_000
-    assert "| to reach error | use | at | wall time (ms) |" in bench.markdown(res)
+    assert "| to reach error | use | at | wall time (ms) | cheapest engine method |" in (
+        bench.markdown(res)
+    )
 
 
 def test_cheapest_picks_fastest_that_reaches_target():
