@@ -139,7 +139,10 @@ def _stability_key(scene: Scene) -> str:
 
 @dataclass
 class Engine:
-    """A scene on its compiled structure: the drive, the timestep and the per-scene arrays."""
+    """A scene on its compiled structure: the drive, the timestep and the per-scene arrays.
+
+    The structure (model and data) is shared with every later Engine of the same structure in
+    this thread, which writes its own field values into it: use one Engine at a time."""
 
     scene: Scene
     structure: Structure

@@ -163,6 +163,8 @@ class Model:
     # the unit of length of the model's state (atol is in it): SI for engine and lattice, a for
     # the chain
     length_unit: Callable[[Scene], float] = lambda scene: 1.0
+    # the scene effects beyond the spring network that the model simulates
+    effects: frozenset[str] = frozenset()
 
 
 def _run_engine(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
@@ -231,6 +233,7 @@ MODELS: dict[str, Model] = {
             frozenset({"method", "timestep"}),
             _run_engine,
             "MuJoCo: the scene's MJCF with the prescribed drive",
+            effects=frozenset({"damping", "contact"}),
         ),
         Model(
             "lattice",
@@ -273,7 +276,15 @@ def simulate(
         settings = Settings(**kwargs)
     elif kwargs:
         raise TypeError("give either settings or keyword settings, not both")
-    traj = MODELS[settings.model].run(scene, settings, progress)
+    info = MODELS[settings.model]
+    used = {"damping": scene.physics.damping > 0, "contact": scene.physics.contact}
+    for effect in sorted(e for e, on in used.items() if on and e not in info.effects):
+        users = [m for m, i in MODELS.items() if effect in i.effects]
+        raise ValueError(
+            f"scene {scene.name!r} has {effect}, which the {settings.model} model does not "
+            f"simulate: allowed with {', '.join(users)}"
+        )
+    traj = info.run(scene, settings, progress)
     raw = traj.meta
     meta = {k: raw.get(k) for k in META_KEYS}
     meta |= {

@@ -61,6 +61,17 @@ def test_settings_that_do_not_apply_are_errors(settings, message):
         Settings(**settings)
 
 
+@pytest.mark.parametrize("model", ["lattice", "chain"])
+def test_effects_a_model_does_not_simulate_are_refused(model):
+    """Damping and contact exist in the engine only: the other models refuse such a scene
+    rather than return an undamped (or interpenetrating) answer."""
+    damped = load_scene("sample_6x40_damped")
+    with pytest.raises(ValueError, match=f"has damping, which the {model} model does not"):
+        simulate(damped, model=model)
+    with pytest.raises(ValueError, match=r"has contact.*allowed with engine"):
+        simulate(_short(**{"physics.contact": True}), model=model)
+
+
 def test_shipped_scene_by_bare_name_from_any_directory(tmp_path):
     code = (
         "from models.runs import load_scene; s = load_scene('sample_6x40'); "
