@@ -61,6 +61,7 @@ from mjcf_gen.files import atomic_write_text, check_writable_dir
 from mjcf_gen.scene import Scene, SceneError
 from models.engine import DivergenceError
 from models.runs import Settings, load_scene, scene_path, simulate
+from models.runs import check as check_model
 from models.trajectory import versions
 
 SPEC_KEYS = ("base", "model", "set", "axes", "runs", "metrics", "output", "description")
@@ -244,6 +245,10 @@ def _validate(raw: dict[str, Any], source: str, root: Path) -> Spec:
         except SceneError as exc:
             shown = ", ".join(f"{k} = {v!r}" for k, v in over.items())
             raise SweepError(f"run {index} ({shown}): {exc}") from None
+        try:
+            check_model(scene, settings)
+        except ValueError as exc:
+            raise SweepError(f"run {index}: {exc}") from None
         for m in mspecs:
             metrics.check(m, scene)
         spec.runs.append(Run(index, over, scene, run_key(scene, settings)))

@@ -254,6 +254,18 @@ MODELS: dict[str, Model] = {
 }
 
 
+def check(scene: Scene, settings: Settings) -> None:
+    """Raise ValueError if ``scene`` calls for an effect the model does not simulate."""
+    info = MODELS[settings.model]
+    used = {"damping": scene.physics.damping > 0, "contact": scene.physics.contact}
+    for effect in sorted(e for e, on in used.items() if on and e not in info.effects):
+        users = [m for m, i in MODELS.items() if effect in i.effects]
+        raise ValueError(
+            f"scene {scene.name!r} has {effect}, which the {settings.model} model does not "
+            f"simulate: allowed with {', '.join(users)}"
+        )
+
+
 def simulate(
     scene: Scene,
     *,
@@ -276,15 +288,8 @@ def simulate(
         settings = Settings(**kwargs)
     elif kwargs:
         raise TypeError("give either settings or keyword settings, not both")
-    info = MODELS[settings.model]
-    used = {"damping": scene.physics.damping > 0, "contact": scene.physics.contact}
-    for effect in sorted(e for e, on in used.items() if on and e not in info.effects):
-        users = [m for m, i in MODELS.items() if effect in i.effects]
-        raise ValueError(
-            f"scene {scene.name!r} has {effect}, which the {settings.model} model does not "
-            f"simulate: allowed with {', '.join(users)}"
-        )
-    traj = info.run(scene, settings, progress)
+    check(scene, settings)
+    traj = MODELS[settings.model].run(scene, settings, progress)
     raw = traj.meta
     meta = {k: raw.get(k) for k in META_KEYS}
     meta |= {

@@ -302,3 +302,11 @@ def test_a_worker_compiles_each_structure_once(tmp_path, monkeypatch):
     text = SPEC.replace("[[runs]]", '[[runs]]\n"lattice.k_N_m" = 15000.0\n')
     res = sweep.run_sweep(_spec(tmp_path, text), tmp_path / "o", workers=1)  # in this process
     assert res.ok == 7 and len(calls) == 1
+
+
+def test_a_run_the_model_cannot_simulate_is_a_spec_error(tmp_path):
+    text = SPEC.replace('model = "engine"', 'model = "chain"').replace(
+        '"drive.t0_ms" = 5.3', '"drive.t0_ms" = 5.3\n"physics.damping_N_m_s_rad" = 1e-6'
+    )
+    with pytest.raises(sweep.SweepError, match=r"run 6: .*has damping, which the chain model"):
+        sweep.load_spec(_spec(tmp_path, text))
