@@ -141,9 +141,9 @@ def _settings(args: argparse.Namespace):
 
 
 def _add_model_options(p: argparse.ArgumentParser) -> None:
-    from models.runs import MODELS
-
-    p.add_argument("--model", default="engine", choices=list(MODELS))
+    # models.runs (and MuJoCo) is imported only when a verb runs: `evs movie` and `evs
+    # reproduce` pick the GL back-end first. Settings names the allowed models.
+    p.add_argument("--model", default="engine", help="engine, lattice or chain")
     p.add_argument("--method", help="engine integrator, or solve_ivp method / RK4 (lattice)")
     p.add_argument("--timestep", type=float, help="s: engine, or lattice with --method RK4")
     p.add_argument("--rtol", type=float, help="solve_ivp relative tolerance (lattice, chain)")

@@ -85,3 +85,14 @@ def test_reproduce_unwritable_output(capsys, tmp_path):
     blocker.write_text("x")
     rc, _, err = _run(capsys, "reproduce", "--out", str(blocker / "sub"))
     assert rc == 2 and "cannot be created" in err and len(err.strip().splitlines()) == 1
+
+
+def test_parser_does_not_import_mujoco():
+    """`evs movie` and `evs reproduce` choose MUJOCO_GL before MuJoCo is imported: building the
+    parser must not import it."""
+    import subprocess
+    import sys
+
+    code = "import sys, analysis.cli as c; c.build_parser(); print('mujoco' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
