@@ -147,7 +147,7 @@ class Settings:
         return cls(**d)
 
     def as_dict(self) -> dict[str, Any]:
-        """The settings that were given (defaults left out), JSON-able."""
+        """The settings, JSON-able; options left unset (None) are left out."""
         return {k: v for k, v in dataclasses.asdict(self).items() if v is not None}
 
 
