@@ -4,11 +4,17 @@ For each size (the 6x40 sample scene with ``lattice.rows`` and ``lattice.columns
 times separately, each stage in its own process (so that its peak memory is its own):
 
 * build: ``build_spec`` and ``spec.compile()`` (the compiled model is saved as MJB for the
-  next stages);
+  next stages). Where compiling fails because MuJoCo's automatic arena (memory for mjData)
+  cannot be allocated, it is compiled again with ``spec.memory = ARENA_MIB`` and the JSON says
+  so;
 * sparse: ``max_frequency`` (coloured finite differences, diagonal mass, Lanczos), and once
   more split into its parts (free dofs, stiffness, mass, eigenvalue) with the colours, the
   evaluations of the passive force and the Lanczos steps;
-* dense (only where nv <= ``DENSE_MAX_NV``): ``max_frequency_dense``, the former method.
+* dense (only where nv <= ``DENSE_MAX_NV``): ``max_frequency_dense``, the former method;
+* tiled, for a size whose build failed: Lanczos on its ``M^-1/2 K M^-1/2`` tiled from the
+  10x100 model (:func:`_tiled_matrix`; checked by tiling the largest size built and comparing
+  Lanczos steps and omega_max with the real one), and an estimate of the whole analysis (the
+  other parts scaled with nv).
 
 Cheap stages are repeated (median of ``--repeats``); one taking over ``CHEAP_S`` runs once.
 Peak memory is the stage process's maximum resident set size (``getrusage``).
@@ -21,8 +27,9 @@ Writes ``benchmarks/results/stability.json``. Run::
 ``--cache DIR`` keeps each size's compiled model (``sample_RxC.mjb``) and its build timings
 (``sample_RxC.json``) in DIR and reuses them on a later run (the JSON then says so and when
 they were measured). ``--build-limit-s`` gives up a size whose build does not finish in time and
-records it as failed: building is superlinear in the number of squares (MuJoCo's MjSpec; 40x200
-takes ~30 s), and 100x1000 takes most of an hour.
+records it as failed: building is superlinear in the number of squares (MuJoCo's MjSpec: 2000
+squares 1.5 s, 8000 34 s, 18000 154 s), and 100x1000 did not finish in the 5 to 10 minutes tried
+(about an hour at that growth).
 """
 
 from __future__ import annotations
@@ -45,6 +52,9 @@ import numpy as np
 SIZES = ((6, 40), (10, 100), (20, 100), (40, 200), (60, 300), (100, 1000))
 DENSE_MAX_NV = 3000
 CHEAP_S = 5.0
+# Arena for a model whose compile fails with MuJoCo's automatic size (it grows ~nv^2: 1.7 GB at
+# 20x100, 23 GB at 40x200, too large to allocate from 60x300 on); the analysis needs ~nv.
+ARENA_MIB = 512
 OUT = Path(__file__).with_name("results") / "stability.json"
 
 
@@ -77,9 +87,19 @@ def _stage_build(rows: int, cols: int, mjb: Path, repeats: int) -> dict:
 
     scene = _scene(rows, cols)
     spec_t, spec_all, (spec, _) = _timed(lambda: build_spec(scene, timestep=1e-5), repeats)
-    comp_t, comp_all, model = _timed(spec.compile, repeats)
+    default_arena = None
+    try:
+        comp_t, comp_all, model = _timed(spec.compile, repeats)
+    except ValueError as exc:  # MuJoCo's automatic arena grows ~nv^2 (23 GB at 40x200)
+        if "allocate memory" not in str(exc):
+            raise
+        default_arena = str(exc)
+        spec.memory = ARENA_MIB * 2**20
+        comp_t, comp_all, model = _timed(spec.compile, repeats)
     mujoco.mj_saveModel(model, str(mjb), None)
     return {
+        "arena_mib": model.narena / 2**20,
+        "default_arena_failed": default_arena,
         "build_spec_s": spec_t,
         "build_spec_repeats_s": spec_all,
         "compile_s": comp_t,
@@ -141,6 +161,93 @@ def _stage_sparse(mjb: Path, repeats: int) -> dict:
     }
 
 
+def _tiled_matrix(small, rows: int, cols: int):
+    """``M^-1/2 K M^-1/2`` on the free dofs of a rows x cols lattice, tiled from the compiled
+    ``small`` lattice's sparse K and diagonal M: the lattice repeats with period 2 in both
+    directions (the squares' alternating rotation) and its edges reach 2 squares in, so each
+    square's rows of K are those of the square of ``small`` with the same place relative to the
+    edges and the same parities. For timing Lanczos where the model itself cannot be compiled;
+    checked against a compiled lattice in the same run."""
+    import re
+
+    import mujoco
+    import scipy.sparse as sp
+
+    from mjcf_gen import stability
+
+    K = stability.stiffness_matrix_sparse(small).tocoo()
+    mass = stability.diagonal_mass(small)
+    ij = np.full((small.ntree, 2), -1)
+    for b in range(small.nbody):
+        name = mujoco.mj_id2name(small, mujoco.mjtObj.mjOBJ_BODY, b) or ""
+        m = re.fullmatch(r"square_(\d+)_(\d+)", name)
+        if m and small.body_treeid[b] >= 0:
+            ij[small.body_treeid[b]] = int(m.group(1)), int(m.group(2))
+    r0, c0 = ij.max(axis=0) + 1
+    tree_at = np.full((r0, c0), -1)
+    tree_at[ij[:, 0], ij[:, 1]] = np.arange(small.ntree)
+    dofadr, dofnum = np.asarray(small.tree_dofadr), np.asarray(small.tree_dofnum)
+    dof_tree = np.asarray(small.dof_treeid)
+    tr, tc = dof_tree[K.row], dof_tree[K.col]
+    order = np.argsort(tr, kind="stable")
+    tr, tc, val = tr[order], tc[order], K.data[order]
+    slot_r, slot_c = K.row[order] - dofadr[tr], K.col[order] - dofadr[tc]
+    off = ij[tc] - ij[tr]
+    start = np.searchsorted(tr, np.arange(small.ntree))
+    count = np.bincount(tr, minlength=small.ntree)
+
+    def rep(k: np.ndarray, n: int, n0: int) -> np.ndarray:
+        return np.where(k < 2, k, np.where(k >= n - 2, n0 - (n - k), 2 + (k - 2) % 2))
+
+    I, J = (a.ravel() for a in np.meshgrid(np.arange(rows), np.arange(cols), indexing="ij"))
+    src = tree_at[rep(I, rows, r0), rep(J, cols, c0)]
+    nd = dofnum[src]
+    adr = np.concatenate([[0], np.cumsum(nd)[:-1]])
+    nv = int(nd.sum())
+    cnt = count[src]
+    T = np.repeat(np.arange(rows * cols), cnt)
+    e = np.repeat(start[src] - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt) + np.arange(
+        int(cnt.sum())
+    )
+    ui, uj = I[T] + off[e, 0], J[T] + off[e, 1]
+    ok = (ui >= 0) & (ui < rows) & (uj >= 0) & (uj < cols)
+    U = np.where(ok, ui * cols + uj, 0)
+    big = sp.csr_matrix(
+        (val[e][ok], ((adr[T] + slot_r[e])[ok], (adr[U] + slot_c[e])[ok])), shape=(nv, nv)
+    )
+    big = (0.5 * (big + big.T)).tocsr()
+    diag = np.empty(nv)
+    for s in range(int(nd.max())):
+        has = nd > s
+        diag[adr[has] + s] = mass[dofadr[src[has]] + s]
+    free = np.sort(np.concatenate([adr[(J > 0) & (nd > s)] + s for s in range(int(nd.max()))]))
+    S = sp.diags(1.0 / np.sqrt(diag[free]))
+    return (S @ big[free][:, free] @ S).tocsr()
+
+
+def _stage_tiled(rows: int, cols: int, small_mjb: Path) -> dict:
+    import mujoco
+
+    from mjcf_gen import stability
+
+    small = mujoco.MjModel.from_binary_path(str(small_mjb))
+    t = time.perf_counter()
+    A = _tiled_matrix(small, rows, cols)
+    tile_s = time.perf_counter() - t
+    t = time.perf_counter()
+    lam, steps = stability.lanczos_max(A)
+    return {
+        "tiled_from": small_mjb.stem,
+        "free_dofs": A.shape[0],
+        "A_nnz": int(A.nnz),
+        "tile_s": tile_s,
+        "lanczos_s": time.perf_counter() - t,
+        "lanczos_steps": steps,
+        "omega_max_rad_s": float(np.sqrt(lam)),
+        "peak_rss_mib": _peak_rss_mib(),
+    }
+
+
 def _stage_dense(mjb: Path, repeats: int) -> dict:
     import mujoco
 
@@ -180,6 +287,42 @@ def _child(stage: str, size: str, mjb: str, repeats: int, limit_s: float | None 
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
+def _tiled(results: list[dict], cache: Path) -> None:
+    """For sizes that could not be built: Lanczos on a matrix tiled from the 10x100 model (see
+    :func:`_tiled_matrix`), checked by tiling the largest size that was built; and an estimate
+    of the whole analysis, the other parts scaled with nv from that size."""
+    built = [e for e in results if "sparse" in e and "failed" not in e["sparse"]]
+    failed = [e for e in results if "failed" in e["build"]]
+    source = cache / "sample_10x100.mjb"
+    if not failed or not built or not source.exists():
+        return
+    ref = max(built, key=lambda e: e["sparse"]["nv"])
+    check = _child("tiled", f"{ref['rows']}x{ref['cols']}", str(source), 1)
+    if "failed" not in check:
+        check["omega_relative_difference"] = (
+            check["omega_max_rad_s"] / ref["sparse"]["omega_max_rad_s"] - 1
+        )
+        check["real_lanczos_s"] = ref["sparse"]["parts"]["lanczos_s"]
+        check["real_lanczos_steps"] = ref["sparse"]["lanczos_steps"]
+    ref["tiled_check"] = check
+    print(f"{ref['rows']}x{ref['cols']}: tiled check {check}", flush=True)
+    parts = ref["sparse"]["parts"]
+    for entry in failed:
+        res = _child("tiled", f"{entry['rows']}x{entry['cols']}", str(source), 1)
+        entry["tiled"] = res
+        if "failed" not in res:
+            scale = res["free_dofs"] / ref["sparse"]["free_dofs"]
+            rest = sum(
+                v for k, v in parts.items() if k not in ("lanczos_s", "of_which_colouring_s")
+            )
+            entry["sparse_estimate"] = {
+                "total_s": res["lanczos_s"] + scale * rest,
+                "lanczos_s (measured on the tiled matrix)": res["lanczos_s"],
+                f"other_parts_s (scaled with nv from {ref['rows']}x{ref['cols']})": scale * rest,
+            }
+        print(f"{entry['rows']}x{entry['cols']}: tiled {res}", flush=True)
+
+
 def _python() -> str:
     """The interpreter, relative to the repository if it is inside it (``.venv/bin/python``)."""
     root = Path(__file__).resolve().parents[1]
@@ -212,6 +355,8 @@ def main(argv: list[str] | None = None) -> int:
             res = _stage_build(rows, cols, Path(mjb), args.repeats)
         elif stage == "sparse":
             res = _stage_sparse(Path(mjb), args.repeats)
+        elif stage == "tiled":
+            res = _stage_tiled(rows, cols, Path(mjb))
         else:
             res = _stage_dense(Path(mjb), args.repeats)
         print(json.dumps(res))
@@ -270,6 +415,7 @@ def main(argv: list[str] | None = None) -> int:
                     flush=True,
                 )
             results.append(entry)
+        _tiled(results, cache)
     doc = {
         "command": " ".join([_python(), *sys.argv]),
         "date": datetime.datetime.now().isoformat(timespec="seconds"),

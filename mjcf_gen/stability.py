@@ -37,8 +37,9 @@ model whose ``mj_mulM`` differs from it. ``omega_max^2`` is then the largest eig
 sparse ``M^-1/2 K M^-1/2`` on the free dofs, by Lanczos (:func:`lanczos_max`; a dense ``eigh``
 for small matrices). Lanczos is the part whose cost grows faster than the lattice: the top
 eigenvalues of a lattice with n columns are ~(pi / n)^2 apart (relative), and resolving them
-takes a number of steps that grows with n (120 steps at 6x40, 580 at 40x200).
-``benchmarks/stability.py`` measures every part up to 100 x 1000 squares.
+takes a number of steps that grows with n (120 steps at 6x40, 580 at 40x200, 880 at 60x300,
+2480 at 100x1000), each a product with the matrix. ``benchmarks/stability.py`` measures every
+part: 0.02 s at 6x40 (dense: 0.2 s), 1.8 s at 60x300; at 100x1000 Lanczos alone takes ~15 s.
 
 Stability limits on ``h omega_max`` for an undamped oscillator: semi-implicit (symplectic)
 Euler 2; classical RK4 2 sqrt 2 = 2.83 (where its stability region meets the imaginary axis).
