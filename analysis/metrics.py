@@ -13,7 +13,8 @@ row 3); squares are 1-based (as in the paper's Fig. 4: square 1 is the driven co
   ``fraction`` of the driven column's largest displacement, interpolated between records.
 - ``lateral()``: the largest |v| of any square (mm).
 - ``energy_drift(quiet)``: ``(max E - min E) / E`` over the records after the drive's speed
-  has fallen below ``quiet`` times its peak for good (the drive does no more work there);
+  has fallen below ``quiet`` (default 1e-6) times its peak for good (the drive's remaining
+  work is then below the integrators' error; at 1e-3 it would dominate the drift);
   the scene must record ``energy``.
 - ``diff(set, model, row)``: the E6-style difference from a reference variant of the same run
   (the scene with the overrides ``set``, and/or another model's settings ``model``):
@@ -82,7 +83,7 @@ def lateral(traj: Trajectory, scene: Scene) -> Values:
     return {"lateral_max_mm": float(np.abs(traj.v).max()) * 1e3}
 
 
-def energy_drift(traj: Trajectory, scene: Scene, *, quiet: float = 1e-3) -> Values:
+def energy_drift(traj: Trajectory, scene: Scene, *, quiet: float = 1e-6) -> Values:
     if traj.energy is None:
         raise ValueError("energy_drift needs run.fields to include 'energy'")
     speed = np.abs(drive_of(scene).displacement(traj.t)[1])

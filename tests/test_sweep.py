@@ -243,8 +243,9 @@ def test_diff_metric_is_the_e6_comparison():
 
 
 def test_energy_drift_is_small_for_the_conservative_chain():
-    """The energy chain conserves energy once the drive stops working: the drift measures the
-    solver (DOP853, rtol 1e-10), so it sits near rtol."""
+    """The energy chain conserves energy once the drive stops working. Measured on this scene
+    (DOP853, rtol 1e-10): 3.2e-10 with the default quiet = 1e-6 (the bound is ~15x that); with
+    a looser quiet the drive's remaining work shows: 8.3e-8 at 1e-4, 5.2e-7 at 1e-3."""
     scene = load_scene(
         "chain_40",
         {
@@ -256,7 +257,9 @@ def test_energy_drift_is_small_for_the_conservative_chain():
     )
     traj = simulate(scene, model="chain")
     drift = metrics.energy_drift(traj, scene)["energy_drift"]
-    assert 0 <= drift < 1e-6
+    assert 0 <= drift < 5e-9
+    loose = metrics.energy_drift(traj, scene, quiet=1e-3)["energy_drift"]
+    assert loose > 100 * drift  # the drive still works at 1e-3 of its peak speed
 
 
 def test_plot_of_a_results_table(tmp_path):
