@@ -21,8 +21,8 @@ from typing import Any
 
 import numpy as np
 
-from analysis import crosscheck
-from models.runs import MODELS, simulate
+from analysis.metrics import relative
+from models.runs import MODELS, load_scene, simulate
 from models.trajectory import Trajectory, versions
 
 REFERENCE_AGREEMENT = 1e-10
@@ -56,13 +56,13 @@ def error(traj: Trajectory, ref: Trajectory) -> float:
     """``max |u - u_ref| / max |u_ref|``; the record times must match."""
     if traj.u.shape != ref.u.shape or np.abs(traj.t - ref.t).max() > 1e-12:
         raise ValueError("trajectories are not recorded at the same times and squares")
-    return crosscheck.relative(traj.u, ref.u)
+    return relative(traj.u, ref.u)
 
 
 def bench_scene(scene_name: str):
     """The scene as benchmarked: recorded at 3000 Hz (the camera's rate) so that timesteps up
     to the record period can be compared at the same times."""
-    return crosscheck.scene(scene_name, **{"run.record_rate_hz": 1.0 / PERIOD[scene_name]})
+    return load_scene(scene_name, {"run.record_rate_hz": 1.0 / PERIOD[scene_name]})
 
 
 def references(scene_name: str) -> tuple[Trajectory, Trajectory, float]:

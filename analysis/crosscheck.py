@@ -14,23 +14,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis import discrete_soliton
+from analysis.metrics import relative
+from analysis.paper import TRACKED_ROW
 from mjcf_gen.scene import Scene
 from models import dispersion
 from models.runs import load_scene, simulate
 from models.trajectory import Trajectory
 
 RECORD_PERIOD = 1 / 3000.0  # s, of the shipped scenes
-TRACKED_ROW = 2  # row 3 of the paper (1-based), p.2
 
 
-def scene(name: str, overrides: dict | None = None, **kw) -> Scene:
-    """A shipped scene, with ``section.key`` overrides."""
-    return load_scene(name, (overrides or {}) | kw)
-
-
-def relative(a: np.ndarray, b: np.ndarray) -> float:
-    """``max |a - b| / max |b|``."""
-    return float(np.abs(a - b).max() / np.abs(b).max())
+def scene(name: str, overrides: dict | None = None) -> Scene:
+    return load_scene(name, overrides)
 
 
 @dataclass(frozen=True)
@@ -45,7 +40,7 @@ class Check:
 def crosschecks() -> list[Check]:
     """Run every cross-check (about 10 s on 2 cores)."""
     out: list[Check] = []
-    s10 = scene("sample_6x40", **{"run.duration_ms": 10.0})
+    s10 = scene("sample_6x40", {"run.duration_ms": 10.0})
     ref = simulate(s10, model="lattice", rtol=1e-11, atol=1e-15)
     eng = simulate(s10, timestep=RECORD_PERIOD / 32)
     out.append(
@@ -69,7 +64,7 @@ def crosschecks() -> list[Check]:
             "pytest tests/test_engine.py::test_engine_chain_matches_energy_chain",
         )
     )
-    ch10 = scene("chain_40", **{"run.duration_ms": 10.0})
+    ch10 = scene("chain_40", {"run.duration_ms": 10.0})
     lat = simulate(ch10, model="lattice", rtol=1e-11, atol=1e-15)
     c10 = simulate(ch10, model="chain", variant="energy", rtol=1e-11, atol=1e-13)
     out.append(

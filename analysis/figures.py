@@ -19,19 +19,20 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from analysis import cache, crosscheck, discrete_soliton, profiles, sweep
-from analysis.paper import paper_value
+from analysis.paper import TRACKED_ROW, paper_value
 from mjcf_gen.files import atomic_write, check_writable_dir
 from mjcf_gen.params import normalized_preset, preset
 from models import continuum, dispersion, statics
 from models.chain import Chain
 from models.drives import Sech
+from models.runs import load_scene
 
 MODEL_STYLE = {
     "full": {"color": "C0", "ls": "-", "label": "engine, dofs (x, y, rz)"},
     "noy": {"color": "C1", "ls": "--", "label": "engine, dofs (x, rz)"},
     "chain": {"color": "k", "ls": ":", "label": "chain model (S8), energy"},
 }
-ROW = crosscheck.TRACKED_ROW  # row 3 (1-based), the row the paper tracks
+ROW = TRACKED_ROW
 FINE_HZ = 30000.0  # record rate where velocities are differentiated from u
 
 
@@ -46,7 +47,7 @@ def save(fig, out_dir: Path, name: str, *, pdf: bool = False) -> Path:
 
 def plot_e6(res: crosscheck.E6Result, times_ms=(7.0, 10.0, 13.0)):
     """E6: row 3's displacement profiles with and without y motion, and the chain model."""
-    r = crosscheck.TRACKED_ROW
+    r = TRACKED_ROW
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), constrained_layout=True)
     ax = axes[0]
     for key in ("full", "noy", "chain"):
@@ -105,7 +106,7 @@ def impact_scene(name: str, u_mm: float, v_mm_s: float, **over):
     it starts from rest (u_1(0) = 0.25% of u_max)."""
     t0_ms = 3.0 * u_mm / (2.0 * v_mm_s) * 1e3
     drive = {"drive.u_max_mm": u_mm, "drive.v_max_mm_s": v_mm_s, "drive.t0_ms": t0_ms}
-    return crosscheck.scene(name, **drive | over)
+    return load_scene(name, drive | over)
 
 
 def run(scene, model: str = "engine", **settings):
@@ -521,7 +522,7 @@ def figure_figS8(out_dir: Path, *, pdf: bool = False) -> Path:
 # ---- Fig. S9 ---------------------------------------------------------------------------------
 def s9_data():
     """The quasi-static engine run (cached) and its homogeneous window: (theta, F, eps, mask)."""
-    scene = crosscheck.scene("quasistatic_mirror")
+    scene = load_scene("quasistatic_mirror")
     traj = run(scene)
     theta, F, eps = statics.measured(traj, scene)
     return scene, theta, F, eps, statics.homogeneous_window(traj)

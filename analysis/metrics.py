@@ -39,6 +39,12 @@ from models.trajectory import Trajectory
 Values = dict[str, float]
 
 
+def relative(a: np.ndarray, b: np.ndarray) -> float:
+    """``max |a - b| / max |b|``: the difference of two records relative to the reference's
+    largest magnitude (every cross-check, benchmark error and :func:`diff`)."""
+    return float(np.abs(a - b).max() / np.abs(b).max())
+
+
 def pulse(traj: Trajectory, scene: Scene, *, row: int = 2) -> Values:
     p = scene.params
     track = profiles.track_pulse(traj, row=row, time_scale=p.time_scale)
@@ -108,7 +114,7 @@ def diff(
     ref = simulate(ref_scene, settings=settings)
     ref_row = min(row, ref.u.shape[1] - 1)  # a chain reference has its own row count
     a, b = traj.u[:, row], ref.u[:, ref_row]
-    return {f"diff_row{row}": float(np.abs(a - b).max() / np.abs(b).max())}
+    return {f"diff_row{row}": relative(a, b)}
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 PAPER_VALUES = Path(__file__).with_name("paper_values.toml")
+TRACKED_ROW = 2  # 0-based: the paper tracks row 3 of six (p. 2, Fig. 1)
 
 
 @dataclass(frozen=True)

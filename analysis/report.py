@@ -14,6 +14,7 @@ from pathlib import Path
 from analysis import crosscheck, figures
 from analysis.compare import paper_rows, report_markdown
 from mjcf_gen.files import atomic_write_text, check_writable_dir
+from models.runs import load_scene
 
 PACKAGES = ("elastic-vector-solitons", "mujoco", "numpy", "scipy", "matplotlib")
 
@@ -65,7 +66,7 @@ def write_movies(out_dir: Path, *, still_dir: Path | None = None) -> list[tuple[
 
     done = []
     for name, out_name, still_ms, columns, what in MOVIES:
-        scene = crosscheck.scene(name)
+        scene = load_scene(name)
         traj = runs.simulate(scene)
         settings = movie.MovieSettings(columns=columns)
         still = None if still_dir is None else still_dir / f"{out_name}.png"

@@ -19,9 +19,8 @@ from pathlib import Path
 
 import mujoco
 
-from analysis import crosscheck
 from mjcf_gen.build import compile_model
-from models.runs import simulate
+from models.runs import load_scene, simulate
 from models.trajectory import versions
 
 VARIANTS = {
@@ -63,7 +62,7 @@ def timers(scene, nstep: int = 2000) -> dict:
 
 
 def main() -> int:
-    base = crosscheck.scene("sample_6x40")
+    base = load_scene("sample_6x40")
     res = {"scene": "sample_6x40", "integrator": "RK4 (stage-timed, 4 mj_forward per step)"}
     rows = {}
     for name, over in VARIANTS.items():

@@ -6,7 +6,7 @@ In one run, on ``sample_6x40`` (20 ms, recorded at the scene's 3000 Hz):
   ``analysis/bench.py``);
 - ``solve_ivp`` DOP853 and RK45 with the numpy and the numba RHS at several rtols (atol =
   rtol * max|u_ref| * 1e-2, as ``analysis/bench.py``), and the compiled RK4 at several
-  timesteps: error ``max |u - u_ref| / max |u_ref|`` (``analysis.crosscheck.relative``),
+  timesteps: error ``max |u - u_ref| / max |u_ref|`` (``analysis.metrics.relative``),
   median stepping time of the repeats (``meta["wall_s"]``), the first call's compile time
   (``meta["compile_s"]``), and RHS evaluations;
 - the RHS cost per call (numpy, numba through its Python wrapper, and the compiled kernel
@@ -34,8 +34,9 @@ from typing import Any
 
 import numpy as np
 
-from analysis import crosscheck
+from analysis.metrics import relative
 from models.lattice_ode import LatticeODE
+from models.runs import load_scene
 from models.trajectory import Trajectory, versions
 
 SCENE = "sample_6x40"
@@ -68,7 +69,7 @@ def _point(label: str, setting: str, run, ref: Trajectory, repeats: int) -> dict
     p = {
         "method": label,
         "setting": setting,
-        "error": crosscheck.relative(first.u, ref.u),
+        "error": relative(first.u, ref.u),
         "wall_ms": statistics.median(timed) * 1e3,
         "wall_ms_repeats": [w * 1e3 for w in timed],
         "first_call_wall_ms": walls[0] * 1e3,
@@ -117,7 +118,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.repeats < 5:
         ap.error(f"--repeats {args.repeats}: allowed >= 5")
     load_start = os.getloadavg()
-    scene = crosscheck.scene(SCENE)
+    scene = load_scene(SCENE)
     ode = LatticeODE(scene)
 
     t0 = time.perf_counter()
@@ -204,7 +205,7 @@ def main(argv: list[str] | None = None) -> int:
         "scene_hash": scene.content_hash(),
         "duration_s": scene.run.duration,
         "record_rate_hz": scene.run.record_rate_hz,
-        "error": "max|u - u_ref| / max|u_ref| (analysis.crosscheck.relative)",
+        "error": "max|u - u_ref| / max|u_ref| (analysis.metrics.relative)",
         "reference": {
             "method": "DOP853",
             "rhs": "numpy",

@@ -17,15 +17,15 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis import crosscheck
 from models.lattice_ode import LatticeODE
+from models.runs import load_scene
 from models.trajectory import versions
 
 CALLS = 2000
 
 
 def main() -> int:
-    ode = LatticeODE(crosscheck.scene("sample_6x40"))
+    ode = LatticeODE(load_scene("sample_6x40"))
     y = np.random.default_rng(0).normal(0, 1e-4, 2 * ode.nq)
     times = []
     for _ in range(5):

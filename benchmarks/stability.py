@@ -75,9 +75,9 @@ def _timed(fn, repeats: int) -> tuple[float, list[float], object]:
 
 
 def _scene(rows: int, cols: int):
-    from analysis import crosscheck
+    from models.runs import load_scene
 
-    return crosscheck.scene("sample_6x40", **{"lattice.rows": rows, "lattice.columns": cols})
+    return load_scene("sample_6x40", {"lattice.rows": rows, "lattice.columns": cols})
 
 
 def _stage_build(rows: int, cols: int, mjb: Path, repeats: int) -> dict:

@@ -37,7 +37,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from analysis import sweep  # noqa: E402
-from analysis.crosscheck import relative  # noqa: E402
+from analysis.metrics import relative  # noqa: E402
 from mjcf_gen.files import atomic_write_text  # noqa: E402
 from models import engine  # noqa: E402
 from models.runs import load_scene, simulate  # noqa: E402

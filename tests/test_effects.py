@@ -5,9 +5,9 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from analysis import crosscheck
 from mjcf_gen.build import compile_model, joint_addresses
 from models import engine
+from models.runs import load_scene
 
 
 def _vmax(traj, row: int, col: int) -> float:
@@ -18,8 +18,8 @@ def test_damping_reduces_pulse_by_less_than_ten_percent(pv):
     """Material damping (viscous, at the hinges' relative rotation) as the paper describes it:
     with the scene's documented c = 5e-6 N m s/rad, the pulse's peak velocity at square 20 of
     row 3 drops by a few percent and less than the paper's 10%."""
-    plain = engine.simulate(crosscheck.scene("sample_6x40"))
-    damped_scene = crosscheck.scene("sample_6x40_damped")
+    plain = engine.simulate(load_scene("sample_6x40"))
+    damped_scene = load_scene("sample_6x40_damped")
     assert compile_model(damped_scene).tendon_damping.max() > 0
     damped = engine.simulate(damped_scene)
     drop = 1 - _vmax(damped, 2, 19) / _vmax(plain, 2, 19)
@@ -57,9 +57,7 @@ def test_contact_is_a_real_effect():
     homogeneous state buckles and squares rotate by up to ~1 rad), squares interpenetrate by
     several mm without contact; with contact they touch, carry normal forces, and sink in by
     less than 1 mm (the soft contact's 0.2 ms time constant)."""
-    base = crosscheck.scene(
-        "quasistatic_mirror", **{"drive.u_max_mm": 30.0, "drive.v_max_mm_s": 60.0}
-    )
+    base = load_scene("quasistatic_mirror", {"drive.u_max_mm": 30.0, "drive.v_max_mm_s": 60.0})
     free = base.with_overrides({"physics.contact": False})
     assert compile_model(free).ngeom == 0
     t_free = engine.simulate(free)

@@ -13,11 +13,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from analysis import crosscheck
 from mjcf_gen.build import compile_model, resolve_timestep
 from mjcf_gen.scene import Scene
 from models import engine
 from models.engine import DivergenceError, Engine
+from models.runs import load_scene
 
 CONTACT_LIMIT = math.pi / 4 - math.radians(25.0)
 
@@ -30,9 +30,9 @@ def _bounded(traj, scene):
 def test_a_amplitude_near_contact_limit():
     """(a) the chain soliton with theta up to 0.9 (pi/4 - theta0)."""
     A = 0.9 * CONTACT_LIMIT
-    scene = crosscheck.scene(
+    scene = load_scene(
         "soliton_chain",
-        **{"drive.amplitude_rad": A, "lattice.columns": 60, "run.duration_ms": 20.0},
+        {"drive.amplitude_rad": A, "lattice.columns": 60, "run.duration_ms": 20.0},
     )
     traj = engine.simulate(scene)
     _bounded(traj, scene)
@@ -41,7 +41,7 @@ def test_a_amplitude_near_contact_limit():
 
 def test_b_step_drive_excites_high_frequencies():
     """(b) a tanh step whose tau is one timestep."""
-    scene = crosscheck.scene("sample_6x40", **{"run.duration_ms": 5.0})
+    scene = load_scene("sample_6x40", {"run.duration_ms": 5.0})
     dt = resolve_timestep(scene)
     u = 1e-3
     stepped = scene.with_overrides(
@@ -53,7 +53,7 @@ def test_b_step_drive_excites_high_frequencies():
 
 def test_c_near_existence_limits():
     """(c) K = 0.33 and theta0 = 36 deg (the soliton's existence limits are 0.336, 36.7 deg)."""
-    base = crosscheck.scene("sample_6x40_noy", **{"run.duration_ms": 10.0})
+    base = load_scene("sample_6x40_noy", {"run.duration_ms": 10.0})
     p = base.params
     k_theta = 0.33 * p.k * p.l**2
     scene = base.with_overrides({"lattice.theta0_deg": 36.0, "lattice.k_theta_N_m_rad": k_theta})
@@ -133,7 +133,7 @@ def test_e_stability_limit():
     """(e) 0.95 x the limit stays stable; 1.05 x is detected and stopped with the suggestion."""
     # 100 ms: ~440 steps, enough for rounding-level content of the top mode to grow (x1.41 a
     # step for RK4 at 1.05 x the limit) past the bound; 0.95 x the limit must not grow at all
-    scene = crosscheck.scene("chain_40", **{"run.duration_ms": 100.0})
+    scene = load_scene("chain_40", {"run.duration_ms": 100.0})
     limit = Engine.load(scene).stable_timestep()
     ok = engine.simulate(scene, timestep=0.95 * limit, check_timestep=False)
     _bounded(ok, scene)
@@ -145,7 +145,7 @@ def test_e_stability_limit():
 def test_f_heavy_and_light_defects():
     """(f) one square 100x heavier and one 100x lighter: the light one raises omega_max ~10x, and
     the auto timestep follows."""
-    base = crosscheck.scene("sample_6x40_noy", **{"run.duration_ms": 10.0})
+    base = load_scene("sample_6x40_noy", {"run.duration_ms": 10.0})
     scene = base.with_overrides(
         {
             "lattice.defects": [

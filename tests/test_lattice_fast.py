@@ -41,7 +41,7 @@ def _small(
 
 
 def _err(a, b) -> float:
-    """``max |u_a - u_b| / max |u_b|`` (analysis.crosscheck.relative)."""
+    """``max |u_a - u_b| / max |u_b|`` (analysis.metrics.relative)."""
     return float(np.abs(a.u - b.u).max() / np.abs(b.u).max())
 
 

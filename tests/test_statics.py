@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from analysis import crosscheck, figures
+from analysis import figures
 from models import engine, statics
+from models.runs import load_scene
 
 
 def test_force_strain_small_rotation_limit():
@@ -27,7 +28,7 @@ def test_quasistatic_engine_follows_S36_S37():
     (S36)-(S37) while the state stays homogeneous. The ramp's start-up ringing is an absolute
     error, ~0.05 N in F and ~3e-4 in strain (measured 0.054 N, 2.6e-4); the relative part
     bounds the quasi-static (inertial) error, measured 0.9% in F and 0.35% in eps."""
-    scene = crosscheck.scene("quasistatic_mirror")
+    scene = load_scene("quasistatic_mirror")
     traj = engine.simulate(scene)
     theta, F, eps = statics.measured(traj, scene)
     ok = statics.homogeneous_window(traj)

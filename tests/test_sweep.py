@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from analysis import metrics, sweep
-from analysis.crosscheck import relative
+from analysis.metrics import relative
 from models.runs import load_scene, simulate
 from models.trajectory import Trajectory
 
