@@ -339,7 +339,7 @@ def cmd_reproduce(args: argparse.Namespace) -> None:
     from analysis.report import write_report
 
     stills = Path(args.stills) if args.stills else None
-    path = write_report(Path(args.out), quiet=args.quiet, still_dir=stills)
+    path = write_report(Path(args.out), still_dir=stills)
     if args.json:
         print(json.dumps({"report": str(path)}))
     elif not args.quiet:

@@ -8,7 +8,11 @@ The README's value table is this output (a test regenerates it and compares).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from operator import attrgetter
+from types import SimpleNamespace
+from typing import Any
 
 from analysis import discrete_soliton
 from analysis.paper import PaperValue, paper_value
@@ -19,27 +23,19 @@ from models.chain import VARIANTS
 
 @dataclass(frozen=True)
 class Row:
-    """One compared quantity: the paper's value and ours per variant (None: not applicable)."""
+    """One compared quantity: the paper's (scalar) value and ours per variant."""
 
     label: str
     paper: PaperValue
     ours: dict[str, float]
     command: str
-    index: int | None = None  # for list-valued paper entries
 
     @property
     def paper_value(self) -> float:
-        v = self.paper.value
-        return float(v[self.index] if self.index is not None else v)
+        return float(self.paper.value)
 
     def agrees(self, variant: str) -> bool:
-        ours = self.ours[variant]
-        tol = (
-            self.paper.tolerance()
-            if self.index is None
-            else self.paper.rtol * abs(self.paper_value)
-        )
-        return math.isfinite(ours) and abs(ours - self.paper_value) <= tol
+        return self.paper.agrees(self.ours[variant])
 
 
 def k_from_group_velocity(cg_max: float, *, speed: float, m: float, l: float) -> float:
@@ -47,145 +43,112 @@ def k_from_group_velocity(cg_max: float, *, speed: float, m: float, l: float) ->
     return m * (speed / (cg_max * 2.0 * l)) ** 2
 
 
-def paper_rows(A: float = 0.05) -> list[Row]:
-    """Every comparable paper value, with ours for the ``printed`` and ``energy`` variants.
-
-    Normalised models use the paper's ``(25 deg, 0.073, 1.70)`` (``normalized_preset``); the
-    parameter rows compare the dimensional presets ``prl2017-printed`` (column "printed") and
-    ``prl2017`` (column "energy"), whose J differ (E4).
-    """
+def _sources(A: float) -> dict[str, Callable[[str], Any]]:
+    """What each row reads, per variant: the dimensional preset (column "printed" is
+    ``prl2017-printed``, "energy" is ``prl2017``: their J differ, E4), the continuum soliton
+    (9)-(11) at amplitude A, the existence limits (S25), the discrete chain driven by its
+    soliton, and the bands (S33) on the paper's normalised ``(25 deg, 0.073, 1.70)``."""
     norm = normalized_preset("prl2017")
     dims = {"printed": preset("prl2017-printed"), "energy": preset("prl2017")}
-    rows: list[Row] = []
-    rows.append(
-        Row(
-            "K (derived from k, k_theta, l)",
-            paper_value("parameters.K"),
-            {v: dims[v].K for v in VARIANTS},
-            "evs params --preset P --json",
-        )
-    )
-    rows.append(
-        Row(
-            "alpha = l sqrt(m/J)",
-            paper_value("parameters.alpha"),
-            {v: dims[v].alpha for v in VARIANTS},
-            "evs params --preset P --json",
-        )
-    )
-    sols = {v: continuum.soliton(A, norm, v) for v in VARIANTS}
-    cmd = f"evs soliton --amplitude {A} --variant V --json"
-    rows.append(
-        Row(
-            f"c (continuum, A = {A})",
-            paper_value("continuum.c_A005"),
-            {v: sols[v].c for v in VARIANTS},
-            cmd,
-        )
-    )
-    rows.append(
-        Row(
-            f"W (continuum, A = {A})",
-            paper_value("continuum.W_A005"),
-            {v: sols[v].W for v in VARIANTS},
-            cmd,
-        )
-    )
-    cmd = "evs existence --variant V --json"
-    rows.append(
-        Row(
-            "theta0_max (deg)",
-            paper_value("continuum.theta0_max"),
-            {v: math.degrees(continuum.theta0_max(norm, v)) for v in VARIANTS},
-            cmd,
-        )
-    )
-    rows.append(
-        Row(
-            "alpha_min",
-            paper_value("continuum.alpha_min"),
-            {v: continuum.alpha_min(norm, v) for v in VARIANTS},
-            cmd,
-        )
-    )
-    rows.append(
-        Row(
-            "K_max",
-            paper_value("continuum.K_max"),
-            {v: continuum.K_max(norm, v) for v in VARIANTS},
-            cmd,
-        )
-    )
-    runs = {v: discrete_soliton.run(A, norm, v) for v in VARIANTS}
-    cmd = f"evs soliton --amplitude {A} --variant V --discrete --json"
-    rows.append(
-        Row(
-            "c (discrete chain, theta fit)",
-            paper_value("discrete_numerics.c_numeric"),
-            {v: runs[v].c for v in VARIANTS},
-            cmd,
-        )
-    )
-    rows.append(
-        Row(
-            "W (discrete chain, theta fit)",
-            paper_value("discrete_numerics.W_numeric"),
-            {v: runs[v].W for v in VARIANTS},
-            cmd,
-        )
-    )
-    rows.append(
-        Row(
-            "W (discrete chain, U fit)",
-            paper_value("discrete_numerics.W_numeric"),
-            {v: runs[v].W_U for v in VARIANTS},
-            cmd,
-        )
-    )
-    bands = {v: dispersion.summary(norm, dims["energy"], v) for v in VARIANTS}
-    cmd = "evs dispersion --variant V --json"
-    rows.append(
-        Row(
-            "c_g^max, lower band (a sqrt(k/m))",
-            paper_value("dispersion.cg_max_lower"),
-            {v: bands[v].cg_max for v in VARIANTS},
-            cmd,
-        )
-    )
-    rows.append(
-        Row(
-            "upper band, lowest (Hz)",
-            paper_value("dispersion.upper_band_Hz"),
-            {v: bands[v].upper_band_min_Hz for v in VARIANTS},
-            cmd,
-            index=0,
-        )
-    )
-    rows.append(
-        Row(
-            "upper band, highest (Hz)",
-            paper_value("dispersion.upper_band_Hz"),
-            {v: bands[v].upper_band_max_Hz for v in VARIANTS},
-            cmd,
-            index=1,
-        )
-    )
-    p = dims["energy"]
+    return {
+        "preset": dims.__getitem__,
+        "soliton": lambda v: continuum.soliton(A, norm, v),
+        "existence": lambda v: SimpleNamespace(
+            theta0_max=math.degrees(continuum.theta0_max(norm, v)),
+            alpha_min=continuum.alpha_min(norm, v),
+            K_max=continuum.K_max(norm, v),
+        ),
+        "chain": lambda v: discrete_soliton.run(A, norm, v),
+        "bands": lambda v: dispersion.summary(norm, dims["energy"], v),
+    }
+
+
+def _k_from_s34(bands) -> float:
     speed = float(paper_value("dispersion.cg_experiment").value)
-    k_paper = paper_value("parameters.k")
-    k_row = PaperValue(k_paper.key, k_paper.value, k_paper.unit, "(S34) from 29 m/s", rtol=2e-3)
-    rows.append(
-        Row(
-            "k from (S34) and 29 m/s (N/m)",
-            k_row,
-            {
-                v: k_from_group_velocity(bands[v].cg_max, speed=speed, m=p.m, l=p.l)
-                for v in VARIANTS
-            },
-            cmd,
-        )
+    p = preset("prl2017")
+    return k_from_group_velocity(bands.cg_max, speed=speed, m=p.m, l=p.l)
+
+
+@dataclass(frozen=True)
+class Entry:
+    """A row of :data:`ROWS`: ``ours(source(variant))`` against the paper value ``key`` (its
+    element ``index`` for a list; ``rtol`` and ``source_note`` override the file's)."""
+
+    label: str
+    key: str
+    source: str
+    ours: Callable[[Any], float]
+    command: str
+    index: int | None = None
+    rtol: float | None = None
+    source_note: str | None = None
+
+
+_SOLITON = "evs soliton --amplitude {A} --variant V --json"
+_EXISTENCE = "evs existence --variant V --json"
+_CHAIN = "evs soliton --amplitude {A} --variant V --discrete --json"
+_BANDS = "evs dispersion --variant V --json"
+
+ROWS: tuple[Entry, ...] = (
+    Entry("K (derived from k, k_theta, l)", "parameters.K", "preset", attrgetter("K"),
+          "evs params --preset P --json"),
+    Entry("alpha = l sqrt(m/J)", "parameters.alpha", "preset", attrgetter("alpha"),
+          "evs params --preset P --json"),
+    Entry("c (continuum, A = {A})", "continuum.c_A005", "soliton", attrgetter("c"), _SOLITON),
+    Entry("W (continuum, A = {A})", "continuum.W_A005", "soliton", attrgetter("W"), _SOLITON),
+    Entry("theta0_max (deg)", "continuum.theta0_max", "existence", attrgetter("theta0_max"),
+          _EXISTENCE),
+    Entry("alpha_min", "continuum.alpha_min", "existence", attrgetter("alpha_min"), _EXISTENCE),
+    Entry("K_max", "continuum.K_max", "existence", attrgetter("K_max"), _EXISTENCE),
+    Entry("c (discrete chain, theta fit)", "discrete_numerics.c_numeric", "chain",
+          attrgetter("c"), _CHAIN),
+    Entry("W (discrete chain, theta fit)", "discrete_numerics.W_numeric", "chain",
+          attrgetter("W"), _CHAIN),
+    Entry("W (discrete chain, U fit)", "discrete_numerics.W_numeric", "chain",
+          attrgetter("W_U"), _CHAIN),
+    Entry("c_g^max, lower band (a sqrt(k/m))", "dispersion.cg_max_lower", "bands",
+          attrgetter("cg_max"), _BANDS),
+    Entry("upper band, lowest (Hz)", "dispersion.upper_band_Hz", "bands",
+          attrgetter("upper_band_min_Hz"), _BANDS, index=0),
+    Entry("upper band, highest (Hz)", "dispersion.upper_band_Hz", "bands",
+          attrgetter("upper_band_max_Hz"), _BANDS, index=1),
+    Entry("k from (S34) and 29 m/s (N/m)", "parameters.k", "bands", _k_from_s34, _BANDS,
+          rtol=2e-3, source_note="(S34) from 29 m/s"),
+)  # fmt: skip
+
+
+def _paper(e: Entry) -> PaperValue:
+    """The paper value of an entry as a scalar, with the entry's overrides."""
+    pv = paper_value(e.key)
+    value = pv.value if e.index is None else pv.value[e.index]
+    return replace(
+        pv,
+        value=value,
+        rtol=e.rtol if e.rtol is not None else pv.rtol,
+        source=e.source_note or pv.source,
     )
-    return rows
+
+
+def paper_rows(A: float = 0.05) -> list[Row]:
+    """Every comparable paper value of :data:`ROWS`, with ours for the ``printed`` and
+    ``energy`` variants; each source is computed once per variant."""
+    sources = _sources(A)
+    made: dict[tuple[str, str], Any] = {}
+
+    def source(name: str, v: str) -> Any:
+        if (name, v) not in made:
+            made[name, v] = sources[name](v)
+        return made[name, v]
+
+    return [
+        Row(
+            e.label.format(A=A),
+            _paper(e),
+            {v: float(e.ours(source(e.source, v))) for v in VARIANTS},
+            e.command.format(A=A),
+        )
+        for e in ROWS
+    ]
 
 
 def _fmt(x: float) -> str:
@@ -221,11 +184,7 @@ def report_rows(rows: list[Row]) -> list[dict[str, object]]:
         tol = f"rtol {r.paper.rtol:g}" if r.paper.rtol is not None else f"atol {r.paper.atol:g}"
         for v in VARIANTS[::-1]:
             ours = r.ours[v]
-            dev = (
-                (ours - r.paper_value) / r.paper_value
-                if r.paper.rtol is not None
-                else (ours - r.paper_value)
-            )
+            dev = r.paper.deviation(ours)
             out.append(
                 {
                     "quantity": r.label,

@@ -1,14 +1,13 @@
 """One function per figure. Each takes the computed data (or computes it), draws it with the
 paper's axes, units and labels, and writes PNG (or PDF) to an output directory.
 
-Simulating and plotting are separate: the ``compute_*`` helpers run the models, the ``plot_*``
-functions only draw, so a test can draw from a small trajectory.
+Only drawing lives here: the data come from :mod:`analysis.experiments` (which runs the
+models and imports no matplotlib), the ``plot_*`` functions only draw, so a test can draw from
+a small trajectory, and each ``figure_*`` function joins the two.
 """
 
 from __future__ import annotations
 
-import hashlib
-import json
 from collections.abc import Callable
 from pathlib import Path
 
@@ -18,14 +17,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from analysis import cache, crosscheck, discrete_soliton, profiles, sweep
+from analysis import discrete_soliton, experiments
+from analysis.experiments import FIG2_IMPACTS, Compression, E6Result, contour_data
 from analysis.paper import TRACKED_ROW, paper_value
 from mjcf_gen.files import atomic_write, check_writable_dir
 from mjcf_gen.params import normalized_preset, preset
 from models import continuum, dispersion, statics
-from models.chain import Chain
-from models.drives import Sech
-from models.runs import load_scene
 
 MODEL_STYLE = {
     "full": {"color": "C0", "ls": "-", "label": "engine, dofs (x, y, rz)"},
@@ -33,7 +30,6 @@ MODEL_STYLE = {
     "chain": {"color": "k", "ls": ":", "label": "chain model (S8), energy"},
 }
 ROW = TRACKED_ROW
-FINE_HZ = 30000.0  # record rate where velocities are differentiated from u
 
 
 def save(fig, out_dir: Path, name: str, *, pdf: bool = False) -> Path:
@@ -45,7 +41,7 @@ def save(fig, out_dir: Path, name: str, *, pdf: bool = False) -> Path:
     return path
 
 
-def plot_e6(res: crosscheck.E6Result, times_ms=(7.0, 10.0, 13.0)):
+def plot_e6(res: E6Result, times_ms=(7.0, 10.0, 13.0)):
     """E6: row 3's displacement profiles with and without y motion, and the chain model."""
     r = TRACKED_ROW
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), constrained_layout=True)
@@ -97,21 +93,7 @@ def plot_e6(res: crosscheck.E6Result, times_ms=(7.0, 10.0, 13.0)):
 
 
 def figure_e6(out_dir: Path, *, pdf: bool = False) -> Path:
-    return save(plot_e6(crosscheck.e6()), out_dir, "e6_lateral_motion", pdf=pdf)
-
-
-# ---- data ----------------------------------------------------------------------------------
-def impact_scene(name: str, u_mm: float, v_mm_s: float, **over):
-    """A shipped scene with the impact (u_max, v_max), its peak velocity at t0 = 3 tau so that
-    it starts from rest (u_1(0) = 0.25% of u_max)."""
-    t0_ms = 3.0 * u_mm / (2.0 * v_mm_s) * 1e3
-    drive = {"drive.u_max_mm": u_mm, "drive.v_max_mm_s": v_mm_s, "drive.t0_ms": t0_ms}
-    return load_scene(name, drive | over)
-
-
-def run(scene, model: str = "engine", **settings):
-    """The cached trajectory (see analysis.cache)."""
-    return cache.trajectory(scene, model, **settings)
+    return save(plot_e6(experiments.e6()), out_dir, "e6_lateral_motion", pdf=pdf)
 
 
 def _profile(traj, t_s: float, row: int) -> tuple[np.ndarray, np.ndarray]:
@@ -147,16 +129,11 @@ def plot_fig1(trajs: dict[tuple[float, float], object], times_ms=None):
 
 def figure_fig1(out_dir: Path, *, pdf: bool = False) -> Path:
     impacts = [tuple(x) for x in paper_value("experiments.fig1_impacts").value]
-    trajs = {(u, v): run(impact_scene("sample_6x40", u, v)) for u, v in impacts}
+    trajs = {imp: experiments.run(experiments.impact_scene("sample_6x40", *imp)) for imp in impacts}
     return save(plot_fig1(trajs), out_dir, "fig1_impacts", pdf=pdf)
 
 
 # ---- Fig. 2(b), (c) --------------------------------------------------------------------------
-# The paper prints only two of the five impacts of Fig. 2(b); the other three are ours, spread
-# over the same range of (u_max, v_max).
-FIG2_IMPACTS = ((2.5, 400.0), (3.11, 524.0), (3.5, 800.0), (4.10, 1166.0), (4.6, 1400.0))
-
-
 def plot_fig2(engine_runs: dict, chain_runs: dict, noy_run=None):
     """Profiles at 9.5 ms for several impacts, and at 6.7, 10, 13.3 ms for (4.10, 1166)."""
     t_b = paper_value("experiments.fig2b_time").value
@@ -208,9 +185,10 @@ def plot_fig2(engine_runs: dict, chain_runs: dict, noy_run=None):
 
 
 def figure_fig2(out_dir: Path, *, pdf: bool = False) -> Path:
-    eng = {k: run(impact_scene("sample_6x40", *k)) for k in FIG2_IMPACTS}
-    ch = {k: run(impact_scene("chain_40", *k), "chain", variant="energy") for k in FIG2_IMPACTS}
-    noy = run(impact_scene("sample_6x40_noy", 4.10, 1166.0))
+    run, scene = experiments.run, experiments.impact_scene
+    eng = {k: run(scene("sample_6x40", *k)) for k in FIG2_IMPACTS}
+    ch = {k: run(scene("chain_40", *k), "chain", variant="energy") for k in FIG2_IMPACTS}
+    noy = run(scene("sample_6x40_noy", 4.10, 1166.0))
     return save(plot_fig2(eng, ch, noy), out_dir, "fig2_profiles", pdf=pdf)
 
 
@@ -263,27 +241,6 @@ def figure_fig3a(out_dir: Path, *, pdf: bool = False) -> Path:
 
 
 # ---- Fig. 3(b)-(d), S5(a)-(f) ----------------------------------------------------------------
-def contour_data(axis: str, variant: str = "printed", n: int = 160):
-    """c and W over (A, axis) for axis in theta0, K, alpha, the others at the paper's values.
-
-    Returns (A grid, axis grid, c, W, exists) with c and W NaN where (S25) fails or the squares
-    would touch (A >= pi/4 - theta0)."""
-    base = normalized_preset("prl2017")
-    ranges = {"theta0": (np.radians(5.0), np.radians(40.0)), "K": (0.0, 0.4), "alpha": (0.5, 3.0)}
-    lo, hi = ranges[axis]
-    A = np.linspace(0.005, 0.33, n)
-    Y = np.linspace(lo, hi, n)
-    AA, YY = np.meshgrid(A, Y)
-    t0 = YY if axis == "theta0" else base.theta0
-    K = YY if axis == "K" else base.K
-    al = YY if axis == "alpha" else base.alpha
-    f = continuum.coupling(variant, K)
-    c = continuum.speed_of(AA, t0, K, al, f)
-    W = continuum.width_of(AA, t0, K, al, f)
-    ok = continuum.exists_of(AA, t0, K, al, f) & (AA < np.pi / 4 - t0) & np.isfinite(W)
-    return AA, YY, np.where(ok, c, np.nan), np.where(ok, W, np.nan), ok
-
-
 _AXIS_LABEL = {"theta0": "θ0 (deg)", "K": "K", "alpha": "α"}
 
 
@@ -343,46 +300,6 @@ def figure_figS5(out_dir: Path, *, pdf: bool = False) -> Path:
 
 
 # ---- Fig. 4 / S6 -----------------------------------------------------------------------------
-FIG4_IMPACTS = tuple((u, v) for u in (2.0, 3.0, 4.0, 5.0) for v in (500.0, 900.0, 1300.0))
-
-
-# the scene, the tracked row and the settings of each model Fig. 4 compares
-FIG4_MODELS = {
-    "chain": ("chain_40", 0, {"model": "chain", "variant": "energy"}),
-    "engine": ("sample_6x40", ROW, {"model": "engine"}),
-}
-
-
-def fig4_spec(model: str, impacts=FIG4_IMPACTS) -> dict:
-    """The sweep behind Fig. 4 for one model: one run per impact (each starting from rest,
-    t0 = 3 tau), recorded finely, U^max and V^max at the paper's squares."""
-    base, row, settings = FIG4_MODELS[model]
-    squares = list(paper_value("experiments.fig4_squares").value)
-    return {
-        "base": base,
-        "model": settings,
-        "set": {"run.record_rate_hz": FINE_HZ, "drive.t0_ms": "auto"},
-        "runs": [{"drive.u_max_mm": u, "drive.v_max_mm_s": v} for u, v in impacts],
-        "metrics": [{"name": "maxima", "squares": squares, "row": row}],
-    }
-
-
-def fig4_markers(model: str, impacts=FIG4_IMPACTS):
-    """(U^max, V^max) at squares 1, 2, 5, 10, 15, 20 for each impact: dict impact -> (U, V).
-    Run as a sweep (all cores), kept under the cache directory as its results.csv."""
-    spec = fig4_spec(model, impacts)
-    digest = hashlib.sha256(json.dumps(spec, sort_keys=True).encode()).hexdigest()[:12]
-    res = sweep.run_sweep(spec, cache.cache_dir() / "sweeps" / f"fig4-{model}-{digest}")
-    if res.failed:
-        raise RuntimeError(f"Fig. 4 sweep: {res.failed} runs failed (see {res.out}/results.csv)")
-    squares = spec["metrics"][0]["squares"]
-    t = res.table  # rows in run order
-    return {
-        imp: tuple(np.array([t[f"{q}_max_{sq}"][n] for sq in squares]) for q in "UV")
-        for n, imp in enumerate(impacts)
-    }
-
-
 def plot_fig4(markers: dict, norm=None):
     """The (S27) curve in the U^max - V^max plane and the simulated maxima."""
     norm = norm or preset().normalized()
@@ -410,42 +327,11 @@ def plot_fig4(markers: dict, norm=None):
 
 
 def figure_fig4(out_dir: Path, *, pdf: bool = False) -> Path:
-    markers = {"chain": fig4_markers("chain"), "engine": fig4_markers("engine")}
+    markers = {m: experiments.fig4_markers(m) for m in experiments.FIG4_MODELS}
     return save(plot_fig4(markers), out_dir, "fig4_Umax_Vmax", pdf=pdf)
 
 
 # ---- Fig. S7 ---------------------------------------------------------------------------------
-def sech_response(B: float, *, n: int = 220, variant: str = "energy"):
-    """The chain driven by U_1 = sech((T - T_peak)/B) (S28), T_peak = 8 B; its theta pulse
-    tracked with sech^2 fits (one per unit of T)."""
-    norm = normalized_preset("prl2017")
-    T_peak = 8.0 * B
-    T_end = T_peak + 140.0
-    sol = Chain(n, norm, variant).simulate(
-        T_end, drive=Sech(B=B, T_peak=T_peak), T_eval=np.arange(0.0, T_end, 1.0)
-    )
-    return _track_solution(sol)
-
-
-def soliton_response(A: float = 0.05, *, n: int = 220, variant: str = "energy"):
-    norm = normalized_preset("prl2017")
-    s = continuum.soliton(A, norm, variant)
-    T_peak = 8.0 * s.W / s.c
-    T_end = T_peak + 140.0
-    sol = Chain(n, norm, variant).simulate(
-        T_end, drive=s.drive(T_peak), T_eval=np.arange(0.0, T_end, 1.0)
-    )
-    return _track_solution(sol)
-
-
-def _track_solution(sol):
-    from models.trajectory import Trajectory
-
-    th = sol.theta[:, None, :]
-    traj = Trajectory(t=sol.T, u=sol.U[:, None, :], v=np.zeros_like(th), theta=th)
-    return profiles.track_pulse(traj, row=0, time_scale=1.0)
-
-
 def plot_figS7(tracks: dict):
     """Amplitude and width of the rotation pulse against distance: sech inputs vs the soliton."""
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.4), constrained_layout=True)
@@ -464,20 +350,10 @@ def plot_figS7(tracks: dict):
     return fig
 
 
-def s7_drift(tr) -> dict[str, float]:
-    """Relative change of amplitude and width over the tracked distance."""
-    return {
-        "distance": float(tr.centre[-1] - tr.centre[0]),
-        "amplitude_change": float(abs(tr.amplitude[-1]) / abs(tr.amplitude[0]) - 1),
-        "width_change": float(tr.width[-1] / tr.width[0] - 1),
-    }
-
-
 def figure_figS7(out_dir: Path, *, pdf: bool = False) -> Path:
-    tracks = {
-        f"sech input, B = {B:g}": sech_response(B) for B in paper_value("sech_input.B_values").value
-    }
-    tracks["soliton-matched, A = 0.05"] = soliton_response()
+    B_values = paper_value("sech_input.B_values").value
+    tracks = {f"sech input, B = {B:g}": experiments.sech_response(B) for B in B_values}
+    tracks["soliton-matched, A = 0.05"] = experiments.soliton_response()
     return save(plot_figS7(tracks), out_dir, "figS7_sech_inputs", pdf=pdf)
 
 
@@ -520,16 +396,9 @@ def figure_figS8(out_dir: Path, *, pdf: bool = False) -> Path:
 
 
 # ---- Fig. S9 ---------------------------------------------------------------------------------
-def s9_data():
-    """The quasi-static engine run (cached) and its homogeneous window: (theta, F, eps, mask)."""
-    scene = load_scene("quasistatic_mirror")
-    traj = run(scene)
-    theta, F, eps = statics.measured(traj, scene)
-    return scene, theta, F, eps, statics.homogeneous_window(traj)
-
-
-def plot_figS9(params, theta, F, eps, mask):
+def plot_figS9(data: Compression):
     """Force-strain curve (S36)-(S37) and the engine's quasi-static compression."""
+    params, F, eps, mask = data.params, data.F, data.eps, data.window
     th = np.linspace(0, np.pi / 4 - params.theta0, 300)
     Fa, ea = statics.force_strain(th, params)
     fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
@@ -564,10 +433,7 @@ def plot_figS9(params, theta, F, eps, mask):
 
 
 def figure_figS9(out_dir: Path, *, pdf: bool = False) -> Path:
-    scene, theta, F, eps, mask = s9_data()
-    return save(
-        plot_figS9(scene.params, theta, F, eps, mask), out_dir, "figS9_force_strain", pdf=pdf
-    )
+    return save(plot_figS9(experiments.s9_data()), out_dir, "figS9_force_strain", pdf=pdf)
 
 
 # ---- sweeps ---------------------------------------------------------------------------------

@@ -6,29 +6,14 @@ run.
 
 from __future__ import annotations
 
-import platform
 import time
-from importlib import metadata
 from pathlib import Path
 
-from analysis import crosscheck, figures
+from analysis import crosscheck, experiments, figures
 from analysis.compare import paper_rows, report_markdown
 from mjcf_gen.files import atomic_write_text, check_writable_dir
 from models.runs import load_scene
-
-PACKAGES = ("elastic-vector-solitons", "mujoco", "numpy", "scipy", "matplotlib")
-
-
-def package_versions() -> dict[str, str]:
-    """Installed versions of the packages the results depend on, and Python's."""
-    out = {"python": platform.python_version()}
-    for name in PACKAGES:
-        try:
-            out[name] = metadata.version(name)
-        except metadata.PackageNotFoundError:
-            out[name] = "not installed"
-    return out
-
+from models.trajectory import versions
 
 # Entries of paper_values.toml that are inputs or experimental settings, not model outputs
 UNPRODUCED = {
@@ -82,7 +67,7 @@ def write_movies(out_dir: Path, *, still_dir: Path | None = None) -> list[tuple[
     return done
 
 
-def report_text(out_dir: Path, *, quiet: bool = True, still_dir: Path | None = None) -> str:
+def report_text(out_dir: Path, *, still_dir: Path | None = None) -> str:
     """The report as Markdown."""
     timings: dict[str, float] = {}
     t = time.perf_counter()
@@ -103,7 +88,7 @@ def report_text(out_dir: Path, *, quiet: bool = True, still_dir: Path | None = N
         figs.extend(figures.make(name, out_dir))
         timings[f"figure {name}"] = time.perf_counter() - t
     t = time.perf_counter()
-    e6 = crosscheck.e6()
+    e6 = experiments.e6()
     figs.append(figures.save(figures.plot_e6(e6), out_dir, "e6_lateral_motion"))
     timings["figure e6 (and its table)"] = time.perf_counter() - t
     lines = [
@@ -122,7 +107,7 @@ def report_text(out_dir: Path, *, quiet: bool = True, still_dir: Path | None = N
         checks,
         "## E6: lateral motion of the free 6-row sample",
         "",
-        crosscheck.e6_markdown(e6),
+        e6.markdown(),
         "## Figures",
         "",
         *(f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in figs),
@@ -144,16 +129,15 @@ def report_text(out_dir: Path, *, quiet: bool = True, still_dir: Path | None = N
         "",
         "| package | version |",
         "|---|---|",
-        *(f"| {k} | {v} |" for k, v in package_versions().items()),
+        *(f"| {k} | {v} |" for k, v in versions("matplotlib").items()),
         "",
     ]
-    del quiet
     return "\n".join(lines)
 
 
-def write_report(out_dir: Path, *, quiet: bool = True, still_dir: Path | None = None) -> Path:
+def write_report(out_dir: Path, *, still_dir: Path | None = None) -> Path:
     """Write ``out_dir/report.md`` (and its figures and movies) and return its path."""
     out = check_writable_dir(out_dir)
     if still_dir is not None:
         check_writable_dir(still_dir)
-    return atomic_write_text(out / "report.md", report_text(out, quiet=quiet, still_dir=still_dir))
+    return atomic_write_text(out / "report.md", report_text(out, still_dir=still_dir))

@@ -24,10 +24,13 @@ from mjcf_gen.files import atomic_write
 ARRAYS = ("t", "u", "v", "theta", "energy")
 
 
+PACKAGES = ("elastic-vector-solitons", "mujoco", "numpy", "scipy", "numba")
+
+
 @functools.cache
-def _versions() -> tuple[tuple[str, str], ...]:
+def _versions(names: tuple[str, ...]) -> tuple[tuple[str, str], ...]:
     out = {"python": platform.python_version()}
-    for name in ("elastic-vector-solitons", "mujoco", "numpy", "scipy", "numba"):
+    for name in names:
         try:
             out[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
@@ -35,9 +38,10 @@ def _versions() -> tuple[tuple[str, str], ...]:
     return tuple(out.items())
 
 
-def versions() -> dict[str, str]:
-    """Versions of Python and the packages a result depends on (read once per process)."""
-    return dict(_versions())
+def versions(*extra: str) -> dict[str, str]:
+    """Versions of Python and the packages a result depends on (:data:`PACKAGES`), and of
+    ``extra`` packages (the report adds matplotlib); read once per process."""
+    return dict(_versions(PACKAGES + extra))
 
 
 @dataclass

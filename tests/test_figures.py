@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from analysis import crosscheck, discrete_soliton, figures, profiles
+from analysis import discrete_soliton, experiments, figures, profiles
 from mjcf_gen.params import normalized_preset, preset
 from models.trajectory import Trajectory
 
@@ -37,8 +37,8 @@ def test_fig1(tmp_path):
 
 
 def test_fig2(tmp_path):
-    runs = {k: _traj(6) for k in figures.FIG2_IMPACTS}
-    chain = {k: _traj(2) for k in figures.FIG2_IMPACTS}
+    runs = {k: _traj(6) for k in experiments.FIG2_IMPACTS}
+    chain = {k: _traj(2) for k in experiments.FIG2_IMPACTS}
     fig = figures.plot_fig2(runs, chain, _traj(6))
     assert _labels(fig) == [("square j (row 3)", "u_j (mm)")] * 2
     assert all(ax.get_legend() is not None for ax in fig.axes)
@@ -57,7 +57,7 @@ def test_fig3a(tmp_path):
 
 
 def test_contours_mask_no_soliton(tmp_path):
-    _, _, c, W, ok = figures.contour_data("theta0", n=40)
+    _, _, c, W, ok = experiments.contour_data("theta0", n=40)
     assert (~ok).any() and ok.any() and np.isnan(c[~ok]).all() and np.isnan(W[~ok]).all()
     fig = figures.plot_contours([("theta0", "c", "c"), ("K", "W", "W"), ("alpha", "W", "W")])
     assert _labels(fig)[0] == ("A (rad)", "θ0 (deg)")
@@ -86,7 +86,7 @@ def test_figS7(tmp_path):
     )
     fig = figures.plot_figS7({"a": tr, "b": tr})
     assert _labels(fig)[0] == ("pulse centre X_c (squares)", "|A'(X_c)| / |A'| at first fit")
-    assert figures.s7_drift(tr)["amplitude_change"] == 0.0
+    assert experiments.s7_drift(tr)["amplitude_change"] == 0.0
     _written(fig, tmp_path, "s7")
 
 
@@ -101,13 +101,14 @@ def test_figS8_and_S9(tmp_path):
     from models.statics import force_strain
 
     F, eps = force_strain(th, preset())
-    fig = figures.plot_figS9(preset(), th, F, eps, np.ones(20, bool))
+    data = experiments.Compression(preset(), th, F, eps, np.ones(20, bool))
+    fig = figures.plot_figS9(data)
     assert _labels(fig) == [("strain ε (S37)", "force F (N)")]
     _written(fig, tmp_path, "s9")
 
 
 def test_e6_figure(tmp_path):
-    res = crosscheck.E6Result(full=_traj(6), noy=_traj(6), chain=_traj(2), table=[])
+    res = experiments.E6Result(full=_traj(6), noy=_traj(6), chain=_traj(2), table=[])
     fig = figures.plot_e6(res)
     assert _labels(fig) == [
         ("square j (row 3)", "u_j (mm)"),

@@ -44,9 +44,9 @@ def test_readme_crosscheck_table_is_current():
 
 @pytest.mark.slow
 def test_readme_e6_table_is_current():
-    from analysis import crosscheck
+    from analysis import experiments
 
-    assert _block("e6") == crosscheck.e6_markdown(crosscheck.e6())
+    assert _block("e6") == experiments.e6().markdown()
 
 
 @pytest.mark.slow
