@@ -216,36 +216,6 @@ def cheapest(points: list[Point], targets=TARGETS) -> dict[str, dict[str, Any] |
     return out
 
 
-def plot(result: dict[str, Any]):
-    """Log-log work-precision plot: error against median wall time, one line per method."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(8, 6), constrained_layout=True)
-    methods = sorted({p["method"] for p in result["points"]})
-    for k, m in enumerate(methods):
-        pts = sorted((p for p in result["points"] if p["method"] == m), key=lambda p: p["wall_s"])
-        label = m + (f" (order {result['order'][m]:.2f})" if m in result["order"] else "")
-        ax.loglog(
-            [p["wall_s"] for p in pts],
-            [max(p["error"], 1e-16) for p in pts],
-            marker="os^vD<>ph"[k % 9],
-            label=label,
-        )
-    for eps in TARGETS:
-        ax.axhline(eps, color="0.8", lw=0.8, zorder=0)
-    ax.set_xlabel("wall time, median of repeats (s)")
-    ax.set_ylabel("error max|u - u_ref| / max|u_ref|")
-    ax.set_title(
-        f"work-precision, {result['scene']} "
-        f"(reference agreement {result['reference']['agreement']:.1e})"
-    )
-    ax.legend(fontsize=8)
-    return fig
-
-
 def markdown(result: dict[str, Any]) -> str:
     """README table: to reach error eps use method M at setting s: t ms (and the cheapest
     engine method, the model with every effect)."""
@@ -288,12 +258,12 @@ def write(result: dict[str, Any], *, results_dir, out_dir) -> tuple[Any, Any]:
     import json
     from pathlib import Path
 
-    from analysis.figures import save
+    from analysis.figures import plot_work_precision, save
     from mjcf_gen.files import atomic_write_text, check_writable_dir
 
     rd = check_writable_dir(Path(results_dir))
     path = atomic_write_text(
         rd / f"accuracy_{result['scene']}.json", json.dumps(result, indent=1, default=float) + "\n"
     )
-    png = save(plot(result), Path(out_dir), f"work_precision_{result['scene']}")
+    png = save(plot_work_precision(result), Path(out_dir), f"work_precision_{result['scene']}")
     return path, png

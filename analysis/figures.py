@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -244,8 +245,8 @@ def figure_fig3a(out_dir: Path, *, pdf: bool = False) -> Path:
 _AXIS_LABEL = {"theta0": "θ0 (deg)", "K": "K", "alpha": "α"}
 
 
-def _contour(ax, fig, axis, field, variant, title):
-    AA, YY, c, W, ok = contour_data(axis, variant)
+def _contour(ax, fig, data, axis, field, title):
+    AA, YY, c, W, ok = data
     Z = c if field == "c" else np.log10(W)
     Yp = np.degrees(YY) if axis == "theta0" else YY
     cs = ax.contourf(AA, Yp, Z, levels=20, cmap="viridis")
@@ -268,23 +269,28 @@ def _contour(ax, fig, axis, field, variant, title):
     ax.set_title(title)
 
 
-def plot_contours(panels, variant: str = "printed"):
-    """Contour maps (A, axis) of c or W; grey hatching: (S25) fails or squares touch."""
+def plot_contours(panels, maps: dict, variant: str = "printed"):
+    """Contour maps (A, axis) of c or W from ``maps[axis]`` (:func:`contour_data`); grey
+    hatching: (S25) fails or squares touch."""
     ncol = 3
     nrow = (len(panels) + ncol - 1) // ncol
     fig, axes = plt.subplots(
         nrow, ncol, figsize=(5 * ncol, 4 * nrow), constrained_layout=True, squeeze=False
     )
     for ax, (axis, field, title) in zip(axes.ravel(), panels, strict=False):
-        _contour(ax, fig, axis, field, variant, f"{title} ({variant})")
+        _contour(ax, fig, maps[axis], axis, field, f"{title} ({variant})")
     for ax in axes.ravel()[len(panels) :]:
         ax.set_visible(False)
     return fig
 
 
+def _maps(panels, variant: str = "printed") -> dict:
+    return {axis: contour_data(axis, variant) for axis in {p[0] for p in panels}}
+
+
 def figure_fig3bcd(out_dir: Path, *, pdf: bool = False) -> Path:
     panels = [("K", "W", "(b) W(A, K)"), ("theta0", "c", "(c) c(A, θ0)"), ("K", "c", "(d) c(A, K)")]
-    return save(plot_contours(panels), out_dir, "fig3bcd_contours", pdf=pdf)
+    return save(plot_contours(panels, _maps(panels)), out_dir, "fig3bcd_contours", pdf=pdf)
 
 
 def figure_figS5(out_dir: Path, *, pdf: bool = False) -> Path:
@@ -296,7 +302,7 @@ def figure_figS5(out_dir: Path, *, pdf: bool = False) -> Path:
         ("K", "c", "(e) c(A, K)"),
         ("alpha", "c", "(f) c(A, α)"),
     ]
-    return save(plot_contours(panels), out_dir, "figS5_contours", pdf=pdf)
+    return save(plot_contours(panels, _maps(panels)), out_dir, "figS5_contours", pdf=pdf)
 
 
 # ---- Fig. 4 / S6 -----------------------------------------------------------------------------
@@ -463,6 +469,32 @@ def plot_sweep(table: dict[str, np.ndarray], x: str, y: str, z: str, *, log_z: b
     undefined = int((ok & ~np.isfinite(Z)).sum())
     note = f"; blank: {undefined} runs where it is undefined (NaN)" if undefined else ""
     ax.set_title(f"{z} over {len(X)} runs{note}", fontsize=10)
+    return fig
+
+
+# ---- the work-precision study (analysis.bench) ------------------------------------------
+def plot_work_precision(result: dict[str, Any]):
+    """Log-log work-precision plot: error against median wall time, one line per method."""
+    fig, ax = plt.subplots(figsize=(8, 6), constrained_layout=True)
+    methods = sorted({p["method"] for p in result["points"]})
+    for k, m in enumerate(methods):
+        pts = sorted((p for p in result["points"] if p["method"] == m), key=lambda p: p["wall_s"])
+        label = m + (f" (order {result['order'][m]:.2f})" if m in result["order"] else "")
+        ax.loglog(
+            [p["wall_s"] for p in pts],
+            [max(p["error"], 1e-16) for p in pts],
+            marker="os^vD<>ph"[k % 9],
+            label=label,
+        )
+    for eps in result["cheapest"]:  # the target errors
+        ax.axhline(float(eps), color="0.8", lw=0.8, zorder=0)
+    ax.set_xlabel("wall time, median of repeats (s)")
+    ax.set_ylabel("error max|u - u_ref| / max|u_ref|")
+    ax.set_title(
+        f"work-precision, {result['scene']} "
+        f"(reference agreement {result['reference']['agreement']:.1e})"
+    )
+    ax.legend(fontsize=8)
     return fig
 
 

@@ -59,7 +59,9 @@ def test_fig3a(tmp_path):
 def test_contours_mask_no_soliton(tmp_path):
     _, _, c, W, ok = experiments.contour_data("theta0", n=40)
     assert (~ok).any() and ok.any() and np.isnan(c[~ok]).all() and np.isnan(W[~ok]).all()
-    fig = figures.plot_contours([("theta0", "c", "c"), ("K", "W", "W"), ("alpha", "W", "W")])
+    panels = [("theta0", "c", "c"), ("K", "W", "W"), ("alpha", "W", "W")]
+    maps = {p[0]: experiments.contour_data(p[0], n=30) for p in panels}
+    fig = figures.plot_contours(panels, maps)
     assert _labels(fig)[0] == ("A (rad)", "θ0 (deg)")
     assert any(t.get_text() == "no soliton" for ax in fig.axes for t in ax.texts)
     _written(fig, tmp_path, "contours")
