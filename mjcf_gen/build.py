@@ -17,6 +17,10 @@ seen, not silently reset); energy computed only if the scene records it; visual 
 square of edge l sqrt 2 and a copper cylinder) only if asked, in groups 1 and 2, with no
 collision and no mass.
 
+:func:`build_spec` composes one function per element kind: options, square bodies (inertial,
+joints, vertex sites, geoms) and hinges. A new hinge law goes in :func:`_add_vertex_hinge` (the
+vertex spring; :func:`_add_torsion_spring` holds the torsional one).
+
 ``MjSpec.to_xml()`` writes 6 significant digits, which would leave the vertex sites ~1e-9 m apart
 at rest. :func:`to_xml` therefore rewrites every number this module sets at full precision
 (``repr`` of the double), so that the XML is exactly the model the engine runs.
@@ -95,17 +99,27 @@ class _Exact:
 def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.MjSpec, _Exact]:
     """The scene's model as an ``MjSpec``, and the full-precision values for its XML.
 
+    The model has no actuators and no sensors: the drive is prescribed by the engine on the
+    driven column's joints (:func:`has_rz`, :func:`has_y`), and records are read from the state.
+
     Args:
         scene: validated scene.
         timestep: s; default the scene's, or a placeholder if it is "auto" (see
             :func:`resolve_timestep`).
     """
-    p = scene.params
-    lat = scene.lattice
     exact = _Exact()
     spec = mujoco.MjSpec()
     spec.modelname = scene.name
     spec.compiler.degree = False
+    _set_options(spec, scene, timestep, exact)
+    _add_squares(spec, scene, exact)
+    _add_hinges(spec, scene, exact)
+    return spec, exact
+
+
+def _set_options(spec: mujoco.MjSpec, scene: Scene, timestep: float | None, exact: _Exact) -> None:
+    """``<option>``: no gravity, the integrator and timestep, autoreset off; contact, damping
+    and energy only if the scene uses them."""
     opt = spec.option
     opt.gravity = [0.0, 0.0, 0.0]
     opt.integrator = INTEGRATOR_ENUM[scene.run.integrator]
@@ -121,6 +135,11 @@ def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.M
     if "energy" in scene.run.fields:
         opt.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
 
+
+def _add_squares(spec: mujoco.MjSpec, scene: Scene, exact: _Exact) -> None:
+    """One body per square, row by row: its inertial, joints, vertex sites and geoms."""
+    p = scene.params
+    lat = scene.lattice
     centres = lat.centres()
     verts = lat.vertex_vectors()
     factor = scene.mass_factors()
@@ -131,55 +150,106 @@ def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.M
             pos = (centres[i, j, 0], centres[i, j, 1], 0.0)
             body = spec.worldbody.add_body(name=name, pos=pos)
             exact.set("body", name, pos=pos)
-            body.explicitinertial = True
-            mass, J = p.m * factor[i, j], p.J * factor[i, j]
-            body.mass = mass
-            body.ipos = [0.0, 0.0, 0.0]
-            body.iquat = [1.0, 0.0, 0.0, 0.0]
-            inertia = (J / 2, J / 2, J)  # a thin plate: I_xx + I_yy = I_zz
-            body.inertia = list(inertia)
-            exact.set("inertial", name, mass=mass, diaginertia=inertia)
-            if not (scene.physics.right == "fixed" and j == lat.cols - 1):
-                body.add_joint(name=f"{name}_x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
-            if has_y(scene, j):
-                body.add_joint(name=f"{name}_y", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 1, 0])
-            if has_rz(scene, j):
-                body.add_joint(name=f"{name}_rz", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
-            for q in range(4):
-                sname = f"{name}_v{q}"
-                spos = (verts[i, j, q, 0], verts[i, j, q, 1], 0.0)
-                body.add_site(name=sname, pos=spos, size=[0.3e-3, 0, 0], group=GROUP_SITES)
-                exact.set("site", sname, pos=spos)
-            if scene.physics.visual:
-                _add_visual(body, name, sign[i, j] * p.theta0, p, exact)
-            if scene.physics.contact:
-                _add_collision(body, name, sign[i, j] * p.theta0, p, exact)
+            _set_inertial(body, name, p.m * factor[i, j], p.J * factor[i, j], exact)
+            _add_joints(body, name, scene, j)
+            _add_vertex_sites(body, name, verts[i, j], exact)
+            _add_geoms(body, name, scene, sign[i, j] * p.theta0, exact)
 
+
+def _set_inertial(body, name: str, mass: float, J: float, exact: _Exact) -> None:
+    """An explicit, centred inertial: ``mass`` (kg) and rotational inertia ``J`` about z
+    (kg m^2) of a thin plate (I_xx + I_yy = I_zz)."""
+    body.explicitinertial = True
+    body.mass = mass
+    body.ipos = [0.0, 0.0, 0.0]
+    body.iquat = [1.0, 0.0, 0.0, 0.0]
+    inertia = (J / 2, J / 2, J)  # a thin plate: I_xx + I_yy = I_zz
+    body.inertia = list(inertia)
+    exact.set("inertial", name, mass=mass, diaginertia=inertia)
+
+
+def _add_joints(body, name: str, scene: Scene, j: int) -> None:
+    """The square's slide joints x (not at a fixed right end) and y (:func:`has_y`), and its
+    hinge rz (:func:`has_rz`)."""
+    if not (scene.physics.right == "fixed" and j == scene.columns - 1):
+        body.add_joint(name=f"{name}_x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
+    if has_y(scene, j):
+        body.add_joint(name=f"{name}_y", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 1, 0])
+    if has_rz(scene, j):
+        body.add_joint(name=f"{name}_rz", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+
+
+def _add_vertex_sites(body, name: str, verts: np.ndarray, exact: _Exact) -> None:
+    """Sites ``<name>_v0..v3`` at the square's four rest vertex vectors ``verts`` (4, 2), m."""
+    for q in range(4):
+        sname = f"{name}_v{q}"
+        spos = (verts[q, 0], verts[q, 1], 0.0)
+        body.add_site(name=sname, pos=spos, size=[0.3e-3, 0, 0], group=GROUP_SITES)
+        exact.set("site", sname, pos=spos)
+
+
+def _add_geoms(body, name: str, scene: Scene, angle: float, exact: _Exact) -> None:
+    """The square's visual geoms and collision box, each only if the scene asks for it;
+    ``angle`` is the square's rest orientation ``s theta0``."""
+    p = scene.params
+    if scene.physics.visual:
+        _add_visual(body, name, angle, p, exact)
+    if scene.physics.contact:
+        _add_collision(body, name, angle, p, exact)
+
+
+def _add_hinges(spec: mujoco.MjSpec, scene: Scene, exact: _Exact) -> None:
+    """Every hinge of the scene, in hinge order: its vertex spring, then its torsion spring."""
+    p = scene.params
     hinges, weight = scene.hinges()
     for h in range(len(hinges)):
         ia, ja, pa = int(hinges.ia[h]), int(hinges.ja[h]), int(hinges.pa[h])
         ib, jb, pb = int(hinges.ib[h]), int(hinges.jb[h]), int(hinges.pb[h])
         vertical = bool(hinges.vertical[h])
-        sname = hinge_name("spring", vertical, ia, ja)
-        k = p.k * weight[h]
-        ten = spec.add_tendon(name=sname, stiffness=k, springlength=[0.0, 0.0])
-        ten.wrap_site(f"{body_name(ia, ja)}_v{pa}")
-        ten.wrap_site(f"{body_name(ib, jb)}_v{pb}")
-        exact.set("spatial", sname, stiffness=k)
+        site_a, site_b = f"{body_name(ia, ja)}_v{pa}", f"{body_name(ib, jb)}_v{pb}"
+        _add_vertex_hinge(
+            spec, hinge_name("spring", vertical, ia, ja), site_a, site_b, p.k * weight[h], exact
+        )
         joints = [(body_name(ib, jb), 1.0), (body_name(ia, ja), -1.0)]
         joints = [(b, c) for (b, c), jj in zip(joints, (jb, ja), strict=True) if has_rz(scene, jj)]
         if joints:
             tname = hinge_name("torsion", vertical, ia, ja)
-            kt = p.k_theta * weight[h]
-            tor = spec.add_tendon(name=tname, stiffness=kt, springlength=[0.0, 0.0])
-            for b, c in joints:
-                tor.wrap_joint(f"{b}_rz", c)
-            exact.set("fixed", tname, stiffness=kt)
-            if scene.physics.damping > 0:
-                ct = scene.physics.damping * weight[h]
-                tor.damping = [ct, 0.0, 0.0]  # linear viscous term only
-                exact.set("fixed", tname, damping=ct)
-    return spec, exact
+            _add_torsion_spring(spec, tname, joints, scene, weight[h], exact)
+
+
+def _add_vertex_hinge(
+    spec: mujoco.MjSpec, name: str, site_a: str, site_b: str, k: float, exact: _Exact
+) -> None:
+    """The vertex-spring hinge law, ``F_b = -k (p_b - p_a) = -F_a``: a spatial tendon between
+    the two vertex sites with stiffness ``k`` (N/m, the weighted k) and spring length 0, an
+    exact linear vector spring of energy ``k |p_b - p_a|^2 / 2``."""
+    ten = spec.add_tendon(name=name, stiffness=k, springlength=[0.0, 0.0])
+    ten.wrap_site(site_a)
+    ten.wrap_site(site_b)
+    exact.set("spatial", name, stiffness=k)
+
+
+def _add_torsion_spring(
+    spec: mujoco.MjSpec,
+    name: str,
+    joints: list[tuple[str, float]],
+    scene: Scene,
+    weight: float,
+    exact: _Exact,
+) -> None:
+    """The torsional spring ``M_b = -k_theta (rz_b - rz_a) = -M_a``: a fixed tendon on the rz
+    joints of ``joints`` (body, coefficient), stiffness ``k_theta weight``, and with the
+    scene's damping the viscous moment ``-c weight d(rz_b - rz_a)/dt``."""
+    p = scene.params
+    kt = p.k_theta * weight
+    tor = spec.add_tendon(name=name, stiffness=kt, springlength=[0.0, 0.0])
+    for b, c in joints:
+        tor.wrap_joint(f"{b}_rz", c)
+    exact.set("fixed", name, stiffness=kt)
+    if scene.physics.damping > 0:
+        ct = scene.physics.damping * weight
+        tor.damping = [ct, 0.0, 0.0]  # linear viscous term only
+        exact.set("fixed", name, damping=ct)
 
 
 def _add_square_box(body, gname: str, angle: float, p, exact: _Exact, scale: float, **kw) -> None:

@@ -19,7 +19,6 @@ from typing import Literal
 import numpy as np
 
 SignRule = Literal["checkerboard", "printed_S4"]
-VERTEX_NAMES = ("right", "top", "left", "bottom")
 
 
 @dataclass(frozen=True)

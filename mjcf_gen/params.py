@@ -60,11 +60,6 @@ class Normalized:
             raise ValueError(f"K = {self.K!r} is out of range: allowed K >= 0")
         _check_positive("alpha", self.alpha, "")
 
-    @property
-    def spacing_over_l(self) -> float:
-        """``a / l = 2 cos(theta0)``."""
-        return 2.0 * math.cos(self.theta0)
-
 
 @dataclass(frozen=True)
 class Params:

@@ -14,6 +14,8 @@ Sections::
                right = "free" | "fixed"; contact (bool); damping_N_m_s_rad (or damping = 0:
                none); visual (bool)
     [drive]    kind = "impact" | "soliton" | "sech" | "table" | "none", and its parameters
+               (impact: u_max, v_max and t0, the time of peak velocity, "auto" by default:
+               3 tau, which starts from rest)
     [run]      duration_ms, integrator, timestep ("auto" or seconds), record_rate_hz, fields
 
 Lateral ``chain`` realises the chain model's constraint (S2): two rows, a row and its mirror
@@ -37,7 +39,7 @@ import math
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -213,113 +215,26 @@ class Scene:
 
     @classmethod
     def from_dict(cls, raw: dict[str, Any], *, name: str, source: str = "<scene>") -> Scene:
-        """Validate a scene given as the dict TOML would produce."""
+        """Validate a scene given as the dict TOML would produce.
+
+        Each section has its reader (``_read_<section>``); they run in the order of the
+        sections, so the first problem found is the one reported."""
         raw = copy.deepcopy(raw)
-        top = _Reader(source, "scene", {k: v for k, v in raw.items()})
-        for section in ("lattice", "physics", "drive", "run"):
-            top.table.pop(section, None)
-        top.table.pop("description", None)
-        top.done()
-        lat = _Reader(source, "lattice", raw.get("lattice", {}))
-        rows = lat.take("rows", int)
-        cols = lat.take("columns", int)
-        for key, value in (("rows", rows), ("columns", cols)):
-            if value < 1:
-                raise lat.err(key, f"{value} is out of range: allowed integer >= 1")
-        if cols < 2:
-            raise lat.err("columns", f"{cols} is out of range: allowed >= 2 (column 0 is driven)")
-        preset_name = lat.choice("preset", tuple(PRESETS), "prl2017")
-        overrides: dict[str, float] = {}
-        for base, (units, fname) in _PARAM_KEYS.items():
-            value = lat.quantity(base, units, None)
-            if value is not None:
-                overrides[fname] = value
-        defects = tuple(_read_defects(lat, rows, cols))
-        lat.done()
-        try:
-            params = preset(preset_name).replace(**overrides)
-        except ValueError as exc:
-            raise SceneError(f"{source}: [lattice]: {exc}") from None
-
-        phy = _Reader(source, "physics", raw.get("physics", {}))
-        dofs = tuple(phy.take("dofs", list, ["x", "y", "rz"]))
-        if dofs not in DOFS:
-            raise phy.err("dofs", f"{list(dofs)} is not allowed: allowed {[list(d) for d in DOFS]}")
-        lateral = phy.choice("lateral", LATERAL, "free")
-        right = phy.choice("right", RIGHT, "free")
-        contact = phy.take("contact", bool, False)
-        # material damping: a viscous moment at each hinge, -c d(rz_b - rz_a)/dt (N m s/rad);
-        # a bare `damping = 0` means none and needs no unit
-        if "damping" in phy.table and phy.table["damping"] == 0:
-            phy.table.pop("damping")
-        damping = phy.positive(
-            "damping", phy.quantity("damping", {"N_m_s_rad": 1.0}, 0.0), allow_zero=True
-        )
-        visual = phy.take("visual", bool, False)
-        phy.done()
-        if lateral in ("chain", "mirror"):
-            if rows != 2:
-                raise SceneError(
-                    f"{source}: lattice.rows: {rows} is not allowed with lateral = {lateral!r}: "
-                    "allowed 2 (a row and its mirror image, (S2))"
-                )
-            if lateral == "chain" and dofs != ("x", "rz"):
-                raise phy.err("dofs", "lateral = 'chain' needs dofs = ['x', 'rz'] (y is fixed)")
-            if lateral == "mirror" and dofs != ("x", "y", "rz"):
-                raise phy.err("dofs", "lateral = 'mirror' needs dofs = ['x', 'y', 'rz']")
-        physics = Physics(
-            dofs=dofs,
-            lateral=lateral,
-            right=right,
-            contact=contact,
-            damping=damping,
-            visual=visual,
-        )
-
+        _read_top(_Reader(source, "scene", raw))
+        lat = _read_lattice(_Reader(source, "lattice", raw.get("lattice", {})))
+        physics = _read_physics(_Reader(source, "physics", raw.get("physics", {})), lat.rows)
         drive = _read_drive(_Reader(source, "drive", raw.get("drive", {"kind": "none"})), source)
-
-        run = _Reader(source, "run", raw.get("run", {}))
-        duration = run.positive("duration", run.quantity("duration", _TIME))
-        integrator = run.choice("integrator", INTEGRATORS, "RK4")
-        timestep = run.table.get("timestep", "auto")
-        run.table.pop("timestep", None)
-        if isinstance(timestep, int) and not isinstance(timestep, bool):
-            timestep = float(timestep)
-        if timestep != "auto" and not (
-            isinstance(timestep, float) and math.isfinite(timestep) and timestep > 0
-        ):
-            raise run.err(
-                "timestep", f"{timestep!r} is out of range: allowed 'auto' or seconds > 0"
-            )
-        rate = run.positive("record_rate_hz", run.quantity("record_rate", _FREQ, 3000.0))
-        fields = tuple(run.take("fields", list, ["u", "v", "theta"]))
-        bad = [f for f in fields if f not in FIELDS]
-        if bad or not fields:
-            raise run.err(
-                "fields", f"{bad or fields!r} is not allowed: allowed {', '.join(FIELDS)}"
-            )
-        run.done()
-        if isinstance(timestep, float) and rate > 1.0 / timestep * (1 + 1e-12):
-            raise SceneError(
-                f"{source}: run.record_rate_hz: {rate:g} Hz is above 1/timestep = "
-                f"{1 / timestep:g} Hz: allowed record_rate_hz <= 1/timestep"
-            )
-        if duration * rate < 1:
-            raise SceneError(
-                f"{source}: run.duration: {duration:g} s is shorter than one record period "
-                f"(1/{rate:g} Hz)"
-            )
-        del params
+        run = _read_run(_Reader(source, "run", raw.get("run", {})))
         return cls(
             name=name,
-            rows=rows,
-            columns=cols,
-            preset=preset_name,
-            overrides=overrides,
-            defects=defects,
+            rows=lat.rows,
+            columns=lat.columns,
+            preset=lat.preset,
+            overrides=lat.overrides,
+            defects=lat.defects,
             physics=physics,
             drive=drive,
-            run=RunSpec(duration, integrator, timestep, rate, fields),
+            run=run,
             raw=raw,
             source=source,
         )
@@ -331,7 +246,7 @@ class Scene:
         items = settings.items() if isinstance(settings, dict) else map(_split_setting, settings)
         for dotted, value in items:
             section, _, key = dotted.partition(".")
-            if not key or section not in ("lattice", "physics", "drive", "run"):
+            if not key or section not in SECTIONS:
                 raise SceneError(
                     f"--set {dotted}: allowed section.key with section lattice, physics, drive "
                     "or run"
@@ -414,6 +329,126 @@ def _quantity_base(key: str) -> str:
     return key
 
 
+SECTIONS = ("lattice", "physics", "drive", "run")
+
+
+class _LatticeSection(NamedTuple):
+    """What ``[lattice]`` gives: the size, the preset, its overrides (SI) and the defects."""
+
+    rows: int
+    columns: int
+    preset: str
+    overrides: dict[str, float]
+    defects: tuple[tuple[int, int, float], ...]
+
+
+def _read_top(top: _Reader) -> None:
+    """The top level: the sections and a ``description``, nothing else."""
+    for section in (*SECTIONS, "description"):
+        top.table.pop(section, None)
+    top.done()
+
+
+def _read_lattice(lat: _Reader) -> _LatticeSection:
+    """``[lattice]``: rows, columns, preset, parameter overrides and defects; the overridden
+    preset must be valid."""
+    rows = lat.take("rows", int)
+    cols = lat.take("columns", int)
+    for key, value in (("rows", rows), ("columns", cols)):
+        if value < 1:
+            raise lat.err(key, f"{value} is out of range: allowed integer >= 1")
+    if cols < 2:
+        raise lat.err("columns", f"{cols} is out of range: allowed >= 2 (column 0 is driven)")
+    preset_name = lat.choice("preset", tuple(PRESETS), "prl2017")
+    overrides: dict[str, float] = {}
+    for base, (units, fname) in _PARAM_KEYS.items():
+        value = lat.quantity(base, units, None)
+        if value is not None:
+            overrides[fname] = value
+    defects = tuple(_read_defects(lat, rows, cols))
+    lat.done()
+    try:
+        preset(preset_name).replace(**overrides)
+    except ValueError as exc:
+        raise SceneError(f"{lat.source}: [lattice]: {exc}") from None
+    return _LatticeSection(rows, cols, preset_name, overrides, defects)
+
+
+def _read_physics(phy: _Reader, rows: int) -> Physics:
+    """``[physics]``: dofs, lateral and right boundaries, contact, damping, visual; a
+    ``chain`` or ``mirror`` lateral boundary needs ``rows = 2`` and its own dofs."""
+    dofs = tuple(phy.take("dofs", list, ["x", "y", "rz"]))
+    if dofs not in DOFS:
+        raise phy.err("dofs", f"{list(dofs)} is not allowed: allowed {[list(d) for d in DOFS]}")
+    lateral = phy.choice("lateral", LATERAL, "free")
+    right = phy.choice("right", RIGHT, "free")
+    contact = phy.take("contact", bool, False)
+    # material damping: a viscous moment at each hinge, -c d(rz_b - rz_a)/dt (N m s/rad);
+    # a bare `damping = 0` means none and needs no unit
+    if "damping" in phy.table and phy.table["damping"] == 0:
+        phy.table.pop("damping")
+    damping = phy.positive(
+        "damping", phy.quantity("damping", {"N_m_s_rad": 1.0}, 0.0), allow_zero=True
+    )
+    visual = phy.take("visual", bool, False)
+    phy.done()
+    if lateral in ("chain", "mirror"):
+        if rows != 2:
+            raise SceneError(
+                f"{phy.source}: lattice.rows: {rows} is not allowed with lateral = {lateral!r}: "
+                "allowed 2 (a row and its mirror image, (S2))"
+            )
+        if lateral == "chain" and dofs != ("x", "rz"):
+            raise phy.err("dofs", "lateral = 'chain' needs dofs = ['x', 'rz'] (y is fixed)")
+        if lateral == "mirror" and dofs != ("x", "y", "rz"):
+            raise phy.err("dofs", "lateral = 'mirror' needs dofs = ['x', 'y', 'rz']")
+    return Physics(
+        dofs=dofs,
+        lateral=lateral,
+        right=right,
+        contact=contact,
+        damping=damping,
+        visual=visual,
+    )
+
+
+def _read_run(run: _Reader) -> RunSpec:
+    """``[run]``: duration, integrator, timestep, record rate and fields; the record rate must
+    not exceed 1/timestep, and the duration must hold one record period."""
+    duration = run.positive("duration", run.quantity("duration", _TIME))
+    integrator = run.choice("integrator", INTEGRATORS, "RK4")
+    timestep = _read_timestep(run)
+    rate = run.positive("record_rate_hz", run.quantity("record_rate", _FREQ, 3000.0))
+    fields = tuple(run.take("fields", list, ["u", "v", "theta"]))
+    bad = [f for f in fields if f not in FIELDS]
+    if bad or not fields:
+        raise run.err("fields", f"{bad or fields!r} is not allowed: allowed {', '.join(FIELDS)}")
+    run.done()
+    if isinstance(timestep, float) and rate > 1.0 / timestep * (1 + 1e-12):
+        raise SceneError(
+            f"{run.source}: run.record_rate_hz: {rate:g} Hz is above 1/timestep = "
+            f"{1 / timestep:g} Hz: allowed record_rate_hz <= 1/timestep"
+        )
+    if duration * rate < 1:
+        raise SceneError(
+            f"{run.source}: run.duration: {duration:g} s is shorter than one record period "
+            f"(1/{rate:g} Hz)"
+        )
+    return RunSpec(duration, integrator, timestep, rate, fields)
+
+
+def _read_timestep(run: _Reader) -> float | str:
+    """``run.timestep``: ``"auto"`` (the default) or seconds > 0."""
+    timestep = run.table.pop("timestep", "auto")
+    if isinstance(timestep, int) and not isinstance(timestep, bool):
+        timestep = float(timestep)
+    if timestep != "auto" and not (
+        isinstance(timestep, float) and math.isfinite(timestep) and timestep > 0
+    ):
+        raise run.err("timestep", f"{timestep!r} is out of range: allowed 'auto' or seconds > 0")
+    return timestep
+
+
 def _read_defects(lat: _Reader, rows: int, cols: int):
     """``defects = [{row = i, column = j, mass_factor = f}, ...]``: square [i, j] gets f times
     the preset's mass and rotational inertia (a heavier or lighter square)."""
@@ -440,14 +475,7 @@ def _read_drive(r: _Reader, source: str) -> DriveSpec:
     if kind == "impact":
         v["u_max"] = r.positive("u_max", r.quantity("u_max", _LENGTH))
         v["v_max"] = r.positive("v_max", r.quantity("v_max", _SPEED))
-        # the time of peak velocity; "auto" (and the default) is 3 tau, tau = u_max/(2 v_max),
-        # so that the drive starts from rest (u_1(0) = 0.25% of u_max)
-        auto = [k for k in ("t0_ms", "t0_s") if r.table.get(k) == "auto"]
-        if auto:
-            r.table.pop(auto[0])
-            v["t0"] = None
-        else:
-            v["t0"] = r.positive("t0", r.quantity("t0", _TIME, None))
+        v["t0"] = _read_t0(r)
     elif kind == "soliton":
         v["amplitude"] = r.positive("amplitude", r.quantity("amplitude", {"rad": 1.0}))
         v["variant"] = r.choice("variant", VARIANTS, "energy")
@@ -465,3 +493,14 @@ def _read_drive(r: _Reader, source: str) -> DriveSpec:
         v["file"] = str(path)
     r.done()
     return DriveSpec(kind=kind, values=v)
+
+
+def _read_t0(r: _Reader) -> float | None:
+    """The impact's time of peak velocity, s, or None for ``"auto"``, the default (no t0
+    given): 3 tau, tau = u_max/(2 v_max), so that the drive starts from rest (u_1(0) = 0.25%
+    of u_max); ``models.drives.start_from_rest`` computes it."""
+    auto = [k for k in ("t0_ms", "t0_s") if r.table.get(k) == "auto"]
+    if auto:
+        r.table.pop(auto[0])
+        return None
+    return r.positive("t0", r.quantity("t0", _TIME, None))

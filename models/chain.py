@@ -30,6 +30,9 @@ Variants (PHYSICS.md E2, E3):
   law and derives from no potential.
 - ``eq1``: the sign of that term as printed in the main text's Eq. (1). Kept only to show E2:
   its linearisation disagrees with (S29).
+
+A new hinge law goes in :meth:`Chain._energy_hinges` (V and its forces, which the ``printed``
+variant reuses); the ``printed`` variant's own term is :meth:`Chain._printed_hinges`.
 """
 
 from __future__ import annotations
@@ -45,7 +48,8 @@ from mjcf_gen.params import Normalized
 from models.drives import Drive
 
 VARIANTS = ("energy", "printed")
-# Coefficient of the non-conservative k_theta term in the U equation, per variant (E2, E3).
+# Coefficient of the non-conservative k_theta term in the U equation, per variant (E2, E3):
+# the energy variant has none, printed and eq1 are Chain._printed_hinges with this sign.
 _NONCONSERVATIVE = {"energy": 0.0, "printed": 1.0, "eq1": -1.0}
 METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
 
@@ -98,6 +102,9 @@ class Chain:
         return 4.0 * np.cos(self.norm.theta0) ** 2 * self.norm.alpha**2
 
     def _hinge_terms(self, U: np.ndarray, th: np.ndarray):
+        """The hinges' kinematics (module docstring), shared by every variant: ``c0 =
+        cos theta0``, ``C``, ``S`` (..., n) and, per horizontal hinge, ``dx``, ``dy``,
+        ``dtheta`` (..., nh)."""
         c0 = np.cos(self.norm.theta0)
         C = np.cos(self.norm.theta0 + th)
         S = np.sin(self.norm.theta0 + th)
@@ -107,36 +114,28 @@ class Chain:
         dth = th[..., L] + th[..., R]
         return c0, C, S, dx, dy, dth
 
-    def potential(self, U: np.ndarray, th: np.ndarray) -> np.ndarray:
-        """Potential energy ``V / (k a^2)`` of the ``energy`` variant.
+    # ---- the hinge laws: one function per variant --------------------------------------------
+    def _energy_hinges(
+        self, U: np.ndarray, th: np.ndarray, terms: tuple | None = None, *, potential: bool = False
+    ):
+        """The ``energy`` variant's hinge law: the potential (normalised by ``k a^2``)
 
-        Args:
-            U: (..., n) displacements in units of a.
-            th: (..., n) rotations, rad, paper convention.
-        """
-        K = self.norm.K
-        c0, C, _, dx, dy, dth = self._hinge_terms(U, th)
-        tors = K / (8.0 * c0**2)
-        horizontal = 0.5 * (dx**2 + dy**2) + tors * dth**2
-        vertical = 0.5 * ((C - c0) / c0) ** 2 + tors * (2.0 * th) ** 2
-        return horizontal.sum(axis=-1) + vertical.sum(axis=-1)
+            V = sum_h [1/2 (dx^2 + dy^2) + K/(8 c0^2) dtheta^2]
+              + sum_j [1/2 ((C_j - c0)/c0)^2 + K/(8 c0^2) (2 theta_j)^2],
 
-    def kinetic(self, V: np.ndarray, omega: np.ndarray) -> np.ndarray:
-        """Kinetic energy / (k a^2) for velocities ``V = U'`` and ``omega = theta'``: (..., n)."""
-        return 0.5 * (V**2).sum(axis=-1) + 0.5 * (omega**2).sum(axis=-1) / self.inv_theta_mass
-
-    def accelerations(self, U: np.ndarray, th: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Accelerations ``(U'', theta'')`` of (S8) for every square, as sums over hinges.
-
-        Args:
-            U: (..., n) displacements in units of a.
-            th: (..., n) rotations, rad.
+        horizontal hinges first, then the vertical hinge of each square, and (S8) as Lagrange's
+        equations of it. ``terms``: :meth:`_hinge_terms` of ``(U, th)`` if already computed.
 
         Returns:
-            ``(U'', theta'')``, each (..., n). Entries of prescribed squares are to be ignored.
+            ``(-dV/dU, -dV/dtheta)``, each (..., n); with ``potential``, ``V`` (...) instead.
         """
         K = self.norm.K
-        c0, C, S, dx, dy, dth = self._hinge_terms(U, th)
+        c0, C, S, dx, dy, dth = self._hinge_terms(U, th) if terms is None else terms
+        if potential:
+            tors = K / (8.0 * c0**2)
+            horizontal = 0.5 * (dx**2 + dy**2) + tors * dth**2
+            vertical = 0.5 * ((C - c0) / c0) ** 2 + tors * (2.0 * th) ** 2
+            return horizontal.sum(axis=-1) + vertical.sum(axis=-1)
         L, R = self.left, self.right
         FU = np.zeros(np.broadcast_shapes(U.shape, th.shape))
         G = np.zeros_like(FU)  # generalised torque -dV/dtheta
@@ -151,11 +150,59 @@ class Chain:
         _scatter(G, R, -tors)
         # vertical hinge of each square
         G += (C - c0) * S / c0**2 - K * th / c0**2
+        return FU, G
+
+    def _printed_hinges(self, U: np.ndarray, th: np.ndarray, sign: float = 1.0):
+        """The ``printed`` variant's hinge law, (S8) as printed: the ``energy`` variant's
+        forces plus, in the U equation, the non-conservative term of the torsional force,
+
+            -sign K/(2 c0) (theta_{j+1} - theta_{j-1}) sin(theta_j + theta0),
+
+        per hinge ``-sign K S_L dtheta/(2 c0)`` on the left square and ``+sign K S_R
+        dtheta/(2 c0)`` on the right one; ``sign = -1`` is Eq. (1)'s ``eq1``.
+
+        Returns:
+            ``(FU, G)``, the generalised forces on U and theta, each (..., n).
+        """
+        terms = self._hinge_terms(U, th)
+        FU, G = self._energy_hinges(U, th, terms)
+        K = self.norm.K
+        c0, _, S, _, _, dth = terms
+        f = sign * K / (2.0 * c0) * dth
+        _scatter(FU, self.left, -f * S[..., self.left])
+        _scatter(FU, self.right, f * S[..., self.right])
+        return FU, G
+
+    def potential(self, U: np.ndarray, th: np.ndarray) -> np.ndarray:
+        """Potential energy ``V / (k a^2)`` of the ``energy`` variant
+        (:meth:`_energy_hinges`).
+
+        Args:
+            U: (..., n) displacements in units of a.
+            th: (..., n) rotations, rad, paper convention.
+        """
+        return self._energy_hinges(U, th, potential=True)
+
+    def kinetic(self, V: np.ndarray, omega: np.ndarray) -> np.ndarray:
+        """Kinetic energy / (k a^2) for velocities ``V = U'`` and ``omega = theta'``: (..., n)."""
+        return 0.5 * (V**2).sum(axis=-1) + 0.5 * (omega**2).sum(axis=-1) / self.inv_theta_mass
+
+    def accelerations(self, U: np.ndarray, th: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Accelerations ``(U'', theta'')`` of (S8) for every square, as sums over hinges:
+        the variant's hinge law (:meth:`_energy_hinges`, :meth:`_printed_hinges`).
+
+        Args:
+            U: (..., n) displacements in units of a.
+            th: (..., n) rotations, rad.
+
+        Returns:
+            ``(U'', theta'')``, each (..., n). Entries of prescribed squares are to be ignored.
+        """
         extra = _NONCONSERVATIVE[self.variant]
         if extra:
-            f = extra * K / (2.0 * c0) * dth
-            _scatter(FU, L, -f * S[..., L])
-            _scatter(FU, R, f * S[..., R])
+            FU, G = self._printed_hinges(U, th, extra)
+        else:
+            FU, G = self._energy_hinges(U, th)
         return FU, self.inv_theta_mass * G
 
     # ---- integration -----------------------------------------------------------------------

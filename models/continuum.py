@@ -49,8 +49,10 @@ def amplitude_limit(theta0: float) -> float:
 
 
 def speed_of(A: ArrayLike, theta0: ArrayLike, K: ArrayLike, alpha: ArrayLike, f: ArrayLike):
-    """Soliton speed c, (10) / (S24) generalised to coupling f (units of a sqrt(k/m))."""
-    del alpha  # c does not depend on alpha
+    """Soliton speed c, (10) / (S24) generalised to coupling f (units of a sqrt(k/m)).
+
+    c does not depend on alpha: ``alpha`` is taken only so that every ``*_of`` function has the
+    signature ``(A or c, theta0, K, alpha, ...)``."""
     s2, sin2 = np.sin(theta0) ** 2, np.sin(2 * np.asarray(theta0))
     num = 6 * K + (2 - f) * (3 * s2 + A * sin2)
     den = 6 * K + 6 * s2 + 2 * A * sin2

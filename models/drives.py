@@ -21,6 +21,14 @@ ArrayLike = float | np.ndarray
 Triple = tuple[np.ndarray, np.ndarray, np.ndarray]
 
 
+def _check_positive(obj: object, *names: str) -> None:
+    """ValueError unless every attribute ``names`` of ``obj`` is finite and > 0."""
+    for name in names:
+        value = getattr(obj, name)
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"{name} = {value!r} is out of range: allowed {name} > 0")
+
+
 def _zeros(t: ArrayLike) -> Triple:
     z = np.zeros_like(np.asarray(t, dtype=float))
     return z, z.copy(), z.copy()
@@ -38,6 +46,18 @@ class Drive:
         return _zeros(t)
 
 
+# The impact's peak velocity, in units of tau, that makes it start from rest: at t = 0,
+# u_1 = u_max/2 (1 - tanh 3) = 0.25% of u_max and du_1/dt = v_max sech^2 3 = 1% of v_max.
+START_FROM_REST_TAUS = 3.0
+
+
+def start_from_rest(u_max: float, v_max: float) -> float:
+    """The impact's time of peak velocity ``t0 = 3 tau``, ``tau = u_max/(2 v_max)``: the drive
+    then starts from rest (``u_1(0)`` = 0.25% of u_max). The one rule for the impact's start:
+    a scene's ``t0_ms = "auto"`` (and no t0) and :class:`Impact` without ``t0`` use it."""
+    return START_FROM_REST_TAUS * (u_max / (2.0 * v_max))
+
+
 @dataclass(frozen=True)
 class Impact(Drive):
     """Impact-like drive ``u_1(t) = u_max/2 (1 + tanh((t - t0)/tau))``, ``tau = u_max/(2 v_max)``.
@@ -48,18 +68,19 @@ class Impact(Drive):
     Attributes:
         u_max: final displacement (m, or units of a).
         v_max: peak velocity (m/s, or normalised).
-        t0: time of the peak velocity (s, or normalised).
+        t0: time of the peak velocity (s, or normalised); default (None)
+            :func:`start_from_rest`, 3 tau.
     """
 
     u_max: float
     v_max: float
-    t0: float
+    t0: float | None = None
 
     def __post_init__(self) -> None:
-        for name in ("u_max", "v_max", "t0"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ValueError(f"{name} = {value!r} is out of range: allowed {name} > 0")
+        _check_positive(self, "u_max", "v_max")
+        if self.t0 is None:
+            object.__setattr__(self, "t0", start_from_rest(self.u_max, self.v_max))
+        _check_positive(self, "t0")
 
     @property
     def tau(self) -> float:

@@ -50,7 +50,7 @@ from mjcf_gen.scene import Scene
 from mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
 from models.drives import Drive
 from models.scene_drive import drive_of
-from models.trajectory import Trajectory
+from models.trajectory import Trajectory, model_meta
 
 # compiled structures kept per process (a sweep worker keeps the few it meets)
 CACHE_SIZE = 8
@@ -338,17 +338,17 @@ def simulate(
     step_s = time.perf_counter() - step_wall
     if bar is not None:
         bar.close()
-    meta = {
-        "model": "engine",
-        "method": integ,
-        "timestep": dt,
-        "steps": nsteps,
-        "stages": 4 if integ == "RK4" else 1,
-        "build_s": build_s,
-        "wall_s": step_s,
-        "compiled": not eng.reused,
-        "omega_max": eng.omega_max,
-    }
+    meta = model_meta(
+        "engine",
+        integ,
+        timestep=dt,
+        steps=nsteps,
+        stages=4 if integ == "RK4" else 1,
+        build_s=build_s,
+        wall_s=step_s,
+        compiled=not eng.reused,
+        omega_max=eng.omega_max,
+    )
     return Trajectory(t=T, u=U, v=V, theta=TH, energy=E, meta=meta)
 
 

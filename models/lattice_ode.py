@@ -8,6 +8,8 @@ The same energy as the MJCF, written directly:
 with ``c`` the rest centres, ``d`` the displacements, ``r`` the rest vertex vectors of the two
 vertices of hinge ``h`` and ``w_h`` its weight (2 for the mirrored chain's vertical hinges). The
 forces are ``-k w g`` on vertex b and ``+k w g`` on vertex a, and their torques ``R r x F``.
+A new hinge law goes in :meth:`LatticeODE._vertex_hinge` (numpy: forces and energy) and
+:func:`_vertex_hinge_force` (the compiled kernel's forces), the two places it is written.
 Column 0 follows the drive exactly: its x and rz (and their rates) are known functions of time;
 its y is 0. The lattice has no damping (a scene's ``damping`` is not modelled here).
 
@@ -45,7 +47,7 @@ from scipy.integrate import solve_ivp
 from mjcf_gen.scene import Scene
 from models.drives import Drive
 from models.scene_drive import from_spec
-from models.trajectory import Trajectory, versions
+from models.trajectory import Trajectory, model_meta, versions
 
 METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
 FIXED_STEP = ("RK4",)
@@ -102,6 +104,14 @@ def _sincos_into(x, C, S):  # pragma: no cover - compiled
             S[s] = math.sin(x[s])
 
 
+@numba.njit(cache=True, inline="always")
+def _vertex_hinge_force(kw, gx, gy):  # pragma: no cover - compiled
+    """The vertex-spring hinge law in the compiled kernel, one hinge: ``F_a = k w g = -F_b``,
+    the force ``(fx, fy)`` on vertex a of a zero-length linear spring of stiffness ``kw``
+    stretched by the gap ``g = (gx, gy)``. The same law as :meth:`LatticeODE._vertex_hinge`."""
+    return kw * gx, kw * gy
+
+
 @numba.njit(cache=True)
 def _accelerations(q, u, th, acc, off, lat):  # pragma: no cover - compiled
     """``acc[off:off + nq]`` = the accelerations of the free dofs at positions ``q[:nq]``, the
@@ -142,8 +152,7 @@ def _accelerations(q, u, th, acc, off, lat):  # pragma: no cover - compiled
         rby = S[b] * rb0 + C[b] * rb1
         gx = gap[h, 0] + (X[b] - X[a]) + (rbx - rb0) - (rax - ra0)
         gy = gap[h, 1] + (Y[b] - Y[a]) + (rby - rb1) - (ray - ra1)
-        fx = kw[h] * gx  # on vertex a; minus that on vertex b
-        fy = kw[h] * gy
+        fx, fy = _vertex_hinge_force(kw[h], gx, gy)  # on vertex a; minus that on vertex b
         tors = ktw[h] * (RZ[b] - RZ[a])
         Fx[a] += fx
         Fx[b] -= fx
@@ -336,6 +345,20 @@ class LatticeODE:
         gy = self.rest_gap[:, 1] + (Y[b] - Y[a]) + (rby - self.rb[:, 1]) - (ray - self.ra[:, 1])
         return gx, gy, rax, ray, rbx, rby
 
+    def _vertex_hinge(self, gx: np.ndarray, gy: np.ndarray, *, energy: bool = False):
+        """The vertex-spring hinge law, hinge by hinge: a zero-length linear spring of
+        stiffness ``k w`` across the gap ``g = (gx, gy)`` (nh,) m,
+
+            F_a = k w g = -F_b,    V_h = k w |g|^2 / 2.
+
+        Returns:
+            ``(fx, fy)``, the force on vertex a (N); with ``energy``, ``V_h`` (J) instead.
+            :func:`_vertex_hinge_force` is the same law in the compiled kernel.
+        """
+        if energy:
+            return 0.5 * (self.kw * (gx**2 + gy**2))
+        return self.kw * gx, self.kw * gy
+
     def forces(self, X: np.ndarray, Y: np.ndarray, RZ: np.ndarray):
         """Spring forces and torques on every square: (Fx, Fy, Tz), each (rows*cols,) N, N m.
 
@@ -344,7 +367,7 @@ class LatticeODE:
         """
         a, b, n = self.a_idx, self.b_idx, self.n
         gx, gy, rax, ray, rbx, rby = self._gaps(X, Y, RZ)
-        fx, fy = self.kw * gx, self.kw * gy  # force on vertex a; minus that on vertex b
+        fx, fy = self._vertex_hinge(gx, gy)  # force on vertex a; minus that on vertex b
         tors = self.ktw * (RZ[b] - RZ[a])
         Fx = np.bincount(a, fx, n) - np.bincount(b, fx, n)
         Fy = np.bincount(a, fy, n) - np.bincount(b, fy, n)
@@ -357,7 +380,9 @@ class LatticeODE:
         """Potential energy, J."""
         gx, gy, *_ = self._gaps(X, Y, RZ)
         dth = RZ[self.b_idx] - RZ[self.a_idx]
-        return float(0.5 * (self.kw * (gx**2 + gy**2)).sum() + 0.5 * (self.ktw * dth**2).sum())
+        return float(
+            self._vertex_hinge(gx, gy, energy=True).sum() + 0.5 * (self.ktw * dth**2).sum()
+        )
 
     # ---- state <-> per-square arrays -------------------------------------------------------
     def _full(self, t: float, y: np.ndarray):
@@ -477,7 +502,6 @@ class LatticeODE:
         period = 1.0 / run.record_rate_hz
         record_t = run.record_times()
         nrec = len(record_t) - 1
-        meta = {"model": "lattice", "scene": self.scene.as_dict(), "method": method, "rhs": rhs}
         if method == "RK4":
             if rhs != "numba":
                 raise ValueError("method 'RK4' runs compiled: allowed rhs = 'numba'")
@@ -492,7 +516,7 @@ class LatticeODE:
             states = self._rk4_run(y0, h, steps, sub)
             wall = time.perf_counter() - wall
             t = record_t
-            meta |= {"timestep": h, "steps": steps, "nfev": 4 * steps}
+            solver = {"timestep": h, "steps": steps, "nfev": 4 * steps}
         else:
             if timestep is not None:
                 raise ValueError(f"timestep is for method 'RK4', not {method!r}")
@@ -519,12 +543,17 @@ class LatticeODE:
                     f"solve_ivp ({method}) failed at t = {sol.t[-1]:.6g} s: {sol.message}"
                 )
             t, states = sol.t, sol.y.T
-            meta |= {"rtol": rtol, "atol": atol, "nfev": int(sol.nfev)}
-        meta |= {
-            "wall_s": wall,
-            "compile_s": compile_s,
-            "versions": versions(),
-        }
+            solver = {"rtol": rtol, "atol": atol, "nfev": int(sol.nfev)}
+        meta = model_meta(
+            "lattice",
+            method,
+            **solver,
+            scene=self.scene.as_dict(),
+            rhs=rhs,
+            wall_s=wall,
+            compile_s=compile_s,
+            versions=versions(),
+        )
         return self._trajectory(t, states, meta)
 
     def _trajectory(self, t: np.ndarray, states: np.ndarray, meta: dict) -> Trajectory:

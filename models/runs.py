@@ -6,7 +6,8 @@ This module owns:
   options each accepts;
 - :class:`Settings`, the model and its solver settings, validated against that table;
 - the common ``meta`` schema of every Trajectory (:data:`META_KEYS`): model, method, variant,
-  timestep or rtol/atol, steps or nfev, build_s, wall_s, versions, scene, settings;
+  timestep or rtol/atol, steps or nfev (each model writes these with
+  :func:`models.trajectory.model_meta`), build_s, wall_s, versions, scene, settings;
 - finding the shipped scenes by name (:func:`load_scene`, :func:`shipped_scenes`).
 
 The record grid is ``scene.run.record_times()``, the same for every model.
@@ -33,21 +34,14 @@ from mjcf_gen.scene import INTEGRATORS, Scene, SceneError
 from models import chain, engine, lattice_ode
 from models.drives import Scaled
 from models.scene_drive import drive_of
-from models.trajectory import Trajectory, versions
+from models.trajectory import MODEL_META_KEYS, Trajectory, model_meta, versions
 
 SCENES_DIR = Path(__file__).resolve().parent / "scenes"
 MJCF_DIR = Path(__file__).resolve().parent / "mjcf"
 
 # Every Trajectory's meta holds these keys (None where a key does not apply to the model).
 META_KEYS = (
-    "model",
-    "method",
-    "variant",
-    "timestep",
-    "rtol",
-    "atol",
-    "steps",
-    "nfev",
+    *MODEL_META_KEYS,  # model, method, variant, timestep, rtol, atol, steps, nfev
     "build_s",
     "wall_s",
     "versions",
@@ -220,7 +214,7 @@ def _run_chain(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
     energy = None
     if "energy" in scene.run.fields and sol.energy is not None:
         energy = sol.energy * p.k * p.a**2 * rows  # per row (k a^2 units) times rows
-    meta = sol.meta | {"build_s": build_s, "wall_s": wall}
+    meta = model_meta(**sol.meta, build_s=build_s, wall_s=wall)
     return Trajectory(t=t_eval, u=u, v=np.zeros_like(u), theta=theta, meta=meta, energy=energy)
 
 

@@ -23,9 +23,8 @@ def from_spec(spec: DriveSpec, params: Params) -> Drive:
     if spec.kind == "none":
         return Drive()
     if spec.kind == "impact":
-        tau = v["u_max"] / (2.0 * v["v_max"])
-        t0 = v["t0"] if v["t0"] is not None else 3.0 * tau  # u_1(0) = 0.25% of u_max
-        return Impact(u_max=v["u_max"], v_max=v["v_max"], t0=t0)
+        # t0 None ("auto", the default): models.drives.start_from_rest, 3 tau
+        return Impact(u_max=v["u_max"], v_max=v["v_max"], t0=v["t0"])
     if spec.kind == "soliton":
         sol = soliton(v["amplitude"], params.normalized(), v["variant"])
         return Scaled(sol.drive(T_peak=v["lead_widths"] * sol.W / sol.c), **to_si)

@@ -22,6 +22,9 @@ import numpy as np
 from mjcf_gen.files import atomic_write
 
 ARRAYS = ("t", "u", "v", "theta", "energy")
+# The meta keys that describe a model's own run, in the order of ``models.runs.META_KEYS``
+# (which adds build_s, wall_s, versions, scene and settings).
+MODEL_META_KEYS = ("model", "method", "variant", "timestep", "rtol", "atol", "steps", "nfev")
 
 
 PACKAGES = ("elastic-vector-solitons", "mujoco", "numpy", "scipy", "numba")
@@ -42,6 +45,34 @@ def versions(*extra: str) -> dict[str, str]:
     """Versions of Python and the packages a result depends on (:data:`PACKAGES`), and of
     ``extra`` packages (the report adds matplotlib); read once per process."""
     return dict(_versions(PACKAGES + extra))
+
+
+def model_meta(
+    model: str,
+    method: str,
+    *,
+    variant: str | None = None,
+    timestep: float | None = None,
+    rtol: float | None = None,
+    atol: float | None = None,
+    steps: int | None = None,
+    nfev: int | None = None,
+    **extra: Any,
+) -> dict[str, Any]:
+    """The ``meta`` a model writes into its Trajectory: the :data:`MODEL_META_KEYS` that apply
+    to it (those not None), then its own ``extra`` keys. The one place these keys are spelled;
+    ``models.runs.simulate`` fills in the rest of ``META_KEYS``."""
+    common = {
+        "model": model,
+        "method": method,
+        "variant": variant,
+        "timestep": timestep,
+        "rtol": rtol,
+        "atol": atol,
+        "steps": steps,
+        "nfev": nfev,
+    }
+    return {k: v for k, v in common.items() if v is not None} | extra
 
 
 @dataclass

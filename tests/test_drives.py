@@ -8,7 +8,7 @@ from numpy.testing import assert_allclose
 
 from mjcf_gen.params import preset
 from models.continuum import soliton
-from models.drives import Impact, Scaled, Sech, Table
+from models.drives import Impact, Scaled, Sech, Table, start_from_rest
 
 
 def _check_derivatives(fn, t, scale):
@@ -77,3 +77,15 @@ def test_table_rejects_non_increasing_time(tmp_path):
 def test_impact_validation(bad):
     with pytest.raises(ValueError, match="out of range"):
         Impact(**({"u_max": 1.0, "v_max": 1.0, "t0": 1.0} | bad))
+
+
+def test_impact_without_t0_starts_from_rest():
+    """No t0: the one rule, t0 = 3 tau, and the drive is at rest at t = 0 (u 0.25% of u_max,
+    v 1% of v_max)."""
+    d = Impact(u_max=4.10e-3, v_max=1.166)
+    assert d.t0 == start_from_rest(4.10e-3, 1.166) == 3.0 * d.tau
+    u, v, _ = d.displacement(0.0)
+    assert_allclose(u / d.u_max, (1 - np.tanh(3.0)) / 2, rtol=1e-12)
+    assert u / d.u_max < 2.5e-3 and v / d.v_max < 1e-2
+    with pytest.raises(ValueError, match=r"v_max = 0\.0 is out of range"):
+        Impact(u_max=1.0, v_max=0.0)

@@ -91,3 +91,15 @@ def test_chain_hinge_weights():
     s = _scene(physics={"lateral": "chain", "dofs": ["x", "rz"]})
     h, w = s.hinges()
     assert set(w[h.vertical]) == {2.0} and set(w[~h.vertical]) == {1.0}
+
+
+def test_impact_t0_is_auto_by_default():
+    """No t0 and ``t0_ms = "auto"`` are the same drive: t0 left to the one rule (3 tau); the
+    shipped impacts say ``"auto"``."""
+    for drive in ({}, {"t0_ms": "auto"}, {"t0_s": "auto"}):
+        assert _scene(drive=drive).drive.values["t0"] is None
+    assert _scene(drive={"t0_ms": 2.0}).drive.values["t0"] == pytest.approx(2e-3, rel=1e-15)
+    for p in shipped_scenes():
+        s = Scene.load(p)
+        if s.drive.kind == "impact":
+            assert s.raw["drive"]["t0_ms"] == "auto", p.name

@@ -1,0 +1,74 @@
+"""One place per rule: the impact's start, the models' meta keys, each model's hinge law."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from mjcf_gen.params import preset
+from models import lattice_ode
+from models.chain import Chain
+from models.drives import Impact, start_from_rest
+from models.runs import META_KEYS, load_scene
+from models.scene_drive import drive_of
+from models.trajectory import MODEL_META_KEYS, model_meta
+
+
+@pytest.mark.parametrize("name", ["sample_6x40", "chain_40", "quasistatic_mirror"])
+def test_shipped_impacts_start_from_rest(name):
+    drive = drive_of(load_scene(name))
+    assert isinstance(drive, Impact)
+    assert drive.t0 == start_from_rest(drive.u_max, drive.v_max) == 3.0 * drive.tau
+    # an override of the impact moves its start with it
+    moved = drive_of(load_scene(name, {"drive.u_max_mm": 2.0, "drive.v_max_mm_s": 500.0}))
+    assert moved.t0 == pytest.approx(3.0 * 2e-3 / (2.0 * 0.5), rel=1e-15)
+
+
+def test_model_meta_writes_the_common_keys_once():
+    assert META_KEYS[: len(MODEL_META_KEYS)] == MODEL_META_KEYS
+    meta = model_meta("lattice", "RK4", timestep=1e-5, steps=4, nfev=16, rhs="numba")
+    assert meta == {
+        "model": "lattice",
+        "method": "RK4",
+        "timestep": 1e-5,
+        "steps": 4,
+        "nfev": 16,
+        "rhs": "numba",
+    }
+    assert list(model_meta("chain", "DOP853", variant="energy", rtol=1e-10)) == [
+        "model",
+        "method",
+        "variant",
+        "rtol",
+    ]
+
+
+def test_lattice_hinge_law_is_the_same_in_numpy_and_numba():
+    """The numpy law and the compiled kernel's law give the same forces, bit for bit."""
+    ode = lattice_ode.LatticeODE(load_scene("sample_6x40"))
+    rng = np.random.default_rng(1)
+    gx, gy = rng.normal(size=(2, len(ode.kw))) * 1e-4
+    fx, fy = ode._vertex_hinge(gx, gy)
+    law = lattice_ode._vertex_hinge_force.py_func
+    got = np.array([law(k, x, y) for k, x, y in zip(ode.kw, gx, gy, strict=True)])
+    assert np.array_equal(got, np.stack([fx, fy], axis=1))
+    energy = ode._vertex_hinge(gx, gy, energy=True)
+    assert np.array_equal(energy, 0.5 * ode.kw * (gx**2 + gy**2))
+
+
+def test_chain_printed_law_is_the_energy_law_plus_its_term():
+    norm = preset("prl2017").normalized()
+    rng = np.random.default_rng(2)
+    U, th = rng.normal(size=(2, 12)) * 0.05
+    energy = Chain(12, norm, "energy")
+    printed = Chain(12, norm, "printed")
+    FU_e, G_e = energy._energy_hinges(U, th)
+    FU_p, G_p = printed._printed_hinges(U, th)
+    assert np.array_equal(G_p, G_e)
+    c0, S = np.cos(norm.theta0), np.sin(norm.theta0 + th)
+    f = norm.K / (2 * c0) * (th[:-1] + th[1:])
+    extra = np.zeros(12)
+    extra[:-1] -= f * S[:-1]
+    extra[1:] += f * S[1:]
+    np.testing.assert_allclose(FU_p - FU_e, extra, rtol=1e-12, atol=1e-15)
+    assert energy._energy_hinges(U, th, potential=True) == energy.potential(U, th)
