@@ -8,7 +8,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from mjcf_gen.__main__ import generate
-from mjcf_gen.build import compile_model, to_xml
+from mjcf_gen.build import compile_model, joint_addresses, to_xml
 from mjcf_gen.scene import Scene
 from mjcf_gen.stability import free_dof_indices, max_frequency
 from models.lattice_ode import LatticeODE
@@ -108,6 +108,8 @@ def test_spring_forces_equal_lattice_gradient(name):
     ode = LatticeODE(scene)
     rng = np.random.default_rng(7)
     rows, cols = scene.rows, scene.columns
+    adr = joint_addresses(model, rows, cols)  # qpos = dof addresses: 1-dof joints only
+    assert model.nq == model.nv
     for _ in range(3):
         X = rng.normal(0, 1e-3, (rows, cols))
         Y = rng.normal(0, 1e-3, (rows, cols)) if ode.has_y else np.zeros((rows, cols))
@@ -115,27 +117,16 @@ def test_spring_forces_equal_lattice_gradient(name):
         Y[:, 0] = 0
         if scene.drive.kind != "soliton":
             RZ[:, 0] = 0
-        for i in range(rows):
-            for j in range(cols):
-                for dof, arr in (("x", X), ("y", Y), ("rz", RZ)):
-                    jid = mujoco.mj_name2id(
-                        model, mujoco.mjtObj.mjOBJ_JOINT, f"square_{i}_{j}_{dof}"
-                    )
-                    if jid >= 0:
-                        data.qpos[model.jnt_qposadr[jid]] = arr[i, j]
+        for dof, arr in (("x", X), ("y", Y), ("rz", RZ)):
+            has = adr[dof] >= 0
+            data.qpos[adr[dof][has]] = arr[has]
         mujoco.mj_forward(model, data)
         Fx, Fy, Tz = ode.forces(X.ravel(), Y.ravel(), RZ.ravel())
         for dof, F in (("x", Fx), ("y", Fy), ("rz", Tz)):
-            ours, theirs = [], []
-            for i in range(rows):
-                for j in range(cols):
-                    jid = mujoco.mj_name2id(
-                        model, mujoco.mjtObj.mjOBJ_JOINT, f"square_{i}_{j}_{dof}"
-                    )
-                    if jid >= 0:
-                        ours.append(F[i * cols + j])
-                        theirs.append(data.qfrc_passive[model.jnt_dofadr[jid]])
-            if ours:
+            has = adr[dof] >= 0
+            ours = F.reshape(rows, cols)[has]
+            theirs = data.qfrc_passive[adr[dof][has]]
+            if ours.size:
                 # two implementations of the same double-precision arithmetic: rounding only
                 scale = np.abs(ours).max()
                 assert_allclose(theirs, ours, rtol=0, atol=1e-8 * scale)
