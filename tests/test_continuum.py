@@ -13,6 +13,15 @@ from mjcf_gen.params import Normalized
 from models import continuum
 from models.continuum import soliton
 
+# ~20x the values measured with a print of each test's own expression (`.venv/bin/python -m pytest
+# tests/test_continuum.py::<test>` with the values printed).
+# (9) is an exact solution of (8): the residual's terms (~ A / W^2 ~ 6e-3 at A = 0.05) cancel to
+# rounding (test_profiles_satisfy_eq8_and_S17); a wrong coefficient in P or Q leaves O(A^2 Q).
+EQ8_RESIDUAL = 2e-15  # absolute; measured 9.9e-17 (printed), 7.6e-17 (energy)
+# max of U on the grid zeta in [-60, 60] against U_max (test_Umax_Vmax_S26_S27): U is monotone,
+# so its max is at zeta = -60, short of U_max by (1 - tanh(60 / W)) / 2 ~ exp(-120 / W) ~ 1e-12
+UMAX_GRID = 3e-11  # measured 9.0e-13 (printed), 1.3e-12 (energy)
+
 
 def s24_printed(A, norm):
     """(S24) transcribed as printed."""
@@ -54,7 +63,7 @@ def test_energy_variant_differs(norm):
 def test_profiles_satisfy_eq8_and_S17(norm, variant):
     sol = soliton(0.05, norm, variant)
     zeta = np.linspace(-40, 40, 20001)
-    assert np.abs(continuum.residual(sol, zeta)).max() <= 1e-8
+    assert np.abs(continuum.residual(sol, zeta)).max() <= EQ8_RESIDUAL
     # U' = -g theta (S17), by central differences on the fine grid (error dz^2 U''' ~ 1e-9)
     dU = np.gradient(sol.U(zeta), zeta)
     assert_allclose(dU[1:-1], -sol.g * sol.theta(zeta)[1:-1], rtol=0, atol=1e-7)
@@ -64,7 +73,7 @@ def test_profiles_satisfy_eq8_and_S17(norm, variant):
 def test_Umax_Vmax_S26_S27(norm, variant):
     sol = soliton(0.1, norm, variant)
     zeta = np.linspace(-60, 60, 40001)
-    assert_allclose(sol.U(zeta).max(), sol.U_max, rtol=1e-9)
+    assert_allclose(sol.U(zeta).max(), sol.U_max, rtol=UMAX_GRID)
     # dU/dT = -c dU/dzeta
     V = -sol.c * np.gradient(sol.U(zeta), zeta)
     assert_allclose(V.max(), sol.V_max, rtol=1e-6)

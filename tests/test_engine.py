@@ -15,6 +15,29 @@ from models.trajectory import Trajectory
 SCENES = {p.stem: p for p in shipped_scenes()}
 PERIOD = 1 / 3000.0  # record period of the shipped scenes, s
 
+# Cross-model bounds, relative to the reference's max (analysis.metrics.relative). Each is ~20x
+# the value measured with a print of the test's own expression (`.venv/bin/python -m pytest
+# tests/test_engine.py::<test>` with the values printed). The engine's error there is RK4's
+# global truncation error, which goes as dt^4 (test_rk4_converges_at_fourth_order): the
+# references are at rtol 1e-11 (the lattice ODE's agrees with rtol 1e-12 to 1.0e-13, four orders
+# below), so what is measured is the engine's own error and a bound ~20x above it leaves room for
+# the error constant only (rounding, platform). It still fails for a drive entering at the step's
+# start (2nd order, mujoco-RK4 at T_rec/32: u 1.2e-5), not for a timestep 2x too large
+# (dt^4: x16, u 3.1e-8 at T_rec/16).
+# 6 x 40 sample, 10 ms, RK4 at T_rec/32 against the lattice ODE (test_engine_matches_lattice_ode_*)
+ENGINE_VS_LATTICE = 4e-8  # u; measured 1.90e-9
+ENGINE_VS_LATTICE_V = 1e-7  # y displacement, relative to max|u|; measured 3.86e-9
+# rotations carry the upper-band vibrations near the impactor (omega ~ 7e3-1.3e4 rad/s), whose
+# RK4 phase error (h omega)^4 is the larger
+ENGINE_VS_LATTICE_THETA = 1e-6  # measured 5.35e-8
+# chain_40, 20 ms, RK4 at T_rec/32 against (S8), energy variant (test_engine_chain_matches_*)
+ENGINE_VS_CHAIN = 4e-8  # u; measured 1.94e-9
+# the two mirrored rows of chain_40 differ by rounding only (MuJoCo's tendon sums), m
+MIRROR_ROWS_ATOL = 5e-14  # measured 2.2e-15 m (u ~ 4e-3 m)
+# chain_40, 5 ms, RK4 at T_rec/16: MuJoCo's energy against the lattice ODE's, relative to
+# max E (test_energy_field_is_lattice_energy)
+ENGINE_VS_LATTICE_ENERGY = 2e-7  # measured 9.0e-9
+
 
 @pytest.fixture(scope="module")
 def sample10():
@@ -28,25 +51,26 @@ def _err(a: Trajectory, b: Trajectory) -> float:
 
 
 def test_engine_matches_lattice_ode_full_sample(sample10):
-    """5(a): RK4 at dt = T_rec/32 = 10.4 us (h omega_max = 0.14) has a global error
-    ~ (h omega)^4 / 120 * omega t ~ 1e-7 of the pulse; the reference's rtol 1e-11 is far below."""
+    """5(a): RK4 at dt = T_rec/32 = 10.4 us (h omega_max = 0.14): measured global error
+    1.9e-9 of the pulse (u), 5.3e-8 (theta); the reference's rtol 1e-11 is far below. Bounds:
+    the module's ENGINE_VS_LATTICE*."""
     scene, ref = sample10
     traj = engine.simulate(scene, timestep=PERIOD / 32)
     assert_allclose(traj.t, ref.t, rtol=0, atol=1e-15)
-    assert _err(traj, ref) <= 1e-6
-    assert np.abs(traj.v - ref.v).max() <= 1e-6 * np.abs(ref.u).max()
-    # Rotations carry the upper-band vibrations near the impactor (omega ~ 7e3-1.3e4 rad/s),
-    # whose RK4 phase error is the larger: measured 3.2e-6 of max|theta|.
-    assert np.abs(traj.theta - ref.theta).max() <= 1e-5 * np.abs(ref.theta).max()
+    assert _err(traj, ref) <= ENGINE_VS_LATTICE
+    assert np.abs(traj.v - ref.v).max() <= ENGINE_VS_LATTICE_V * np.abs(ref.u).max()
+    assert np.abs(traj.theta - ref.theta).max() <= ENGINE_VS_LATTICE_THETA * np.abs(ref.theta).max()
 
 
 def test_engine_chain_matches_energy_chain():
-    """5(b): the mirrored chain in MuJoCo against (S8), energy variant. Same RK4 error budget."""
+    """5(b): the mirrored chain in MuJoCo against (S8), energy variant. Same RK4 error budget
+    (measured 1.9e-9; bound ENGINE_VS_CHAIN)."""
     scene = Scene.load(SCENES["chain_40"])
     ref = runs.simulate(scene, model="chain", variant="energy", rtol=1e-11, atol=1e-13)
     traj = engine.simulate(scene, timestep=PERIOD / 32)
-    assert _err(traj, ref) <= 1e-6
-    assert_allclose(traj.u[:, 0], traj.u[:, 1], rtol=0, atol=1e-12)  # mirror rows stay tied
+    assert _err(traj, ref) <= ENGINE_VS_CHAIN
+    # mirror rows stay tied
+    assert_allclose(traj.u[:, 0], traj.u[:, 1], rtol=0, atol=MIRROR_ROWS_ATOL)
 
 
 def _slope(dts, errs) -> float:
@@ -114,8 +138,10 @@ def test_energy_field_is_lattice_energy():
     ref = lattice_ode.simulate(scene, rtol=1e-11, atol=1e-15)
     assert traj.energy is not None and ref.energy is not None
     # MuJoCo's energy leaves out the driven column's kinetic energy only if its qvel is unset;
-    # it is set, so both count the same terms
-    assert_allclose(traj.energy, ref.energy, rtol=0, atol=1e-5 * ref.energy.max())
+    # it is set, so both count the same terms. RK4 at T_rec/16: measured 9.0e-9 of max E.
+    assert_allclose(
+        traj.energy, ref.energy, rtol=0, atol=ENGINE_VS_LATTICE_ENERGY * ref.energy.max()
+    )
 
 
 def test_trajectory_npz_round_trip(tmp_path):

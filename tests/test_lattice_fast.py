@@ -18,6 +18,17 @@ SCENES = Path(__file__).resolve().parents[1] / "models" / "scenes"
 PERIOD = 1 / 3000.0  # record period of the shipped scenes and of _small, s
 IMPACT = {"kind": "impact", "u_max_mm": 4.10, "v_max_mm_s": 1166.0, "t0_ms": 3.0}
 
+# Compiled against numpy, ~20x the values measured with a print of each test's own expression
+# (`.venv/bin/python -m pytest tests/test_lattice_fast.py::<test>` with the values printed).
+# The right-hand sides, each block to this times its own max (test_compiled_rhs_is_the_numpy_rhs):
+# the same arithmetic in another order, with the kernel's own sin/cos (1 ulp), so rounding only.
+NUMBA_VS_NUMPY_RHS = 2e-14  # measured 9.4e-16 at most over the scenes
+# The same solve_ivp run with either RHS (test_solve_ivp_with_either_rhs): both took the same 1457
+# evaluations, so the difference is those rounding differences carried through the integration.
+# Were the step sequences to part (an accept/reject decision flipped by rounding), it would be
+# ~rtol = 1e-10 instead and fail this bound: then the step sequences should be looked at.
+NUMBA_VS_NUMPY_SOLVE = 2e-13  # measured 8.0e-15 of max|u|
+
 
 def _small(
     rows: int = 3,
@@ -70,9 +81,9 @@ RHS_SCENES = {
 
 @pytest.mark.parametrize("name", list(RHS_SCENES))
 def test_compiled_rhs_is_the_numpy_rhs(name):
-    """Random states and times; each block (velocities, x, y, rz accelerations) to 1e-12 of its
-    own size. Measured: <= 9.4e-16 (the kernel does the numpy arithmetic hinge by hinge, with
-    its own sin/cos and reciprocal masses)."""
+    """Random states and times; each block (velocities, x, y, rz accelerations) to
+    NUMBA_VS_NUMPY_RHS of its own size. Measured: <= 9.4e-16 (the kernel does the numpy
+    arithmetic hinge by hinge, with its own sin/cos and reciprocal masses)."""
     ode = LatticeODE(RHS_SCENES[name])
     rng = np.random.default_rng(list(RHS_SCENES).index(name))
     nx, ny, nq = ode.nx, ode.ny, ode.nq
@@ -91,7 +102,7 @@ def test_compiled_rhs_is_the_numpy_rhs(name):
         for key, sl in blocks.items():
             if ref[sl].size:
                 scale = np.abs(ref[sl]).max()
-                assert np.abs(got[sl] - ref[sl]).max() <= 1e-12 * scale, key
+                assert np.abs(got[sl] - ref[sl]).max() <= NUMBA_VS_NUMPY_RHS * scale, key
     if name == "soliton drive":  # the driven column rotates: its forces reach column 1
         d = ode.drive.rotation(np.linspace(0, ode.scene.run.duration, 50))[0]
         assert np.abs(d).max() > 0.05
@@ -122,12 +133,12 @@ def test_compiled_sincos_is_numpys():
 
 
 def test_solve_ivp_with_either_rhs():
-    """The same problem through solve_ivp: the step sequences may part at rounding level, so
-    agreement to ~rtol; measured 8.0e-15 at rtol 1e-10, both with 1457 evaluations."""
+    """The same problem through solve_ivp: measured 8.0e-15 at rtol 1e-10, both with 1457
+    evaluations (bound NUMBA_VS_NUMPY_SOLVE)."""
     scene = _small(duration_ms=4.0)
     a = lattice_ode.simulate(scene, rhs="numpy")
     b = lattice_ode.simulate(scene, rhs="numba")
-    assert _err(b, a) <= 1e-9
+    assert _err(b, a) <= NUMBA_VS_NUMPY_SOLVE
     assert a.meta["rhs"] == "numpy" and b.meta["rhs"] == "numba"
     assert a.meta["compile_s"] == 0.0
     for key in ("model", "method", "nfev", "wall_s", "rtol", "atol"):

@@ -14,6 +14,24 @@ from models.runs import shipped_scenes
 
 SCENES = {p.stem: p for p in shipped_scenes()}
 
+# Bounds ~20x the values measured with a print of each test's own expression (`.venv/bin/python
+# -m pytest tests/test_lattice_ode.py::<test>` with the values printed).
+# Lattice ODE (DOP853, rtol 1e-11, atol 1e-15) against the chain model (DOP853, rtol 1e-11, atol
+# 1e-13), chain_40 over 10 ms, relative to the chain's max (test_lattice_on_chain_scene_is_*).
+# The equations are the same, so the difference is the two solvers' global errors at rtol 1e-11
+# (DOP853, 8th order, on differently scaled states: SI and normalised); the bound leaves room for
+# their step sequences to part differently, not for a wrong term (the printed variant's is 2e-2).
+LATTICE_VS_CHAIN = 5e-12  # u; measured 2.0e-13
+# theta is ~10x smaller than u / a and the chain's atol 1e-13 (normalised) is the looser on it
+LATTICE_VS_CHAIN_THETA = 1e-9  # measured 3.7e-11
+# Central differences of the potential against the forces, relative to max |F|: truncation
+# h^2 V''' and rounding eps V / h (test_forces_are_minus_gradient)
+GRADIENT_FD = 5e-9  # measured 1.5e-11 (x), 3.8e-12 (y), 2.0e-10 (rz, h = 1e-6 rad)
+# Free lattice, DOP853 at rtol 1e-12 over ~70 periods of the highest mode: relative energy drift
+# (test_free_lattice_conserves_energy; DOP853's local error per step is below rtol, and it does
+# not accumulate into a trend here over the 5 ms)
+FREE_ENERGY_DRIFT = 1e-11  # measured 4.2e-13 (x, y, rz), 5.2e-13 (x, rz)
+
 
 def _free_scene(rows=3, cols=5, dofs=("x", "y", "rz")):
     raw = {
@@ -41,7 +59,7 @@ def test_forces_are_minus_gradient():
             arr[k] += h
             g[k] = (vp - vm) / (2 * h)
         # central differences: truncation ~ h^2 V''' relative 1e-12..1e-10, rounding ~ eps V/h
-        assert_allclose(F, -g, rtol=0, atol=1e-7 * np.abs(F).max())
+        assert_allclose(F, -g, rtol=0, atol=GRADIENT_FD * np.abs(F).max())
 
 
 @pytest.mark.parametrize("dofs", [("x", "y", "rz"), ("x", "rz")])
@@ -54,18 +72,18 @@ def test_free_lattice_conserves_energy(dofs):
     )
     traj = ode.simulate(y0=y0, rtol=1e-12, atol=1e-16)
     E = traj.energy
-    # DOP853 at rtol 1e-12 over ~70 periods of the highest mode: drift ~1e-11
-    assert_allclose(E, E[0], rtol=1e-9)
+    # DOP853 at rtol 1e-12 over ~70 periods of the highest mode: measured drift 4.2e-13, 5.2e-13
+    assert_allclose(E, E[0], rtol=FREE_ENERGY_DRIFT)
 
 
 def test_lattice_on_chain_scene_is_the_energy_chain():
     """Lattice ODE against the chain model: two rows mirrored with doubled vertical hinges and no
-    y motion are (S8) without the non-conservative term. Both at rtol 1e-11 (measured 3e-13 of
-    the pulse); 1e-7 leaves room for the solvers' error to accumulate differently."""
+    y motion are (S8) without the non-conservative term. Both at rtol 1e-11: measured 2.0e-13
+    of the pulse (u), 3.7e-11 (theta); bounds LATTICE_VS_CHAIN*."""
     scene = Scene.load(SCENES["chain_40"]).with_overrides({"run.duration_ms": 10.0})
     L = lattice_ode.simulate(scene, rtol=1e-11, atol=1e-15)
     C = runs.simulate(scene, model="chain", variant="energy", rtol=1e-11, atol=1e-13)
-    assert_allclose(L.u, C.u, rtol=0, atol=1e-7 * np.abs(C.u).max())
-    assert_allclose(L.theta, C.theta, rtol=0, atol=1e-7 * np.abs(C.theta).max())
+    assert_allclose(L.u, C.u, rtol=0, atol=LATTICE_VS_CHAIN * np.abs(C.u).max())
+    assert_allclose(L.theta, C.theta, rtol=0, atol=LATTICE_VS_CHAIN_THETA * np.abs(C.theta).max())
     P = runs.simulate(scene, model="chain", variant="printed")
     assert np.abs(L.u - P.u).max() > 1e-2 * np.abs(C.u).max()  # and it is not the printed one
