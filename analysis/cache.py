@@ -1,27 +1,92 @@
-"""Trajectory cache: simulate once, replot many times.
+"""Trajectory cache: simulate once, replot many times, and never trust a file blindly.
 
-A trajectory is stored as NPZ under the cache directory (default ``out/cache``, or
-``$EVS_CACHE``), keyed by the scene's content hash, the model settings
-(:class:`models.runs.Settings`) and the project's version. A changed scene or setting is a
-different key, so a stale result is never reused. Every run goes through
+A trajectory is stored as NPZ under the cache directory, keyed by the scene's content hash,
+the model settings (:class:`models.runs.Settings`) and a fingerprint of the code that produced
+it (:func:`code_fingerprint`: the model's source files and the package versions). The
+directory is ``$EVS_CACHE`` if set, else the one :func:`use` sets (``OUT/cache`` under the
+``--out`` of ``evs figure`` and ``evs reproduce``), else ``out/cache``.
+
+On load the file's own meta must match the key: the scene hash, the settings and the code
+fingerprint it was written with. A file that does not match (copied over another's key, say)
+or cannot be read (truncated, damaged) is a miss: one line on stderr names the file and why, the
+run is recomputed and the file replaced atomically. Every run goes through
 :func:`models.runs.simulate`.
 """
 
 from __future__ import annotations
 
+import ast
+import functools
 import hashlib
 import json
 import os
+import sys
 from pathlib import Path
 from typing import Any
 
 from mjcf_gen.scene import Scene
-from models.runs import Settings, simulate
+from models.runs import MODELS, Settings, simulate
 from models.trajectory import Trajectory, versions
 
+ROOT = Path(__file__).resolve().parents[1]
+_DEFAULT = Path("out/cache")
+_chosen: Path | None = None
 
-def cache_dir(default: str | Path = "out/cache") -> Path:
-    return Path(os.environ.get("EVS_CACHE", default))
+
+def use(directory: str | Path | None) -> None:
+    """Keep the cache in ``directory`` from now on (``$EVS_CACHE`` still wins); None: the
+    default ``out/cache``."""
+    global _chosen
+    _chosen = None if directory is None else Path(directory)
+
+
+def cache_dir() -> Path:
+    """Where trajectories are kept: ``$EVS_CACHE``, else the directory :func:`use` set, else
+    ``out/cache``."""
+    env = os.environ.get("EVS_CACHE")
+    return Path(env) if env else (_chosen or _DEFAULT)
+
+
+def _project_imports(path: Path) -> set[str]:
+    """The project modules (``models.*``, ``mjcf_gen.*``) that a source file imports."""
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names = [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
+        elif isinstance(node, ast.Import):
+            names = [a.name for a in node.names]
+        else:
+            continue
+        out.update(n for n in names if n.split(".")[0] in ("models", "mjcf_gen"))
+    return out
+
+
+def _source(module: str) -> Path | None:
+    path = ROOT.joinpath(*module.split(".")).with_suffix(".py")
+    return path if path.is_file() else None
+
+
+@functools.cache
+def code_fingerprint(model: str) -> str:
+    """SHA-256 (16 hex digits) of the source files ``model`` runs and of the package versions.
+
+    The files are the model's module (``MODELS[model].module``) and every project module it
+    imports, transitively, plus ``models/runs.py`` (the front door) itself; a change in another
+    model's code leaves this model's fingerprint alone."""
+    todo = [MODELS[model].module, "models.scene_drive", "models.trajectory"]
+    seen: dict[str, Path] = {"models.runs": ROOT / "models" / "runs.py"}
+    while todo:
+        mod = todo.pop()
+        path = _source(mod)
+        if mod in seen or path is None:
+            continue
+        seen[mod] = path
+        todo.extend(_project_imports(path) - set(seen))
+    h = hashlib.sha256()
+    for mod in sorted(seen):
+        h.update(mod.encode() + b"\0" + seen[mod].read_bytes() + b"\0")
+    h.update(json.dumps(versions(), sort_keys=True).encode())
+    return h.hexdigest()[:16]
 
 
 def key(scene: Scene, settings: Settings) -> str:
@@ -29,7 +94,7 @@ def key(scene: Scene, settings: Settings) -> str:
         {
             "scene": scene.content_hash(),
             "settings": settings.as_dict(),
-            "version": versions().get("elastic-vector-solitons"),
+            "code": code_fingerprint(settings.model),
         },
         sort_keys=True,
         default=str,
@@ -37,17 +102,42 @@ def key(scene: Scene, settings: Settings) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
+def _mismatch(traj: Trajectory, scene: Scene, settings: Settings, k: str) -> str | None:
+    """Why a loaded file is not the run asked for (None: it is)."""
+    meta = traj.meta
+    stored = (meta.get("scene") or {}).get("hash")
+    if stored != scene.content_hash():
+        return f"it holds another scene (hash {stored}, expected {scene.content_hash()})"
+    if meta.get("settings") != json.loads(json.dumps(settings.as_dict(), default=str)):
+        return f"it holds other settings ({meta.get('settings')}, expected {settings.as_dict()})"
+    if (meta.get("cache") or {}).get("key") != k:
+        return "it was written by other code or package versions"
+    if traj.shape != (scene.rows, scene.columns):
+        return f"its shape {traj.shape} is not the scene's ({scene.rows}, {scene.columns})"
+    return None
+
+
 def trajectory(
     scene: Scene, model: str = "engine", *, directory: Path | None = None, **settings: Any
 ) -> Trajectory:
     """The trajectory of ``scene`` under ``model`` with ``settings`` (keywords of
-    :class:`models.runs.Settings`), from the cache if there, else simulated and stored."""
+    :class:`models.runs.Settings`), from the cache if there and valid, else simulated and
+    stored."""
     s = Settings(model=model, **settings)
     d = directory if directory is not None else cache_dir()
-    d.mkdir(parents=True, exist_ok=True)
-    path = d / f"{scene.name}-{model}-{key(scene, s)}.npz"
+    k = key(scene, s)
+    path = d / f"{scene.name}-{model}-{k}.npz"
     if path.exists():
-        return Trajectory.load(path)
+        try:
+            traj = Trajectory.load(path)
+            why = _mismatch(traj, scene, s, k)
+        except ValueError as exc:
+            why = str(exc).removeprefix(f"{path}: ")
+        if why is None:
+            return traj
+        print(f"cache: {path}: {why}; recomputing", file=sys.stderr)
     traj = simulate(scene, settings=s)
+    traj.meta["cache"] = {"key": k, "code": code_fingerprint(model)}
+    d.mkdir(parents=True, exist_ok=True)
     traj.save(path)
     return traj

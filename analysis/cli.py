@@ -10,10 +10,13 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
+from mjcf_gen.files import check_writable_dir, check_writable_file
 from mjcf_gen.params import PRESETS, normalized_preset, preset
 from models.chain import VARIANTS
 
@@ -155,11 +158,7 @@ def _add_model_options(p: argparse.ArgumentParser) -> None:
 def cmd_run(args: argparse.Namespace) -> None:
     from models import runs
 
-    out = Path(args.out)
-    if out.suffix != ".npz":
-        raise ValueError(f"--out {args.out!r}: allowed a path ending in .npz")
-    if not out.parent.is_dir():
-        raise ValueError(f"--out {args.out!r}: directory {str(out.parent)!r} does not exist")
+    out = check_writable_file(args.out, (".npz",))
     settings = _settings(args)
     scene = runs.load_scene(args.scene)
     if args.set:
@@ -194,9 +193,11 @@ def cmd_crosscheck(args: argparse.Namespace) -> None:
 
 
 def cmd_figure(args: argparse.Namespace) -> None:
-    from analysis import figures
+    from analysis import cache, figures
 
-    paths = figures.make(args.name, Path(args.out), pdf=args.pdf)
+    out = check_writable_dir(args.out, "--out")
+    cache.use(out / "cache")
+    paths = figures.make(args.name, out, pdf=args.pdf)
     if args.json:
         print(json.dumps({"figures": [str(p) for p in paths]}))
     else:
@@ -215,25 +216,33 @@ def cmd_movie(args: argparse.Namespace) -> None:
         speed=args.speed,
         columns=args.columns,
     )
-    out = Path(args.out)
-    if out.suffix.lower() not in (".mp4", ".gif"):
-        raise ValueError(f"--out {args.out!r}: allowed a name ending in .mp4 or .gif")
-    if not out.parent.is_dir():
-        raise ValueError(f"--out {args.out!r}: directory {str(out.parent)!r} does not exist")
+    out = check_writable_file(args.out, (".mp4", ".gif"))
+    if args.still:
+        check_writable_file(args.still, (".png",), "--still")
     movie.select_gl()
     from mjcf_gen.scene import Scene
     from models.trajectory import Trajectory
 
+    if args.still_at_ms is not None and not args.still:
+        raise ValueError(f"--still-at-ms {args.still_at_ms:g}: needs --still F.png")
     source = Path(args.source)
+    traj = None
     if source.suffix == ".npz":
         traj = Trajectory.load(source)
         scene = Scene.load(args.scene) if args.scene else movie.scene_of(traj)
+        end_s = float(traj.t[-1])
     else:
         from models import runs
 
         scene = runs.load_scene(source)
-        traj = runs.simulate(scene, progress=None if not args.quiet else False)
+        end_s = float(scene.run.record_times()[-1])
     still_at = None if args.still_at_ms is None else args.still_at_ms * 1e-3
+    if still_at is not None and not 0.0 <= still_at <= end_s + 1e-12:
+        raise ValueError(
+            f"--still-at-ms {args.still_at_ms:g}: allowed 0 to {end_s * 1e3:g} ms (the record)"
+        )
+    if traj is None:
+        traj = runs.simulate(scene, progress=None if not args.quiet else False)
     res = movie.write_movie(traj, scene, out, settings, still=args.still, still_at=still_at)
     if args.json:
         print(json.dumps(res))
@@ -245,6 +254,8 @@ def cmd_bench(args: argparse.Namespace) -> None:
     from analysis import bench
 
     scenes = bench.SCENES if args.scene == "all" else (args.scene,)
+    check_writable_dir(args.results, "--results")
+    check_writable_dir(args.out, "--out")
     out = {}
     for name in scenes:
         say = (
@@ -272,6 +283,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     if args.workers is not None and args.workers < 1:
         raise ValueError(f"--workers {args.workers}: allowed >= 1")
     spec = sweep.load_spec(args.spec)
+    check_writable_dir(args.out, "--out")
     quiet = args.quiet or args.json
     try:
         res = sweep.run_sweep(
@@ -321,9 +333,7 @@ def cmd_plot(args: argparse.Namespace) -> None:
     path = src / "results.csv" if src.is_dir() else src
     if not path.is_file():
         raise ValueError(f"{args.results!r}: no results.csv there (run `evs sweep` first)")
-    out = Path(args.out)
-    if out.suffix not in (".png", ".pdf"):
-        raise ValueError(f"--out {args.out!r}: allowed a name ending in .png or .pdf")
+    out = check_writable_file(args.out, (".png", ".pdf"))
     fig = figures.plot_sweep(sweep.read_results(path), args.x, args.y, args.z, log_z=args.log)
     written = figures.save(fig, out.parent, out.stem, pdf=out.suffix == ".pdf")
     if args.json:
@@ -336,10 +346,15 @@ def cmd_reproduce(args: argparse.Namespace) -> None:
     from analysis.movie import select_gl
 
     select_gl()  # before MuJoCo is imported: it reads MUJOCO_GL then
+    from analysis import cache
     from analysis.report import write_report
 
-    stills = Path(args.stills) if args.stills else None
-    path = write_report(Path(args.out), still_dir=stills)
+    out = check_writable_dir(args.out, "--out")
+    stills = check_writable_dir(args.stills, "--stills") if args.stills else None
+    cache.use(out / "cache")
+    quiet = args.quiet or args.json
+    say = None if quiet else (lambda line: print(line, file=sys.stderr, flush=True))
+    path = write_report(out, still_dir=stills, say=say)
     if args.json:
         print(json.dumps({"report": str(path)}))
     elif not args.quiet:
@@ -472,19 +487,35 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where the process is, so that it unwinds as Ctrl-C does: every atomic
+    writer removes its temporary file and ``evs reproduce`` its staging folder."""
+
+
+def _terminate(signum: int, frame: Any) -> None:
+    raise Terminated
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    previous = signal.signal(signal.SIGTERM, _terminate)
     try:
         rc = args.func(args)
     except ValueError as exc:  # bad user input: one line, no traceback
         print(f"evs {args.verb}: error: {exc}", file=sys.stderr)
         return EXIT_USER_ERROR
-    except KeyboardInterrupt:
-        print("evs: interrupted", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as exc:  # SIGINT or SIGTERM: exit 128 + the signal's number
+        signum = signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT
+        print(
+            f"evs {args.verb}: interrupted by {signum.name}; no partial output left",
+            file=sys.stderr,
+        )
+        return 128 + signum
     except RuntimeError as exc:  # a run that diverged or a solver that failed: no traceback
         print(f"evs {args.verb}: error: {exc}", file=sys.stderr)
         return 1
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     return int(rc or 0)
 
 

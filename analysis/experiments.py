@@ -81,7 +81,8 @@ def fig4_markers(model: str, impacts=FIG4_IMPACTS) -> dict:
     """(U^max, V^max) at squares 1, 2, 5, 10, 15, 20 for each impact: dict impact -> (U, V).
     Run as a sweep (all cores), kept under the cache directory as its results.csv."""
     spec = fig4_spec(model, impacts)
-    digest = hashlib.sha256(json.dumps(spec, sort_keys=True).encode()).hexdigest()[:12]
+    code = cache.code_fingerprint(spec["model"]["model"])  # new code: a new sweep
+    digest = hashlib.sha256(json.dumps([spec, code], sort_keys=True).encode()).hexdigest()[:12]
     res = sweep.run_sweep(spec, cache.cache_dir() / "sweeps" / f"fig4-{model}-{digest}")
     if res.failed:
         raise RuntimeError(f"Fig. 4 sweep: {res.failed} runs failed (see {res.out}/results.csv)")

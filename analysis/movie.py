@@ -30,35 +30,72 @@ _PROBE = (
 _INSTALL = {
     "egl": "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri",
     "osmesa": "apt-get install libosmesa6",
+    "glfw": "a display ($DISPLAY) and apt-get install libglfw3; headless, use egl or osmesa",
 }
+GL_BACKENDS = tuple(_INSTALL)  # the values MuJoCo reads from MUJOCO_GL
 
 
 class RenderingUnavailable(RuntimeError):
-    """Neither EGL nor OSMesa can render here."""
+    """No OpenGL back-end can render here (or the one MUJOCO_GL names cannot)."""
+
+
+def _probe(backend: str) -> str | None:
+    """Render one tiny frame with ``backend`` in a subprocess: None if it works, else the last
+    line of its error."""
+    env = dict(os.environ, MUJOCO_GL=backend, PYOPENGL_PLATFORM=backend)
+    if backend == "glfw":
+        env.pop("PYOPENGL_PLATFORM")
+    res = subprocess.run(
+        [sys.executable, "-c", _PROBE], env=env, capture_output=True, text=True, timeout=120
+    )
+    if res.returncode == 0:
+        return None
+    return (res.stderr.strip().splitlines() or ["failed"])[-1][:120]
+
+
+def _backends_hint() -> str:
+    return "; ".join(f"{b} (needs: {_INSTALL[b]})" for b in GL_BACKENDS)
+
+
+_selected: str | None = None  # the back-end this process chose or checked
 
 
 def select_gl() -> str:
-    """Choose a headless OpenGL backend for MuJoCo, once per process, and return its name.
+    """Choose an OpenGL back-end for MuJoCo, once per process, and return its name.
 
-    Respects a ``MUJOCO_GL`` already set. Otherwise probes ``egl`` then ``osmesa`` in a
-    subprocess and sets ``MUJOCO_GL`` (and ``PYOPENGL_PLATFORM``) for this process. It must run
-    before ``mujoco`` is first imported, which reads the variable at import time.
+    A ``MUJOCO_GL`` already set must be one of :data:`GL_BACKENDS` (else ValueError) and is
+    probed; otherwise ``egl`` then ``osmesa`` are probed and the first that renders is set
+    (with ``PYOPENGL_PLATFORM``). Each probe renders in a subprocess, so that a missing library
+    is a one-line :class:`RenderingUnavailable` naming the back-ends and what each needs, not a
+    traceback. It must run before ``mujoco`` is first imported, which reads the variable then.
     """
+    global _selected
     chosen = os.environ.get("MUJOCO_GL", "").strip().lower()
+    if chosen and chosen == _selected:
+        return chosen
     if chosen:
+        if chosen not in GL_BACKENDS:
+            raise ValueError(
+                f"MUJOCO_GL={os.environ['MUJOCO_GL']} is not a MuJoCo back-end: allowed "
+                f"{', '.join(GL_BACKENDS)} (or unset it to pick a headless one)"
+            )
+        err = _probe(chosen)
+        if err is not None:
+            raise RenderingUnavailable(
+                f"MUJOCO_GL={chosen} cannot render here ({err}); back-ends: {_backends_hint()}; "
+                "or unset MUJOCO_GL to pick a headless one"
+            )
+        _selected = chosen
         return chosen
     errors = []
     for backend in ("egl", "osmesa"):
-        env = dict(os.environ, MUJOCO_GL=backend, PYOPENGL_PLATFORM=backend)
-        res = subprocess.run(
-            [sys.executable, "-c", _PROBE], env=env, capture_output=True, text=True, timeout=120
-        )
-        if res.returncode == 0:
+        err = _probe(backend)
+        if err is None:
             os.environ["MUJOCO_GL"] = backend
             os.environ["PYOPENGL_PLATFORM"] = backend
+            _selected = backend
             return backend
-        last = (res.stderr.strip().splitlines() or ["failed"])[-1]
-        errors.append(f"{backend}: {last[:120]} (install: {_INSTALL[backend]})")
+        errors.append(f"{backend}: {err} (install: {_INSTALL[backend]})")
     raise RenderingUnavailable("no headless OpenGL for MuJoCo: " + "; ".join(errors))
 
 

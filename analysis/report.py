@@ -6,8 +6,14 @@ run.
 
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
 import time
+from collections.abc import Callable
+from functools import partial
 from pathlib import Path
+from typing import Any
 
 from analysis import crosscheck, experiments, figures
 from analysis.compare import paper_rows, report_markdown
@@ -44,7 +50,9 @@ MOVIES = (
 )
 
 
-def write_movies(out_dir: Path, *, still_dir: Path | None = None) -> list[tuple[Path, str]]:
+def write_movies(
+    out_dir: Path, *, still_dir: Path | None = None, progress: bool | None = None
+) -> list[tuple[Path, str]]:
     """Simulate and render the main job's movies into ``out_dir`` (stills into ``still_dir``)."""
     from analysis import movie
     from models import runs
@@ -52,7 +60,7 @@ def write_movies(out_dir: Path, *, still_dir: Path | None = None) -> list[tuple[
     done = []
     for name, out_name, still_ms, columns, what in MOVIES:
         scene = load_scene(name)
-        traj = runs.simulate(scene)
+        traj = runs.simulate(scene, progress=progress)
         settings = movie.MovieSettings(columns=columns)
         still = None if still_dir is None else still_dir / f"{out_name}.png"
         res = movie.write_movie(
@@ -67,30 +75,43 @@ def write_movies(out_dir: Path, *, still_dir: Path | None = None) -> list[tuple[
     return done
 
 
-def report_text(out_dir: Path, *, still_dir: Path | None = None) -> str:
-    """The report as Markdown."""
+Say = Callable[[str], None]
+
+
+def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None = None) -> str:
+    """The report as Markdown; its figures and movies are written into ``out_dir``.
+
+    ``say`` gets one line per step (value tables, cross-checks, each movie, each figure) with
+    its wall time."""
     timings: dict[str, float] = {}
-    t = time.perf_counter()
-    rows = paper_rows()
-    table = report_markdown(rows)
-    timings["paper values (continuum, chain, dispersion)"] = time.perf_counter() - t
-    t = time.perf_counter()
-    checks = crosscheck.markdown(crosscheck.crosschecks())
-    timings["cross-checks (engine, lattice ODE, chain, continuum, bands)"] = time.perf_counter() - t
-    t = time.perf_counter()
-    movies = write_movies(out_dir, still_dir=still_dir)
-    timings["movies (impact on the 6x40 sample, soliton in the chain)"] = time.perf_counter() - t
+    steps = 4 + sum(1 for n in figures.FIGURES if n != "e6")
+
+    def step(label: str, fn: Callable[[], Any]) -> Any:
+        t = time.perf_counter()
+        out = fn()
+        timings[label] = time.perf_counter() - t
+        if say is not None:
+            say(f"[{len(timings)}/{steps}] {label}: {timings[label]:.1f} s")
+        return out
+
+    table = step(
+        "paper values (continuum, chain, dispersion)", lambda: report_markdown(paper_rows())
+    )
+    checks = step(
+        "cross-checks (engine, lattice ODE, chain, continuum, bands)",
+        lambda: crosscheck.markdown(crosscheck.crosschecks()),
+    )
+    movies = step(
+        "movies (impact on the 6x40 sample, soliton in the chain)",
+        lambda: write_movies(out_dir, still_dir=still_dir, progress=None if say else False),
+    )
     figs = []
     for name in figures.FIGURES:
         if name == "e6":
             continue  # drawn below from the same runs as its table
-        t = time.perf_counter()
-        figs.extend(figures.make(name, out_dir))
-        timings[f"figure {name}"] = time.perf_counter() - t
-    t = time.perf_counter()
-    e6 = experiments.e6()
+        figs.extend(step(f"figure {name}", partial(figures.make, name, out_dir)))
+    e6 = step("figure e6 (and its table)", experiments.e6)
     figs.append(figures.save(figures.plot_e6(e6), out_dir, "e6_lateral_motion"))
-    timings["figure e6 (and its table)"] = time.perf_counter() - t
     lines = [
         "# Reproduction report: Deng et al., PRL 118, 204102 (2017)",
         "",
@@ -135,9 +156,28 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None) -> str:
     return "\n".join(lines)
 
 
-def write_report(out_dir: Path, *, still_dir: Path | None = None) -> Path:
-    """Write ``out_dir/report.md`` (and its figures and movies) and return its path."""
+def write_report(out_dir: Path, *, still_dir: Path | None = None, say: Say | None = None) -> Path:
+    """Write ``out_dir/report.md`` with its figures and movies, and return its path.
+
+    Everything is built in a hidden folder inside ``out_dir`` first and moved into place only
+    when all of it is done, ``report.md`` last: an interrupted or failed run leaves ``out_dir``
+    as it was (the folder is removed), never some figures new and the report old."""
     out = check_writable_dir(out_dir)
     if still_dir is not None:
         check_writable_dir(still_dir)
-    return atomic_write_text(out / "report.md", report_text(out, still_dir=still_dir))
+    stage = Path(tempfile.mkdtemp(dir=out, prefix=".reproduce-"))
+    try:
+        stills = None if still_dir is None else stage / "stills"
+        if stills is not None:
+            stills.mkdir()
+        text = report_text(stage, still_dir=stills, say=say)
+        atomic_write_text(stage / "report.md", text)
+        for f in sorted(stage.iterdir(), key=lambda f: f.name == "report.md"):
+            if f.is_file():
+                os.replace(f, out / f.name)
+        if stills is not None:
+            for f in stills.iterdir():
+                shutil.move(f, still_dir / f.name)  # may be another file system
+    finally:
+        shutil.rmtree(stage, ignore_errors=True)
+    return out / "report.md"

@@ -13,15 +13,49 @@ from pathlib import Path
 from typing import IO
 
 
-def check_writable_dir(path: str | Path) -> Path:
-    """Create ``path`` (and parents) if needed; raise ValueError if it cannot be written."""
+def _probe(directory: Path) -> None:
+    """Create and remove a file in ``directory``: the one test that a read-only mount, an
+    immutable directory or a full disk cannot pass (``os.access`` says yes to root)."""
+    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".evs-probe-")
+    os.close(fd)
+    os.unlink(tmp)
+
+
+def check_writable_dir(path: str | Path, option: str = "output directory") -> Path:
+    """Create ``path`` (and parents) if needed; raise ValueError, one line starting with
+    ``option`` (the command-line option, say), if no file can be written there. Call it before
+    any simulation, so that a run is never lost to its output."""
     p = Path(path)
     try:
         p.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise ValueError(f"output directory {str(p)!r} cannot be created: {exc.strerror}") from None
-    if not os.access(p, os.W_OK):
-        raise ValueError(f"output directory {str(p)!r} is not writable")
+        raise ValueError(f"{option} {str(p)!r} cannot be created: {exc.strerror}") from None
+    try:
+        _probe(p)
+    except OSError as exc:
+        raise ValueError(f"{option} {str(p)!r} is not writable: {exc.strerror}") from None
+    return p
+
+
+def check_writable_file(path: str | Path, suffixes: tuple[str, ...], option: str = "--out") -> Path:
+    """Check, before any work, that ``path`` can be written: an allowed suffix, an existing and
+    writable directory, and, if the file exists, a regular file that may be replaced."""
+    p = Path(path)
+    if p.suffix.lower() not in suffixes:
+        allowed = " or ".join(suffixes)
+        raise ValueError(f"{option} {str(path)!r}: allowed a name ending in {allowed}")
+    parent = p.parent if str(p.parent) else Path(".")
+    if not parent.is_dir():
+        raise ValueError(f"{option} {str(path)!r}: directory {str(parent)!r} does not exist")
+    try:
+        _probe(parent)
+    except OSError as exc:
+        raise ValueError(
+            f"{option} {str(path)!r}: directory {str(parent)!r} is not writable: {exc.strerror}"
+        ) from None
+    if p.exists() and (not p.is_file() or not os.access(p, os.W_OK)):
+        why = "not a regular file" if not p.is_file() else "it cannot be replaced (immutable?)"
+        raise ValueError(f"{option} {str(path)!r}: {why}")
     return p
 
 
@@ -43,7 +77,10 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give the file the usual mode
-        os.replace(tmp, target)
+        try:
+            os.replace(tmp, target)
+        except OSError as exc:
+            raise ValueError(f"cannot write {str(target)!r}: {exc.strerror}") from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise

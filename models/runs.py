@@ -154,6 +154,7 @@ class Model:
     options: frozenset[str]
     run: Callable[[Scene, Settings, bool | None], Trajectory]
     summary: str
+    module: str  # the module that implements it (its source is in the cache's code fingerprint)
     # the unit of length of the model's state (atol is in it): SI for engine and lattice, a for
     # the chain
     length_unit: Callable[[Scene], float] = lambda scene: 1.0
@@ -227,6 +228,7 @@ MODELS: dict[str, Model] = {
             frozenset({"method", "timestep"}),
             _run_engine,
             "MuJoCo: the scene's MJCF with the prescribed drive",
+            "models.engine",
             effects=frozenset({"damping", "contact"}),
         ),
         Model(
@@ -235,6 +237,7 @@ MODELS: dict[str, Model] = {
             frozenset({"method", "timestep", "rtol", "atol", "rhs"}),
             _run_lattice,
             "the same vertex-spring lattice in numpy/numba (the engine's reference)",
+            "models.lattice_ode",
         ),
         Model(
             "chain",
@@ -242,6 +245,7 @@ MODELS: dict[str, Model] = {
             frozenset({"method", "rtol", "atol", "variant"}),
             _run_chain,
             "the chain model (S8), energy or printed variant",
+            "models.chain",
             lambda scene: scene.params.a,
         ),
     )

@@ -22,6 +22,7 @@ import numpy as np
 from mjcf_gen.files import atomic_write
 
 ARRAYS = ("t", "u", "v", "theta", "energy")
+REQUIRED = ("t", "u", "v", "theta")
 # The meta keys that describe a model's own run, in the order of ``models.runs.META_KEYS``
 # (which adds build_s, wall_s, versions, scene and settings).
 MODEL_META_KEYS = ("model", "method", "variant", "timestep", "rtol", "atol", "steps", "nfev")
@@ -118,14 +119,56 @@ class Trajectory:
 
     @classmethod
     def load(cls, path: str | Path) -> Trajectory:
-        """Read a file written by :meth:`save`."""
+        """Read a file written by :meth:`save`.
+
+        Raises:
+            TrajectoryFileError: (a ValueError) one line naming the file and what is wrong with
+                it: missing, empty, not an NPZ (a text file, say), truncated or damaged (a bad
+                CRC), holding other arrays than a trajectory's, or arrays of the wrong shape.
+        """
+        path = Path(path)
+
+        def bad(why: str) -> TrajectoryFileError:
+            return TrajectoryFileError(f"{path}: {why}")
+
+        try:
+            with open(path, "rb") as fh:
+                head = fh.read(4)
+        except OSError as exc:
+            raise bad(f"cannot read it ({exc.strerror or exc})") from None
+        if not head:
+            raise bad("empty file, not a trajectory")
+        if head != b"PK\x03\x04":
+            raise bad("not a trajectory file (a trajectory is an NPZ written by `evs run`)")
         try:
             with np.load(path, allow_pickle=False) as z:
+                names = set(z.files)
+                missing = [k for k in ("meta", *REQUIRED) if k not in names]
+                foreign = sorted(names - {"meta", *ARRAYS})
+                if missing or foreign:
+                    what = [f"missing {', '.join(missing)}"] if missing else []
+                    what += [f"unexpected {', '.join(foreign)}"] if foreign else []
+                    raise bad(f"not a trajectory file: arrays {'; '.join(what)}")
                 meta = json.loads(str(z["meta"]))
-                arrays = {k: z[k] for k in ARRAYS if k in z.files}
-        except (OSError, KeyError, ValueError) as exc:
-            raise ValueError(f"{path}: not a trajectory file ({exc})") from None
-        return cls(meta=meta, **arrays)
+                arrays = {k: z[k] for k in ARRAYS if k in names}
+        except TrajectoryFileError:
+            raise
+        except json.JSONDecodeError:
+            raise bad("damaged: its meta is not JSON") from None
+        except ValueError as exc:
+            if "allow_pickle" in str(exc):
+                raise bad("not a trajectory file: it holds Python objects") from None
+            raise bad(f"damaged or truncated ({exc})") from None
+        except Exception as exc:  # zipfile.BadZipFile (bad CRC, cut short), EOFError, zlib
+            raise bad(f"damaged or truncated ({type(exc).__name__}: {exc})") from None
+        try:
+            return cls(meta=meta, **arrays)
+        except (TypeError, ValueError) as exc:
+            raise bad(f"not a trajectory: {exc}") from None
+
+
+class TrajectoryFileError(ValueError):
+    """A file that :meth:`Trajectory.load` cannot read as a Trajectory (a user error)."""
 
 
 def _jsonable(x: Any) -> Any:
