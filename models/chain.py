@@ -46,6 +46,7 @@ from scipy.integrate import solve_ivp
 
 from mjcf_gen.params import Normalized
 from models.drives import Drive
+from models.trajectory import model_meta
 
 VARIANTS = ("energy", "printed")
 # Coefficient of the non-conservative k_theta term in the U equation, per variant (E2, E3):
@@ -299,19 +300,19 @@ class Chain:
         energy = None
         if self.variant == "energy":
             energy = self.potential(U, th) + self.kinetic(V, om)
-        meta = {
-            "model": "chain",
-            "variant": self.variant,
-            "n": n,
-            "theta0": self.norm.theta0,
-            "K": self.norm.K,
-            "alpha": self.norm.alpha,
-            "periodic": self.periodic,
-            "method": method,
-            "rtol": rtol,
-            "atol": atol,
-            "nfev": int(sol.nfev),
-        }
+        meta = model_meta(
+            "chain",
+            method,
+            variant=self.variant,
+            rtol=rtol,
+            atol=atol,
+            nfev=int(sol.nfev),
+            n=n,
+            theta0=self.norm.theta0,
+            K=self.norm.K,
+            alpha=self.norm.alpha,
+            periodic=self.periodic,
+        )
         return ChainSolution(T=sol.t, U=U, theta=th, V=V, omega=om, energy=energy, meta=meta)
 
 

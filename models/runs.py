@@ -34,7 +34,7 @@ from mjcf_gen.scene import INTEGRATORS, Scene, SceneError
 from models import chain, engine, lattice_ode
 from models.drives import Scaled
 from models.scene_drive import drive_of
-from models.trajectory import MODEL_META_KEYS, Trajectory, model_meta, versions
+from models.trajectory import MODEL_META_KEYS, Trajectory, versions
 
 SCENES_DIR = Path(__file__).resolve().parent / "scenes"
 MJCF_DIR = Path(__file__).resolve().parent / "mjcf"
@@ -215,7 +215,7 @@ def _run_chain(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
     energy = None
     if "energy" in scene.run.fields and sol.energy is not None:
         energy = sol.energy * p.k * p.a**2 * rows  # per row (k a^2 units) times rows
-    meta = model_meta(**sol.meta, build_s=build_s, wall_s=wall)
+    meta = sol.meta | {"build_s": build_s, "wall_s": wall}
     return Trajectory(t=t_eval, u=u, v=np.zeros_like(u), theta=theta, meta=meta, energy=energy)
 
 

@@ -9,6 +9,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from analysis import discrete_soliton
+from analysis.crosscheck import tolerance
 from mjcf_gen.params import Normalized
 from models import continuum
 from models.continuum import soliton
@@ -105,7 +106,8 @@ def test_energy_speed_matches_energy_chain(norm):
     second order in theta (next order A^2 ~ 2.5e-3) and the leading dispersion term only (the
     next is ~ 1/(12 W^2) ~ 2.3e-3), so 1% bounds the expected difference."""
     run = discrete_soliton.run(0.05, norm, "energy")
-    assert_allclose(run.c, run.continuum.c, rtol=1e-2)
+    bound = tolerance("test_energy_speed_matches_energy_chain")  # analysis/crosscheck.py
+    assert_allclose(run.c, run.continuum.c, rtol=bound)
 
 
 def test_bad_amplitude(norm):

@@ -7,6 +7,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from analysis.compare import k_from_group_velocity
+from analysis.crosscheck import tolerance
 from mjcf_gen.params import normalized_preset, preset
 from models import dispersion
 
@@ -80,9 +81,10 @@ def test_hessian_bands_equal_energy_bands(norm):
     ana = dispersion.bands(mu, norm, "energy")
     folded = np.sort(np.hstack([ana, dispersion.bands(np.pi - mu, norm, "energy")]), axis=1)
     # Richardson-extrapolated 4-point differences, h = 1e-3: truncation h^4 ~ 1e-12; rounding
-    # eps/h^2 ~ 1e-10 in omega^2, i.e. < 1e-9 in omega except where omega -> 0 (sqrt: 1e-5 at
-    # mu = 0, where both are 0 to that level)
-    assert_allclose(hb, folded, rtol=0, atol=1e-6)
+    # eps/h^2 ~ 1e-10 in omega^2. Measured max |difference| 4.6e-13 (`evs crosscheck`), the
+    # bound (analysis/crosscheck.py) ~20x that.
+    bound = tolerance("test_hessian_bands_equal_energy_bands")
+    assert_allclose(hb, folded, rtol=0, atol=bound)
 
 
 def test_printed_and_energy_bands_differ(norm):

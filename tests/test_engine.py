@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
+from analysis.crosscheck import tolerance
 from mjcf_gen.scene import Scene
 from models import engine, lattice_ode, runs
 from models.engine import DivergenceError, Engine, UnstableTimestepError
@@ -25,13 +26,13 @@ PERIOD = 1 / 3000.0  # record period of the shipped scenes, s
 # start (2nd order, mujoco-RK4 at T_rec/32: u 1.2e-5), not for a timestep 2x too large
 # (dt^4: x16, u 3.1e-8 at T_rec/16).
 # 6 x 40 sample, 10 ms, RK4 at T_rec/32 against the lattice ODE (test_engine_matches_lattice_ode_*)
-ENGINE_VS_LATTICE = 4e-8  # u; measured 1.90e-9
+ENGINE_VS_LATTICE = tolerance("test_engine_matches_lattice_ode_full_sample")  # u; 1.9e-9
 ENGINE_VS_LATTICE_V = 1e-7  # y displacement, relative to max|u|; measured 3.86e-9
 # rotations carry the upper-band vibrations near the impactor (omega ~ 7e3-1.3e4 rad/s), whose
 # RK4 phase error (h omega)^4 is the larger
 ENGINE_VS_LATTICE_THETA = 1e-6  # measured 5.35e-8
 # chain_40, 20 ms, RK4 at T_rec/32 against (S8), energy variant (test_engine_chain_matches_*)
-ENGINE_VS_CHAIN = 4e-8  # u; measured 1.94e-9
+ENGINE_VS_CHAIN = tolerance("test_engine_chain_matches_energy_chain")  # u; 1.94e-9
 # the two mirrored rows of chain_40 differ by rounding only (MuJoCo's tendon sums), m
 MIRROR_ROWS_ATOL = 5e-14  # measured 2.2e-15 m (u ~ 4e-3 m)
 # chain_40, 5 ms, RK4 at T_rec/16: MuJoCo's energy against the lattice ODE's, relative to

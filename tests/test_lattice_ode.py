@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
+from analysis.crosscheck import tolerance
 from mjcf_gen.scene import Scene
 from models import lattice_ode, runs
 from models.lattice_ode import LatticeODE
@@ -21,7 +22,7 @@ SCENES = {p.stem: p for p in shipped_scenes()}
 # The equations are the same, so the difference is the two solvers' global errors at rtol 1e-11
 # (DOP853, 8th order, on differently scaled states: SI and normalised); the bound leaves room for
 # their step sequences to part differently, not for a wrong term (the printed variant's is 2e-2).
-LATTICE_VS_CHAIN = 5e-12  # u; measured 2.0e-13
+LATTICE_VS_CHAIN = tolerance("test_lattice_on_chain_scene_is_the_energy_chain")  # u; 2.0e-13
 # theta is ~10x smaller than u / a and the chain's atol 1e-13 (normalised) is the looser on it
 LATTICE_VS_CHAIN_THETA = 1e-9  # measured 3.7e-11
 # Central differences of the potential against the forces, relative to max |F|: truncation

@@ -170,11 +170,16 @@ def _imports(path: Path) -> set[str]:
 
 
 def test_drives_and_chain_import_nothing_that_imports_them_back():
-    """drives depends on nothing else in models/, and chain only on drives: the old circle
-    chain -> drives -> continuum -> chain is gone."""
+    """drives depends on nothing else in models/, and chain only on drives and trajectory: the
+    old circle chain -> drives -> continuum -> chain is gone (tests/test_architecture.py checks
+    that no circle remains anywhere)."""
     models = ROOT / "models"
     assert not {m for m in _imports(models / "drives.py") if m.startswith("models")}
-    assert {m for m in _imports(models / "chain.py") if m.startswith("models")} == {"models.drives"}
+    assert {m for m in _imports(models / "chain.py") if m.startswith("models")} == {
+        "models.drives",
+        "models.trajectory",  # model_meta; trajectory imports nothing from models/
+    }
+    assert not {m for m in _imports(models / "trajectory.py") if m.startswith("models")}
     # no module outside runs.py branches on the model's name
     for path in [*ROOT.glob("analysis/*.py"), *ROOT.glob("benchmarks/*.py")]:
         assert 'model == "' not in path.read_text(), path
