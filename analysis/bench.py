@@ -21,9 +21,9 @@ from typing import Any
 
 import numpy as np
 
-from analysis.metrics import relative
-from models.runs import MODELS, load_scene, simulate
-from models.trajectory import Trajectory, versions
+from evs.analysis.metrics import relative
+from evs.models.runs import MODELS, load_scene, simulate
+from evs.models.trajectory import Trajectory, versions
 
 REFERENCE_AGREEMENT = 1e-10
 TARGETS = (1e-2, 1e-4, 1e-6)
@@ -258,8 +258,8 @@ def write(result: dict[str, Any], *, results_dir, out_dir) -> tuple[Any, Any]:
     import json
     from pathlib import Path
 
-    from analysis.figures import plot_work_precision, save
-    from mjcf_gen.files import atomic_write_text, check_writable_dir
+    from evs.analysis.figures import plot_work_precision, save
+    from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 
     rd = check_writable_dir(Path(results_dir))
     path = atomic_write_text(

@@ -1,7 +1,7 @@
 """Trajectory cache: simulate once, replot many times, and never trust a file blindly.
 
 A trajectory is stored as NPZ under the cache directory, keyed by the scene's content hash,
-the model settings (:class:`models.runs.Settings`) and a fingerprint of the code that produced
+the model settings (:class:`evs.models.runs.Settings`) and a fingerprint of the code that produced
 it (:func:`code_fingerprint`: the model's source files and the package versions). The
 directory is ``$EVS_CACHE`` if set, else the one :func:`use` sets (``OUT/cache`` under the
 ``--out`` of ``evs figure`` and ``evs reproduce``), else ``out/cache``.
@@ -10,7 +10,7 @@ On load the file's own meta must match the key: the scene hash, the settings and
 fingerprint it was written with. A file that does not match (copied over another's key, say)
 or cannot be read (truncated, damaged) is a miss: one line on stderr names the file and why, the
 run is recomputed and the file replaced atomically. Every run goes through
-:func:`models.runs.simulate`.
+:func:`evs.models.runs.simulate`.
 """
 
 from __future__ import annotations
@@ -24,9 +24,9 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from mjcf_gen.scene import Scene
-from models.runs import MODELS, Settings, simulate
-from models.trajectory import Trajectory, versions
+from evs.mjcf_gen.scene import Scene
+from evs.models.runs import MODELS, Settings, simulate
+from evs.models.trajectory import Trajectory, versions
 
 ROOT = Path(__file__).resolve().parents[1]
 _DEFAULT = Path("out/cache")
@@ -48,7 +48,7 @@ def cache_dir() -> Path:
 
 
 def _project_imports(path: Path) -> set[str]:
-    """The project modules (``models.*``, ``mjcf_gen.*``) that a source file imports."""
+    """The project modules (``evs.models.*``, ``evs.mjcf_gen.*``) that a source file imports."""
     out = set()
     for node in ast.walk(ast.parse(path.read_text())):
         if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
@@ -57,12 +57,12 @@ def _project_imports(path: Path) -> set[str]:
             names = [a.name for a in node.names]
         else:
             continue
-        out.update(n for n in names if n.split(".")[0] in ("models", "mjcf_gen"))
+        out.update(n for n in names if n.split(".")[:2] in (["evs", "models"], ["evs", "mjcf_gen"]))
     return out
 
 
 def _source(module: str) -> Path | None:
-    path = ROOT.joinpath(*module.split(".")).with_suffix(".py")
+    path = ROOT.joinpath(*module.split(".")[1:]).with_suffix(".py")  # evs.models.x: models/x
     return path if path.is_file() else None
 
 
@@ -73,8 +73,8 @@ def code_fingerprint(model: str) -> str:
     The files are the model's module (``MODELS[model].module``) and every project module it
     imports, transitively, plus ``models/runs.py`` (the front door) itself; a change in another
     model's code leaves this model's fingerprint alone."""
-    todo = [MODELS[model].module, "models.scene_drive", "models.trajectory"]
-    seen: dict[str, Path] = {"models.runs": ROOT / "models" / "runs.py"}
+    todo = [MODELS[model].module, "evs.models.scene_drive", "evs.models.trajectory"]
+    seen: dict[str, Path] = {"evs.models.runs": ROOT / "models" / "runs.py"}
     while todo:
         mod = todo.pop()
         path = _source(mod)
@@ -121,7 +121,7 @@ def trajectory(
     scene: Scene, model: str = "engine", *, directory: Path | None = None, **settings: Any
 ) -> Trajectory:
     """The trajectory of ``scene`` under ``model`` with ``settings`` (keywords of
-    :class:`models.runs.Settings`), from the cache if there and valid, else simulated and
+    :class:`evs.models.runs.Settings`), from the cache if there and valid, else simulated and
     stored."""
     s = Settings(model=model, **settings)
     d = directory if directory is not None else cache_dir()

@@ -16,9 +16,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from mjcf_gen.files import check_writable_dir, check_writable_file
-from mjcf_gen.params import PRESETS, normalized_preset, preset
-from models.chain import VARIANTS
+from evs.mjcf_gen.files import check_writable_dir, check_writable_file
+from evs.mjcf_gen.params import PRESETS, normalized_preset, preset
+from evs.models.chain import VARIANTS
 
 EXIT_USER_ERROR = 2
 
@@ -59,7 +59,7 @@ def cmd_params(args: argparse.Namespace) -> None:
 
 
 def cmd_soliton(args: argparse.Namespace) -> None:
-    from models.continuum import soliton
+    from evs.models.continuum import soliton
 
     norm = normalized_preset(args.preset)
     sol = soliton(args.amplitude, norm, args.variant)
@@ -77,7 +77,7 @@ def cmd_soliton(args: argparse.Namespace) -> None:
         "alpha": norm.alpha,
     }
     if args.discrete:
-        from analysis.discrete_soliton import run
+        from evs.analysis.discrete_soliton import run
 
         res = run(args.amplitude, norm, args.variant)
         out |= {
@@ -91,7 +91,7 @@ def cmd_soliton(args: argparse.Namespace) -> None:
 
 
 def cmd_existence(args: argparse.Namespace) -> None:
-    from models import continuum
+    from evs.models import continuum
 
     norm = normalized_preset(args.preset)
     out = {
@@ -105,15 +105,15 @@ def cmd_existence(args: argparse.Namespace) -> None:
 
 
 def cmd_dispersion(args: argparse.Namespace) -> None:
-    from models.dispersion import summary
+    from evs.models.dispersion import summary
 
     s = summary(normalized_preset(args.preset), preset(args.preset), args.variant)
     _emit(s.as_dict() | {"preset": args.preset}, args.json)
 
 
 def cmd_gen(args: argparse.Namespace) -> int:
-    from mjcf_gen.__main__ import generate
-    from models.runs import MJCF_DIR, shipped_scenes
+    from evs.mjcf_gen.__main__ import generate
+    from evs.models.runs import MJCF_DIR, shipped_scenes
 
     changed = generate(shipped_scenes(), MJCF_DIR, check=args.check)
     names = [f"models/mjcf/{p.name}" for p in changed]
@@ -129,7 +129,7 @@ def cmd_gen(args: argparse.Namespace) -> int:
 
 def _settings(args: argparse.Namespace):
     """The model settings a verb's --model/--method/... options give."""
-    from models.runs import Settings
+    from evs.models.runs import Settings
 
     given = {
         "model": args.model,
@@ -156,7 +156,7 @@ def _add_model_options(p: argparse.ArgumentParser) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> None:
-    from models import runs
+    from evs.models import runs
 
     out = check_writable_file(args.out, (".npz",))
     settings = _settings(args)
@@ -183,7 +183,7 @@ def cmd_run(args: argparse.Namespace) -> None:
 
 
 def cmd_crosscheck(args: argparse.Namespace) -> None:
-    from analysis import crosscheck
+    from evs.analysis import crosscheck
 
     checks = crosscheck.crosschecks()
     if args.json:
@@ -193,7 +193,7 @@ def cmd_crosscheck(args: argparse.Namespace) -> None:
 
 
 def cmd_figure(args: argparse.Namespace) -> None:
-    from analysis import cache, figures
+    from evs.analysis import cache, figures
 
     out = check_writable_dir(args.out, "--out")
     cache.use(out / "cache")
@@ -206,7 +206,7 @@ def cmd_figure(args: argparse.Namespace) -> None:
 
 
 def cmd_movie(args: argparse.Namespace) -> None:
-    from analysis import movie
+    from evs.analysis import movie
 
     settings = movie.MovieSettings(
         fps=args.fps,
@@ -220,8 +220,8 @@ def cmd_movie(args: argparse.Namespace) -> None:
     if args.still:
         check_writable_file(args.still, (".png",), "--still")
     movie.select_gl()
-    from mjcf_gen.scene import Scene
-    from models.trajectory import Trajectory
+    from evs.mjcf_gen.scene import Scene
+    from evs.models.trajectory import Trajectory
 
     if args.still_at_ms is not None and not args.still:
         raise ValueError(f"--still-at-ms {args.still_at_ms:g}: needs --still F.png")
@@ -232,7 +232,7 @@ def cmd_movie(args: argparse.Namespace) -> None:
         scene = Scene.load(args.scene) if args.scene else movie.scene_of(traj)
         end_s = float(traj.t[-1])
     else:
-        from models import runs
+        from evs.models import runs
 
         scene = runs.load_scene(source)
         end_s = float(scene.run.record_times()[-1])
@@ -251,7 +251,7 @@ def cmd_movie(args: argparse.Namespace) -> None:
 
 
 def cmd_bench(args: argparse.Namespace) -> None:
-    from analysis import bench
+    from evs.analysis import bench
 
     scenes = bench.SCENES if args.scene == "all" else (args.scene,)
     check_writable_dir(args.results, "--results")
@@ -278,7 +278,7 @@ def cmd_bench(args: argparse.Namespace) -> None:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from analysis import sweep
+    from evs.analysis import sweep
 
     if args.workers is not None and args.workers < 1:
         raise ValueError(f"--workers {args.workers}: allowed >= 1")
@@ -327,7 +327,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> None:
-    from analysis import figures, sweep
+    from evs.analysis import figures, sweep
 
     src = Path(args.results)
     path = src / "results.csv" if src.is_dir() else src
@@ -343,11 +343,11 @@ def cmd_plot(args: argparse.Namespace) -> None:
 
 
 def cmd_reproduce(args: argparse.Namespace) -> None:
-    from analysis.movie import select_gl
+    from evs.analysis.movie import select_gl
 
     select_gl()  # before MuJoCo is imported: it reads MUJOCO_GL then
-    from analysis import cache
-    from analysis.report import write_report
+    from evs.analysis import cache
+    from evs.analysis.report import write_report
 
     out = check_writable_dir(args.out, "--out")
     stills = check_writable_dir(args.stills, "--stills") if args.stills else None

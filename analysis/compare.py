@@ -14,11 +14,11 @@ from operator import attrgetter
 from types import SimpleNamespace
 from typing import Any
 
-from analysis import discrete_soliton
-from analysis.paper import PaperValue, paper_value
-from mjcf_gen.params import normalized_preset, preset
-from models import continuum, dispersion
-from models.chain import VARIANTS
+from evs.analysis import discrete_soliton
+from evs.analysis.paper import PaperValue, paper_value
+from evs.mjcf_gen.params import normalized_preset, preset
+from evs.models import continuum, dispersion
+from evs.models.chain import VARIANTS
 
 
 @dataclass(frozen=True)

@@ -15,12 +15,12 @@ from functools import cache, partial
 
 import numpy as np
 
-from analysis import discrete_soliton
-from analysis.metrics import relative
-from mjcf_gen.params import normalized_preset
-from models import dispersion
-from models.runs import load_scene, simulate
-from models.trajectory import Trajectory
+from evs.analysis import discrete_soliton
+from evs.analysis.metrics import relative
+from evs.mjcf_gen.params import normalized_preset
+from evs.models import dispersion
+from evs.models.runs import load_scene, simulate
+from evs.models.trajectory import Trajectory
 
 RECORD_PERIOD = 1 / 3000.0  # s, of the shipped scenes
 ENGINE_DT = RECORD_PERIOD / 32  # 10.4 us: RK4 error ~ (h omega_max)^4, ~1e-9 of the pulse

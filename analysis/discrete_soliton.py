@@ -14,10 +14,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
-from mjcf_gen.params import Normalized
-from models.chain import Chain, ChainSolution
-from models.continuum import Soliton, soliton
+from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
+from evs.mjcf_gen.params import Normalized
+from evs.models.chain import Chain, ChainSolution
+from evs.models.continuum import Soliton, soliton
 
 # The drive starts at rest: its peak is this many widths (in time, W/c) after T = 0, where the
 # soliton's rotation is A sech^2(8) = 4.5e-7 A.

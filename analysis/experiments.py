@@ -1,7 +1,7 @@
 """The computations behind the figures and the report, without any plotting.
 
-Each function runs the models (through :mod:`analysis.cache` where a run is expensive) and
-returns plain arrays or a small dataclass, for a figure (:mod:`analysis.figures`), the report,
+Each function runs the models (through :mod:`evs.analysis.cache` where a run is expensive) and
+returns plain arrays or a small dataclass, for a figure (:mod:`evs.analysis.figures`), the report,
 a test or a sweep metric.
 
 - impacts on the shipped scenes: :func:`impact_scene`, :func:`run`, the impact sets of Fig. 2
@@ -23,16 +23,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from analysis import cache, profiles, sweep
-from analysis.metrics import relative
-from analysis.paper import TRACKED_ROW, paper_value
-from mjcf_gen.params import Params, normalized_preset
-from mjcf_gen.scene import Scene
-from models import continuum
-from models.chain import Chain, ChainSolution
-from models.drives import Sech
-from models.runs import load_scene, simulate
-from models.trajectory import Trajectory
+from evs.analysis import cache, profiles, sweep
+from evs.analysis.metrics import relative
+from evs.analysis.paper import TRACKED_ROW, paper_value
+from evs.mjcf_gen.params import Params, normalized_preset
+from evs.mjcf_gen.scene import Scene
+from evs.models import continuum
+from evs.models.chain import Chain, ChainSolution
+from evs.models.drives import Sech
+from evs.models.runs import load_scene, simulate
+from evs.models.trajectory import Trajectory
 
 FINE_HZ = 30000.0  # record rate where velocities are differentiated from u
 
@@ -46,7 +46,7 @@ def impact_scene(name: str, u_mm: float, v_mm_s: float, **over) -> Scene:
 
 
 def run(scene: Scene, model: str = "engine", **settings) -> Trajectory:
-    """The cached trajectory (see :mod:`analysis.cache`)."""
+    """The cached trajectory (see :mod:`evs.analysis.cache`)."""
     return cache.trajectory(scene, model, **settings)
 
 
@@ -171,7 +171,7 @@ def measured(
     traj: Trajectory, scene: Scene, *, column: int | None = None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``(theta, F, eps)`` at the middle of a quasi-statically compressed lattice row 0, to
-    compare with (S36)-(S37) (:func:`models.statics.force_strain`).
+    compare with (S36)-(S37) (:func:`evs.models.statics.force_strain`).
 
     theta is the mean |theta| of the two squares of the middle horizontal hinge, F the
     compressive x-force in that hinge (``-k g_x`` of its zero-length spring), and eps the

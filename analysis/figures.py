@@ -1,7 +1,7 @@
 """One function per figure. Each takes the computed data (or computes it), draws it with the
 paper's axes, units and labels, and writes PNG (or PDF) to an output directory.
 
-Only drawing lives here: the data come from :mod:`analysis.experiments` (which runs the
+Only drawing lives here: the data come from :mod:`evs.analysis.experiments` (which runs the
 models and imports no matplotlib), the ``plot_*`` functions only draw, so a test can draw from
 a small trajectory, and each ``figure_*`` function joins the two.
 """
@@ -18,12 +18,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from analysis import discrete_soliton, experiments
-from analysis.experiments import FIG2_IMPACTS, Compression, E6Result, contour_data
-from analysis.paper import TRACKED_ROW, paper_value
-from mjcf_gen.files import atomic_write, check_writable_dir
-from mjcf_gen.params import normalized_preset, preset
-from models import continuum, dispersion, statics
+from evs.analysis import discrete_soliton, experiments
+from evs.analysis.experiments import FIG2_IMPACTS, Compression, E6Result, contour_data
+from evs.analysis.paper import TRACKED_ROW, paper_value
+from evs.mjcf_gen.files import atomic_write, check_writable_dir
+from evs.mjcf_gen.params import normalized_preset, preset
+from evs.models import continuum, dispersion, statics
 
 MODEL_STYLE = {
     "full": {"color": "C0", "ls": "-", "label": "engine, dofs (x, y, rz)"},

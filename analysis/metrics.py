@@ -5,10 +5,10 @@ with the parameters it accepts. Rows are 0-based (as in the MJCF names: row 2 is
 row 3); squares are 1-based (as in the paper's Fig. 4: square 1 is the driven column).
 
 - ``pulse(row)``: the sech^2 fits of the incoming rotation pulse
-  (:func:`analysis.profiles.track_pulse`): speed ``c`` (units of a sqrt(k/m)), median width
+  (:func:`evs.analysis.profiles.track_pulse`): speed ``c`` (units of a sqrt(k/m)), median width
   ``W`` (units of a) and median amplitude ``A`` (rad).
 - ``maxima(squares, row)``: U^max and V^max of the incoming pulse at those squares,
-  normalised as in Fig. 4 (:func:`analysis.profiles.maxima`).
+  normalised as in Fig. 4 (:func:`evs.analysis.profiles.maxima`).
 - ``arrival(square, row, fraction)``: the first time (ms) that u at the square reaches
   ``fraction`` of the driven column's largest displacement, interpolated between records.
 - ``lateral()``: the largest |v| of any square (mm).
@@ -30,11 +30,11 @@ from typing import Any
 
 import numpy as np
 
-from analysis import profiles
-from mjcf_gen.scene import Scene
-from models.runs import Settings, simulate
-from models.scene_drive import drive_of
-from models.trajectory import Trajectory
+from evs.analysis import profiles
+from evs.mjcf_gen.scene import Scene
+from evs.models.runs import Settings, simulate
+from evs.models.scene_drive import drive_of
+from evs.models.trajectory import Trajectory
 
 Values = dict[str, float]
 

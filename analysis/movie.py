@@ -144,7 +144,7 @@ def check_belongs(traj, scene) -> None:
 
 def scene_of(traj):
     """The Scene a trajectory's metadata describes."""
-    from mjcf_gen.scene import Scene
+    from evs.mjcf_gen.scene import Scene
 
     s = traj.meta.get("scene")
     if not isinstance(s, dict):
@@ -159,7 +159,7 @@ class Renderer:
     def __init__(self, scene, width: int, height: int, *, columns: int | None = None):
         import mujoco
 
-        from mjcf_gen.build import GROUP_COPPER, GROUP_PDMS, build_spec, joint_addresses
+        from evs.mjcf_gen.build import GROUP_COPPER, GROUP_PDMS, build_spec, joint_addresses
 
         vis_scene = (
             scene.with_overrides({"physics.visual": True}) if not scene.physics.visual else scene
@@ -370,7 +370,7 @@ def write_movie(
 
     import imageio.v2 as imageio
 
-    from mjcf_gen.files import atomic_path
+    from evs.mjcf_gen.files import atomic_path
 
     check_belongs(traj, scene)
     path = Path(path)

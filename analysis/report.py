@@ -15,11 +15,11 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-from analysis import crosscheck, experiments, figures
-from analysis.compare import paper_rows, report_markdown
-from mjcf_gen.files import atomic_write_text, check_writable_dir
-from models.runs import load_scene
-from models.trajectory import versions
+from evs.analysis import crosscheck, experiments, figures
+from evs.analysis.compare import paper_rows, report_markdown
+from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
+from evs.models.runs import load_scene
+from evs.models.trajectory import versions
 
 # Entries of paper_values.toml that are inputs or experimental settings, not model outputs
 UNPRODUCED = {
@@ -54,8 +54,8 @@ def write_movies(
     out_dir: Path, *, still_dir: Path | None = None, progress: bool | None = None
 ) -> list[tuple[Path, str]]:
     """Simulate and render the main job's movies into ``out_dir`` (stills into ``still_dir``)."""
-    from analysis import movie
-    from models import runs
+    from evs.analysis import movie
+    from evs.models import runs
 
     done = []
     for name, out_name, still_ms, columns, what in MOVIES:

@@ -31,7 +31,7 @@ not depend on the backend or the number of workers (wall times apart).
 
 Backends: local worker processes (default, one per core) or a ``dask.distributed`` scheduler
 (``scheduler="tcp://HOST:PORT"``). Each worker keeps its compiled structures between runs
-(``models.engine``), so runs that differ only in the drive or model fields do not recompile.
+(``evs.models.engine``), so runs that differ only in the drive or model fields do not recompile.
 """
 
 from __future__ import annotations
@@ -56,13 +56,13 @@ from typing import Any
 
 import numpy as np
 
-from analysis import metrics
-from mjcf_gen.files import atomic_write_text, check_writable_dir
-from mjcf_gen.scene import Scene, SceneError
-from models.engine import DivergenceError
-from models.runs import Settings, load_scene, scene_path, simulate
-from models.runs import check as check_model
-from models.trajectory import versions
+from evs.analysis import metrics
+from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
+from evs.mjcf_gen.scene import Scene, SceneError
+from evs.models.engine import DivergenceError
+from evs.models.runs import Settings, load_scene, scene_path, simulate
+from evs.models.runs import check as check_model
+from evs.models.trajectory import versions
 
 SPEC_KEYS = ("base", "model", "set", "axes", "runs", "metrics", "output", "description")
 RANGE_KEYS = {"start", "stop", "num", "spacing"}

@@ -13,7 +13,7 @@ builds finite-difference Jacobians: it alone is most of the time).
 
 import sys
 
-from analysis.cli import main
+from evs.analysis.cli import main
 
 if __name__ == "__main__":
     sys.exit(main(["bench", "accuracy", *sys.argv[1:]]))

@@ -19,9 +19,9 @@ from pathlib import Path
 
 import mujoco
 
-from mjcf_gen.build import compile_model
-from models.runs import load_scene, simulate
-from models.trajectory import versions
+from evs.mjcf_gen.build import compile_model
+from evs.models.runs import load_scene, simulate
+from evs.models.trajectory import versions
 
 VARIANTS = {
     "baseline (x, y, rz; nothing else)": {},

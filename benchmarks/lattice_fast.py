@@ -6,7 +6,7 @@ In one run, on ``sample_6x40`` (20 ms, recorded at the scene's 3000 Hz):
   ``analysis/bench.py``);
 - ``solve_ivp`` DOP853 and RK45 with the numpy and the numba RHS at several rtols (atol =
   rtol * max|u_ref| * 1e-2, as ``analysis/bench.py``), and the compiled RK4 at several
-  timesteps: error ``max |u - u_ref| / max |u_ref|`` (``analysis.metrics.relative``),
+  timesteps: error ``max |u - u_ref| / max |u_ref|`` (``evs.analysis.metrics.relative``),
   median stepping time of the repeats (``meta["wall_s"]``), the first call's compile time
   (``meta["compile_s"]``), and RHS evaluations;
 - the RHS cost per call (numpy, numba through its Python wrapper, and the compiled kernel
@@ -34,10 +34,10 @@ from typing import Any
 
 import numpy as np
 
-from analysis.metrics import relative
-from models.lattice_ode import LatticeODE
-from models.runs import load_scene
-from models.trajectory import Trajectory, versions
+from evs.analysis.metrics import relative
+from evs.models.lattice_ode import LatticeODE
+from evs.models.runs import load_scene
+from evs.models.trajectory import Trajectory, versions
 
 SCENE = "sample_6x40"
 TARGET_ERROR = 1e-6
@@ -51,8 +51,8 @@ ROOT = Path(__file__).resolve().parents[1]
 COLD_COMPILE = """
 import json, time
 t0 = time.perf_counter()
-from models import lattice_ode
-from models.runs import load_scene
+from evs.models import lattice_ode
+from evs.models.runs import load_scene
 import_s = time.perf_counter() - t0
 ode = lattice_ode.LatticeODE(load_scene("sample_6x40"))
 print(json.dumps({"import_lattice_ode_and_runs_s": import_s, **ode.compile()}))
@@ -99,7 +99,7 @@ def _per_call_us(fn, *args) -> float:
 def cold_compile() -> dict[str, float]:
     """Compile times from scratch: a fresh interpreter with an empty numba cache directory."""
     with tempfile.TemporaryDirectory() as tmp:
-        env = os.environ | {"NUMBA_CACHE_DIR": tmp, "PYTHONPATH": str(ROOT)}
+        env = os.environ | {"NUMBA_CACHE_DIR": tmp}
         out = subprocess.run(
             [sys.executable, "-c", COLD_COMPILE],
             cwd=ROOT,

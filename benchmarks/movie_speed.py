@@ -5,7 +5,7 @@ What it measures (median of 5 repeats of 60 frames each, all in one run, same ma
   tendons, no shadows, reflections, skybox or multisampling);
 - ``render_default``: the same view with MuJoCo's defaults (shadow map, 4x multisampling,
   tendons drawn);
-- ``frame``: the whole frame pipeline of ``analysis.movie.frames`` (colours, caption, colour
+- ``frame``: the whole frame pipeline of ``evs.analysis.movie.frames`` (colours, caption, colour
   bar), without encoding;
 - ``movie``: frames plus H.264 encoding to a file (``write_movie``).
 
@@ -22,17 +22,17 @@ import tempfile
 import time
 from pathlib import Path
 
-from analysis.movie import select_gl
+from evs.analysis.movie import select_gl
 
 BACKEND = select_gl()
 
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
-from analysis import movie  # noqa: E402
-from mjcf_gen.build import compile_model  # noqa: E402
-from models.runs import load_scene, simulate  # noqa: E402
-from models.trajectory import versions  # noqa: E402
+from evs.analysis import movie  # noqa: E402
+from evs.mjcf_gen.build import compile_model  # noqa: E402
+from evs.models.runs import load_scene, simulate  # noqa: E402
+from evs.models.trajectory import versions  # noqa: E402
 
 W, H, N, REPEATS = 640, 480, 60, 5
 

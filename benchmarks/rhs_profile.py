@@ -17,9 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from models.lattice_ode import LatticeODE
-from models.runs import load_scene
-from models.trajectory import versions
+from evs.models.lattice_ode import LatticeODE
+from evs.models.runs import load_scene
+from evs.models.trajectory import versions
 
 CALLS = 2000
 

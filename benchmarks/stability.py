@@ -1,4 +1,4 @@
-"""Cost of omega_max (:mod:`mjcf_gen.stability`) on lattices from 6x40 to 100x1000.
+"""Cost of omega_max (:mod:`evs.mjcf_gen.stability`) on lattices from 6x40 to 100x1000.
 
 For each size (the 6x40 sample scene with ``lattice.rows`` and ``lattice.columns`` overridden),
 times separately, each stage in its own process (so that its peak memory is its own):
@@ -75,7 +75,7 @@ def _timed(fn, repeats: int) -> tuple[float, list[float], object]:
 
 
 def _scene(rows: int, cols: int):
-    from models.runs import load_scene
+    from evs.models.runs import load_scene
 
     return load_scene("sample_6x40", {"lattice.rows": rows, "lattice.columns": cols})
 
@@ -83,7 +83,7 @@ def _scene(rows: int, cols: int):
 def _stage_build(rows: int, cols: int, mjb: Path, repeats: int) -> dict:
     import mujoco
 
-    from mjcf_gen.build import build_spec
+    from evs.mjcf_gen.build import build_spec
 
     scene = _scene(rows, cols)
     spec_t, spec_all, (spec, _) = _timed(lambda: build_spec(scene, timestep=1e-5), repeats)
@@ -113,7 +113,7 @@ def _stage_sparse(mjb: Path, repeats: int) -> dict:
     import mujoco
     import scipy.sparse as sp
 
-    from mjcf_gen import stability
+    from evs.mjcf_gen import stability
 
     model = mujoco.MjModel.from_binary_path(str(mjb))
     rss0 = _peak_rss_mib()
@@ -173,7 +173,7 @@ def _tiled_matrix(small, rows: int, cols: int):
     import mujoco
     import scipy.sparse as sp
 
-    from mjcf_gen import stability
+    from evs.mjcf_gen import stability
 
     K = stability.stiffness_matrix_sparse(small).tocoo()
     mass = stability.diagonal_mass(small)
@@ -228,7 +228,7 @@ def _tiled_matrix(small, rows: int, cols: int):
 def _stage_tiled(rows: int, cols: int, small_mjb: Path) -> dict:
     import mujoco
 
-    from mjcf_gen import stability
+    from evs.mjcf_gen import stability
 
     small = mujoco.MjModel.from_binary_path(str(small_mjb))
     t = time.perf_counter()
@@ -251,7 +251,7 @@ def _stage_tiled(rows: int, cols: int, small_mjb: Path) -> dict:
 def _stage_dense(mjb: Path, repeats: int) -> dict:
     import mujoco
 
-    from mjcf_gen import stability
+    from evs.mjcf_gen import stability
 
     model = mujoco.MjModel.from_binary_path(str(mjb))
 
@@ -273,12 +273,9 @@ def _child(stage: str, size: str, mjb: str, repeats: int, limit_s: float | None 
     finish (over ``limit_s``, or ended by a signal or an error)."""
     cmd = [sys.executable, __file__, "--stage", stage, size, mjb, "--repeats", str(repeats)]
     root = Path(__file__).resolve().parents[1]
-    env = dict(os.environ, PYTHONPATH=str(root) + os.pathsep + os.environ.get("PYTHONPATH", ""))
     t = time.perf_counter()
     try:
-        out = subprocess.run(
-            cmd, capture_output=True, text=True, env=env, cwd=root, timeout=limit_s
-        )
+        out = subprocess.run(cmd, capture_output=True, text=True, cwd=root, timeout=limit_s)
     except subprocess.TimeoutExpired:
         return {"failed": f"not finished within {limit_s:g} s", "after_s": limit_s}
     if out.returncode != 0:
@@ -362,7 +359,7 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(res))
         return 0
 
-    from models.trajectory import versions
+    from evs.models.trajectory import versions
 
     results = []
     with tempfile.TemporaryDirectory() as tmp:

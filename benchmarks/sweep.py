@@ -33,15 +33,14 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+from evs.analysis import sweep
+from evs.analysis.metrics import relative
+from evs.mjcf_gen.files import atomic_write_text
+from evs.models import engine
+from evs.models.runs import load_scene, simulate
+from evs.models.trajectory import versions
 
-from analysis import sweep  # noqa: E402
-from analysis.metrics import relative  # noqa: E402
-from mjcf_gen.files import atomic_write_text  # noqa: E402
-from models import engine  # noqa: E402
-from models.runs import load_scene, simulate  # noqa: E402
-from models.trajectory import versions  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 SPECS = ROOT / "benchmarks" / "sweeps"
 OUT = ROOT / "benchmarks" / "results" / "sweep.json"
@@ -141,12 +140,12 @@ def _process(
 
 
 def whole_process(tmp: Path) -> dict:
-    evs = [sys.executable, "-m", "analysis.cli"]
+    evs = [sys.executable, "-m", "evs.analysis.cli"]
     out = tmp / "x.npz"
     cmd = [*evs, "run", "sample_6x40", *FAST_1E6, "--out", str(out), "--quiet"]
     _process(cmd)  # numba's cache filled
     wall = _process(cmd, repeats=5)
-    from models.trajectory import Trajectory
+    from evs.models.trajectory import Trajectory
 
     traj = Trajectory.load(out)
     scene = load_scene("sample_6x40")
@@ -159,11 +158,27 @@ def whole_process(tmp: Path) -> dict:
     }
 
 
+def _importable(tree: Path, tmp: Path) -> tuple[str, Path]:
+    """The CLI module of a source tree and the PYTHONPATH that imports it from that tree, not
+    from the installed package: trees from before the ``evs`` install name import their three
+    folders at the top level; later ones get an ``evs`` folder of links to them (PYTHONPATH
+    comes before the editable install's finder)."""
+    if '"evs.analysis"' not in (tree / "pyproject.toml").read_text():
+        return "analysis.cli", tree
+    path = tmp / f"path-{tree.name}" / "evs"
+    path.mkdir(parents=True, exist_ok=True)
+    for pkg in ("mjcf_gen", "models", "analysis"):
+        if not (path / pkg).exists():
+            (path / pkg).symlink_to(tree / pkg)
+    return "evs.analysis.cli", path.parent
+
+
 def fig4(tmp: Path, before: str | None) -> dict:
-    def timed(pythonpath: Path, tag: str) -> float:
+    def timed(tree: Path, tag: str) -> float:
+        module, pythonpath = _importable(tree, tmp)
         env = os.environ | {"PYTHONPATH": str(pythonpath), "EVS_CACHE": str(tmp / f"cache-{tag}")}
-        cmd = [sys.executable, "-m", "analysis.cli", "figure", "fig4", "--out", str(tmp / tag)]
-        return _process(cmd, env=env, cwd=pythonpath)  # -m imports from the working directory
+        cmd = [sys.executable, "-m", module, "figure", "fig4", "--out", str(tmp / tag)]
+        return _process(cmd, env=env, cwd=tree)
 
     out = {"after_s": timed(ROOT, "after"), "after_commit": _commit("HEAD")}
     if before:

@@ -1,7 +1,7 @@
-"""``python -m mjcf_gen SCENE.toml ... --out DIR [--check]``: write or check scenes' MJCF.
+"""``python -m evs.mjcf_gen SCENE.toml ... --out DIR [--check]``: write or check scenes' MJCF.
 
 Each scene ``NAME.toml`` gets ``DIR/NAME.xml``, the full-precision MJCF of
-:func:`mjcf_gen.build.to_xml`. With ``--check`` nothing is written and the exit code is 1 if any
+:func:`evs.mjcf_gen.build.to_xml`. With ``--check`` nothing is written and the exit code is 1 if any
 file is missing or stale. ``evs gen`` does this for the scenes the project ships.
 """
 
@@ -12,9 +12,9 @@ import sys
 from collections.abc import Iterable
 from pathlib import Path
 
-from mjcf_gen.build import to_xml
-from mjcf_gen.files import atomic_write_text
-from mjcf_gen.scene import Scene
+from evs.mjcf_gen.build import to_xml
+from evs.mjcf_gen.files import atomic_write_text
+from evs.mjcf_gen.scene import Scene
 
 
 def generate(scenes: Iterable[Path], out_dir: Path, *, check: bool = False) -> list[Path]:
@@ -37,7 +37,9 @@ def generate(scenes: Iterable[Path], out_dir: Path, *, check: bool = False) -> l
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m mjcf_gen", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="python -m evs.mjcf_gen", description=__doc__.splitlines()[0]
+    )
     parser.add_argument("scenes", nargs="+", type=Path, help="scene TOML files")
     parser.add_argument("--out", required=True, type=Path, help="directory of the MJCF files")
     parser.add_argument("--check", action="store_true", help="fail if any MJCF is stale")

@@ -37,8 +37,8 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from mjcf_gen.scene import Scene
-from mjcf_gen.stability import stable_timestep
+from evs.mjcf_gen.scene import Scene
+from evs.mjcf_gen.stability import stable_timestep
 
 GROUP_SITES, GROUP_PDMS, GROUP_COPPER, GROUP_COLLISION = 3, 1, 2, 4
 # Collision boxes are this fraction of the square's edge: hinge neighbours meet at a vertex at

@@ -43,8 +43,8 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from mjcf_gen.lattice import Hinges, Lattice
-from mjcf_gen.params import PRESETS, Params, preset
+from evs.mjcf_gen.lattice import Hinges, Lattice
+from evs.mjcf_gen.params import PRESETS, Params, preset
 
 DOFS = (("x", "y", "rz"), ("x", "rz"))
 LATERAL = ("free", "chain", "mirror")
@@ -159,7 +159,7 @@ class Physics:
 
 @dataclass(frozen=True)
 class DriveSpec:
-    """The drive of the first column, as data (SI); ``models.drives.from_spec`` builds it."""
+    """The drive of the first column, as data (SI); ``evs.models.drives.from_spec`` builds it."""
 
     kind: str = "none"
     values: dict[str, Any] = field(default_factory=dict)
@@ -498,7 +498,7 @@ def _read_drive(r: _Reader, source: str) -> DriveSpec:
 def _read_t0(r: _Reader) -> float | None:
     """The impact's time of peak velocity, s, or None for ``"auto"``, the default (no t0
     given): 3 tau, tau = u_max/(2 v_max), so that the drive starts from rest (u_1(0) = 0.25%
-    of u_max); ``models.drives.start_from_rest`` computes it."""
+    of u_max); ``evs.models.drives.start_from_rest`` computes it."""
     auto = [k for k in ("t0_ms", "t0_s") if r.table.get(k) == "auto"]
     if auto:
         r.table.pop(auto[0])

@@ -44,9 +44,9 @@ from typing import Any
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from mjcf_gen.params import Normalized
-from models.drives import Drive
-from models.trajectory import model_meta
+from evs.mjcf_gen.params import Normalized
+from evs.models.drives import Drive
+from evs.models.trajectory import model_meta
 
 VARIANTS = ("energy", "printed")
 # Coefficient of the non-conservative k_theta term in the U equation, per variant (E2, E3):

@@ -30,9 +30,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from mjcf_gen.params import Normalized
-from models.chain import check_variant
-from models.drives import SolitonMatched
+from evs.mjcf_gen.params import Normalized
+from evs.models.chain import check_variant
+from evs.models.drives import SolitonMatched
 
 ArrayLike = float | np.ndarray
 

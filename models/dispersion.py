@@ -25,9 +25,9 @@ import numpy as np
 from scipy.linalg import eigh
 from scipy.optimize import minimize_scalar
 
-from mjcf_gen.params import Normalized, Params
-from models.chain import Chain, check_variant
-from models.continuum import coupling
+from evs.mjcf_gen.params import Normalized, Params
+from evs.models.chain import Chain, check_variant
+from evs.models.continuum import coupling
 
 ArrayLike = float | np.ndarray
 

@@ -133,7 +133,7 @@ class SolitonMatched(Drive):
 
     ``theta = A sech^2(zeta/W)`` and ``U = g A W (1 - tanh(zeta/W))`` with
     ``zeta = -c (T - T_peak)`` and ``g = f tan(theta0)/(1 - c^2)`` (f = 1 - K printed, 1 energy).
-    Build it with :func:`models.continuum.soliton` ``(...).drive(T_peak)``.
+    Build it with :func:`evs.models.continuum.soliton` ``(...).drive(T_peak)``.
 
     Attributes:
         A, c, W, g: amplitude (rad), speed, width, and ``U' = -g theta`` coefficient (S17).

@@ -13,9 +13,9 @@ of convergence:
 - ``mujoco-RK4``: MuJoCo's built-in RK4, which holds the driven qpos and qvel constant across its
   stages. It converges at 2nd order only (the drive enters at the step's start).
 
-Compile once: the compiled model of a scene is kept per :func:`mjcf_gen.build.structure_key`
+Compile once: the compiled model of a scene is kept per :func:`evs.mjcf_gen.build.structure_key`
 (size, rest geometry, dofs, boundaries, contact, visual geoms). A later scene with the same
-structure reuses it; :func:`mjcf_gen.build.set_fields` writes what differs (masses, inertias,
+structure reuses it; :func:`evs.mjcf_gen.build.set_fields` writes what differs (masses, inertias,
 stiffnesses, damping, integrator, energy flag) and the timestep into the model. The stability
 limit omega_max is cached per structure and those values.
 
@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from mjcf_gen.build import (
+from evs.mjcf_gen.build import (
     FieldMap,
     auto_timestep,
     build_spec,
@@ -46,11 +46,11 @@ from mjcf_gen.build import (
     set_fields,
     structure_key,
 )
-from mjcf_gen.scene import Scene
-from mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
-from models.drives import Drive
-from models.scene_drive import drive_of
-from models.trajectory import Trajectory, model_meta
+from evs.mjcf_gen.scene import Scene
+from evs.mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
+from evs.models.drives import Drive
+from evs.models.scene_drive import drive_of
+from evs.models.trajectory import Trajectory, model_meta
 
 # compiled structures kept per process (a sweep worker keeps the few it meets)
 CACHE_SIZE = 8
@@ -283,7 +283,7 @@ def simulate(
 
     Returns:
         Trajectory with ``meta`` holding the integrator, timestep, steps, build and wall times
-        (the common schema is written by ``models.runs``).
+        (the common schema is written by ``evs.models.runs``).
     """
     if integrator is not None and integrator != scene.run.integrator:
         scene = scene.with_overrides({"run.integrator": integrator})

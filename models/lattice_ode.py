@@ -44,10 +44,10 @@ import numba
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from mjcf_gen.scene import Scene
-from models.drives import Drive
-from models.scene_drive import from_spec
-from models.trajectory import Trajectory, model_meta, versions
+from evs.mjcf_gen.scene import Scene
+from evs.models.drives import Drive
+from evs.models.scene_drive import from_spec
+from evs.models.trajectory import Trajectory, model_meta, versions
 
 METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
 FIXED_STEP = ("RK4",)

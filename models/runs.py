@@ -7,14 +7,14 @@ This module owns:
 - :class:`Settings`, the model and its solver settings, validated against that table;
 - the common ``meta`` schema of every Trajectory (:data:`META_KEYS`): model, method, variant,
   timestep or rtol/atol, steps or nfev (each model writes these with
-  :func:`models.trajectory.model_meta`), build_s, wall_s, versions, scene, settings;
+  :func:`evs.models.trajectory.model_meta`), build_s, wall_s, versions, scene, settings;
 - finding the shipped scenes by name (:func:`load_scene`, :func:`shipped_scenes`).
 
 The record grid is ``scene.run.record_times()``, the same for every model.
 
 Example::
 
-    from models.runs import load_scene, simulate
+    from evs.models.runs import load_scene, simulate
     scene = load_scene("sample_6x40", {"drive.u_max_mm": 3.11, "drive.v_max_mm_s": 524})
     traj = simulate(scene, model="lattice", method="RK4")
 """
@@ -30,11 +30,11 @@ from typing import Any
 
 import numpy as np
 
-from mjcf_gen.scene import INTEGRATORS, Scene, SceneError
-from models import chain, engine, lattice_ode
-from models.drives import Scaled
-from models.scene_drive import drive_of
-from models.trajectory import MODEL_META_KEYS, Trajectory, versions
+from evs.mjcf_gen.scene import INTEGRATORS, Scene, SceneError
+from evs.models import chain, engine, lattice_ode
+from evs.models.drives import Scaled
+from evs.models.scene_drive import drive_of
+from evs.models.trajectory import MODEL_META_KEYS, Trajectory, versions
 
 SCENES_DIR = Path(__file__).resolve().parent / "scenes"
 MJCF_DIR = Path(__file__).resolve().parent / "mjcf"
@@ -228,7 +228,7 @@ MODELS: dict[str, Model] = {
             frozenset({"method", "timestep"}),
             _run_engine,
             "MuJoCo: the scene's MJCF with the prescribed drive",
-            "models.engine",
+            "evs.models.engine",
             effects=frozenset({"damping", "contact"}),
         ),
         Model(
@@ -237,7 +237,7 @@ MODELS: dict[str, Model] = {
             frozenset({"method", "timestep", "rtol", "atol", "rhs"}),
             _run_lattice,
             "the same vertex-spring lattice in numpy/numba (the engine's reference)",
-            "models.lattice_ode",
+            "evs.models.lattice_ode",
         ),
         Model(
             "chain",
@@ -245,7 +245,7 @@ MODELS: dict[str, Model] = {
             frozenset({"method", "rtol", "atol", "variant"}),
             _run_chain,
             "the chain model (S8), energy or printed variant",
-            "models.chain",
+            "evs.models.chain",
             lambda scene: scene.params.a,
         ),
     )

@@ -1,16 +1,16 @@
-"""A scene's ``[drive]`` spec turned into a :class:`models.drives.Drive`.
+"""A scene's ``[drive]`` spec turned into a :class:`evs.models.drives.Drive`.
 
-This is the one place that reads a :class:`mjcf_gen.scene.DriveSpec`. It lives apart from
+This is the one place that reads a :class:`evs.mjcf_gen.scene.DriveSpec`. It lives apart from
 ``models/drives.py`` so that the drives depend on nothing else in ``models/``: the soliton drive
 needs the continuum soliton (9)-(11), and the continuum needs the chain's variants.
 """
 
 from __future__ import annotations
 
-from mjcf_gen.params import Params
-from mjcf_gen.scene import DriveSpec, Scene
-from models.continuum import soliton
-from models.drives import Drive, Impact, Scaled, Sech, Table
+from evs.mjcf_gen.params import Params
+from evs.mjcf_gen.scene import DriveSpec, Scene
+from evs.models.continuum import soliton
+from evs.models.drives import Drive, Impact, Scaled, Sech, Table
 
 
 def from_spec(spec: DriveSpec, params: Params) -> Drive:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from mjcf_gen.params import Params
+from evs.mjcf_gen.params import Params
 
 
 def force_strain(theta: np.ndarray, params: Params) -> tuple[np.ndarray, np.ndarray]:

@@ -19,11 +19,11 @@ from typing import Any
 
 import numpy as np
 
-from mjcf_gen.files import atomic_write
+from evs.mjcf_gen.files import atomic_write
 
 ARRAYS = ("t", "u", "v", "theta", "energy")
 REQUIRED = ("t", "u", "v", "theta")
-# The meta keys that describe a model's own run, in the order of ``models.runs.META_KEYS``
+# The meta keys that describe a model's own run, in the order of ``evs.models.runs.META_KEYS``
 # (which adds build_s, wall_s, versions, scene and settings).
 MODEL_META_KEYS = ("model", "method", "variant", "timestep", "rtol", "atol", "steps", "nfev")
 
@@ -62,7 +62,7 @@ def model_meta(
 ) -> dict[str, Any]:
     """The ``meta`` a model writes into its Trajectory: the :data:`MODEL_META_KEYS` that apply
     to it (those not None), then its own ``extra`` keys. The one place these keys are spelled;
-    ``models.runs.simulate`` fills in the rest of ``META_KEYS``."""
+    ``evs.models.runs.simulate`` fills in the rest of ``META_KEYS``."""
     common = {
         "model": model,
         "method": method,

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from analysis.movie import RenderingUnavailable, select_gl
+from evs.analysis.movie import RenderingUnavailable, select_gl
 
 # MuJoCo reads MUJOCO_GL when it is first imported: choose the headless backend before that.
 try:
@@ -12,8 +12,8 @@ try:
 except RenderingUnavailable:
     GL_BACKEND = None
 
-from analysis.paper import paper_value
-from mjcf_gen.params import Normalized, normalized_preset
+from evs.analysis.paper import paper_value
+from evs.mjcf_gen.params import Normalized, normalized_preset
 
 
 @pytest.fixture

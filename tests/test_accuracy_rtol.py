@@ -19,11 +19,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from mjcf_gen.scene import Scene
-from models import chain, lattice_ode
-from models.drives import Scaled
-from models.runs import load_scene
-from models.scene_drive import drive_of
+from evs.mjcf_gen.scene import Scene
+from evs.models import chain, lattice_ode
+from evs.models.drives import Scaled
+from evs.models.runs import load_scene
+from evs.models.scene_drive import drive_of
 
 # The lattice ODE (SI state) on a 3 x 10 lattice, impact at 3 ms, 6 ms; positions u, v, theta
 # (m, m, rad) at every record. atol = 1e-3 rtol: a quarter of the pulse's max u (4 mm), 1% of

@@ -1,8 +1,9 @@
 """The layering of README "Architecture", read from the source with ``ast``.
 
-Dependencies flow one way, ``analysis -> models -> mjcf_gen``; no package imports one above it
+Dependencies flow one way, ``analysis -> models -> mjcf_gen`` (installed as ``evs.analysis``,
+``evs.models``, ``evs.mjcf_gen``); no package imports one above it
 (function-level imports count too), no import circle exists inside a package, and only
-:mod:`analysis.figures` and :mod:`analysis.movie` draw (matplotlib / MuJoCo's renderer).
+:mod:`evs.analysis.figures` and :mod:`evs.analysis.movie` draw (matplotlib / MuJoCo's renderer).
 """
 
 from __future__ import annotations
@@ -29,9 +30,15 @@ def _imports(path: Path) -> set[str]:
     return out
 
 
+def _package(module: str) -> str:
+    """``evs.models.runs`` -> ``models``; a module outside the project -> its top name."""
+    parts = module.split(".")
+    return parts[1] if parts[0] == "evs" and len(parts) > 1 else parts[0]
+
+
 def _graph(package: str) -> dict[str, set[str]]:
     """Module -> the modules of the same package it imports."""
-    mods = {f"{package}.{p.stem}": p for p in (ROOT / package).glob("*.py")}
+    mods = {f"evs.{package}.{p.stem}": p for p in (ROOT / package).glob("*.py")}
     return {m: {i for i in _imports(p) if i in mods and i != m} for m, p in mods.items()}
 
 
@@ -44,7 +51,7 @@ def test_no_import_runs_back_up(package, forbidden):
         f"{p.relative_to(ROOT)} imports {m}"
         for p in (ROOT / package).glob("*.py")
         for m in _imports(p)
-        if m.split(".")[0] in forbidden
+        if _package(m) in forbidden
     }
     assert not bad, sorted(bad)
 
@@ -70,8 +77,8 @@ def test_no_import_circle_inside_a_package(package):
 
 def test_the_graph_sees_real_imports():
     """The checks above would pass on an empty graph; this one pins two known edges."""
-    assert "models.drives" in _graph("models")["models.chain"]
-    assert "analysis.experiments" in _graph("analysis")["analysis.figures"]
+    assert "evs.models.drives" in _graph("models")["evs.models.chain"]
+    assert "evs.analysis.experiments" in _graph("analysis")["evs.analysis.figures"]
 
 
 def test_only_figures_and_movie_draw():
@@ -80,6 +87,6 @@ def test_only_figures_and_movie_draw():
         str(p.relative_to(ROOT))
         for pkg in PACKAGES
         for p in (ROOT / pkg).glob("*.py")
-        if any(m.split(".")[0] == "matplotlib" for m in _imports(p))
+        if any(_package(m) == "matplotlib" for m in _imports(p))
     }
     assert drawing <= {"analysis/figures.py", "analysis/movie.py"}, drawing

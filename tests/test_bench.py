@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from analysis import bench
+from evs.analysis import bench
 
 
 def test_study_on_one_method(tmp_path):

@@ -7,13 +7,13 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from mjcf_gen.__main__ import generate
-from mjcf_gen.build import compile_model, joint_addresses, to_xml
-from mjcf_gen.scene import Scene
-from mjcf_gen.stability import free_dof_indices, max_frequency
-from models.lattice_ode import LatticeODE
-from models.runs import MJCF_DIR as MJCF
-from models.runs import shipped_scenes
+from evs.mjcf_gen.__main__ import generate
+from evs.mjcf_gen.build import compile_model, joint_addresses, to_xml
+from evs.mjcf_gen.scene import Scene
+from evs.mjcf_gen.stability import free_dof_indices, max_frequency
+from evs.models.lattice_ode import LatticeODE
+from evs.models.runs import MJCF_DIR as MJCF
+from evs.models.runs import shipped_scenes
 
 SCENES = {p.stem: p for p in shipped_scenes()}
 
@@ -144,7 +144,7 @@ def test_max_frequency_close_to_estimate():
     # edge of (S33), 3.52 sqrt(k/m)) and antisymmetric ones the chain model has not: its
     # stability limit must cover both, so it is the higher.
     chain = compile_model(Scene.load(SCENES["chain_40"]))
-    from models.dispersion import summary
+    from evs.models.dispersion import summary
 
     top = summary(p.normalized(), p, "energy").upper_band_max / p.time_scale
     assert max_frequency(chain, free_dof_indices(chain)) > top

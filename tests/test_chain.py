@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from models.chain import Chain
-from models.dispersion import matrix
-from models.drives import Impact
+from evs.models.chain import Chain
+from evs.models.dispersion import matrix
+from evs.models.drives import Impact
 
 
 def s8_printed(U, th, norm, extra=1.0):

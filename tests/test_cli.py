@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-from analysis.cli import main
+from evs.analysis.cli import main
 
 
 def _run(capsys, *argv):
@@ -72,7 +72,7 @@ def test_bad_input_exits_2_with_one_line(capsys, argv, message):
 
 def test_console_script_runs():
     out = subprocess.run(
-        [sys.executable, "-m", "analysis.cli", "soliton", "-A", "0.05", "--json"],
+        [sys.executable, "-m", "evs.analysis.cli", "soliton", "-A", "0.05", "--json"],
         capture_output=True,
         text=True,
         check=True,

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from analysis import discrete_soliton
-from analysis.crosscheck import tolerance
-from mjcf_gen.params import Normalized
-from models import continuum
-from models.continuum import soliton
+from evs.analysis import discrete_soliton
+from evs.analysis.crosscheck import tolerance
+from evs.mjcf_gen.params import Normalized
+from evs.models import continuum
+from evs.models.continuum import soliton
 
 # ~20x the values measured with a print of each test's own expression (`.venv/bin/python -m pytest
 # tests/test_continuum.py::<test>` with the values printed).

@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from analysis import discrete_soliton
+from evs.analysis import discrete_soliton
 
 
 @pytest.fixture(scope="module")
 def runs():
-    from mjcf_gen.params import normalized_preset
+    from evs.mjcf_gen.params import normalized_preset
 
     norm = normalized_preset("prl2017")
     return {v: discrete_soliton.run(0.05, norm, v) for v in ("printed", "energy")}

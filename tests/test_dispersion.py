@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from analysis.compare import k_from_group_velocity
-from analysis.crosscheck import tolerance
-from mjcf_gen.params import normalized_preset, preset
-from models import dispersion
+from evs.analysis.compare import k_from_group_velocity
+from evs.analysis.crosscheck import tolerance
+from evs.mjcf_gen.params import normalized_preset, preset
+from evs.models import dispersion
 
 
 def test_cg_max_printed_matches_paper_E5(norm, pv):

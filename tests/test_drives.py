@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from mjcf_gen.params import preset
-from models.continuum import soliton
-from models.drives import Impact, Scaled, Sech, Table, start_from_rest
+from evs.mjcf_gen.params import preset
+from evs.models.continuum import soliton
+from evs.models.drives import Impact, Scaled, Sech, Table, start_from_rest
 
 
 def _check_derivatives(fn, t, scale):

@@ -5,9 +5,9 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from mjcf_gen.build import compile_model, joint_addresses
-from models import engine
-from models.runs import load_scene
+from evs.mjcf_gen.build import compile_model, joint_addresses
+from evs.models import engine
+from evs.models.runs import load_scene
 
 
 def _vmax(traj, row: int, col: int) -> float:

@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from analysis.crosscheck import tolerance
-from mjcf_gen.scene import Scene
-from models import engine, lattice_ode, runs
-from models.engine import DivergenceError, Engine, UnstableTimestepError
-from models.runs import shipped_scenes
-from models.trajectory import Trajectory
+from evs.analysis.crosscheck import tolerance
+from evs.mjcf_gen.scene import Scene
+from evs.models import engine, lattice_ode, runs
+from evs.models.engine import DivergenceError, Engine, UnstableTimestepError
+from evs.models.runs import shipped_scenes
+from evs.models.trajectory import Trajectory
 
 SCENES = {p.stem: p for p in shipped_scenes()}
 PERIOD = 1 / 3000.0  # record period of the shipped scenes, s

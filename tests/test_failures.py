@@ -19,12 +19,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from analysis import cache, cli
-from models.runs import load_scene
-from models.trajectory import Trajectory
+from evs.analysis import cache, cli
+from evs.models.runs import load_scene
+from evs.models.trajectory import Trajectory
 
 ROOT = Path(__file__).resolve().parents[1]
-EVS = [sys.executable, "-m", "analysis.cli"]
+EVS = [sys.executable, "-m", "evs.analysis.cli"]
 SMALL = {"lattice.rows": 2, "lattice.columns": 6, "run.duration_ms": 2.0}
 
 
@@ -59,9 +59,9 @@ def _no_simulation(monkeypatch):
     def refuse(*a, **k):
         raise AssertionError("simulated before checking the output")
 
-    import models.runs
+    from evs.models import runs
 
-    monkeypatch.setattr(models.runs, "simulate", refuse)
+    monkeypatch.setattr(runs, "simulate", refuse)
 
 
 # ---- 1. the cache --------------------------------------------------------------------------
@@ -108,7 +108,7 @@ def test_code_fingerprint_follows_the_models_sources(monkeypatch, tmp_path):
     edited.write_text((ROOT / "models" / "engine.py").read_text() + "\n# edited\n")
     real = cache._source
     monkeypatch.setattr(
-        cache, "_source", lambda mod: edited if mod == "models.engine" else real(mod)
+        cache, "_source", lambda mod: edited if mod == "evs.models.engine" else real(mod)
     )
     cache.code_fingerprint.cache_clear()
     try:
@@ -138,7 +138,7 @@ def test_cache_goes_under_out_even_from_a_read_only_directory(tmp_path, readonly
     working directory."""
     monkeypatch.delenv("EVS_CACHE", raising=False)
     out = tmp_path / "figs"
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    env = dict(os.environ)
     env.pop("EVS_CACHE", None)
     res = subprocess.run([*EVS, "figure", "fig1", "--out", str(out)], cwd=readonly_dir,
                          env=env, capture_output=True, text=True)  # fmt: skip
@@ -237,7 +237,7 @@ def test_immutable_output_file_is_refused(tmp_path, capsys, monkeypatch):
 def test_reproduce_interrupted_midway_leaves_out_as_it_was(tmp_path, monkeypatch):
     """The main job builds into a hidden folder and moves everything in at the end, report.md
     last: interrupted after its movies, ``out/`` holds exactly what it held before."""
-    from analysis import crosscheck, report
+    from evs.analysis import crosscheck, report
 
     out = tmp_path / "out"
     out.mkdir()
@@ -284,7 +284,7 @@ def _hidden(d: Path) -> list[str]:
 
 
 def test_sigterm_during_movie_leaves_nothing(tmp_path):
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    env = dict(os.environ)
     out = tmp_path / "m.mp4"
     proc = subprocess.Popen([*EVS, "movie", "sample_6x40", "--out", str(out), "--quiet"],
                             env=env, stderr=subprocess.PIPE, text=True)  # fmt: skip
@@ -295,7 +295,7 @@ def test_sigterm_during_movie_leaves_nothing(tmp_path):
 
 
 def test_sigterm_during_reproduce_leaves_nothing(tmp_path):
-    env = dict(os.environ, PYTHONPATH=str(ROOT), EVS_CACHE=str(tmp_path / "cache"))
+    env = dict(os.environ, EVS_CACHE=str(tmp_path / "cache"))
     out = tmp_path / "out"
     out.mkdir()
     (out / "report.md").write_text("old report\n")
@@ -313,11 +313,11 @@ def test_sigterm_during_reproduce_leaves_nothing(tmp_path):
 def test_gl_backend_problems_are_one_line(value, tmp_path):
     """An explicit MUJOCO_GL that cannot render here (glfw without a display, osmesa without
     its library) or is no back-end at all: one line naming the back-ends and what each needs."""
-    from analysis import movie
+    from evs.analysis import movie
 
     if value != "nonsense" and movie._probe(value) is None:
         pytest.skip(f"{value} renders on this machine")
-    env = dict(os.environ, PYTHONPATH=str(ROOT), MUJOCO_GL=value)
+    env = dict(os.environ, MUJOCO_GL=value)
     env.pop("DISPLAY", None)
     res = subprocess.run([*EVS, "movie", "sample_6x40", "--out", str(tmp_path / "m.gif")],
                          env=env, capture_output=True, text=True)  # fmt: skip

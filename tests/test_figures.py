@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from analysis import discrete_soliton, experiments, figures, profiles
-from mjcf_gen.params import normalized_preset, preset
-from models.trajectory import Trajectory
+from evs.analysis import discrete_soliton, experiments, figures, profiles
+from evs.mjcf_gen.params import normalized_preset, preset
+from evs.models.trajectory import Trajectory
 
 
 def _traj(rows: int, cols: int = 24, nt: int = 61) -> Trajectory:
@@ -100,7 +100,7 @@ def test_figS8_and_S9(tmp_path):
     ]
     _written(fig, tmp_path, "s8")
     th = np.linspace(0.02, 0.1, 20)
-    from models.statics import force_strain
+    from evs.models.statics import force_strain
 
     F, eps = force_strain(th, preset())
     data = experiments.Compression(preset(), th, F, eps, np.ones(20, bool))

@@ -15,13 +15,13 @@ import mujoco
 import numpy as np
 import pytest
 
-from mjcf_gen.build import AUTO_MARGIN, compile_model, resolve_timestep
-from mjcf_gen.scene import Scene
-from mjcf_gen.stability import LIMIT
-from models import engine
-from models.engine import DivergenceError, Engine
-from models.runs import load_scene
-from models.scene_drive import drive_of
+from evs.mjcf_gen.build import AUTO_MARGIN, compile_model, resolve_timestep
+from evs.mjcf_gen.scene import Scene
+from evs.mjcf_gen.stability import LIMIT
+from evs.models import engine
+from evs.models.engine import DivergenceError, Engine
+from evs.models.runs import load_scene
+from evs.models.scene_drive import drive_of
 
 CONTACT_LIMIT = math.pi / 4 - math.radians(25.0)
 
@@ -163,7 +163,7 @@ def test_d_million_steps_free_lattice():
     (symplectic) at h omega_max = 0.2: a bounded oscillation with no drift (fitted trend over
     the run below 1% of the oscillation's amplitude)."""
     model, _ = _free_model("RK4", 1e-6)
-    from mjcf_gen.stability import max_frequency
+    from evs.mjcf_gen.stability import max_frequency
 
     w = max_frequency(model, np.arange(model.nv))
     for integ, hw, check in (("RK4", 0.02, "rk4"), ("Euler", 0.2, "euler")):
@@ -184,7 +184,7 @@ def test_d_million_steps_free_lattice():
 def test_d_free_lattice_short():
     """(d), the part that fits the default suite: 1e5 RK4 steps at h omega_max = 0.02."""
     model, _ = _free_model("RK4", 1e-6)
-    from mjcf_gen.stability import max_frequency
+    from evs.mjcf_gen.stability import max_frequency
 
     w = max_frequency(model, np.arange(model.nv))
     model, data = _free_model("RK4", 0.02 / w)

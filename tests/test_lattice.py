@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from mjcf_gen.lattice import Lattice
-from mjcf_gen.params import preset
+from evs.mjcf_gen.lattice import Lattice
+from evs.mjcf_gen.params import preset
 
 
 def _lattice(rows=6, cols=40, **kw) -> Lattice:

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from mjcf_gen.scene import Scene
-from models import lattice_ode
-from models.lattice_ode import LatticeODE, record_substeps
+from evs.mjcf_gen.scene import Scene
+from evs.models import lattice_ode
+from evs.models.lattice_ode import LatticeODE, record_substeps
 
 SCENES = Path(__file__).resolve().parents[1] / "models" / "scenes"
 PERIOD = 1 / 3000.0  # record period of the shipped scenes and of _small, s

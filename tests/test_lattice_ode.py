@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from analysis.crosscheck import tolerance
-from mjcf_gen.scene import Scene
-from models import lattice_ode, runs
-from models.lattice_ode import LatticeODE
-from models.runs import shipped_scenes
+from evs.analysis.crosscheck import tolerance
+from evs.mjcf_gen.scene import Scene
+from evs.models import lattice_ode, runs
+from evs.models.lattice_ode import LatticeODE
+from evs.models.runs import shipped_scenes
 
 SCENES = {p.stem: p for p in shipped_scenes()}
 

@@ -6,9 +6,9 @@ import imageio.v2 as imageio
 import numpy as np
 import pytest
 
-from analysis import movie
-from mjcf_gen.scene import Scene
-from models import runs
+from evs.analysis import movie
+from evs.mjcf_gen.scene import Scene
+from evs.models import runs
 
 from .conftest import GL_BACKEND
 
@@ -122,7 +122,7 @@ def test_failure_mid_movie_leaves_no_file(tmp_path, small, monkeypatch):
 def test_scene_of_trajectory_round_trip(tmp_path, small):
     scene, traj = small
     path = traj.save(tmp_path / "t.npz")
-    from models.trajectory import Trajectory
+    from evs.models.trajectory import Trajectory
 
     back = movie.scene_of(Trajectory.load(path))
     assert back.content_hash() == scene.content_hash()

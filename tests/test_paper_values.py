@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from analysis.paper import PAPER_VALUES, all_keys, paper_value
+from evs.analysis.paper import PAPER_VALUES, all_keys, paper_value
 
 SHARED = Path(__file__).resolve().parents[2] / "shared" / "reference" / "paper_values.toml"
 

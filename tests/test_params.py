@@ -7,7 +7,7 @@ import math
 import pytest
 from numpy.testing import assert_allclose
 
-from mjcf_gen.params import Normalized, Params, normalized_preset, preset
+from evs.mjcf_gen.params import Normalized, Params, normalized_preset, preset
 
 
 def test_prl2017_preset_matches_printed_parameters(pv):

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 from numpy.testing import assert_allclose
 
-from analysis import profiles
-from mjcf_gen.params import normalized_preset
-from models.continuum import soliton
-from models.trajectory import Trajectory
+from evs.analysis import profiles
+from evs.mjcf_gen.params import normalized_preset
+from evs.models.continuum import soliton
+from evs.models.trajectory import Trajectory
 
 N = 60
 

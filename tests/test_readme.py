@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from analysis.compare import markdown, paper_rows
+from evs.analysis.compare import markdown, paper_rows
 
 README = Path(__file__).resolve().parents[1] / "README.md"
 
@@ -20,8 +20,8 @@ def test_readme_value_table_is_current():
 
 def test_report_changes_when_a_parameter_changes(monkeypatch):
     """The report is computed: change K in the normalised preset and the table changes."""
-    import analysis.compare as compare
-    from mjcf_gen.params import Normalized
+    from evs.analysis import compare as compare
+    from evs.mjcf_gen.params import Normalized
 
     before = markdown(paper_rows())
     monkeypatch.setattr(compare, "normalized_preset", lambda name: Normalized(0.4363, 0.08, 1.7))
@@ -37,14 +37,14 @@ def _block(name: str) -> str:
 
 @pytest.mark.slow
 def test_readme_crosscheck_table_is_current():
-    from analysis import crosscheck
+    from evs.analysis import crosscheck
 
     assert _block("crosscheck") == crosscheck.markdown(crosscheck.crosschecks())
 
 
 @pytest.mark.slow
 def test_readme_e6_table_is_current():
-    from analysis import experiments
+    from evs.analysis import experiments
 
     assert _block("e6") == experiments.e6().markdown()
 
@@ -52,8 +52,8 @@ def test_readme_e6_table_is_current():
 @pytest.mark.slow
 def test_reproduce_writes_everything(tmp_path, monkeypatch):
     """`evs reproduce` end to end: the report, every figure, both movies (about 1 minute)."""
-    from analysis import figures
-    from analysis.cli import main
+    from evs.analysis import figures
+    from evs.analysis.cli import main
 
     monkeypatch.setenv("EVS_CACHE", str(tmp_path / "cache"))
     assert main(["reproduce", "--out", str(tmp_path / "out"), "--quiet"]) == 0

@@ -12,10 +12,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from mjcf_gen.build import FieldMap, build_spec, set_fields, structure_key
-from mjcf_gen.scene import SceneError
-from models import engine, runs
-from models.runs import META_KEYS, Settings, load_scene, simulate
+from evs.mjcf_gen.build import FieldMap, build_spec, set_fields, structure_key
+from evs.mjcf_gen.scene import SceneError
+from evs.models import engine, runs
+from evs.models.runs import META_KEYS, Settings, load_scene, simulate
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -74,7 +74,7 @@ def test_effects_a_model_does_not_simulate_are_refused(model):
 
 def test_shipped_scene_by_bare_name_from_any_directory(tmp_path):
     code = (
-        "from models.runs import load_scene; s = load_scene('sample_6x40'); "
+        "from evs.models.runs import load_scene; s = load_scene('sample_6x40'); "
         "print(s.rows, s.columns)"
     )
     out = subprocess.run(
@@ -174,12 +174,12 @@ def test_drives_and_chain_import_nothing_that_imports_them_back():
     old circle chain -> drives -> continuum -> chain is gone (tests/test_architecture.py checks
     that no circle remains anywhere)."""
     models = ROOT / "models"
-    assert not {m for m in _imports(models / "drives.py") if m.startswith("models")}
-    assert {m for m in _imports(models / "chain.py") if m.startswith("models")} == {
-        "models.drives",
-        "models.trajectory",  # model_meta; trajectory imports nothing from models/
+    assert not {m for m in _imports(models / "drives.py") if m.startswith("evs.models")}
+    assert {m for m in _imports(models / "chain.py") if m.startswith("evs.models")} == {
+        "evs.models.drives",
+        "evs.models.trajectory",  # model_meta; trajectory imports nothing from models/
     }
-    assert not {m for m in _imports(models / "trajectory.py") if m.startswith("models")}
+    assert not {m for m in _imports(models / "trajectory.py") if m.startswith("evs.models")}
     # no module outside runs.py branches on the model's name
     for path in [*ROOT.glob("analysis/*.py"), *ROOT.glob("benchmarks/*.py")]:
         assert 'model == "' not in path.read_text(), path

@@ -6,8 +6,8 @@ import math
 
 import pytest
 
-from mjcf_gen.scene import Scene, SceneError
-from models.runs import shipped_scenes
+from evs.mjcf_gen.scene import Scene, SceneError
+from evs.models.runs import shipped_scenes
 
 BASE = {
     "lattice": {"rows": 2, "columns": 5},

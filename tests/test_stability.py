@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from mjcf_gen import stability
-from mjcf_gen.build import build_spec
-from mjcf_gen.scene import Scene
+from evs.mjcf_gen import stability
+from evs.mjcf_gen.build import build_spec
+from evs.mjcf_gen.scene import Scene
 
 SCENES = Path(__file__).resolve().parents[1] / "models" / "scenes"
 # Shipped scenes small enough for the dense reference (all of them today: 2x20 to 6x40).

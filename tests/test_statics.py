@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from analysis import experiments
-from models import engine, statics
-from models.runs import load_scene
+from evs.analysis import experiments
+from evs.models import engine, statics
+from evs.models.runs import load_scene
 
 
 def test_force_strain_small_rotation_limit():
-    from mjcf_gen.params import preset
+    from evs.mjcf_gen.params import preset
 
     p = preset()
     th = np.array([1e-6])

@@ -5,13 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from mjcf_gen.params import preset
-from models import lattice_ode
-from models.chain import Chain
-from models.drives import Impact, start_from_rest
-from models.runs import META_KEYS, load_scene
-from models.scene_drive import drive_of
-from models.trajectory import MODEL_META_KEYS, model_meta
+from evs.mjcf_gen.params import preset
+from evs.models import lattice_ode
+from evs.models.chain import Chain
+from evs.models.drives import Impact, start_from_rest
+from evs.models.runs import META_KEYS, load_scene
+from evs.models.scene_drive import drive_of
+from evs.models.trajectory import MODEL_META_KEYS, model_meta
 
 
 @pytest.mark.parametrize("name", ["sample_6x40", "chain_40", "quasistatic_mirror"])

@@ -15,12 +15,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from analysis import metrics, sweep
-from analysis.metrics import relative
-from models.runs import load_scene, simulate
-from models.trajectory import Trajectory
+from evs.analysis import metrics, sweep
+from evs.analysis.metrics import relative
+from evs.models.runs import load_scene, simulate
+from evs.models.trajectory import Trajectory
 
-EVS = [sys.executable, "-m", "analysis.cli"]
+EVS = [sys.executable, "-m", "evs.analysis.cli"]
 
 SPEC = """
 base = "chain_40"
@@ -264,7 +264,7 @@ def test_energy_drift_is_small_for_the_conservative_chain():
 
 def test_plot_of_a_results_table(tmp_path):
     """A full grid is drawn as a colour map, failed runs are crossed out; the CLI writes it."""
-    from analysis import figures
+    from evs.analysis import figures
 
     X, Y = np.meshgrid([1.0, 2.0, 3.0], [10.0, 20.0])
     table = {
@@ -294,7 +294,7 @@ def test_plot_of_a_results_table(tmp_path):
 
 def test_a_worker_compiles_each_structure_once(tmp_path, monkeypatch):
     """Runs that differ in the drive (and model fields) reuse the worker's compiled model."""
-    from models import engine
+    from evs.models import engine
 
     engine.clear_cache()
     calls = []
