@@ -243,7 +243,15 @@ def cmd_movie(args: argparse.Namespace) -> None:
         )
     if traj is None:
         traj = runs.simulate(scene, progress=None if not args.quiet else False)
-    res = movie.write_movie(traj, scene, out, settings, still=args.still, still_at=still_at)
+    res = movie.write_movie(
+        traj,
+        scene,
+        out,
+        settings,
+        still=args.still,
+        still_at=still_at,
+        progress=None if not (args.quiet or args.json) else False,
+    )
     if args.json:
         print(json.dumps(res))
     elif not args.quiet:

@@ -141,10 +141,17 @@ def tolerance(command: str) -> float:
     return found[0]
 
 
-def crosschecks() -> list[Check]:
-    """Run every cross-check of :data:`CHECKS` (about 10 s on 2 cores)."""
+def crosschecks(progress: bool | None = False) -> list[Check]:
+    """Run every cross-check of :data:`CHECKS` (about 10 s on 2 cores); ``progress``: a bar
+    per row (None: when stderr is a terminal)."""
+    import sys
+
+    from tqdm import tqdm
+
+    show = sys.stderr.isatty() if progress is None else progress
+    rows = tqdm(CHECKS, desc="cross-checks", unit="check", leave=False, disable=not show)
     try:
-        return [Check(c.pair, c.quantity, c.measure(), c.tolerance, c.command) for c in CHECKS]
+        return [Check(c.pair, c.quantity, c.measure(), c.tolerance, c.command) for c in rows]
     finally:
         _run.cache_clear()
 

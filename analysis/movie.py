@@ -357,11 +357,13 @@ def write_movie(
     *,
     still: str | Path | None = None,
     still_at: float | None = None,
+    progress: bool | None = None,
 ) -> dict:
     """Render ``traj`` in ``scene`` to ``path`` (.mp4 or .gif) atomically.
 
     Args:
         still: also write one frame as PNG: the one nearest ``still_at`` (s; default the middle).
+        progress: a bar over the frames (None: when stderr is a terminal).
 
     Returns:
         ``{"out", "frames", "fps", "width", "height", "render_s", "still"}``.
@@ -369,6 +371,7 @@ def write_movie(
     import time
 
     import imageio.v2 as imageio
+    from tqdm import tqdm
 
     from evs.mjcf_gen.files import atomic_path
 
@@ -396,8 +399,11 @@ def write_movie(
                 macro_block_size=2,
                 pixelformat="yuv420p",
             )
-        with writer as w:
+        show = sys.stderr.isatty() if progress is None else progress
+        bar = tqdm(total=len(ft), desc=path.name, unit="frame", leave=False, disable=not show)
+        with writer as w, bar:
             for f in frames(traj, scene, settings):
+                bar.update()
                 if n == mid:
                     middle = f
                 w.append_data(f)

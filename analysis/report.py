@@ -70,6 +70,7 @@ def write_movies(
             settings,
             still=still,
             still_at=still_ms * 1e-3,
+            progress=progress,
         )
         done.append((Path(res["out"]), what))
     return done
@@ -99,7 +100,7 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
     )
     checks = step(
         "cross-checks (engine, lattice ODE, chain, continuum, bands)",
-        lambda: crosscheck.markdown(crosscheck.crosschecks()),
+        lambda: crosscheck.markdown(crosscheck.crosschecks(progress=None if say else False)),
     )
     movies = step(
         "movies (impact on the 6x40 sample, soliton in the chain)",

@@ -249,7 +249,7 @@ def test_reproduce_interrupted_midway_leaves_out_as_it_was(tmp_path, monkeypatch
         return [(stage / "impact_4p10mm.mp4", "a movie")]
 
     monkeypatch.setattr(report, "write_movies", movies)
-    monkeypatch.setattr(crosscheck, "crosschecks", lambda: [])
+    monkeypatch.setattr(crosscheck, "crosschecks", lambda **kw: [])
     lines = []
 
     def say(line):
