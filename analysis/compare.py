@@ -9,14 +9,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from operator import attrgetter
 from types import SimpleNamespace
 from typing import Any
 
 from evs.analysis import discrete_soliton
 from evs.analysis.paper import PaperValue, paper_value
-from evs.mjcf_gen.params import normalized_preset, preset
+from evs.mjcf_gen.params import Params, normalized_preset, preset
 from evs.models import continuum, dispersion
 from evs.models.chain import VARIANTS
 
@@ -29,6 +29,8 @@ class Row:
     paper: PaperValue
     ours: dict[str, float]
     command: str
+    columns: str = "variant"  # "variant" or "preset"
+    expected: dict[str, str] = field(default_factory=dict)  # variant -> why a miss is expected
 
     @property
     def paper_value(self) -> float:
@@ -63,10 +65,15 @@ def _sources(A: float) -> dict[str, Callable[[str], Any]]:
     }
 
 
-def _k_from_s34(bands) -> float:
+def k_from_s34(cg_max: float, params: Params) -> float:
+    """k (N/m) from (S34) at the experiment's measured group velocity (29 m/s) and the
+    lower band's c_g^max (units of a sqrt(k/m)) of one variant; m and l from ``params``."""
     speed = float(paper_value("dispersion.cg_experiment").value)
-    p = preset("prl2017")
-    return k_from_group_velocity(bands.cg_max, speed=speed, m=p.m, l=p.l)
+    return k_from_group_velocity(cg_max, speed=speed, m=params.m, l=params.l)
+
+
+def _k_from_s34(bands) -> float:
+    return k_from_s34(bands.cg_max, preset("prl2017"))
 
 
 @dataclass(frozen=True)
@@ -82,8 +89,18 @@ class Entry:
     index: int | None = None
     rtol: float | None = None
     source_note: str | None = None
+    # the columns compare the two presets (parameter rows) or the two chain variants
+    columns: str = "variant"
+    # why a miss is expected, per column; a miss without a reason is a real one
+    expected: tuple[tuple[str, str], ...] = ()
 
 
+# Why a miss is expected. The paper's continuum, discrete and band values come from the
+# printed (S8) (E3: the energy chain, f = 1, is another model); its alpha from J = 22.04 g mm^2,
+# not the printed 18.11 (E4); k from (S34) inherits the variant's c_g^max as 1/c_g^2.
+_PRINTED_ONLY = (("energy", "the paper's value is the printed (S8)'s; the energy chain (E3) "
+                  "is another model"),)  # fmt: skip
+PRESET_OF = {"printed": "prl2017-printed", "energy": "prl2017"}  # the parameter rows' columns
 _SOLITON = "evs soliton --amplitude {A} --variant V --json"
 _EXISTENCE = "evs existence --variant V --json"
 _CHAIN = "evs soliton --amplitude {A} --variant V --discrete --json"
@@ -91,29 +108,37 @@ _BANDS = "evs dispersion --variant V --json"
 
 ROWS: tuple[Entry, ...] = (
     Entry("K (derived from k, k_theta, l)", "parameters.K", "preset", attrgetter("K"),
-          "evs params --preset P --json"),
+          "evs params --preset P --json", columns="preset"),
     Entry("alpha = l sqrt(m/J)", "parameters.alpha", "preset", attrgetter("alpha"),
-          "evs params --preset P --json"),
-    Entry("c (continuum, A = {A})", "continuum.c_A005", "soliton", attrgetter("c"), _SOLITON),
-    Entry("W (continuum, A = {A})", "continuum.W_A005", "soliton", attrgetter("W"), _SOLITON),
+          "evs params --preset P --json", columns="preset",
+          expected=(("printed", "the printed J = 18.11 g mm^2 does not give the printed "
+                     "alpha = 1.70 (E4)"),)),
+    Entry("c (continuum, A = {A})", "continuum.c_A005", "soliton", attrgetter("c"), _SOLITON,
+          expected=_PRINTED_ONLY),
+    Entry("W (continuum, A = {A})", "continuum.W_A005", "soliton", attrgetter("W"), _SOLITON,
+          expected=_PRINTED_ONLY),
     Entry("theta0_max (deg)", "continuum.theta0_max", "existence", attrgetter("theta0_max"),
-          _EXISTENCE),
-    Entry("alpha_min", "continuum.alpha_min", "existence", attrgetter("alpha_min"), _EXISTENCE),
-    Entry("K_max", "continuum.K_max", "existence", attrgetter("K_max"), _EXISTENCE),
+          _EXISTENCE, expected=_PRINTED_ONLY),
+    Entry("alpha_min", "continuum.alpha_min", "existence", attrgetter("alpha_min"), _EXISTENCE,
+          expected=_PRINTED_ONLY),
+    Entry("K_max", "continuum.K_max", "existence", attrgetter("K_max"), _EXISTENCE,
+          expected=_PRINTED_ONLY),
     Entry("c (discrete chain, theta fit)", "discrete_numerics.c_numeric", "chain",
           attrgetter("c"), _CHAIN),
     Entry("W (discrete chain, theta fit)", "discrete_numerics.W_numeric", "chain",
           attrgetter("W"), _CHAIN),
     Entry("W (discrete chain, U fit)", "discrete_numerics.W_numeric", "chain",
-          attrgetter("W_U"), _CHAIN),
+          attrgetter("W_U"), _CHAIN, expected=_PRINTED_ONLY),
     Entry("c_g^max, lower band (a sqrt(k/m))", "dispersion.cg_max_lower", "bands",
-          attrgetter("cg_max"), _BANDS),
+          attrgetter("cg_max"), _BANDS, expected=_PRINTED_ONLY),
     Entry("upper band, lowest (Hz)", "dispersion.upper_band_Hz", "bands",
           attrgetter("upper_band_min_Hz"), _BANDS, index=0),
     Entry("upper band, highest (Hz)", "dispersion.upper_band_Hz", "bands",
           attrgetter("upper_band_max_Hz"), _BANDS, index=1),
     Entry("k from (S34) and 29 m/s (N/m)", "parameters.k", "bands", _k_from_s34, _BANDS,
-          rtol=2e-3, source_note="(S34) from 29 m/s"),
+          rtol=2e-3, source_note="(S34) from 29 m/s",
+          expected=(("energy", "k goes as 1/c_g^max^2 and the paper's c_g^max is the printed "
+                     "(S8)'s"),)),
 )  # fmt: skip
 
 
@@ -146,6 +171,8 @@ def paper_rows(A: float = 0.05) -> list[Row]:
             _paper(e),
             {v: float(e.ours(source(e.source, v))) for v in VARIANTS},
             e.command.format(A=A),
+            e.columns,
+            dict(e.expected),
         )
         for e in ROWS
     ]
@@ -196,9 +223,10 @@ def report_rows(rows: list[Row]) -> list[dict[str, object]]:
                     "relative": r.paper.rtol is not None,
                     "tolerance": tol,
                     "pass": r.agrees(v),
+                    "column": PRESET_OF[v] if r.columns == "preset" else v,
+                    "expected": "" if r.agrees(v) else r.expected.get(v, "no: not explained"),
                     "command": r.command.replace(" V ", f" {v} ").replace(
-                        "--preset P",
-                        f"--preset {'prl2017-printed' if v == 'printed' else 'prl2017'}",
+                        "--preset P", f"--preset {PRESET_OF[v]}"
                     ),
                 }
             )
@@ -206,20 +234,21 @@ def report_rows(rows: list[Row]) -> list[dict[str, object]]:
 
 
 def report_markdown(rows: list[Row]) -> str:
-    """The report's table: paper, ours, variant/model, deviation, tolerance, pass?, command."""
+    """The report's table: paper, ours, variant/model, deviation, tolerance, pass?, and for a
+    miss whether it is expected (with the reason), command."""
     lines = [
-        "| quantity | paper | ours | variant/model | deviation | tolerance | pass? | command |",
-        "|---|---|---|---|---|---|---|---|",
+        "| quantity | paper | ours | variant/model | deviation | tolerance | pass? | expected? "
+        "| command |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for d in report_rows(rows):
         dev = f"{d['deviation']:+.2%}" if d["relative"] else f"{d['deviation']:+.3g}"
-        model = (
-            d["variant"]
-            if not str(d["key"]).startswith("parameters.")
-            else ("prl2017-printed" if d["variant"] == "printed" else "prl2017")
-        )
+        expected = d["expected"] if d["expected"].startswith("no") else (
+            f"yes: {d['expected']}" if d["expected"] else ""
+        )  # fmt: skip
         lines.append(
-            f"| {d['quantity']} | {_fmt(d['paper'])} | {_fmt(d['ours'])} | {model} | {dev} | "
-            f"{d['tolerance']} | {'yes' if d['pass'] else 'no'} | `{d['command']}` |"
+            f"| {d['quantity']} | {_fmt(d['paper'])} | {_fmt(d['ours'])} | {d['column']} | "
+            f"{dev} | {d['tolerance']} | {'yes' if d['pass'] else 'no'} | {expected} | "
+            f"`{d['command']}` |"
         )
     return "\n".join(lines) + "\n"

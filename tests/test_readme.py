@@ -60,8 +60,8 @@ def test_reproduce_writes_everything(tmp_path, monkeypatch):
     out = tmp_path / "out"
     report = (out / "report.md").read_text()
     assert (
-        "| quantity | paper | ours | variant/model | deviation | tolerance | pass? | command |"
-        in report
+        "| quantity | paper | ours | variant/model | deviation | tolerance | pass? | expected? "
+        "| command |" in report
     )
     assert len(list(out.glob("*.png"))) == len(figures.FIGURES)
     assert (out / "impact_4p10mm.mp4").stat().st_size > 10_000
@@ -80,3 +80,20 @@ def test_python_blocks_run(tmp_path, monkeypatch):
         exec(compile(code, "README.md", "exec"), namespace)
     assert (tmp_path / "out" / "api_sweep" / "results.csv").is_file()
     assert namespace["res"].ok == 6
+
+
+def test_report_explains_every_miss_but_the_real_ones():
+    """The report's "expected?" column: every row outside its tolerance has a reason, except
+    the misses this project has not explained, which are exactly these (a new miss, or one
+    fixed, fails here)."""
+    from evs.analysis.compare import paper_rows, report_rows
+
+    rows = report_rows(paper_rows())
+    misses = [d for d in rows if not d["pass"]]
+    assert all(d["expected"] for d in misses)
+    real = {(d["quantity"], d["variant"]) for d in misses if d["expected"].startswith("no")}
+    assert real == {
+        ("W (discrete chain, theta fit)", "printed"),
+        ("W (discrete chain, theta fit)", "energy"),
+    }
+    assert not [d for d in rows if d["pass"] and d["expected"]]
