@@ -101,20 +101,25 @@ def select_gl() -> str:
 
 @dataclass(frozen=True)
 class MovieSettings:
-    """Frame size (px), frame rate, colour field, and playback speed (simulated s per video s)."""
+    """Frame size (px; ``height`` None: follow the framed sample's aspect ratio), frame rate,
+    colour field, playback speed (simulated s per video s), the columns framed, and the
+    simulated time of the first frame (``start``, s; :func:`entry_time` finds the pulse's)."""
 
     fps: float = 30.0
     width: int = 960
-    height: int = 540
+    height: int | None = None
     color: str = "rotation"
     speed: float = 0.01
     columns: int | None = None  # frame only the first N columns (None: all)
+    start: float = 0.0
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.fps) and self.fps > 0):
             raise ValueError(f"fps = {self.fps!r} is out of range: allowed fps > 0")
         for name in ("width", "height"):
             v = getattr(self, name)
+            if v is None and name == "height":
+                continue
             if not (isinstance(v, int) and 16 <= v <= 4096 and v % 2 == 0):
                 raise ValueError(f"{name} = {v!r} px is out of range: allowed even 16..4096")
         if self.color not in COLOR_FIELDS:
@@ -125,6 +130,52 @@ class MovieSettings:
             raise ValueError(f"speed = {self.speed!r} is out of range: allowed speed > 0 (s/s)")
         if self.columns is not None and self.columns < 2:
             raise ValueError(f"columns = {self.columns!r} is out of range: allowed >= 2")
+        if not (np.isfinite(self.start) and self.start >= 0):
+            raise ValueError(f"start = {self.start!r} s is out of range: allowed >= 0")
+
+    def frame_height(self, scene) -> int:
+        """``height``, or the height at which the framed squares fill the view as they fill
+        its width: the view (:data:`FILL_X` of the width, :data:`FILL_Y` of the view's height)
+        plus the colour bar, even, at least 160 px (room for the caption and the bar)."""
+        if self.height is not None:
+            return self.height
+        span_x, span_y = framed_span(scene, self.columns)
+        view = self.width * fill_x(scene, self.columns) * span_y / span_x / FILL_Y
+        return int(min(4096, max(160, 2 * round((view + BAR_H) / 2))))
+
+
+# the framed squares span this fraction of the frame's width, or of the view's height
+FILL_X, FILL_Y = 0.96, 0.70
+
+
+def fill_x(scene, columns: int | None) -> float:
+    """FILL_X for the whole sample; 1 when only the first ``columns`` are framed, so that the
+    frame ends at the last one's right vertex and shows no part of the next."""
+    return FILL_X if columns is None or columns >= scene.columns else 1.0
+
+
+BAR_H = 72  # px under the view: the colour bar, its ticks and its label
+
+
+def colorbar_height(height: int) -> int:
+    """The colour bar's share of a frame ``height`` px tall."""
+    return min(BAR_H, height // 3)
+
+
+def framed_span(scene, columns: int | None = None) -> tuple[float, float]:
+    """(x, y) extent in m of what a frame shows: half a spacing a around the squares' centres
+    in x (the first ``columns`` only, ending at the last one's right vertex), a in y."""
+    a = scene.params.a
+    shown = scene.columns if columns is None else min(columns, scene.columns)
+    return (shown - 0.5) * a + a, (scene.rows + 1) * a
+
+
+def entry_time(traj, fraction: float = 1e-2) -> float:
+    """The first record time at which some square's |u| reaches ``fraction`` of the largest
+    |u|, minus a tenth of the time to that point: where a movie of the pulse should start."""
+    u = np.abs(traj.u).max(axis=(1, 2))
+    k = int(np.argmax(u >= fraction * u.max())) if u.max() > 0 else 0
+    return float(traj.t[0] + 0.9 * (traj.t[k] - traj.t[0]))
 
 
 def check_belongs(traj, scene) -> None:
@@ -167,9 +218,9 @@ class Renderer:
         spec, _ = build_spec(vis_scene, timestep=1e-5)
         p = scene.params
         a = p.a
-        shown = scene.columns if columns is None else min(columns, scene.columns)
-        x0, x1 = -a, shown * a
-        y0, y1 = -a, scene.rows * a
+        span_x, span_y = framed_span(scene, columns)
+        x0, x1 = -a, -a + span_x
+        y0, y1 = -a, -a + span_y
         spec.worldbody.add_geom(
             type=mujoco.mjtGeom.mjGEOM_BOX,
             size=[4 * (x1 - x0), 4 * (y1 - y0) + 1, 1e-4],
@@ -190,11 +241,12 @@ class Renderer:
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         m = self.model
-        # the sample spans 84% of the frame width, or of the view height above the colour bar
-        self.bar_h = max(48, height // 9)
+        # the framed squares span FILL_X of the frame width, or FILL_Y of the view height above
+        # the colour bar, whichever is the tighter
+        self.bar_h = colorbar_height(height)
         self.view_h = height - self.bar_h
-        span_x, span_y = x1 - x0, y1 - y0
-        ext = max(span_y / 0.7, span_x / 0.84 * self.view_h / width)  # vertical extent, m
+        fx = fill_x(scene, columns)
+        ext = max(span_y / FILL_Y, span_x / fx * self.view_h / width)  # vertical extent, m
         m.vis.global_.fovy = ext
         self.cam = mujoco.MjvCamera()
         self.cam.lookat[:] = [(x0 + x1) / 2, (y0 + y1) / 2, 0.0]
@@ -279,7 +331,7 @@ def _colorbar(width: int, height: int, vmax: float, label: str, cmap) -> np.ndar
     from matplotlib.colors import Normalize
 
     fig = plt.figure(figsize=(width / 100, height / 100), dpi=100)
-    ax = fig.add_axes([0.3, 0.55, 0.4, 0.22])
+    ax = fig.add_axes([0.3, 0.62, 0.4, 0.16])
     cb = fig.colorbar(
         plt.cm.ScalarMappable(norm=Normalize(-vmax, vmax), cmap=cmap),
         cax=ax,
@@ -295,9 +347,15 @@ def _colorbar(width: int, height: int, vmax: float, label: str, cmap) -> np.ndar
 
 def frame_times(traj, settings: MovieSettings) -> np.ndarray:
     """Simulated time of each frame, s: every ``speed / fps`` over the trajectory."""
-    duration = float(traj.t[-1] - traj.t[0])
+    t0 = float(traj.t[0]) + settings.start
+    if t0 > traj.t[-1]:
+        raise ValueError(
+            f"start = {settings.start * 1e3:g} ms is past the record's end "
+            f"({(traj.t[-1] - traj.t[0]) * 1e3:g} ms): allowed 0 to that"
+        )
+    duration = float(traj.t[-1]) - t0
     nframes = int(np.floor(duration / settings.speed * settings.fps + 1e-9)) + 1
-    return traj.t[0] + np.arange(nframes) * settings.speed / settings.fps
+    return t0 + np.arange(nframes) * settings.speed / settings.fps
 
 
 def frames(traj, scene, settings: MovieSettings):
@@ -311,15 +369,16 @@ def frames(traj, scene, settings: MovieSettings):
     vmax = float(np.abs(values).max() * scale) if values is not None else 1.0
     vmax = vmax if vmax > 0 else 1.0
     times = frame_times(traj, settings)
+    height = settings.frame_height(scene)
     interp = {
         k: interp1d(traj.t, getattr(traj, k), axis=0, assume_sorted=True)
         for k in ("u", "v", "theta")
     }
-    ren = Renderer(scene, settings.width, settings.height, columns=settings.columns)
+    ren = Renderer(scene, settings.width, height, columns=settings.columns)
     from matplotlib import font_manager
 
     font_path = font_manager.findfont("DejaVu Sans")
-    font = ImageFont.truetype(font_path, max(12, settings.height // 30))
+    font = ImageFont.truetype(font_path, max(12, min(18, height // 14)))
     bar = _colorbar(settings.width, ren.bar_h, vmax, label, cmap) if values is not None else None
     pdms = np.array([0.80, 0.82, 0.86, 1.0])
     driven = np.array([0.30, 0.30, 0.30, 1.0])
@@ -336,7 +395,7 @@ def frames(traj, scene, settings: MovieSettings):
                 rgba = cmap(0.5 + 0.5 * np.clip(field / vmax, -1, 1))
             rgba[:, 0] = driven
             view = ren.render(u, v, th, rgba)
-            img = Image.new("RGB", (settings.width, settings.height), "white")
+            img = Image.new("RGB", (settings.width, height), "white")
             img.paste(Image.fromarray(view), (0, 0))
             if bar is not None:
                 img.paste(Image.fromarray(bar), (0, ren.view_h))
@@ -416,7 +475,7 @@ def write_movie(
         "frames": n,
         "fps": settings.fps,
         "width": settings.width,
-        "height": settings.height,
+        "height": settings.frame_height(scene),
         "render_s": time.perf_counter() - t0,
         "still": None if still is None else str(still),
     }

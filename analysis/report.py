@@ -61,7 +61,8 @@ def write_movies(
     for name, out_name, still_ms, columns, what in MOVIES:
         scene = load_scene(name)
         traj = runs.simulate(scene, progress=progress)
-        settings = movie.MovieSettings(columns=columns)
+        # start where the pulse enters (the soliton drive starts from rest, late)
+        settings = movie.MovieSettings(columns=columns, start=movie.entry_time(traj))
         still = None if still_dir is None else still_dir / f"{out_name}.png"
         res = movie.write_movie(
             traj,

@@ -126,3 +126,55 @@ def test_scene_of_trajectory_round_trip(tmp_path, small):
 
     back = movie.scene_of(Trajectory.load(path))
     assert back.content_hash() == scene.content_hash()
+
+
+def _lattice_rows_px(img: np.ndarray, bar_h: int) -> tuple[int, int]:
+    """First and last pixel row of the view (below the caption, above the colour bar) where a
+    square is drawn: not white."""
+    view = img[28 : img.shape[0] - bar_h].astype(int)
+    inked = np.flatnonzero((np.abs(255 - view).sum(axis=2) > 60).sum(axis=1) > 5)
+    return inked[0] + 28, inked[-1] + 28
+
+
+def test_default_frame_follows_the_sample(tmp_path):
+    """The 6x40 sample's squares fill most of the view's height (before: a fifth of a 960x540
+    frame), because the default height follows the sample's aspect ratio."""
+    scene = runs.load_scene("sample_6x40", {"run.duration_ms": 1.0})
+    traj = runs.simulate(scene, progress=False)
+    s = movie.MovieSettings(speed=1e-3 * 30)  # two frames
+    h = s.frame_height(scene)
+    assert h < 540 and h % 2 == 0
+    movie.write_movie(traj, scene, tmp_path / "m.gif", s, still=tmp_path / "s.png")
+    img = imageio.imread(tmp_path / "s.png")
+    assert img.shape[:2] == (h, 960)
+    top, bottom = _lattice_rows_px(img, movie.colorbar_height(h))
+    assert (bottom - top) / (h - movie.colorbar_height(h)) > 0.55
+
+
+def test_columns_frame_exactly_what_they_say():
+    """``columns = 60`` of 160: square 60's centre is inside the frame, square 61's outside."""
+    scene = runs.load_scene("soliton_chain")
+    s = movie.MovieSettings(columns=60)
+    ren = movie.Renderer(scene, s.width, s.frame_height(scene), columns=60)
+    try:
+        a = scene.params.a
+        assert 0 < ren.pixel_x(59 * a) < s.width  # the 60th square (0-based 59)
+        assert ren.pixel_x(60 * a) > s.width  # the 61st: outside
+        assert ren.pixel_x(-0.5 * a) > 0  # the driven square's left vertex: inside
+    finally:
+        ren.close()
+
+
+def test_movie_starts_where_the_pulse_enters():
+    """The soliton chain's drive starts from rest, late: the first frame is at the pulse's
+    entry (the first record with 1% of the largest |u|, less a tenth of that time)."""
+    scene = runs.load_scene("soliton_chain")
+    traj = runs.simulate(scene, progress=False)
+    t_in = movie.entry_time(traj)
+    u = np.abs(traj.u).max(axis=(1, 2))
+    first = traj.t[np.argmax(u >= 1e-2 * u.max())]
+    assert t_in == pytest.approx(0.9 * first) and t_in > 5e-3  # ms of a still chain skipped
+    times = movie.frame_times(traj, movie.MovieSettings(start=t_in))
+    assert times[0] == pytest.approx(t_in) and times[-1] <= traj.t[-1] + 1e-12
+    with pytest.raises(ValueError, match="past the record's end"):
+        movie.frame_times(traj, movie.MovieSettings(start=1.0))
