@@ -227,6 +227,61 @@ def s9_data() -> Compression:
     return Compression(scene.params, theta, F, eps, homogeneous_window(traj))
 
 
+# ---- damping --------------------------------------------------------------------------------
+DAMPING_SQUARES = (5, 10, 20)
+
+
+@dataclass(frozen=True)
+class DampingEffect:
+    """U^max and V^max of the incoming pulse in row 3, without and with the hinges' damping of
+    ``sample_6x40_damped`` (c in N m s/rad: this project's choice, the paper gives none)."""
+
+    c: float
+    squares: tuple[int, ...]
+    U_plain: np.ndarray
+    U_damped: np.ndarray
+    V_plain: np.ndarray
+    V_damped: np.ndarray
+
+    @property
+    def U_drop(self) -> np.ndarray:
+        return 1 - self.U_damped / self.U_plain
+
+    @property
+    def V_drop(self) -> np.ndarray:
+        return 1 - self.V_damped / self.V_plain
+
+    def markdown(self) -> str:
+        lines = [
+            "| square (row 3) | U^max drop | V^max drop |",
+            "|---|---|---|",
+            *(
+                f"| {q} | {u:.1%} | {v:.1%} |"
+                for q, u, v in zip(self.squares, self.U_drop, self.V_drop, strict=True)
+            ),
+        ]
+        return "\n".join(lines) + "\n"
+
+
+def damping_effect(squares: tuple[int, ...] = DAMPING_SQUARES) -> DampingEffect:
+    """The paper's "damping reduces the displacement amplitude by less than 10%" (p. 2), for
+    the impact (4.10 mm, 1166 mm/s): the maxima of the incoming pulse (before the reflection
+    comes back, :func:`evs.analysis.profiles.maxima`) with and without damping."""
+    from evs.analysis.metrics import maxima
+
+    out = {}
+    for name in ("sample_6x40", "sample_6x40_damped"):
+        scene = load_scene(name, {"run.record_rate_hz": FINE_HZ})
+        out[name] = maxima(run(scene), scene, squares=list(squares), row=TRACKED_ROW)
+    pl, dm = out["sample_6x40"], out["sample_6x40_damped"]
+
+    def col(d, q):
+        return np.array([d[f"{q}_max_{sq}"] for sq in squares])
+
+    c = load_scene("sample_6x40_damped").physics.damping
+    return DampingEffect(c, tuple(squares), col(pl, "U"), col(dm, "U"), col(pl, "V"), col(dm, "V"))
+
+
 # ---- E6: lateral motion ---------------------------------------------------------------------
 @dataclass(frozen=True)
 class E6Result:

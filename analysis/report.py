@@ -17,6 +17,7 @@ from typing import Any
 
 from evs.analysis import crosscheck, experiments, figures
 from evs.analysis.compare import paper_rows, report_markdown
+from evs.analysis.paper import paper_value
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.models.runs import load_scene
 from evs.models.trajectory import versions
@@ -26,7 +27,6 @@ UNPRODUCED = {
     "parameters.theta0, l, m, J, k, k_theta, copper_radius, rows, columns": "inputs (the presets)",
     "continuum.A_contact": "a definition (pi/4 - theta0), used as the amplitude limit",
     "experiments.* but damping_effect": "experimental settings (impacts, times, camera rate)",
-    "experiments.damping_effect": "needs material damping, which scenes refuse so far",
     "sech_input.B_values": "inputs of Fig. S7",
     "quasistatic.shear_modulus": "the FE model's material (ABAQUS); this project has no FE model",
 }
@@ -86,7 +86,7 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
     ``say`` gets one line per step (value tables, cross-checks, each movie, each figure) with
     its wall time."""
     timings: dict[str, float] = {}
-    steps = 4 + sum(1 for n in figures.FIGURES if n != "e6")
+    steps = 5 + sum(1 for n in figures.FIGURES if n != "e6")
 
     def step(label: str, fn: Callable[[], Any]) -> Any:
         t = time.perf_counter()
@@ -113,6 +113,7 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
             continue  # drawn below from the same runs as its table
         figs.extend(step(f"figure {name}", partial(figures.make, name, out_dir)))
     e6 = step("figure e6 (and its table)", experiments.e6)
+    damping = step("damping (4.10 mm impact, with and without)", experiments.damping_effect)
     figs.append(figures.save(figures.plot_e6(e6), out_dir, "e6_lateral_motion"))
     lines = [
         "# Reproduction report: Deng et al., PRL 118, 204102 (2017)",
@@ -131,6 +132,14 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
         "## E6: lateral motion of the free 6-row sample",
         "",
         e6.markdown(),
+        "## Damping",
+        "",
+        f"The paper (p. 2): damping reduces the displacement amplitude by less than "
+        f"{paper_value('experiments.damping_effect').value:.0%}. With the hinge damping of "
+        f"`sample_6x40_damped`, c = {damping.c:g} N m s/rad (this project's choice: the paper "
+        "gives no value), the incoming pulse's maxima in row 3 drop by:",
+        "",
+        damping.markdown(),
         "## Figures",
         "",
         *(f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in figs),

@@ -71,3 +71,14 @@ def test_contact_is_a_real_effect():
     dist_on, force_on = _contacts(t_on, touching)
     assert np.isfinite(dist_on).any() and force_on.max() > 0  # contact forces where they touch
     assert dist_on.min() > -1e-3
+
+
+def test_report_damping_effect_on_the_displacement_amplitude(pv):
+    """The report's damping table: the paper's claim is about the displacement amplitude.
+    Measured U^max drops 0.4%, 0.7%, 0.9% at squares 5, 10, 20 (`evs reproduce`, "Damping"):
+    damping grows with distance and stays below the paper's 10%."""
+    from evs.analysis import experiments
+
+    d = experiments.damping_effect()
+    assert np.all(np.diff(d.U_drop) > 0) and d.U_drop[0] > 0
+    assert np.all(d.U_drop < pv("experiments.damping_effect").value)
