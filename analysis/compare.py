@@ -48,8 +48,10 @@ def k_from_group_velocity(cg_max: float, *, speed: float, m: float, l: float) ->
 def _sources(A: float) -> dict[str, Callable[[str], Any]]:
     """What each row reads, per variant: the dimensional preset (column "printed" is
     ``prl2017-printed``, "energy" is ``prl2017``: their J differ, E4), the continuum soliton
-    (9)-(11) at amplitude A, the existence limits (S25), the discrete chain driven by its
-    soliton, and the bands (S33) on the paper's normalised ``(25 deg, 0.073, 1.70)``."""
+    (9)-(11) at amplitude A, the existence limits (S25), the discrete chain driven by the
+    printed soliton (as the paper says it drove its chain; every pairing is in
+    :func:`evs.analysis.experiments.pairings`), and the bands (S33), all on the paper's
+    normalised ``(25 deg, 0.073, 1.70)``."""
     norm = normalized_preset("prl2017")
     dims = {"printed": preset("prl2017-printed"), "energy": preset("prl2017")}
     return {
@@ -60,7 +62,7 @@ def _sources(A: float) -> dict[str, Callable[[str], Any]]:
             alpha_min=continuum.alpha_min(norm, v),
             K_max=continuum.K_max(norm, v),
         ),
-        "chain": lambda v: discrete_soliton.run(A, norm, v),
+        "chain": lambda v: discrete_soliton.run(A, norm, v, soliton_variant="printed"),
         "bands": lambda v: dispersion.summary(norm, dims["energy"], v),
     }
 
@@ -103,7 +105,10 @@ _PRINTED_ONLY = (("energy", "the paper's value is the printed (S8)'s; the energy
 PRESET_OF = {"printed": "prl2017-printed", "energy": "prl2017"}  # the parameter rows' columns
 _SOLITON = "evs soliton --amplitude {A} --variant V --json"
 _EXISTENCE = "evs existence --variant V --json"
-_CHAIN = "evs soliton --amplitude {A} --variant V --discrete --json"
+_CHAIN = "evs soliton --amplitude {A} --variant V --discrete --soliton-variant printed --json"
+# The paper does not say which profile its W comes from: the printed chain's displacement front
+# matches it, and so does the energy chain's rotation pulse (experiments.pairings).
+_ONE_FIT = "the paper's W is matched by {other}; it does not say which profile it fitted"
 _BANDS = "evs dispersion --variant V --json"
 
 ROWS: tuple[Entry, ...] = (
@@ -126,9 +131,11 @@ ROWS: tuple[Entry, ...] = (
     Entry("c (discrete chain, theta fit)", "discrete_numerics.c_numeric", "chain",
           attrgetter("c"), _CHAIN),
     Entry("W (discrete chain, theta fit)", "discrete_numerics.W_numeric", "chain",
-          attrgetter("W"), _CHAIN),
+          attrgetter("W"), _CHAIN,
+          expected=(("printed", _ONE_FIT.format(other="this chain's U fit")),)),
     Entry("W (discrete chain, U fit)", "discrete_numerics.W_numeric", "chain",
-          attrgetter("W_U"), _CHAIN, expected=_PRINTED_ONLY),
+          attrgetter("W_U"), _CHAIN,
+          expected=(("energy", _ONE_FIT.format(other="this chain's theta fit")),)),
     Entry("c_g^max, lower band (a sqrt(k/m))", "dispersion.cg_max_lower", "bands",
           attrgetter("cg_max"), _BANDS, expected=_PRINTED_ONLY),
     Entry("upper band, lowest (Hz)", "dispersion.upper_band_Hz", "bands",

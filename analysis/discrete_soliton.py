@@ -29,7 +29,8 @@ class DiscreteSoliton:
     """Fits of the driven chain's pulse at the profile times.
 
     Attributes:
-        continuum: the soliton that drives the chain.
+        continuum: the soliton that drives the chain (its ``variant`` may differ from the
+            chain's, ``chain_variant``).
         times: (nt,) profile times, counted from the peak passing the driven square.
         theta_fits, U_fits: per time, the sech^2 fit of theta and the tanh fit of U.
         c: speed from the theta centres (a sqrt(k/m)); c_U likewise from the U fronts.
@@ -38,6 +39,7 @@ class DiscreteSoliton:
     """
 
     continuum: Soliton
+    chain_variant: str
     times: np.ndarray
     T_peak: float
     theta_fits: tuple[PulseFit, ...]
@@ -51,7 +53,8 @@ class DiscreteSoliton:
 
     def as_dict(self) -> dict[str, float | str]:
         return {
-            "variant": self.continuum.variant,
+            "variant": self.chain_variant,
+            "soliton_variant": self.continuum.variant,
             "A": self.continuum.A,
             "c": self.c,
             "W": self.W,
@@ -68,22 +71,26 @@ def run(
     norm: Normalized,
     variant: str = "energy",
     *,
+    soliton_variant: str | None = None,
     times: Sequence[float] = (10.0, 20.0, 30.0),
     n: int = 160,
     rtol: float = 1e-10,
     atol: float = 1e-12,
 ) -> DiscreteSoliton:
-    """Drive an ``n``-square chain of ``variant`` with its own continuum soliton of amplitude A.
+    """Drive an ``n``-square chain of ``variant`` with the continuum soliton (9)-(11) of
+    amplitude A of ``soliton_variant`` (default: the chain's own).
 
     Args:
         A: soliton amplitude, rad.
         norm: dimensionless parameters.
-        variant: chain (and soliton) variant.
+        variant: chain variant (S8): ``printed`` or ``energy``.
+        soliton_variant: the variant whose continuum soliton drives the chain (the paper says
+            it drove its chain with the printed (9), (11)).
         times: profile times (normalised), counted from the peak passing X = 0.
         n: squares; the default keeps the far end out of reach over T <= 30 (pulse centre at
             X ~ 24, leading tail and fastest linear waves, c_g <= 0.87, well short of X = 160).
     """
-    sol = soliton(A, norm, variant)
+    sol = soliton(A, norm, soliton_variant or variant)
     times = np.asarray(times, dtype=float)
     T_peak = LEAD_WIDTHS * sol.W / sol.c
     chain = Chain(n=n, norm=norm, variant=variant)
@@ -98,6 +105,7 @@ def run(
     )
     return DiscreteSoliton(
         continuum=sol,
+        chain_variant=variant,
         times=times,
         T_peak=T_peak,
         theta_fits=th_fits,

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from evs.analysis import cache, profiles, sweep
+from evs.analysis import cache, discrete_soliton, profiles, sweep
 from evs.analysis.metrics import relative
 from evs.analysis.paper import TRACKED_ROW, paper_value
 from evs.mjcf_gen.params import Params, normalized_preset
@@ -225,6 +225,53 @@ def s9_data() -> Compression:
     traj = run(scene)
     theta, F, eps = measured(traj, scene)
     return Compression(scene.params, theta, F, eps, homogeneous_window(traj))
+
+
+# ---- which chain did the paper integrate? ---------------------------------------------------
+@dataclass(frozen=True)
+class Pairing:
+    """The chain of one variant driven by the continuum soliton of one variant: c and W from
+    the rotation pulse's sech^2 fits (theta) and the displacement front's tanh fits (U)."""
+
+    chain: str
+    soliton: str
+    c_theta: float
+    W_theta: float
+    c_U: float
+    W_U: float
+
+
+def pairings(A: float = 0.05) -> list[Pairing]:
+    """Every pairing of the printed and energy chains (S8) with the printed and energy
+    solitons (9)-(11) at amplitude A, as Fig. 3(a) drives its chain (the paper says: with the
+    printed (9) and (11))."""
+    norm = normalized_preset("prl2017")
+    out = []
+    for chain in ("printed", "energy"):
+        for sol in ("printed", "energy"):
+            r = discrete_soliton.run(A, norm, chain, soliton_variant=sol)
+            out.append(Pairing(chain, sol, r.c, r.W, r.c_U, r.W_U))
+    return out
+
+
+def pairings_markdown(rows: list[Pairing]) -> str:
+    """The four pairings against the paper's c ~ 0.8030 and W ~ 5.8824 (p. 3), with each
+    value's deviation; a check mark: within the paper value's tolerance."""
+    c, W = paper_value("discrete_numerics.c_numeric"), paper_value("discrete_numerics.W_numeric")
+
+    def cell(x, pv) -> str:
+        return f"{x:.4f} ({x / pv.value - 1:+.2%}) {'✓' if pv.agrees(x) else '✗'}"
+
+    lines = [
+        "| chain (S8) | driven by soliton | c, θ fit | W, θ fit | c, U fit | W, U fit |",
+        "|---|---|---|---|---|---|",
+        *(
+            f"| {r.chain} | {r.soliton} | {cell(r.c_theta, c)} | {cell(r.W_theta, W)} | "
+            f"{cell(r.c_U, c)} | {cell(r.W_U, W)} |"
+            for r in rows
+        ),
+    ]
+    return "\n".join(lines) + "\n"
 
 
 # ---- damping --------------------------------------------------------------------------------

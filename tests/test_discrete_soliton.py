@@ -17,22 +17,45 @@ def runs():
     return {v: discrete_soliton.run(0.05, norm, v) for v in ("printed", "energy")}
 
 
-def test_printed_chain_matches_paper_numerics(runs, pv):
-    """The paper's c ~ 0.8030 and W ~ 5.8824 are matched by the printed chain, with W taken
-    from the displacement front (the rotation profile of either chain is ~2-3.5% wider)."""
-    c, W = pv("discrete_numerics.c_numeric"), pv("discrete_numerics.W_numeric")
-    r = runs["printed"]
-    assert_allclose(r.c, c.value, rtol=c.rtol)
-    assert_allclose(r.W_U, W.value, rtol=W.rtol)
+@pytest.fixture(scope="module")
+def pairings():
+    """(chain, soliton) -> the four pairings of experiments.pairings."""
+    from evs.analysis import experiments
+
+    return {(p.chain, p.soliton): p for p in experiments.pairings()}
 
 
-def test_energy_chain_width_is_outside_paper_tolerance(runs, pv):
+def _within(x: float, pv) -> bool:
+    return pv.agrees(x)
+
+
+def test_printed_soliton_matches_the_paper_on_either_chain(pairings, pv):
+    """The paper drove its chain with the printed soliton (9), (11), and its c ~ 0.8030,
+    W ~ 5.8824 are matched by that soliton on either chain, each with one fit: the printed
+    chain's displacement front (measured W_U 5.8989, +0.28%; c +1.27%) and the energy chain's
+    rotation pulse (W_theta 5.8934, +0.19%; c -0.77%)."""
     c, W = pv("discrete_numerics.c_numeric"), pv("discrete_numerics.W_numeric")
-    r = runs["energy"]
-    assert_allclose(r.c, c.value, rtol=c.rtol)  # c alone does not tell the variants apart
-    assert abs(r.W_U / W.value - 1) > W.rtol
-    for v in ("printed", "energy"):
-        assert abs(runs[v].W / W.value - 1) > W.rtol  # theta-fit widths: 6.01 and 6.09
+    pr, en = pairings["printed", "printed"], pairings["energy", "printed"]
+    assert _within(pr.c_theta, c) and _within(pr.W_U, W)
+    assert _within(en.c_theta, c) and _within(en.W_theta, W)
+    # ... and each chain only with that fit: the other misses by more than the 1% tolerance
+    assert not _within(pr.W_theta, W) and not _within(en.W_U, W)
+
+
+def test_energy_soliton_misses_the_papers_width(pairings, pv):
+    """Driven by the energy soliton, neither chain gives the paper's W with either fit
+    (measured +5.6% / +3.7% printed chain, +3.5% / +1.6% energy chain): the paper's driving
+    soliton was the printed one, as it says."""
+    W = pv("discrete_numerics.W_numeric")
+    for chain in ("printed", "energy"):
+        p = pairings[chain, "energy"]
+        assert not _within(p.W_theta, W) and not _within(p.W_U, W)
+
+
+def test_speed_does_not_tell_the_chains_apart(pairings, pv):
+    """c is within the paper's 1.5% for all four pairings (measured -0.77% .. +1.34%)."""
+    c = pv("discrete_numerics.c_numeric")
+    assert all(_within(p.c_theta, c) and _within(p.c_U, c) for p in pairings.values())
 
 
 def test_pulse_keeps_its_shape(runs):

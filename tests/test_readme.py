@@ -83,17 +83,19 @@ def test_python_blocks_run(tmp_path, monkeypatch):
 
 
 def test_report_explains_every_miss_but_the_real_ones():
-    """The report's "expected?" column: every row outside its tolerance has a reason, except
-    the misses this project has not explained, which are exactly these (a new miss, or one
-    fixed, fails here)."""
+    """The report's "expected?" column: every row outside its tolerance has a reason, and none
+    is left unexplained (a new miss fails here; so does a reason on a row that passes)."""
     from evs.analysis.compare import paper_rows, report_rows
 
     rows = report_rows(paper_rows())
     misses = [d for d in rows if not d["pass"]]
     assert all(d["expected"] for d in misses)
     real = {(d["quantity"], d["variant"]) for d in misses if d["expected"].startswith("no")}
-    assert real == {
-        ("W (discrete chain, theta fit)", "printed"),
-        ("W (discrete chain, theta fit)", "energy"),
-    }
+    assert real == set()
     assert not [d for d in rows if d["pass"] and d["expected"]]
+
+
+def test_readme_pairings_table_is_current():
+    from evs.analysis import experiments
+
+    assert _block("pairings") == experiments.pairings_markdown(experiments.pairings())
