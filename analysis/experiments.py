@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -272,6 +273,82 @@ def pairings_markdown(rows: list[Pairing]) -> str:
         ),
     ]
     return "\n".join(lines) + "\n"
+
+
+# ---- E7: a physically possible inertia ------------------------------------------------------
+INERTIA_PRESETS = ("prl2017", "prl2017-geometric")
+
+
+@dataclass(frozen=True)
+class PresetComparison:
+    """What changes between parameter presets: rows of (quantity, value per preset)."""
+
+    presets: tuple[str, ...]
+    rows: list[tuple[str, tuple[float, ...]]]
+
+    def markdown(self) -> str:
+        lines = [
+            "| quantity | " + " | ".join(f"`{p}`" for p in self.presets) + " | change |",
+            "|---|" + "---|" * (len(self.presets) + 1),
+        ]
+        for name, vals in self.rows:
+            change = vals[-1] / vals[0] - 1 if vals[0] else math.nan
+            cells = " | ".join(f"{v:.4g}" for v in vals)
+            lines.append(f"| {name} | {cells} | {change:+.1%} |")
+        return "\n".join(lines) + "\n"
+
+
+def inertia_presets(presets: tuple[str, ...] = INERTIA_PRESETS, A: float = 0.05):
+    """E7: the default preset (J fitted to alpha = 1.70) against the one whose m and J follow
+    from the geometry (:func:`evs.mjcf_gen.params.geometric`): J, alpha, the continuum soliton
+    (9)-(11) at amplitude A (both variants, each preset's own normalised parameters), the
+    bands (S33, energy variant), and Fig. 1's pulse (the engine, 6x40 sample, the (4.10 mm,
+    1166 mm/s) impact: row 3's sech^2 fits and the front's arrival at square 20)."""
+    from evs.analysis import metrics
+    from evs.mjcf_gen.params import preset
+    from evs.models import dispersion
+
+    cols: dict[str, list[float]] = {}
+    for name in presets:
+        p = preset(name)
+        norm = p.normalized()
+        scene = load_scene("sample_6x40", {"lattice.preset": name})
+        traj = run(scene)
+        pulse = metrics.pulse(traj, scene, row=TRACKED_ROW)
+        bands = dispersion.summary(norm, p, "energy")
+        sol = {v: continuum.soliton(A, norm, v) for v in ("printed", "energy")}
+        cols[name] = [
+            p.J * 1e9,
+            p.alpha,
+            sol["printed"].c,
+            sol["printed"].W,
+            sol["energy"].c,
+            sol["energy"].W,
+            bands.cg_max,
+            bands.upper_band_min_Hz,
+            bands.upper_band_max_Hz,
+            pulse[f"c_row{TRACKED_ROW}"],
+            pulse[f"W_row{TRACKED_ROW}"],
+            pulse[f"A_row{TRACKED_ROW}"],
+            metrics.arrival(traj, scene, square=20, row=TRACKED_ROW)["arrival_ms_20"],
+        ]
+    names = [
+        "J (g mm^2)",
+        "alpha = l sqrt(m/J)",
+        f"c, continuum, printed, A = {A}",
+        f"W, continuum, printed, A = {A}",
+        f"c, continuum, energy, A = {A}",
+        f"W, continuum, energy, A = {A}",
+        "c_g^max, lower band (a sqrt(k/m))",
+        "upper band, lowest (Hz)",
+        "upper band, highest (Hz)",
+        "Fig. 1 pulse, row 3: c (a sqrt(k/m))",
+        "Fig. 1 pulse, row 3: W (a)",
+        "Fig. 1 pulse, row 3: rotation amplitude (rad)",
+        "Fig. 1 front at square 20 (ms)",
+    ]
+    rows = [(n, tuple(cols[p][k] for p in presets)) for k, n in enumerate(names)]
+    return PresetComparison(tuple(presets), rows)
 
 
 # ---- damping --------------------------------------------------------------------------------

@@ -86,7 +86,7 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
     ``say`` gets one line per step (value tables, cross-checks, each movie, each figure) with
     its wall time."""
     timings: dict[str, float] = {}
-    steps = 5 + sum(1 for n in figures.FIGURES if n != "e6")
+    steps = 6 + sum(1 for n in figures.FIGURES if n != "e6")
 
     def step(label: str, fn: Callable[[], Any]) -> Any:
         t = time.perf_counter()
@@ -114,6 +114,7 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
         figs.extend(step(f"figure {name}", partial(figures.make, name, out_dir)))
     e6 = step("figure e6 (and its table)", experiments.e6)
     damping = step("damping (4.10 mm impact, with and without)", experiments.damping_effect)
+    inertia = step("E7: the geometric inertia preset", experiments.inertia_presets)
     figs.append(figures.save(figures.plot_e6(e6), out_dir, "e6_lateral_motion"))
     lines = [
         "# Reproduction report: Deng et al., PRL 118, 204102 (2017)",
@@ -140,6 +141,13 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
         "gives no value), the incoming pulse's maxima in row 3 drop by:",
         "",
         damping.markdown(),
+        "## E7: a physically possible inertia",
+        "",
+        "`prl2017`'s J (fitted to alpha = 1.70) is above m l^2/3, which no square of the "
+        "sample's make can exceed; `prl2017-geometric` takes m and J from a PDMS square with a "
+        "full-depth copper core (docs/physics.md, E7). What changes:",
+        "",
+        inertia.markdown(),
         "## Figures",
         "",
         *(f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in figs),

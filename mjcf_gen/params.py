@@ -132,6 +132,15 @@ class Params:
         disc = math.pi * self.copper_radius**2
         return self.thickness * ((self.edge**2 - disc) * self.rho_pdms + disc * self.rho_copper)
 
+    @property
+    def drawn_inertia(self) -> float:
+        """kg m^2, polar moment of inertia of the drawn square about its centre: the PDMS square
+        (area moment ``edge^4 / 6``) less the hole, plus the copper cylinder (``pi r^4 / 2``),
+        ``thickness`` deep (docs/physics.md, E7)."""
+        sq = self.edge**4 / 6.0
+        disc = math.pi * self.copper_radius**4 / 2.0
+        return self.thickness * ((sq - disc) * self.rho_pdms + disc * self.rho_copper)
+
     def normalized(self) -> Normalized:
         """The dimensionless ``(theta0, K, alpha)`` derived from these parameters."""
         return Normalized(theta0=self.theta0, K=self.K, alpha=self.alpha)
@@ -157,15 +166,30 @@ _UNITS = {
     "rho_copper": "kg/m^3",
 }
 
+def geometric(base: Params | None = None) -> Params:
+    """E7: m and J that follow from the geometry. The square is PDMS with a copper cylinder of
+    ``copper_radius`` through its whole thickness (the assumption: the paper gives neither the
+    insert's height nor the sample's thickness), and the thickness is the one that makes the
+    drawn mass the measured m = 2.093 g; J is then that body's polar moment of inertia
+    (:attr:`Params.drawn_inertia`), far below both the printed 18.11 g mm^2 and the bound
+    ``m l^2 / 3`` of a uniform square."""
+    base = base or Params()
+    thickness = base.m / (base.drawn_mass / base.thickness)  # drawn mass is linear in it
+    p = base.replace(thickness=thickness)
+    return p.replace(J=p.drawn_inertia)
+
+
 PRESETS: dict[str, Params] = {
     "prl2017": Params(),
     "prl2017-printed": Params(J=18.11e-9),  # J as printed on p.2; then alpha = 1.876 (E4)
+    "prl2017-geometric": geometric(),  # m and J of a PDMS square with its copper core (E7)
 }
 DEFAULT_PRESET = "prl2017"
 
 
 def preset(name: str = DEFAULT_PRESET) -> Params:
-    """The dimensional parameter preset ``name`` (``prl2017`` or ``prl2017-printed``)."""
+    """The dimensional parameter preset ``name`` (``prl2017``, ``prl2017-printed`` or
+    ``prl2017-geometric``)."""
     try:
         return PRESETS[name]
     except KeyError:

@@ -161,7 +161,9 @@ NUMBERS: dict[str, Callable[[], float | tuple[float, ...]]] = {
     "2.83": lambda: P.copper_radius**2 / 2 * 1e6,
     "10.15": lambda: P.l**2 / 3 * 1e6,
     "1.732": lambda: math.sqrt(3),
-    "10.64": lambda: _cored_square_J(P, P.rho_copper) * 1e9,
+    "10.64": lambda: (_cored_square_J(P, P.rho_copper) * 1e9, preset("prl2017-geometric").J * 1e9),
+    "10.27": lambda: preset("prl2017-geometric").thickness * 1e3,
+    "2.447": lambda: preset("prl2017-geometric").alpha,
     # rounding
     "5.9071": _pv("continuum.W_A005"),
     "5.9105": lambda: _printed_chain_soliton(P.K).W,

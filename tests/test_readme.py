@@ -99,3 +99,9 @@ def test_readme_pairings_table_is_current():
     from evs.analysis import experiments
 
     assert _block("pairings") == experiments.pairings_markdown(experiments.pairings())
+
+
+def test_readme_inertia_table_is_current():
+    from evs.analysis import experiments
+
+    assert _block("inertia") == experiments.inertia_presets().markdown()
