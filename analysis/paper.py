@@ -1,7 +1,10 @@
 """The paper's printed values, with their sources and the tolerances this project holds.
 
-The file ``paper_values.toml`` beside this module is a copy of
-``shared/reference/paper_values.toml``; ``tests/test_paper_values.py`` keeps the two in sync.
+The values live in ``paper_values.toml`` beside this module: each with its unit, where the
+paper prints it and the tolerance this project holds (its comments name the reference notes
+of the team that wrote it; the project's own notes are ``docs/physics.md``).
+``tests/test_paper_values.py`` checks the lookups (and, where the team's reference checkout
+sits beside the repository, that this copy is unchanged from it).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Geometry of a rows x cols rotating-squares lattice (SM, (S4)-(S5), PHYSICS.md E1).
+"""Geometry of a rows x cols rotating-squares lattice (SM, (S4)-(S5), docs/physics.md E1).
 
 Square ``[i, j]`` has row ``i`` (from the bottom) and column ``j`` (from the driven end), both
 0-based. Its centre is at ``(j a, i a)`` with ``a = 2 l cos(theta0)``. Its orientation sign is

@@ -5,11 +5,11 @@ here and only here:
 
 - length scale ``a = 2 l cos(theta0)`` (the lattice spacing; ``U = u / a``, ``X = x / a``);
 - time scale ``sqrt(m / k)`` (``T = t sqrt(k / m)``);
-- velocity scale ``a sqrt(k / m)`` (PHYSICS.md E5: the SM says ``2 l sqrt(k/m)``, but the
+- velocity scale ``a sqrt(k / m)`` (docs/physics.md E5: the SM says ``2 l sqrt(k/m)``, but the
   printed ``c_g^max = 0.8670`` is in units of ``a sqrt(k/m)``);
 - ``K = k_theta / (k l^2)`` and ``alpha = l sqrt(m / J)``.
 
-Two kinds of parameter sets exist (PHYSICS.md, "Rounding"):
+Two kinds of parameter sets exist (docs/physics.md, "Rounding"):
 
 - :class:`Params`, dimensional, for the engine and the lattice ODE; it derives its own
   :class:`Normalized` through :meth:`Params.normalized`;
@@ -52,7 +52,7 @@ class Normalized:
 
     theta0: float  # rad, p.1
     K: float  # 1, k_theta/(k l^2), p.3
-    alpha: float  # 1, l sqrt(m/J), p.3 and PHYSICS.md E4
+    alpha: float  # 1, l sqrt(m/J), p.3 and docs/physics.md E4
 
     def __post_init__(self) -> None:
         _check_theta0(self.theta0)
@@ -65,7 +65,7 @@ class Normalized:
 class Params:
     """Dimensional parameters of one rigid square and its hinges (SI units).
 
-    The defaults are the ``prl2017`` preset (PHYSICS.md E4): J is chosen so that
+    The defaults are the ``prl2017`` preset (docs/physics.md E4): J is chosen so that
     ``alpha = l sqrt(m/J) = 1.70``, which is what the paper's dimensional results use.
     """
 
@@ -201,8 +201,8 @@ def normalized_preset(name: str = DEFAULT_PRESET) -> Normalized:
 
     ``prl2017`` gives the values the paper prints and uses for its normalised results,
     ``(theta0, K, alpha) = (25 deg, 0.073, 1.70)`` (p.3). Its dimensional preset derives
-    K = 0.07293 instead (PHYSICS.md, "Rounding"). ``prl2017-printed`` derives all three from the
-    printed dimensional values, so alpha = 1.876 (E4).
+    K = 0.07293 instead (docs/physics.md, "Rounding"). ``prl2017-printed`` derives all three
+    from the printed dimensional values, so alpha = 1.876 (E4).
     """
     if name == "prl2017":
         return Normalized(theta0=math.radians(25.0), K=0.073, alpha=1.70)

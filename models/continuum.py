@@ -1,6 +1,6 @@
 """The continuum sech^2 vector soliton, (9)-(11) and (S13)-(S27), for both chain variants.
 
-Derivation with a coupling factor ``f`` (PHYSICS.md E3; f = 1 - K for ``printed``, f = 1 for
+Derivation with a coupling factor ``f`` (docs/physics.md E3; f = 1 - K for ``printed``, f = 1 for
 ``energy``). The long-wave limit of the chain is (S13) with the U equation
 ``U_TT = U_XX + f tan(theta0) theta_X``. With ``zeta = X - c T`` and zero integration
 constant, (S17) becomes ``U' = -g theta`` with ``g = f tan(theta0) / (1 - c^2)``, and (S18)

@@ -9,7 +9,7 @@ gives ``omega^2 (U~, theta~) = D(mu) (U~, theta~)`` (S33) with
 
 where f = 1 - K is the printed (S29) and f = 1 the ``energy`` variant (no (1 - K) factor).
 Frequencies are in units of ``sqrt(k/m)``, wavenumbers ``mu`` per square (``mu in [0, pi]``), and
-velocities in units of ``a sqrt(k/m)`` (PHYSICS.md E5).
+velocities in units of ``a sqrt(k/m)`` (docs/physics.md E5).
 
 The cross-check (:func:`hessian_bands`) takes the finite-difference Hessian of the ``energy``
 chain's potential on a ring, Bloch-reduces it on a two-square cell and solves the generalised

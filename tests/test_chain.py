@@ -116,7 +116,7 @@ def _linear_stiffness(chain):
 
 
 def test_printed_linear_stiffness_is_not_symmetric_E3(norm):
-    """PHYSICS.md E3: on a 10-square ring the mass-scaled stiffness of printed (S8) has an
+    """docs/physics.md E3: on a 10-square ring the mass-scaled stiffness of printed (S8) has an
     asymmetry of 0.056 against entries up to 6.6; without the K term it is symmetric."""
     B = _linear_stiffness(Chain(10, norm, "printed", periodic=True))
     asym = np.abs(B - B.T).max()

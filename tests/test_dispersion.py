@@ -44,7 +44,7 @@ def test_upper_band_Hz_with_alpha_170_E4(pv):
 
 
 def test_longwave_speeds_E3(norm):
-    # PHYSICS.md E3: energy 0.8032, printed 0.8191 (4 printed digits)
+    # docs/physics.md E3: energy 0.8032, printed 0.8191 (4 printed digits)
     assert_allclose(dispersion.longwave_speed(norm, "energy"), 0.8032, atol=5e-5)
     assert_allclose(dispersion.longwave_speed(norm, "printed"), 0.8191, atol=5e-5)
     for v in ("energy", "printed"):

@@ -1,4 +1,4 @@
-"""Parameters, presets and derived quantities (PHYSICS.md E4, "Rounding")."""
+"""Parameters, presets and derived quantities (docs/physics.md E4, "Rounding")."""
 
 from __future__ import annotations
 
@@ -24,7 +24,7 @@ def test_alpha_of_the_two_presets_E4(pv):
     alpha = pv("parameters.alpha")
     # prl2017 chooses J so that alpha = l sqrt(m/J) is the printed 1.70 (to rounding of J)
     assert_allclose(preset("prl2017").alpha, alpha.value, rtol=1e-12)
-    assert_allclose(preset("prl2017").J, 22.04e-9, rtol=2e-4)  # PHYSICS.md: 22.04 g mm^2
+    assert_allclose(preset("prl2017").J, 22.04e-9, rtol=2e-4)  # docs/physics.md: 22.04 g mm^2
     # the printed J gives 1.876, not 1.70 ...
     printed = preset("prl2017-printed")
     assert_allclose(printed.J, pv("parameters.J").value * 1e-9, rtol=1e-15)
