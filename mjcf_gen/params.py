@@ -166,6 +166,7 @@ _UNITS = {
     "rho_copper": "kg/m^3",
 }
 
+
 def geometric(base: Params | None = None) -> Params:
     """E7: m and J that follow from the geometry. The square is PDMS with a copper cylinder of
     ``copper_radius`` through its whole thickness (the assumption: the paper gives neither the
