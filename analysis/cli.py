@@ -76,11 +76,14 @@ def cmd_soliton(args: argparse.Namespace) -> None:
         "K": norm.K,
         "alpha": norm.alpha,
     }
+    if args.soliton_variant is not None and not args.discrete:
+        raise ValueError(f"--soliton-variant {args.soliton_variant}: only with --discrete")
     if args.discrete:
         from evs.analysis.discrete_soliton import run
 
-        res = run(args.amplitude, norm, args.variant)
+        res = run(args.amplitude, norm, args.variant, soliton_variant=args.soliton_variant)
         out |= {
+            "soliton_variant": res.continuum.variant,
             "c_discrete": res.c,
             "W_discrete": res.W,
             "c_discrete_U": res.c_U,
@@ -105,10 +108,13 @@ def cmd_existence(args: argparse.Namespace) -> None:
 
 
 def cmd_dispersion(args: argparse.Namespace) -> None:
+    from evs.analysis.compare import k_from_s34
     from evs.models.dispersion import summary
 
-    s = summary(normalized_preset(args.preset), preset(args.preset), args.variant)
-    _emit(s.as_dict() | {"preset": args.preset}, args.json)
+    p = preset(args.preset)
+    s = summary(normalized_preset(args.preset), p, args.variant)
+    k = k_from_s34(s.cg_max, p)  # (S34) at the measured 29 m/s
+    _emit(s.as_dict() | {"k_from_S34_N_per_m": k, "preset": args.preset}, args.json)
 
 
 def cmd_gen(args: argparse.Namespace) -> int:
@@ -140,7 +146,7 @@ def _settings(args: argparse.Namespace):
         "variant": args.variant,
         "rhs": args.rhs,
     }
-    return Settings(**{k: v for k, v in given.items() if v is not None})
+    return Settings(**{k: v for k, v in given.items() if v is not None}, force=args.force)
 
 
 def _add_model_options(p: argparse.ArgumentParser) -> None:
@@ -153,6 +159,16 @@ def _add_model_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--atol", type=float, help="solve_ivp absolute tolerance (lattice, chain)")
     p.add_argument("--variant", choices=list(VARIANTS), help="chain model only (default energy)")
     p.add_argument("--rhs", choices=["numba", "numpy"], help="lattice right-hand side")
+    _add_force(p, "run")
+
+
+def _add_force(p: argparse.ArgumentParser, what: str) -> None:
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help=f"{what} a scene estimated above the build-time or memory limits "
+        "(evs.mjcf_gen.build: BUILD_LIMIT_S, MEMORY_LIMIT_FRACTION)",
+    )
 
 
 def cmd_run(args: argparse.Namespace) -> None:
@@ -226,6 +242,11 @@ def cmd_movie(args: argparse.Namespace) -> None:
     if args.still_at_ms is not None and not args.still:
         raise ValueError(f"--still-at-ms {args.still_at_ms:g}: needs --still F.png")
     source = Path(args.source)
+    if args.scene and source.suffix != ".npz":
+        raise ValueError(
+            f"--scene {args.scene}: applies to a trajectory .npz source only (the scene "
+            f"{args.source!r} is the one simulated)"
+        )
     traj = None
     if source.suffix == ".npz":
         traj = Trajectory.load(source)
@@ -241,8 +262,19 @@ def cmd_movie(args: argparse.Namespace) -> None:
         raise ValueError(
             f"--still-at-ms {args.still_at_ms:g}: allowed 0 to {end_s * 1e3:g} ms (the record)"
         )
+    from evs.mjcf_gen.build import announce, build_cost, check_cost
+
+    render = build_cost(
+        scene.with_overrides({"physics.visual": True}), what="render model", stability=False
+    )
+    check_cost(render, force=args.force)  # before a simulation: refused, nothing has run
     if traj is None:
-        traj = runs.simulate(scene, progress=None if not args.quiet else False)
+        traj = runs.simulate(
+            scene,
+            settings=runs.Settings(force=args.force),
+            progress=None if not args.quiet else False,
+        )
+    announce(render)
     res = movie.write_movie(
         traj,
         scene,
@@ -290,7 +322,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     if args.workers is not None and args.workers < 1:
         raise ValueError(f"--workers {args.workers}: allowed >= 1")
-    spec = sweep.load_spec(args.spec)
+    spec = sweep.load_spec(args.spec, force=args.force)
     check_writable_dir(args.out, "--out")
     quiet = args.quiet or args.json
     try:
@@ -396,6 +428,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--amplitude", "-A", type=_amplitude, required=True, help="rad, 0 < A < pi/4 - theta0"
     )
     p.add_argument("--discrete", action="store_true", help="also drive the chain with it (Fig. 3a)")
+    p.add_argument(
+        "--soliton-variant",
+        choices=list(VARIANTS),
+        help="with --discrete: drive the --variant chain with this variant's soliton "
+        "(default: its own)",
+    )
     common(p)
     p.set_defaults(func=cmd_soliton)
 
@@ -420,7 +458,7 @@ def build_parser() -> argparse.ArgumentParser:
         action="append",
         default=[],
         metavar="KEY=VALUE",
-        help="override a scene key by its dotted name, e.g. run.timestep=1e-5",
+        help="override a scene key by its dotted name, e.g. drive.u_max_mm=3.11",
     )
     p.add_argument("--out", required=True, help="output .npz")
     p.add_argument("--quiet", action="store_true")
@@ -446,12 +484,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scene", help="with a .npz: the scene it belongs to (default: its metadata)")
     p.add_argument("--fps", type=float, default=30.0)
     p.add_argument("--width", type=int, default=960, help="px")
-    p.add_argument("--height", type=int, default=540, help="px")
+    p.add_argument("--height", type=int, help="px (default: the framed sample's aspect ratio)")
     p.add_argument("--color", default="rotation", help="rotation, displacement or none")
     p.add_argument("--speed", type=float, default=0.01, help="simulated seconds per video second")
     p.add_argument("--columns", type=int, help="frame only the first N columns")
     p.add_argument("--still", help="also write one frame as this PNG")
     p.add_argument("--still-at-ms", type=float, help="time of that frame, ms (default: middle)")
+    _add_force(p, "simulate and render")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_movie)
@@ -471,6 +510,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="output directory (resumed if it has results)")
     p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
     p.add_argument("--scheduler", help="dask.distributed scheduler address, e.g. tcp://host:8786")
+    _add_force(p, "run")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_sweep)

@@ -164,8 +164,12 @@ def run_key(scene: Scene, settings: Settings) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def load_spec(spec: str | Path | dict[str, Any], *, source: str | None = None) -> Spec:
-    """Read (if a path) and validate a sweep spec, building every run's scene."""
+def load_spec(
+    spec: str | Path | dict[str, Any], *, source: str | None = None, force: bool = False
+) -> Spec:
+    """Read (if a path) and validate a sweep spec, building every run's scene. ``force``
+    (``evs sweep --force``, or ``force = true`` in ``[model]``) runs scenes estimated above
+    the build-time or memory limits (:func:`evs.models.runs.cost`)."""
     if isinstance(spec, str | Path):
         path = Path(spec)
         try:
@@ -178,13 +182,13 @@ def load_spec(spec: str | Path | dict[str, Any], *, source: str | None = None) -
     else:
         raw, source, root = spec, source or "<sweep>", Path(".")
     try:
-        return _validate(raw, source, root)
+        return _validate(raw, source, root, force)
     except (SceneError, ValueError) as exc:
         msg = str(exc)
         raise SweepError(msg if msg.startswith(source) else f"{source}: {msg}") from None
 
 
-def _validate(raw: dict[str, Any], source: str, root: Path) -> Spec:
+def _validate(raw: dict[str, Any], source: str, root: Path, force: bool = False) -> Spec:
     unknown = sorted(set(raw) - set(SPEC_KEYS))
     if unknown:
         raise SweepError(f"{unknown[0]!r}: unknown key: allowed {', '.join(SPEC_KEYS)}")
@@ -196,7 +200,7 @@ def _validate(raw: dict[str, Any], source: str, root: Path) -> Spec:
     model = raw.get("model", {})
     if not isinstance(model, dict):
         raise SweepError("[model] must be a table of settings (model, method, timestep, ...)")
-    settings = Settings.from_dict(model)
+    settings = Settings.from_dict(model | ({"force": True} if force else {}))
     fixed = _flatten(raw.get("set", {}), "[set]")
     axes = _flatten(raw.get("axes", {}), "[axes]")
     values = {k: _axis_values(k, v) for k, v in axes.items()}

@@ -33,10 +33,12 @@ quasi-statically (Fig. S9).
 from __future__ import annotations
 
 import copy
+import difflib
 import hashlib
 import json
 import math
 import tomllib
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -79,20 +81,98 @@ _PARAM_KEYS = {
 }
 
 
+# The unit each quantity is usually written in (the shipped scenes'): what an unknown unit
+# suffix (``u_max_inch``) is pointed to.
+_USUAL_UNIT = {
+    "theta0": "deg",
+    "l": "mm",
+    "m": "g",
+    "J": "g_mm2",
+    "k": "N_m",
+    "k_theta": "N_m_rad",
+    "damping": "N_m_s_rad",
+    "u_max": "mm",
+    "v_max": "mm_s",
+    "t0": "ms",
+    "amplitude": "rad",
+    "duration": "ms",
+    "record_rate": "hz",
+}
+# How a value's Python type is named in a message ("is not an integer").
+_KIND_NAMES = {
+    int: "an integer",
+    float: "a number",
+    str: "a string",
+    bool: "true or false",
+    list: "a list",
+    dict: "a table",
+}
+
+
 def _spell(units: dict[str, float], base: str) -> str:
     return ", ".join(f"{base}_{u}" for u in units)
 
 
+def _kind_name(kind: type | tuple[type, ...]) -> str:
+    kinds = (kind,) if isinstance(kind, type) else kind
+    return " or ".join(_KIND_NAMES.get(k, k.__name__) for k in kinds)
+
+
+def suggest(key: str, accepted: list[str], quantities: dict[str, dict[str, float]]) -> str:
+    """What to say about a ``key`` that is not in ``accepted``: ``did you mean X?``, X the
+    closest accepted key (``difflib``), or, where the key is a quantity with an unknown unit
+    suffix (``u_max_inch``, closest to a spelling of ``u_max`` or to nothing), the quantity's
+    usual spelling (``u_max_mm``); else the accepted keys."""
+    close = difflib.get_close_matches(key, accepted, n=1, cutoff=0.6)
+    for base in sorted(quantities, key=len, reverse=True):
+        spellings = [f"{base}_{u}" for u in quantities[base]]
+        if key.startswith(f"{base}_") and (not close or close[0] in spellings):
+            usual = f"{base}_{_USUAL_UNIT[base]}"
+            return f"did you mean {usual}? ({base} is written {', '.join(spellings)})"
+    if close:
+        return f"did you mean {close[0]}?"
+    return f"allowed {', '.join(accepted)}"
+
+
 class _Reader:
-    """Takes keys out of one TOML table and reports problems with file and dotted key."""
+    """Takes keys out of one TOML table and reports problems with file and dotted key.
+
+    Messages name a key and its value as the scene wrote them (``drive.u_max_mm = -4.1``),
+    never the SI value the scene stores."""
 
     def __init__(self, source: str, section: str, table: Any):
         if not isinstance(table, dict):
             raise SceneError(f"{source}: [{section}] must be a table")
         self.source, self.section, self.table = source, section, dict(table)
+        # quantity base -> (the key as written, the value as written)
+        self.written: dict[str, tuple[str, Any]] = {}
 
     def err(self, key: str, msg: str) -> SceneError:
         return SceneError(f"{self.source}: {self.section}.{key}: {msg}")
+
+    def err_value(self, key: str, msg: str) -> SceneError:
+        """An error about the value of ``key`` (a quantity's base or a plain key): names the
+        key and the value as written, ``section.key = value msg``."""
+        wkey, raw = self.written.get(key, (key, None))
+        return SceneError(f"{self.source}: {self.section}.{wkey} = {raw!r} {msg}")
+
+    def expect(
+        self,
+        plain: tuple[str, ...],
+        quantities: dict[str, dict[str, float]],
+        elsewhere: Callable[[str], str] = lambda key: "",
+    ) -> None:
+        """Refuse, before anything is read, a key that is neither one of ``plain`` nor a
+        spelling of one of ``quantities`` (base -> units; a bare base is left to
+        :meth:`quantity`, which asks for the unit), with a suggestion (:func:`suggest`);
+        ``elsewhere(key)`` says where the key would belong (another drive kind's)."""
+        accepted = [*plain, *(f"{b}_{u}" for b, units in quantities.items() for u in units)]
+        for key in self.table:
+            if key not in accepted and key not in quantities:
+                raise SceneError(
+                    f"{self.source}: {self.section}.{key} is not a key{elsewhere(key)}: "
+                    f"{suggest(key, accepted, quantities)}"
+                )
 
     def take(self, key: str, kind: type | tuple[type, ...], default: Any = ...) -> Any:
         if key not in self.table:
@@ -103,12 +183,12 @@ class _Reader:
         if kind is float and isinstance(value, int) and not isinstance(value, bool):
             value = float(value)
         if not isinstance(value, kind) or (kind is not bool and isinstance(value, bool)):
-            names = kind.__name__ if isinstance(kind, type) else "/".join(k.__name__ for k in kind)
-            raise self.err(key, f"{value!r} is not a {names}")
+            raise self.err(key, f"{value!r} is not {_kind_name(kind)}")
         return value
 
     def quantity(self, base: str, units: dict[str, float], default: Any = ...) -> float | None:
-        """A dimensional value given as ``base_<unit>``, converted to SI."""
+        """A dimensional value given as ``base_<unit>``, converted to SI (the key and value
+        as written are kept for messages: :meth:`err_value`)."""
         given = [u for u in units if f"{base}_{u}" in self.table]
         if base in self.table:
             raise self.err(base, f"has no unit: write one of {_spell(units, base)}")
@@ -119,9 +199,10 @@ class _Reader:
                 raise self.err(base, f"is missing: write one of {_spell(units, base)}")
             return default
         key = f"{base}_{given[0]}"
+        self.written[base] = (key, self.table[key])
         value = self.take(key, float)
         if not math.isfinite(value):
-            raise self.err(key, f"{value!r} is not finite")
+            raise self.err_value(base, "is not finite")
         return value * units[given[0]]
 
     def choice(self, key: str, allowed: tuple[str, ...], default: Any = ...) -> str:
@@ -131,17 +212,20 @@ class _Reader:
         return value
 
     def positive(self, key: str, value: float | None, *, allow_zero: bool = False) -> float | None:
+        """``value`` if it is > 0 (>= 0 with ``allow_zero``), else an error naming ``key``
+        (a quantity's base or a plain key) and its value as written."""
         if value is None:
             return None
         if value < 0 or (value == 0 and not allow_zero):
             bound = ">= 0" if allow_zero else "> 0"
-            raise self.err(key, f"{value!r} is out of range: allowed {bound}")
+            self.written.setdefault(key, (key, value))
+            raise self.err_value(key, f"is out of range: allowed {bound}")
         return value
 
     def done(self) -> None:
         if self.table:
             key = sorted(self.table)[0]
-            raise self.err(key, "unknown key")
+            raise SceneError(f"{self.source}: {self.section}.{key} is not a key")
 
 
 @dataclass(frozen=True)
@@ -181,6 +265,133 @@ class RunSpec:
         (the last record at or just before it)."""
         nrec = int(np.floor(self.duration * self.record_rate_hz + 1e-9))
         return np.arange(nrec + 1) / self.record_rate_hz
+
+
+# A timestep divides the record period when period/timestep is an integer to this relative
+# error (a period/n written out to 17 digits is off by ~1e-16; a timestep that is not period/n
+# is off by at least 1/n).
+DIVIDES_RTOL = 1e-9
+
+
+def record_substeps(timestep: float, period: float, *, what: str = "timestep") -> int:
+    """``period / timestep`` when it is an integer to :data:`DIVIDES_RTOL`, else ValueError
+    naming ``what`` (the timestep as the user gave it: ``--timestep``, ``run.timestep``) and
+    the nearest timesteps that divide the record period, above and below (``period/n``):
+    another timestep would put the records off the record grid."""
+    if not (math.isfinite(timestep) and timestep > 0):
+        raise ValueError(f"{what} = {timestep!r} s is out of range: allowed > 0")
+    ratio = period / timestep
+    n = max(1, round(ratio))
+    if abs(ratio - n) <= DIVIDES_RTOL * n:
+        return n
+    ns = sorted({max(1, math.floor(ratio)), math.ceil(ratio)})
+    near = " or ".join(f"{period / k:.4g} s (n = {k})" for k in ns)
+    raise ValueError(
+        f"{what} = {timestep:.6g} s does not divide the record period {period:.4g} s "
+        f"({1 / period:.6g} Hz), so the records would be off the record grid: allowed "
+        f"period/n, e.g. {near}"
+    )
+
+
+# |strain| above which a run is flagged (:func:`physical_limits`), the strain of a hinge being
+# the relative change of the distance between the centres of its two squares. 0.5, because
+# both ways it is past what hinged rigid squares can do: compressed by more than
+# l sqrt 2 / a - 1 = 22% (prl2017; a = 2 l cos theta0) two squares of edge l sqrt 2 overlap in
+# any orientation, and stretched by 50% their centres, at most 2 l + |g| apart, put the vertex
+# spring's stretch |g| at 0.72 l or more (prl2017), a ligament as long as the square. Normal runs
+# stay far inside: sample_6x40 -0.090 to +0.050 (measured, engine, auto timestep).
+STRAIN_LIMIT = 0.5
+
+
+def contact_limits(theta0: float) -> tuple[float, float]:
+    """The rotations, rad (paper's convention), at which a square touches its neighbours in
+    the same state: ``theta0 + theta = pi/4`` (closing: ``pi/4 - theta0``) and
+    ``theta0 + theta = -pi/4`` (``-(pi/4 + theta0)``, past the open, aligned state)."""
+    return (-(math.pi / 4 + theta0), math.pi / 4 - theta0)
+
+
+def hinge_strain(a: float, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Strain of every hinge: the relative change of the distance between the centres of its
+    two squares, for displacements ``u``, ``v`` (..., rows, cols) m of a lattice of spacing
+    ``a`` m: (..., rows * (cols - 1) + (rows - 1) * cols), horizontal hinges first."""
+    dxh, dyh = a + np.diff(u, axis=-1), np.diff(v, axis=-1)
+    dxv, dyv = np.diff(u, axis=-2), a + np.diff(v, axis=-2)
+    lead = u.shape[:-2]
+    h = np.hypot(dxh, dyh).reshape(*lead, -1)
+    w = np.hypot(dxv, dyv).reshape(*lead, -1)
+    return np.concatenate([h, w], axis=-1) / a - 1.0
+
+
+def physical_limits(
+    scene: Scene, t: np.ndarray, u: np.ndarray, v: np.ndarray, theta: np.ndarray
+) -> dict[str, Any]:
+    """How far records (``t`` (nt,) s; ``u``, ``v``, ``theta`` (nt, rows, cols)) went against
+    the two limits of rigid squares on hinges that no model here enforces (non-finite records
+    are skipped):
+
+    - contact: theta outside :func:`contact_limits` (squares would touch; not counted when the
+      scene simulates contact);
+    - strain: ``|`` :func:`hinge_strain` ``|`` above :data:`STRAIN_LIMIT`.
+
+    Returns:
+        ``theta_min``, ``theta_max`` (rad), ``contact_limits`` ([low, high] rad),
+        ``strain_min``, ``strain_max``, ``strain_limit``, ``exceeded`` (a list of ``"contact"``
+        and ``"strain"``) and ``t_exceeded`` (s, the first record past one, or None).
+    """
+    lo, hi = contact_limits(scene.params.theta0)
+    a = scene.params.a
+    ext = {"theta": [math.inf, -math.inf], "strain": [math.inf, -math.inf]}
+    first = {"contact": None, "strain": None}
+    step = 64  # records at a time: the strains of a large lattice are not all held at once
+    for k in range(0, len(t), step):
+        chunk = slice(k, k + step)
+        for name, x in (
+            ("theta", theta[chunk].reshape(len(t[chunk]), -1)),
+            ("strain", hinge_strain(a, u[chunk], v[chunk])),
+        ):
+            x = np.where(np.isfinite(x), x, np.nan)
+            with np.errstate(invalid="ignore"):
+                if np.isfinite(x).any():
+                    ext[name] = [min(ext[name][0], np.nanmin(x)), max(ext[name][1], np.nanmax(x))]
+                past = (x < lo) | (x > hi) if name == "theta" else np.abs(x) > STRAIN_LIMIT
+            key = "contact" if name == "theta" else "strain"
+            hits = np.flatnonzero(past.any(axis=1))
+            if first[key] is None and hits.size:
+                first[key] = float(t[chunk][hits[0]])
+    if scene.physics.contact:
+        first["contact"] = None  # the scene simulates contact: touching is not a failure
+    exceeded = [k for k in ("contact", "strain") if first[k] is not None]
+
+    def finite(x: float) -> float | None:
+        return float(x) if math.isfinite(x) else None
+
+    return {
+        "theta_min": finite(ext["theta"][0]),
+        "theta_max": finite(ext["theta"][1]),
+        "contact_limits": [lo, hi],
+        "strain_min": finite(ext["strain"][0]),
+        "strain_max": finite(ext["strain"][1]),
+        "strain_limit": STRAIN_LIMIT,
+        "exceeded": exceeded,
+        "t_exceeded": min((first[k] for k in exceeded), default=None),
+    }
+
+
+def describe_limits(limits: dict[str, Any]) -> str:
+    """What :func:`physical_limits` found past its limits, in words (one clause per limit)."""
+    out = []
+    lo, hi = limits["contact_limits"]
+    if "contact" in limits["exceeded"]:
+        th = limits["theta_max"] if limits["theta_max"] > hi else limits["theta_min"]
+        bound = hi if th > hi else lo
+        out.append(
+            f"theta = {th:.3g} rad, past the contact limit {bound:.3g} rad (squares would touch)"
+        )
+    if "strain" in limits["exceeded"]:
+        smax, smin = limits["strain_max"], limits["strain_min"]
+        eps = smax if abs(smax) >= abs(smin) else smin
+        out.append(f"hinge strain {eps:+.3g} (centre distance), past +-{limits['strain_limit']:g}")
+    return " and ".join(out)
 
 
 @dataclass(frozen=True)
@@ -344,14 +555,22 @@ class _LatticeSection(NamedTuple):
 
 def _read_top(top: _Reader) -> None:
     """The top level: the sections and a ``description``, nothing else."""
-    for section in (*SECTIONS, "description"):
-        top.table.pop(section, None)
-    top.done()
+    allowed = [*SECTIONS, "description"]
+    for key in top.table:
+        if key not in allowed:
+            close = difflib.get_close_matches(key, allowed, n=1, cutoff=0.6)
+            hint = f"did you mean {close[0]}?" if close else f"allowed {', '.join(allowed)}"
+            raise SceneError(f"{top.source}: {key} is not a section: {hint}")
 
 
 def _read_lattice(lat: _Reader) -> _LatticeSection:
     """``[lattice]``: rows, columns, preset, parameter overrides and defects; the overridden
-    preset must be valid."""
+    preset must be valid. Each override is checked as written (``theta0_deg = 50``) before
+    the preset takes it."""
+    lat.expect(
+        ("rows", "columns", "preset", "defects"),
+        {base: units for base, (units, _) in _PARAM_KEYS.items()},
+    )
     rows = lat.take("rows", int)
     cols = lat.take("columns", int)
     for key, value in (("rows", rows), ("columns", cols)):
@@ -363,20 +582,40 @@ def _read_lattice(lat: _Reader) -> _LatticeSection:
     overrides: dict[str, float] = {}
     for base, (units, fname) in _PARAM_KEYS.items():
         value = lat.quantity(base, units, None)
-        if value is not None:
-            overrides[fname] = value
+        if value is None:
+            continue
+        if base == "theta0":
+            if not 0 < value < math.pi / 4:
+                key = lat.written[base][0]
+                top = "45" if key.endswith("_deg") else f"{math.pi / 4:.6g} (pi/4)"
+                raise lat.err_value(base, f"is out of range: allowed 0 < {key} < {top}")
+        else:
+            lat.positive(base, value)
+        overrides[fname] = value
+    l_min = math.sqrt(2.0) * preset(preset_name).copper_radius
+    if overrides.get("l", math.inf) <= l_min:
+        key = lat.written["l"][0]
+        unit = _LENGTH[key.rsplit("_", 1)[1]]
+        raise lat.err_value(
+            "l",
+            f"is out of range: allowed {key} > {l_min / unit:.4g} (the copper insert, radius "
+            f"{preset(preset_name).copper_radius * 1e3:g} mm, must fit in the square's edge "
+            "l sqrt 2)",
+        )
     defects = tuple(_read_defects(lat, rows, cols))
     lat.done()
     try:
         preset(preset_name).replace(**overrides)
     except ValueError as exc:
-        raise SceneError(f"{lat.source}: [lattice]: {exc}") from None
+        shown = ", ".join(f"{k} = {v!r}" for k, v in lat.written.values())
+        raise SceneError(f"{lat.source}: [lattice] with {shown}: {exc}") from None
     return _LatticeSection(rows, cols, preset_name, overrides, defects)
 
 
 def _read_physics(phy: _Reader, rows: int) -> Physics:
     """``[physics]``: dofs, lateral and right boundaries, contact, damping, visual; a
     ``chain`` or ``mirror`` lateral boundary needs ``rows = 2`` and its own dofs."""
+    phy.expect(("dofs", "lateral", "right", "contact", "visual"), {"damping": {"N_m_s_rad": 1.0}})
     dofs = tuple(phy.take("dofs", list, ["x", "y", "rz"]))
     if dofs not in DOFS:
         raise phy.err("dofs", f"{list(dofs)} is not allowed: allowed {[list(d) for d in DOFS]}")
@@ -415,6 +654,7 @@ def _read_physics(phy: _Reader, rows: int) -> Physics:
 def _read_run(run: _Reader) -> RunSpec:
     """``[run]``: duration, integrator, timestep, record rate and fields; the record rate must
     not exceed 1/timestep, and the duration must hold one record period."""
+    run.expect(("integrator", "timestep", "fields"), {"duration": _TIME, "record_rate": _FREQ})
     duration = run.positive("duration", run.quantity("duration", _TIME))
     integrator = run.choice("integrator", INTEGRATORS, "RK4")
     timestep = _read_timestep(run)
@@ -430,9 +670,12 @@ def _read_run(run: _Reader) -> RunSpec:
             f"{1 / timestep:g} Hz: allowed record_rate_hz <= 1/timestep"
         )
     if duration * rate < 1:
-        raise SceneError(
-            f"{run.source}: run.duration: {duration:g} s is shorter than one record period "
-            f"(1/{rate:g} Hz)"
+        key = run.written["duration"][0]
+        unit = key.rsplit("_", 1)[1]
+        raise run.err_value(
+            "duration",
+            f"is shorter than one record period: allowed {key} >= 1/record_rate_hz = "
+            f"{1 / rate / _TIME[unit]:.6g} {unit}",
         )
     return RunSpec(duration, integrator, timestep, rate, fields)
 
@@ -469,8 +712,28 @@ def _read_defects(lat: _Reader, rows: int, cols: int):
         yield (i, j, float(f))
 
 
+# [drive] keys per kind: (plain keys, quantities)
+_DRIVE_KEYS: dict[str, tuple[tuple[str, ...], dict[str, dict[str, float]]]] = {
+    "impact": (("kind",), {"u_max": _LENGTH, "v_max": _SPEED, "t0": _TIME}),
+    "soliton": (("kind", "variant", "lead_widths"), {"amplitude": {"rad": 1.0}}),
+    "sech": (("kind", "B", "T_peak", "amplitude_a"), {}),
+    "table": (("kind", "file"), {}),
+    "none": (("kind",), {}),
+}
+
+
 def _read_drive(r: _Reader, source: str) -> DriveSpec:
     kind = r.choice("kind", DRIVES)
+
+    def elsewhere(key: str) -> str:
+        kinds = [
+            k
+            for k, (plain, qs) in _DRIVE_KEYS.items()
+            if key in plain or key in qs or _quantity_base(key) in qs
+        ]
+        return f" for kind = {kind!r} (it is for kind = {kinds[0]!r})" if kinds else ""
+
+    r.expect(*_DRIVE_KEYS[kind], elsewhere)
     v: dict[str, Any] = {}
     if kind == "impact":
         v["u_max"] = r.positive("u_max", r.quantity("u_max", _LENGTH))

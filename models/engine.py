@@ -22,7 +22,14 @@ limit omega_max is cached per structure and those values.
 Divergence is detected at every recorded step: a non-finite state, a MuJoCo warning, or kinetic
 energy above ``n_squares * k * a^2`` (every square carrying the energy of a spring stretched by a
 whole lattice spacing: far outside the model). The run stops with a :class:`DivergenceError`
-naming the time, the timestep and the largest stable one.
+naming the time and the timestep, and the likely cause: a timestep above the stability limit
+(then the largest stable one), or, at a stable timestep ("auto" or one at or below the limit),
+the state by then against the limits of rigid squares on hinges
+(:func:`evs.mjcf_gen.scene.physical_limits`: past the contact limit, squares would touch).
+
+An explicit timestep must divide the record period (:func:`evs.mjcf_gen.scene.record_substeps`),
+else the records would be off the grid: it is refused before anything is built. A build
+estimated above ``evs.mjcf_gen.build.PROGRESS_ABOVE_S`` says so on stderr first.
 """
 
 from __future__ import annotations
@@ -40,13 +47,15 @@ import numpy as np
 
 from evs.mjcf_gen.build import (
     FieldMap,
+    announce,
     auto_timestep,
+    build_cost,
     build_spec,
     joint_addresses,
     set_fields,
     structure_key,
 )
-from evs.mjcf_gen.scene import Scene
+from evs.mjcf_gen.scene import Scene, describe_limits, physical_limits, record_substeps
 from evs.mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
 from evs.models.drives import Drive
 from evs.models.scene_drive import drive_of
@@ -122,6 +131,7 @@ def structure(scene: Scene) -> tuple[Structure, bool]:
     if key in cache:
         cache.move_to_end(key)
         return cache[key], True
+    announce(build_cost(scene))
     st = Structure.compile(scene)
     cache[key] = st
     while len(cache) > CACHE_SIZE:
@@ -288,10 +298,15 @@ def simulate(
     if integrator is not None and integrator != scene.run.integrator:
         scene = scene.with_overrides({"run.integrator": integrator})
     integ = scene.run.integrator
+    auto = timestep is None and scene.run.timestep == "auto"
+    if not auto:  # before building: records off the grid are refused
+        given = timestep if timestep is not None else scene.run.timestep
+        what = "timestep" if timestep is not None else "run.timestep"
+        record_substeps(float(given), 1.0 / scene.run.record_rate_hz, what=what)
     wall0 = time.perf_counter()
     eng = Engine.load(scene, timestep=timestep)
     dt = eng.timestep
-    if check_timestep and not (timestep is None and scene.run.timestep == "auto"):
+    if check_timestep and not auto:
         limit = eng.stable_timestep()
         if dt > limit:
             raise UnstableTimestepError(
@@ -325,7 +340,10 @@ def simulate(
                 mujoco.mj_forward(model, d)
                 E[k] = d.energy[0] + d.energy[1]
             U[k], V[k], TH[k] = eng.record()
-            _check(eng, t, dt, e_bound)
+            why = _diverged(eng, e_bound)
+            if why is not None:
+                rec = (T[: k + 1], U[: k + 1], V[: k + 1], TH[: k + 1])
+                raise _divergence(eng, t, dt, why, auto=auto, records=rec)
             k += 1
         if n == nsteps:
             break
@@ -352,23 +370,53 @@ def simulate(
     return Trajectory(t=T, u=U, v=V, theta=TH, energy=E, meta=meta)
 
 
-def _check(eng: Engine, t: float, dt: float, e_bound: float) -> None:
+def _diverged(eng: Engine, e_bound: float) -> str | None:
+    """Why the current state is a divergence (None: it is not)."""
     d = eng.data
-    why = None
     if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
-        why = "the state is not finite"
-    elif np.any(d.warning.number > 0):
+        return "the state is not finite"
+    if np.any(d.warning.number > 0):
         names = [mujoco.mjtWarning(int(i)).name for i in np.flatnonzero(d.warning.number)]
-        why = f"MuJoCo warned ({', '.join(names)})"
-    elif eng.kinetic_energy() > e_bound:
-        why = f"kinetic energy {eng.kinetic_energy():.3g} J exceeds the bound {e_bound:.3g} J"
-    if why is not None:
-        limit = eng.stable_timestep()
-        raise DivergenceError(
-            f"simulation diverged at t = {t:.6g} s ({why}) with timestep {dt:.4g} s; the largest "
-            f"stable timestep for {eng.scene.run.integrator} is {limit:.4g} s: use e.g. "
+        return f"MuJoCo warned ({', '.join(names)})"
+    if eng.kinetic_energy() > e_bound:
+        return f"kinetic energy {eng.kinetic_energy():.3g} J exceeds the bound {e_bound:.3g} J"
+    return None
+
+
+def _divergence(
+    eng: Engine, t: float, dt: float, why: str, *, auto: bool, records: tuple
+) -> DivergenceError:
+    """The error for a divergence at ``t``, with its likely cause: a timestep above the
+    stability limit, else (``auto`` or a stable timestep) the state in ``records`` (t, u, v,
+    theta so far) against the contact and strain limits."""
+    scene = eng.scene
+    integ = scene.run.integrator
+    limit = eng.stable_timestep()
+    head = f"simulation diverged at t = {t * 1e3:.4g} ms ({why}) with timestep {dt:.4g} s"
+    if not auto and dt > limit * (1 + 1e-12):
+        return DivergenceError(
+            f"{head}; the largest stable timestep for {integ} is {limit:.4g} s: use e.g. "
             f"{0.5 * limit:.3g} s or timestep = 'auto'"
         )
+    head += f" ({'auto' if auto else 'given'}; the {integ} stability limit is {limit:.4g} s)"
+    lim = physical_limits(scene, *records)
+    if not lim["exceeded"]:
+        lo, hi = lim["contact_limits"]
+        return DivergenceError(
+            f"{head}: the state stayed inside the contact limits ({lo:.3g} < theta < {hi:.3g} "
+            f"rad; theta {lim['theta_min']:.3g} to {lim['theta_max']:.3g}) and the strain limit "
+            f"(+-{lim['strain_limit']:g}): try a smaller timestep, e.g. {0.5 * dt:.3g} s"
+        )
+    drive = ", ".join(f"{k} = {v!r}" for k, v in scene.raw.get("drive", {}).items() if k != "kind")
+    cause = (
+        "is too strong for a model without contact"
+        if "contact" in lim["exceeded"]
+        else "stretches the hinges far past what vertex springs describe"
+    )
+    return DivergenceError(
+        f"{head}: not the timestep: by then {describe_limits(lim)}: the drive "
+        f"({scene.drive.kind}{': ' + drive if drive else ''}) {cause}"
+    )
 
 
 def _progress(total: int, name: str, show: bool | None):

@@ -29,7 +29,8 @@ Integrators: the ``solve_ivp`` methods (:data:`METHODS`) with either right-hand 
 in numba. Before the loop the drive is evaluated, vectorised, at every stage time ``t_n``,
 ``t_n + h/2``, ``t_n + h`` (the forces need only the driven column's position; its velocity
 enters the energy, computed afterwards from the records). The timestep must divide the record
-period (:func:`record_substeps`), and the state is recorded at the scene's record times.
+period (:func:`evs.mjcf_gen.scene.record_substeps`), and the state is recorded at the scene's
+record times.
 Compilation, or loading numba's on-disk cache, happens once per process in a warm-up call timed
 apart from the stepping (``meta["compile_s"]``; ``meta["wall_s"]`` is the stepping alone).
 """
@@ -44,7 +45,7 @@ import numba
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from evs.mjcf_gen.scene import Scene
+from evs.mjcf_gen.scene import Scene, record_substeps
 from evs.models.drives import Drive
 from evs.models.scene_drive import from_spec
 from evs.models.trajectory import Trajectory, model_meta, versions
@@ -52,8 +53,6 @@ from evs.models.trajectory import Trajectory, model_meta, versions
 METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
 FIXED_STEP = ("RK4",)
 RHS = ("numba", "numpy")
-# a timestep divides the record period when period/timestep is an integer to this relative error
-DIVIDES_RTOL = 1e-9
 
 # The lattice as the compiled kernels see it (every field a contiguous array):
 #   a, b (nh,) uint64: flat square index of each hinge's vertex a and b; ra, rb, gap (nh, 2):
@@ -228,24 +227,6 @@ def _compile_time(kernel, call) -> float:
     call()
     t = time.perf_counter() - t
     return t if len(kernel.signatures) > before else 0.0
-
-
-def record_substeps(timestep: float, period: float) -> int:
-    """``period / timestep`` when it is an integer to :data:`DIVIDES_RTOL`, else ValueError
-    naming the nearest timesteps that divide the record period."""
-    if not (math.isfinite(timestep) and timestep > 0):
-        raise ValueError(f"timestep = {timestep!r} s is out of range: allowed > 0")
-    ratio = period / timestep
-    n = max(1, round(ratio))
-    if abs(ratio - n) <= DIVIDES_RTOL * n:
-        return n
-    lo, hi = max(1, math.floor(ratio)), max(1, math.ceil(ratio))
-    near = sorted({period / lo, period / hi})
-    raise ValueError(
-        f"timestep = {timestep:.6g} s does not divide the record period {period:.6g} s: "
-        f"nearest timesteps that do: {' or '.join(f'{d:.6g} s' for d in near)} "
-        f"(period/{lo}{'' if lo == hi else f', period/{hi}'})"
-    )
 
 
 class LatticeODE:
@@ -479,7 +460,7 @@ class LatticeODE:
             y0: initial free state (default at rest).
             rhs: ``"numba"`` (compiled) or ``"numpy"`` (the reference); RK4 is compiled only.
             timestep: s, RK4's step (required there, not allowed otherwise); it must divide
-                the record period to :data:`DIVIDES_RTOL` (the step used is exactly
+                the record period to ``evs.mjcf_gen.scene.DIVIDES_RTOL`` (the step used is exactly
                 ``period / round(period / timestep)``).
 
         Returns:

@@ -7,7 +7,12 @@ This module owns:
 - :class:`Settings`, the model and its solver settings, validated against that table;
 - the common ``meta`` schema of every Trajectory (:data:`META_KEYS`): model, method, variant,
   timestep or rtol/atol, steps or nfev (each model writes these with
-  :func:`evs.models.trajectory.model_meta`), build_s, wall_s, versions, scene, settings;
+  :func:`evs.models.trajectory.model_meta`), build_s, wall_s, versions, scene, settings, and
+  limits (how far the run went against the contact and strain limits of rigid squares on
+  hinges, :func:`evs.mjcf_gen.scene.physical_limits`; a run past them says so on stderr);
+- what a scene and settings may ask before anything runs (:func:`check`): effects and
+  boundaries the model does not describe, a timestep that does not divide the record period,
+  and a run estimated above the build-time and memory limits (:func:`cost`; ``force`` runs it);
 - finding the shipped scenes by name (:func:`load_scene`, :func:`shipped_scenes`).
 
 The record grid is ``scene.run.record_times()``, the same for every model.
@@ -22,6 +27,8 @@ Example::
 from __future__ import annotations
 
 import dataclasses
+import math
+import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -30,7 +37,15 @@ from typing import Any
 
 import numpy as np
 
-from evs.mjcf_gen.scene import INTEGRATORS, Scene, SceneError
+from evs.mjcf_gen.build import Cost, build_cost, check_cost
+from evs.mjcf_gen.scene import (
+    INTEGRATORS,
+    Scene,
+    SceneError,
+    describe_limits,
+    physical_limits,
+    record_substeps,
+)
 from evs.models import chain, engine, lattice_ode
 from evs.models.drives import Scaled
 from evs.models.scene_drive import drive_of
@@ -47,6 +62,7 @@ META_KEYS = (
     "versions",
     "scene",
     "settings",
+    "limits",  # evs.mjcf_gen.scene.physical_limits of the records
 )
 
 
@@ -91,6 +107,8 @@ class Settings:
         variant: chain only, ``energy`` or ``printed`` (default ``energy``).
         rhs: lattice only, ``numba`` (compiled, default) or ``numpy`` (the reference).
         check_timestep: engine: refuse a timestep above the stability limit.
+        force: run a scene estimated above the build-time or memory limits (:func:`cost`).
+            It changes no result, so :meth:`as_dict` (the run's key) leaves it out.
     """
 
     model: str = "engine"
@@ -101,6 +119,7 @@ class Settings:
     variant: str | None = None
     rhs: str | None = None
     check_timestep: bool = True
+    force: bool = False
 
     def __post_init__(self) -> None:
         if self.model not in MODELS:
@@ -114,10 +133,14 @@ class Settings:
                     f"allowed with {', '.join(users)}"
                 )
         if self.method is not None and self.method not in info.methods:
+            article = "an" if self.model[0] in "aeiou" else "a"
             raise ValueError(
-                f"method {self.method!r} is not a {self.model} method: allowed "
+                f"method {self.method!r} is not {article} {self.model} method: allowed "
                 f"{', '.join(info.methods)}"
             )
+        for name in ("check_timestep", "force"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"{name} = {getattr(self, name)!r}: allowed true or false")
         for name in ("timestep", "rtol", "atol"):
             value = getattr(self, name)
             if value is not None and not (isinstance(value, int | float) and 0 < value < np.inf):
@@ -141,8 +164,9 @@ class Settings:
         return cls(**d)
 
     def as_dict(self) -> dict[str, Any]:
-        """The settings, JSON-able; options left unset (None) are left out."""
-        return {k: v for k, v in dataclasses.asdict(self).items() if v is not None}
+        """The settings, JSON-able; options left unset (None) are left out, and ``force``,
+        which changes no result."""
+        return {k: v for k, v in dataclasses.asdict(self).items() if v is not None and k != "force"}
 
 
 @dataclass(frozen=True)
@@ -252,8 +276,40 @@ MODELS: dict[str, Model] = {
 }
 
 
+def _records(scene: Scene) -> int:
+    """The number of records (``len(scene.run.record_times())``, without making them)."""
+    return math.floor(scene.run.duration * scene.run.record_rate_hz + 1e-9) + 1
+
+
+def cost(scene: Scene, settings: Settings) -> Cost:
+    """What the run is estimated to take before it steps: the engine's build, compile and
+    stability analysis (time and resident memory, :func:`evs.mjcf_gen.build.build_cost`) plus
+    its records; the lattice and chain build nothing that costs time (not estimated), their
+    memory is the records and the solver's state at each record, 8 bytes a value:
+
+    - engine: u, v, theta: 3 values per square and record;
+    - lattice: those 3, and the state (x, y, rz and their rates: at most 6) at each record;
+    - chain: U, theta, V, omega of the row twice (solution and state), and u, v, theta of every
+      square.
+    """
+    n, nrec = scene.rows * scene.columns, _records(scene)
+    size = f"{scene.rows}x{scene.columns}"
+    if settings.model == "engine":
+        build = build_cost(scene)
+        return Cost(build.what, build.seconds, build.nbytes + 8 * 3 * n * nrec, build.basis)
+    basis = f"{nrec} records and the solver's state at each, evs.models.runs.cost"
+    if settings.model == "lattice":
+        return Cost(f"running {size} lattice model", None, 8 * 9 * n * nrec, basis)
+    nbytes = 8 * (8 * scene.columns + 3 * n) * nrec
+    return Cost(f"running {size} chain model", None, nbytes, basis)
+
+
 def check(scene: Scene, settings: Settings) -> None:
-    """Raise ValueError if ``scene`` calls for an effect the model does not simulate."""
+    """Raise ValueError, before anything runs, if ``scene`` calls for what the model does not
+    simulate (damping, contact) or describe (the chain: a laterally tied pair of rows, lateral
+    = "chain", free right end, no defects), if the timestep does not divide the record period
+    (engine: the given or the scene's; lattice RK4), or if the run is estimated above the
+    limits (:func:`cost`, :func:`evs.mjcf_gen.build.check_cost`) and not ``settings.force``."""
     info = MODELS[settings.model]
     used = {"damping": scene.physics.damping > 0, "contact": scene.physics.contact}
     for effect in sorted(e for e, on in used.items() if on and e not in info.effects):
@@ -262,6 +318,35 @@ def check(scene: Scene, settings: Settings) -> None:
             f"scene {scene.name!r} has {effect}, which the {settings.model} model does not "
             f"simulate: allowed with {', '.join(users)}"
         )
+    if settings.model == "chain":
+        _check_chain(scene)
+    given = settings.timestep
+    what = "timestep"
+    if given is None and settings.model == "engine" and scene.run.timestep != "auto":
+        given, what = scene.run.timestep, "run.timestep"
+    if given is not None:
+        record_substeps(float(given), 1.0 / scene.run.record_rate_hz, what=what)
+    check_cost(cost(scene, settings), force=settings.force)
+
+
+def _check_chain(scene: Scene) -> None:
+    """The chain model (S8) is one row tied to its mirror images (S2), y fixed, free at the
+    right end, its squares all alike: a scene is that with lateral = "chain" (2 rows, dofs x,
+    rz), right = "free" and no defects (as chain_40)."""
+    ph = scene.physics
+    why = None
+    if ph.lateral != "chain":
+        why = (
+            f"has lateral = {ph.lateral!r} with {scene.rows} rows, which the chain model does not "
+            "describe: it is the laterally tied lattice, lateral = 'chain' (2 rows, a row and its "
+            "mirror image, dofs x, rz; as chain_40)"
+        )
+    elif ph.right != "free":
+        why = f"has right = {ph.right!r}; the chain model's right end is free"
+    elif scene.defects:
+        why = "has defects (squares of other mass); the chain model's squares are all alike"
+    if why is not None:
+        raise ValueError(f"scene {scene.name!r} {why}: allowed with engine, lattice")
 
 
 def simulate(
@@ -290,13 +375,29 @@ def simulate(
     traj = MODELS[settings.model].run(scene, settings, progress)
     raw = traj.meta
     meta = {k: raw.get(k) for k in META_KEYS}
+    limits = physical_limits(scene, traj.t, traj.u, traj.v, traj.theta)
     meta |= {
         "model": settings.model,
         "variant": raw.get("variant") if settings.model == "chain" else None,
         "versions": versions(),
         "scene": scene.as_dict(),
         "settings": settings.as_dict(),
+        "limits": limits,
     }
     meta |= {k: v for k, v in raw.items() if k not in meta}  # model-specific extras
     traj.meta = meta
+    if limits["exceeded"]:
+        _warn_limits(scene, settings, limits)
     return traj
+
+
+def _warn_limits(scene: Scene, settings: Settings, limits: dict[str, Any]) -> None:
+    """One line on stderr for a run past the contact or strain limit (``meta["limits"]``)."""
+    nocontact = "the model has no contact, so" if not scene.physics.contact else "so"
+    print(
+        f"warning: {scene.name} ({settings.model} model): {describe_limits(limits)} (first at "
+        f"t = {limits['t_exceeded'] * 1e3:.4g} ms); {nocontact} the records from then on are "
+        "not physical (meta['limits'])",
+        file=sys.stderr,
+        flush=True,
+    )

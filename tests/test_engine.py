@@ -105,16 +105,17 @@ def test_mujoco_rk4_with_start_of_step_drive_is_second_order(sample10):
 def test_timestep_above_limit_is_refused():
     scene = Scene.load(SCENES["chain_40"]).with_overrides({"run.duration_ms": 2.0})
     limit = Engine.load(scene).stable_timestep()
+    scene = scene.with_overrides({"run.record_rate_hz": 1 / (1.05 * limit)})  # dt divides it
     with pytest.raises(UnstableTimestepError, match="above the RK4 stability limit") as exc:
         engine.simulate(scene, timestep=1.05 * limit)
     assert f"{limit:.4g}" in str(exc.value)
 
 
 def test_divergence_is_detected_and_named():
-    scene = Scene.load(SCENES["chain_40"]).with_overrides(
-        {"run.duration_ms": 20.0, "run.record_rate_hz": 1e5}
-    )
-    limit = Engine.load(scene).stable_timestep()
+    base = Scene.load(SCENES["chain_40"]).with_overrides({"run.duration_ms": 20.0})
+    limit = Engine.load(base).stable_timestep()
+    # a record every step (a timestep must divide the record period)
+    scene = base.with_overrides({"run.record_rate_hz": 1 / (1.2 * limit)})
     with pytest.raises(DivergenceError) as exc:
         engine.simulate(scene, timestep=1.2 * limit, check_timestep=False)
     msg = str(exc.value)

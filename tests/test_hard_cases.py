@@ -200,10 +200,14 @@ def test_e_stability_limit():
     # step for RK4 at 1.05 x the limit) past the bound; 0.95 x the limit must not grow at all
     scene = load_scene("chain_40", {"run.duration_ms": 100.0})
     limit = Engine.load(scene).stable_timestep()
-    ok = engine.simulate(scene, timestep=0.95 * limit, check_timestep=False)
+
+    def every_step(dt: float):  # a record every step: a timestep must divide the record period
+        return scene.with_overrides({"run.record_rate_hz": 1 / dt})
+
+    ok = engine.simulate(every_step(0.95 * limit), timestep=0.95 * limit, check_timestep=False)
     _bounded(ok, scene)
     with pytest.raises(DivergenceError) as exc:
-        engine.simulate(scene, timestep=1.05 * limit, check_timestep=False)
+        engine.simulate(every_step(1.05 * limit), timestep=1.05 * limit, check_timestep=False)
     assert f"{limit:.4g} s" in str(exc.value) and "use e.g." in str(exc.value)
 
 

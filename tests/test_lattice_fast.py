@@ -171,7 +171,7 @@ def test_rk4_meta_and_compile_once():
 def test_rk4_timestep_must_divide_the_record_period():
     assert record_substeps(PERIOD / 8 * (1 + 1e-12), PERIOD) == 8
     with pytest.raises(
-        ValueError, match=r"nearest timesteps that do: 4\.16667e-05 s or 4\.7619e-05 s"
+        ValueError, match=r"e\.g\. 4\.762e-05 s \(n = 7\) or 4\.167e-05 s \(n = 8\)"
     ):
         record_substeps(45e-6, PERIOD)
     ode = LatticeODE(_small(duration_ms=1.0))

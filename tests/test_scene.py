@@ -45,10 +45,10 @@ def test_units_are_converted():
 @pytest.mark.parametrize(
     ("sections", "message"),
     [
-        ({"run": {"speed": 1}}, "t.toml: run.speed: unknown key"),
+        ({"run": {"speed": 1}}, "t.toml: run.speed is not a key: allowed integrator"),
         ({"lattice": {"k": 5.0}}, "lattice.k: has no unit: write one of k_N_m"),
         ({"drive": {"u_max": 1.0}}, "drive.u_max: has no unit: write one of u_max_m, u_max_mm"),
-        ({"lattice": {"k_N_m": -1.0}}, "k = -1.0 N/m is out of range: allowed k > 0"),
+        ({"lattice": {"k_N_m": -1.0}}, "lattice.k_N_m = -1.0 is out of range: allowed > 0"),
         ({"lattice": {"rows": 0}}, "lattice.rows: 0 is out of range"),
         ({"physics": {"dofs": ["x"]}}, "physics.dofs: ['x'] is not allowed"),
         ({"physics": {"lateral": "periodic"}}, "allowed free, chain"),
@@ -58,8 +58,11 @@ def test_units_are_converted():
         ({"run": {"fields": ["u", "stress"]}}, "run.fields: ['stress'] is not allowed"),
         ({"drive": {"kind": "hammer"}}, "drive.kind: 'hammer' is not allowed"),
         ({"physics": {"lateral": "chain"}}, "lateral = 'chain' needs dofs"),
-        ({"drive": {"kind": "table", "file": "nope.csv"}}, "does not exist"),
-        ({"drive": {"v_max_mm_s": 0.0}}, "drive.v_max: 0.0 is out of range: allowed > 0"),
+        (
+            {"drive": {"kind": "table", "file": "nope.csv"}},
+            "drive.u_max_mm is not a key for kind = 'table' (it is for kind = 'impact')",
+        ),
+        ({"drive": {"v_max_mm_s": 0.0}}, "drive.v_max_mm_s = 0.0 is out of range: allowed > 0"),
     ],
 )
 def test_bad_scenes_name_file_and_key(sections, message):

@@ -90,7 +90,7 @@ def test_runs_are_the_product_then_the_explicit_runs(tmp_path):
         (("num = 3", "num = 0"), "axes.drive.u_max_mm.num: 0 is out of range"),
         (("num = 3}", 'num = 3, spacing = "cubic"}'), "'cubic' is not allowed: allowed linear"),
         (("[600.0, 1166.0]", "[600.0, -5.0]"), r"run 1 \(.*v_max_mm_s = -5.0\).*out of range"),
-        (('"drive.v_max_mm_s" = [', '"drive.v_max_inch_s" = ['), "v_max_inch_s: unknown key"),
+        (('"drive.v_max_mm_s" = [', '"drive.v_max_inch_s" = ['), "v_max_inch_s is not a key"),
         (('name = "lateral"', 'name = "speed"'), "metric 'speed' is not known: allowed pulse"),
         (("squares = [1, 10]", "squares = [1, 41]"), "square 41 is out of range: allowed 1..40"),
         (('name = "lateral"', 'name = "energy_drift"'), "needs run.fields to include 'energy'"),

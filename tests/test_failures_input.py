@@ -1,0 +1,483 @@
+"""Nothing wrong is ever shown as right, for input: scenes too large to build, drives past what
+rigid squares on hinges can do, divergence at a stable timestep, timesteps that put the records
+off the grid, options that would do nothing, and messages that echo what the user wrote.
+
+Each test asserts the message, the exit code and that nothing partial is left (the ``--out``
+file is not created). The large scenes are refused before anything is built: the tests make
+any build fail them.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from evs.analysis import cli, sweep
+from evs.mjcf_gen import build
+from evs.mjcf_gen.build import Cost, TooLargeError, build_cost, check_cost
+from evs.mjcf_gen.scene import (
+    STRAIN_LIMIT,
+    Scene,
+    SceneError,
+    contact_limits,
+    hinge_strain,
+    record_substeps,
+)
+from evs.models import engine, runs
+from evs.models.runs import Settings, load_scene
+from evs.models.trajectory import Trajectory
+
+from .conftest import GL_BACKEND
+
+ROOT = Path(__file__).resolve().parents[1]
+SAMPLE = ROOT / "models" / "scenes" / "sample_6x40.toml"
+HUGE = ["--set", "lattice.rows=200", "--set", "lattice.columns=2000"]
+# the issue's example of an absurd drive: |theta| ~ 8 rad, neighbour strain -347%
+ABSURD = ["--set", "drive.u_max_mm=50", "--set", "drive.v_max_mm_s=100000"]
+CONTACT = math.pi / 4 - math.radians(25.0)  # prl2017's contact limit, rad
+
+
+def _evs(capsys, *argv: str) -> tuple[int, str, str]:
+    capsys.readouterr()
+    rc = cli.main([*argv])
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def _one_error_line(err: str, verb: str) -> str:
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert lines[0].startswith(f"evs {verb}: error: ") and "Traceback" not in err
+    return lines[0]
+
+
+@pytest.fixture
+def no_build(monkeypatch):
+    """Any MuJoCo build from here on fails the test: a refusal must come before it."""
+
+    def refuse(*a, **k):
+        raise AssertionError("built a model before refusing it")
+
+    monkeypatch.setattr(engine.Structure, "compile", classmethod(refuse))
+    monkeypatch.setattr(engine, "build_spec", refuse)
+    monkeypatch.setattr(build, "build_spec", refuse)
+
+
+def _scene_file(tmp_path: Path, old: str, new: str, name: str = "s.toml") -> Path:
+    text = SAMPLE.read_text()
+    assert old in text
+    path = tmp_path / name
+    path.write_text(text.replace(old, new))
+    return path
+
+
+# ---- A. large scenes -------------------------------------------------------------------------
+def test_a_large_scene_is_refused_before_building(tmp_path, capsys, no_build):
+    """200 x 2000 squares (the issue's silent 120 s): refused with the estimate, the limit and
+    --force, before anything is built; no output."""
+    out = tmp_path / "big.npz"
+    rc, _, err = _evs(capsys, "run", "sample_6x40", *HUGE, "--out", str(out))
+    line = _one_error_line(err, "run")
+    assert rc == 2
+    assert "building 200x2000 engine model: estimated " in line
+    assert "over the limit of 120 s and " in line and "of this machine's" in line
+    assert "use a smaller lattice, or --force" in line
+    assert not out.exists()
+
+
+def test_a_large_scene_in_a_sweep_is_refused_before_anything_runs(tmp_path, capsys, no_build):
+    spec = tmp_path / "big.toml"
+    spec.write_text(
+        'base = "sample_6x40"\n[set]\n"lattice.rows" = 60\n"lattice.columns" = 300\n'
+        '[[runs]]\n"drive.u_max_mm" = 3.0\n[[metrics]]\nname = "lateral"\n'
+    )
+    out = tmp_path / "sweep_out"
+    rc, _, err = _evs(capsys, "sweep", str(spec), "--out", str(out))
+    line = _one_error_line(err, "sweep")
+    assert rc == 2
+    assert f"{spec}: run 0: building 60x300 engine model: estimated " in line
+    assert "over the limit of 120 s (laws fitted to measured builds" in line and "--force" in line
+    assert not out.exists()
+
+
+@pytest.mark.skipif(GL_BACKEND is None, reason="no headless OpenGL (EGL or OSMesa)")
+def test_a_large_movie_is_refused_before_simulating(tmp_path, capsys, no_build, monkeypatch):
+    """`evs movie` builds a render model of the scene too: its estimate is checked before the
+    simulation (and --force passes to both)."""
+    scene = _scene_file(tmp_path, "rows = 6\ncolumns = 40", "rows = 200\ncolumns = 2000")
+    out = tmp_path / "m.mp4"
+    rc, _, err = _evs(capsys, "movie", str(scene), "--out", str(out))
+    line = _one_error_line(err, "movie")
+    assert rc == 2 and "building 200x2000 render model: estimated " in line
+    assert "--force" in line and not out.exists()
+    seen = []
+
+    def captured(scene, *, settings, progress):
+        seen.append(settings)
+        raise ValueError("stopped after the checks")
+
+    monkeypatch.setattr(runs, "simulate", captured)
+    rc, _, err = _evs(capsys, "movie", str(scene), "--out", str(out), "--force")
+    assert rc == 2 and "stopped after the checks" in err and seen[0].force
+    assert not out.exists()
+
+
+def test_a_force_skips_only_the_refusal(tmp_path, capsys, monkeypatch, no_build):
+    """--force (Settings.force) passes the estimate's check, and nothing else: the CLI hands it
+    to the model settings; it is not part of the run's key (as_dict)."""
+    scene = load_scene("sample_6x40", {"lattice.rows": 200, "lattice.columns": 2000})
+    with pytest.raises(TooLargeError, match="200x2000 engine model"):
+        runs.check(scene, Settings())
+    runs.check(scene, Settings(force=True))  # the estimate logic only: no build here
+    with pytest.raises(ValueError, match="has lateral = 'free' with 200 rows"):
+        runs.check(scene, Settings(model="chain", force=True))  # other checks still apply
+    assert Settings(force=True).as_dict() == Settings().as_dict()
+    with pytest.raises(ValueError, match=r"force = 'yes': allowed true or false"):
+        Settings(force="yes")
+    seen = []
+
+    def captured(scene, *, settings, progress):
+        seen.append(settings)
+        raise ValueError("stopped after the checks")
+
+    monkeypatch.setattr(runs, "simulate", captured)
+    out = tmp_path / "big.npz"
+    rc, _, err = _evs(capsys, "run", "sample_6x40", *HUGE, "--out", str(out), "--force")
+    assert rc == 2 and "stopped after the checks" in err and seen[0].force
+    assert not out.exists()
+    # the sweep: --force validates the spec that is refused without it
+    raw = {
+        "base": "sample_6x40",
+        "set": {"lattice.rows": 200, "lattice.columns": 2000},
+        "runs": [{"drive.u_max_mm": 3.0}],
+        "metrics": ["lateral"],
+    }
+    with pytest.raises(sweep.SweepError, match="run 0: building 200x2000 engine model"):
+        sweep.load_spec(raw)
+    assert sweep.load_spec(raw, force=True).settings.force
+    assert sweep.load_spec(raw | {"model": {"force": True}}).settings.force
+
+
+def test_a_memory_limit_and_the_lattice_estimate(monkeypatch):
+    """The memory limit is a fraction of this machine's memory; the lattice builds nothing
+    that costs time, and its estimate is the records (no time is claimed)."""
+    scene = load_scene(
+        "sample_6x40",
+        {"lattice.rows": 200, "lattice.columns": 2000, "run.record_rate_hz": 30000.0},
+    )
+    cost = runs.cost(scene, Settings(model="lattice"))
+    assert cost.seconds is None
+    assert cost.nbytes == 8 * 9 * 200 * 2000 * len(scene.run.record_times())
+    monkeypatch.setattr(build, "physical_memory", lambda: 8.0 * 2**30)
+    with pytest.raises(TooLargeError) as exc:
+        runs.check(scene, Settings(model="lattice"))
+    msg = str(exc.value)
+    assert msg.startswith("running 200x2000 lattice model: estimated 16 GiB, over the limit")
+    assert "4 GiB (50% of this machine's 8 GiB)" in msg and "601 records" in msg
+    check_cost(Cost("x", None, 3.9 * 2**30), force=False)  # under the limit: passes
+
+
+def test_a_build_laws_are_the_measured_ones():
+    """The laws in evs.mjcf_gen.build, fitted again from benchmarks/results/stability.json:
+    the same exponents and coefficients (to their 3 printed digits), and each measured size
+    within 15% (the fit's largest residual is 12%)."""
+    doc = json.loads((ROOT / "benchmarks" / "results" / "stability.json").read_text())
+    built = [e for e in doc["results"] if "failed" not in e["build"]]
+    n = np.array([e["bodies"] for e in built], float)
+    t = np.array([e["build"]["build_spec_s"] + e["build"]["compile_s"] for e in built])
+    st = np.array([e["sparse"]["sparse_s"] for e in built])
+    mib = np.array([e["build"]["peak_rss_mib"] for e in built])
+    big = n >= 1000
+    for law, y in ((build.BUILD_S_LAW, t), (build.STABILITY_S_LAW, st)):
+        e, logc = np.polyfit(np.log(n[big]), np.log(y[big]), 1)
+        assert law[1] == pytest.approx(e, abs=1e-3)
+        assert law[0] == pytest.approx(math.exp(logc), rel=5e-3)
+        assert np.all(np.abs(law[0] * n[big] ** law[1] / y[big] - 1) <= 0.15)
+    slope, base = np.polyfit(n, mib, 1)
+    assert build.BUILD_MIB_LAW == pytest.approx((base, slope), rel=5e-3)
+    # what the limit means: 40x200 is under it, 60x300 (154 s measured) over
+    assert build_cost(load_scene("sample_6x40", {"lattice.rows": 40})).seconds < 120
+    sample = load_scene("sample_6x40", {"lattice.rows": 60, "lattice.columns": 300})
+    assert build_cost(sample).seconds > build.BUILD_LIMIT_S
+
+
+def test_a_long_build_says_so_before_it_starts(capsys, monkeypatch):
+    """A build estimated over PROGRESS_ABOVE_S prints one line on stderr before it starts; the
+    engine calls it just before compiling (the compile is stopped here)."""
+    scene = load_scene("sample_6x40", {"lattice.rows": 40, "lattice.columns": 200})
+    est = build_cost(scene)
+    assert est.seconds > build.PROGRESS_ABOVE_S
+
+    def stop(*a, **k):
+        raise RuntimeError("stopped before the build")
+
+    monkeypatch.setattr(engine.Structure, "compile", classmethod(stop))
+    engine.clear_cache()
+    capsys.readouterr()
+    with pytest.raises(RuntimeError, match="stopped before the build"):
+        engine.structure(scene)
+    err = capsys.readouterr().err
+    assert err == f"building 40x200 engine model: estimated {est.estimate()}\n"
+    assert err.startswith("building 40x200 engine model: estimated ") and " MiB\n" in err
+    build.announce(build_cost(load_scene("sample_6x40")))  # 0.02 s: silent
+    assert capsys.readouterr().err == ""
+
+
+# ---- B. physically absurd drives -------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("scene", "model"),
+    [
+        ("sample_6x40", []),
+        ("sample_6x40", ["--model", "lattice"]),
+        ("chain_40", ["--model", "chain"]),
+    ],
+)
+def test_b_a_drive_past_contact_warns_once_and_is_recorded(tmp_path, capsys, scene, model):
+    """The issue's drive (50 mm at 100 m/s): it runs (exit 0) but says once on stderr what was
+    exceeded, its value, the limit and that the model has no contact, and the Trajectory's
+    meta["limits"] records it."""
+    out = tmp_path / "absurd.npz"
+    argv = ["run", scene, *model, *ABSURD, "--set", "run.duration_ms=3", "--out", str(out)]
+    rc, _, err = _evs(capsys, *argv, "--quiet")
+    assert rc == 0
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    name = model[1] if model else "engine"
+    assert lines[0].startswith(f"warning: {scene} ({name} model): theta = ")
+    assert f"rad, past the contact limit {CONTACT:.3g} rad (squares would touch)" in lines[0]
+    assert "past +-0.5 (first at t = 0.6667 ms); the model has no contact" in lines[0]
+    lim = Trajectory.load(out).meta["limits"]
+    assert lim["exceeded"] == ["contact", "strain"]
+    assert lim["contact_limits"] == pytest.approx([-(math.pi / 4 + math.radians(25)), CONTACT])
+    assert lim["theta_max"] > 1.5 and lim["strain_max"] > 1.0 and lim["strain_limit"] == 0.5
+
+
+def test_b_near_the_contact_limit_is_not_a_warning(capsys):
+    """tests/test_hard_cases.py case (a): the chain soliton at 0.9 of the contact limit, on
+    purpose; it stays inside both limits and says nothing."""
+    scene = load_scene(
+        "soliton_chain",
+        {"drive.amplitude_rad": 0.9 * CONTACT, "lattice.columns": 60, "run.duration_ms": 20.0},
+    )
+    capsys.readouterr()
+    traj = runs.simulate(scene)
+    lim = traj.meta["limits"]
+    assert capsys.readouterr().err == ""
+    assert lim["exceeded"] == [] and lim["t_exceeded"] is None
+    assert 0.8 * 0.9 * CONTACT < lim["theta_max"] < CONTACT
+    assert abs(lim["strain_min"]) < STRAIN_LIMIT and lim["strain_max"] < STRAIN_LIMIT
+
+
+def test_b_limits_are_the_geometry_of_the_squares():
+    """Contact at theta0 + theta = +-pi/4 (a square's edge then lies along its neighbour's);
+    the strain is the centre distance's relative change."""
+    lo, hi = contact_limits(math.radians(25.0))
+    assert hi == pytest.approx(CONTACT) and lo == pytest.approx(-math.radians(70.0))
+    a = 0.01
+    u = np.zeros((1, 2, 3))
+    u[0, 0, 1] = -0.6 * a  # square [0, 1] halfway into square [0, 0]
+    eps = hinge_strain(a, u, np.zeros_like(u))
+    assert eps.shape == (1, 2 * 2 + 1 * 3)
+    assert eps[0, :2] == pytest.approx([-0.6, 0.6])  # the hinges left and right of it
+    assert eps[0, 5] == pytest.approx(math.hypot(0.6, 1.0) - 1)  # the vertical one above
+    assert eps[0, [2, 3, 4, 6]] == pytest.approx(0.0)  # the others
+
+
+# ---- C. divergence at a stable timestep ------------------------------------------------------
+def test_c_divergence_at_the_auto_timestep_names_the_drive_not_the_timestep(tmp_path, capsys):
+    """A drive of 1 m at 1000 m/s diverges at the auto timestep: the message gives the time,
+    the state against the contact limit, and blames the drive, not the timestep."""
+    out = tmp_path / "diverged.npz"
+    over = ["--set", "drive.u_max_mm=1000", "--set", "drive.v_max_mm_s=1e6"]
+    rc, _, err = _evs(capsys, "run", "sample_6x40", *over, "--out", str(out), "--quiet")
+    line = _one_error_line(err, "run")
+    assert rc == 1
+    assert "simulation diverged at t = 1 ms (kinetic energy " in line
+    assert "with timestep 8.333e-05 s (auto; the RK4 stability limit is 0.000216 s)" in line
+    assert "not the timestep: by then theta = " in line
+    assert f"past the contact limit {CONTACT:.3g} rad (squares would touch)" in line
+    assert line.endswith(
+        "the drive (impact: u_max_mm = 1000, v_max_mm_s = 1000000.0, t0_ms = 'auto') is too "
+        "strong for a model without contact"
+    )
+    assert "use e.g." not in line and "dt = None" not in line
+    assert not out.exists()
+
+
+# ---- D. record times -------------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("argv", "what"),
+    [
+        (["--timestep", "1.1e-4"], "timestep"),
+        (["--set", "run.timestep=1.1e-4"], "run.timestep"),
+        (["--model", "lattice", "--method", "RK4", "--timestep", "1.1e-4"], "timestep"),
+    ],
+)
+def test_d_a_timestep_off_the_record_grid_is_refused(tmp_path, capsys, no_build, argv, what):
+    out = tmp_path / "off.npz"
+    rc, _, err = _evs(capsys, "run", "sample_6x40", *argv, "--out", str(out))
+    line = _one_error_line(err, "run")
+    assert rc == 2
+    assert line.endswith(
+        f"{what} = 0.00011 s does not divide the record period 0.0003333 s (3000 Hz), so the "
+        "records would be off the record grid: allowed period/n, e.g. 0.0001111 s (n = 3) or "
+        "8.333e-05 s (n = 4)"
+    )
+    assert not out.exists()
+
+
+def test_d_a_dividing_timestep_records_on_the_grid():
+    """period/3 divides: the engine's records are the scene's record times, the last at the
+    duration; a timestep above the period has period/1 as its only neighbour."""
+    scene = load_scene("sample_6x40", {"run.duration_ms": 2.0})
+    traj = runs.simulate(scene, timestep=1 / 3000 / 3)
+    np.testing.assert_allclose(traj.t, scene.run.record_times(), rtol=0, atol=1e-15)
+    assert traj.t[-1] <= scene.run.duration * (1 + 1e-12)
+    with pytest.raises(ValueError, match=r"e\.g\. 0\.0003333 s \(n = 1\)$"):
+        record_substeps(1e-3, 1 / 3000)
+
+
+# ---- E. options that do nothing ----------------------------------------------------------------
+@pytest.mark.parametrize("model", ["engine", "lattice"])
+def test_e_variant_with_a_model_that_has_none(tmp_path, capsys, model):
+    out = tmp_path / "v.npz"
+    argv = ["run", "sample_6x40", "--model", model, "--variant", "printed", "--out", str(out)]
+    rc, _, err = _evs(capsys, *argv)
+    line = _one_error_line(err, "run")
+    assert rc == 2
+    assert line.endswith(
+        f"variant = 'printed' does not apply to the {model} model: allowed with chain"
+    )
+    assert not out.exists()
+
+
+def test_e_the_chain_model_on_a_scene_it_does_not_describe(tmp_path, capsys):
+    out = tmp_path / "c.npz"
+    rc, _, err = _evs(capsys, "run", "sample_6x40", "--model", "chain", "--out", str(out))
+    line = _one_error_line(err, "run")
+    assert rc == 2
+    assert line.endswith(
+        "scene 'sample_6x40' has lateral = 'free' with 6 rows, which the chain model does not "
+        "describe: it is the laterally tied lattice, lateral = 'chain' (2 rows, a row and its "
+        "mirror image, dofs x, rz; as chain_40): allowed with engine, lattice"
+    )
+    assert not out.exists()
+    chain = Settings(model="chain")
+    with pytest.raises(ValueError, match="has lateral = 'mirror' with 2 rows"):
+        runs.check(load_scene("quasistatic_mirror"), chain)
+    with pytest.raises(ValueError, match="has right = 'fixed'; the chain model's right end"):
+        runs.check(load_scene("chain_40", {"physics.right": "fixed"}), chain)
+    defect = [{"row": 0, "column": 3, "mass_factor": 2.0}]
+    with pytest.raises(ValueError, match="has defects"):
+        runs.check(load_scene("chain_40", {"lattice.defects": defect}), chain)
+    runs.check(load_scene("chain_40"), chain)  # the scene it describes
+    with pytest.raises(sweep.SweepError, match="run 0: scene 'sample_6x40' has lateral = 'free'"):
+        sweep.load_spec(
+            {
+                "base": "sample_6x40",
+                "model": {"model": "chain"},
+                "runs": [{"drive.u_max_mm": 3.0}],
+                "metrics": ["lateral"],
+            }
+        )
+
+
+@pytest.mark.skipif(GL_BACKEND is None, reason="no headless OpenGL (EGL or OSMesa)")
+def test_e_movie_scene_option_with_a_scene_source(tmp_path, capsys):
+    out = tmp_path / "m.mp4"
+    rc, _, err = _evs(
+        capsys, "movie", "sample_6x40", "--scene", "chain_40", "--out", str(out), "--quiet"
+    )
+    line = _one_error_line(err, "movie")
+    assert rc == 2 and "--scene chain_40: applies to a trajectory .npz source only" in line
+    assert not out.exists()
+
+
+# ---- F. messages -----------------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        (
+            "u_max_mm = 4.10",
+            "u_max_mm = -4.1",
+            "drive.u_max_mm = -4.1 is out of range: allowed > 0",
+        ),
+        (
+            "u_max_mm = 4.10",
+            "u_max_inch = 4",
+            "drive.u_max_inch is not a key: did you mean u_max_mm? (u_max is written u_max_m, "
+            "u_max_mm)",
+        ),
+        ("rows = 6", "rows = 2.5", "lattice.rows: 2.5 is not an integer"),
+        ("visual = false", "visual = 1", "physics.visual: 1 is not true or false"),
+        (
+            "duration_ms = 20.0",
+            "duration_ms = 0.1",
+            "run.duration_ms = 0.1 is shorter than one record period: allowed duration_ms >= "
+            "1/record_rate_hz = 0.333333 ms",
+        ),
+        (
+            'preset = "prl2017"',
+            'preset = "prl2017"\ntheta0_deg = 50',
+            "lattice.theta0_deg = 50 is out of range: allowed 0 < theta0_deg < 45",
+        ),
+        (
+            'preset = "prl2017"',
+            'preset = "prl2017"\nl_mm = 1.0',
+            "lattice.l_mm = 1.0 is out of range: allowed l_mm > 3.366 (the copper insert, radius "
+            "2.38 mm, must fit in the square's edge l sqrt 2)",
+        ),
+        (
+            'preset = "prl2017"',
+            'preset = "prl2017"\nm_g = -2',
+            "lattice.m_g = -2 is out of range: allowed > 0",
+        ),
+        ('t0_ms = "auto"', "t0_ms = -1", "drive.t0_ms = -1 is out of range: allowed > 0"),
+        ("[drive]", "[drvie]", "drvie is not a section: did you mean drive?"),
+        (
+            "duration_ms = 20.0",
+            "durration_ms = 20.0",
+            "run.durration_ms is not a key: did you mean duration_ms?",
+        ),
+        (
+            "u_max_mm = 4.10",
+            "u_max_mm = 4.10\namplitude_rad = 0.1",
+            "drive.amplitude_rad is not a key for kind = 'impact' (it is for kind = 'soliton'): "
+            "allowed kind, u_max_m, u_max_mm, v_max_m_s, v_max_mm_s, t0_s, t0_ms",
+        ),
+    ],
+)
+def test_f_messages_echo_the_key_and_value_as_written(tmp_path, capsys, old, new, message):
+    path = _scene_file(tmp_path, old, new)
+    out = tmp_path / "f.npz"
+    rc, _, err = _evs(capsys, "run", str(path), "--out", str(out))
+    line = _one_error_line(err, "run")
+    assert rc == 2
+    assert line == f"evs run: error: {path}: {message}"
+    assert "0.0041" not in line and "is not a int" not in line and "None" not in line
+    assert not out.exists()
+
+
+def test_f_a_missing_table_file_names_it(tmp_path):
+    raw = {
+        "lattice": {"rows": 2, "columns": 5},
+        "drive": {"kind": "table", "file": "nope.csv"},
+        "run": {"duration_ms": 1.0},
+    }
+    with pytest.raises(SceneError, match=r"drive\.file: 'nope\.csv' does not exist"):
+        Scene.from_dict(raw, name="t")
+
+
+def test_f_grammar_of_model_messages(tmp_path, capsys):
+    out = tmp_path / "g.npz"
+    rc, _, err = _evs(capsys, "run", "sample_6x40", "--method", "RK45", "--out", str(out))
+    assert rc == 2 and _one_error_line(err, "run").endswith(
+        "method 'RK45' is not an engine method: allowed RK4, Euler, implicitfast, mujoco-RK4"
+    )
+    with pytest.raises(ValueError, match="method 'RK4' is not a chain method"):
+        Settings(model="chain", method="RK4")
+    assert not out.exists()
