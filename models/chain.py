@@ -19,7 +19,7 @@ Potential (normalised by ``k a^2``)::
 
 and kinetic energy ``1/2 U'^2 + theta'^2 / (8 cos^2 theta0 alpha^2)``.
 
-Variants (PHYSICS.md E2, E3):
+Variants (docs/physics.md E2, E3):
 
 - ``energy``: Lagrange's equations of ``V``; conservative. This is what a spring network (and
   MuJoCo) realises.
