@@ -62,8 +62,8 @@ def start_from_rest(u_max: float, v_max: float) -> float:
 class Impact(Drive):
     """Impact-like drive ``u_1(t) = u_max/2 (1 + tanh((t - t0)/tau))``, ``tau = u_max/(2 v_max)``.
 
-    The tanh profile has maximum ``u_max`` and maximum velocity ``v_max`` (docs/physics.md, "Drives";
-    Fig. S2 profiles are "close to tanh").
+    The tanh profile has maximum ``u_max`` and maximum velocity ``v_max`` (docs/physics.md,
+    "Drives"; Fig. S2 profiles are "close to tanh").
 
     Attributes:
         u_max: final displacement (m, or units of a).
