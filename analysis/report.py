@@ -86,7 +86,7 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
     ``say`` gets one line per step (value tables, cross-checks, each movie, each figure) with
     its wall time."""
     timings: dict[str, float] = {}
-    steps = 6 + sum(1 for n in figures.FIGURES if n != "e6")
+    steps = 7 + sum(1 for n in figures.FIGURES if n != "e6")
 
     def step(label: str, fn: Callable[[], Any]) -> Any:
         t = time.perf_counter()
@@ -115,6 +115,7 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
     e6 = step("figure e6 (and its table)", experiments.e6)
     damping = step("damping (4.10 mm impact, with and without)", experiments.damping_effect)
     inertia = step("E7: the geometric inertia preset", experiments.inertia_presets)
+    pairings = step("which chain the paper integrated (4 pairings)", experiments.pairings)
     figs.append(figures.save(figures.plot_e6(e6), out_dir, "e6_lateral_motion"))
     lines = [
         "# Reproduction report: Deng et al., PRL 118, 204102 (2017)",
@@ -141,6 +142,13 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
         "gives no value), the incoming pulse's maxima in row 3 drop by:",
         "",
         damping.markdown(),
+        "## Which chain did the paper integrate?",
+        "",
+        "Each chain (S8) driven by each continuum soliton (9)-(11) at A = 0.05, fitted as in "
+        "Fig. 3(a); the paper says it drove its chain with the printed soliton (README, "
+        '"Which variant do the paper\'s numerics match?"):',
+        "",
+        experiments.pairings_markdown(pairings),
         "## E7: a physically possible inertia",
         "",
         "`prl2017`'s J (fitted to alpha = 1.70) is above m l^2/3, which no square of the "
