@@ -86,14 +86,15 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
     ``say`` gets one line per step (value tables, cross-checks, each movie, each figure) with
     its wall time."""
     timings: dict[str, float] = {}
-    steps = 7 + sum(1 for n in figures.FIGURES if n != "e6")
+    start = time.perf_counter()
 
     def step(label: str, fn: Callable[[], Any]) -> Any:
         t = time.perf_counter()
         out = fn()
         timings[label] = time.perf_counter() - t
         if say is not None:
-            say(f"[{len(timings)}/{steps}] {label}: {timings[label]:.1f} s")
+            total = time.perf_counter() - start
+            say(f"[{len(timings)}] {label}: {timings[label]:.1f} s (total {total:.0f} s)")
         return out
 
     table = step(
