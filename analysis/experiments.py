@@ -4,8 +4,8 @@ Each function runs the models (through :mod:`evs.analysis.cache` where a run is 
 returns plain arrays or a small dataclass, for a figure (:mod:`evs.analysis.figures`), the report,
 a test or a sweep metric.
 
-- impacts on the shipped scenes: :func:`impact_scene`, :func:`run`, the impact sets of Fig. 2
-  and Fig. 4, and Fig. 4's maxima as a sweep (:func:`fig4_spec`, :func:`fig4_markers`);
+- impacts on the shipped scenes: :func:`impact_scene`, :func:`run`, the impacts of Fig. 2
+  (Fig. 4's impacts, records and sweeps are in :mod:`evs.analysis.fig4`);
 - the continuum's c and W over (A, theta0 | K | alpha), Fig. 3(b)-(d) and S5
   (:func:`contour_data`);
 - the chain driven by sech inputs (S28) or by the soliton (9)-(11), Fig. S7
@@ -17,14 +17,12 @@ a test or a sweep metric.
 
 from __future__ import annotations
 
-import hashlib
-import json
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from evs.analysis import cache, discrete_soliton, profiles, sweep
+from evs.analysis import cache, discrete_soliton, profiles
 from evs.analysis.metrics import relative
 from evs.analysis.paper import TRACKED_ROW, paper_value
 from evs.mjcf_gen.params import Params, normalized_preset
@@ -55,44 +53,7 @@ def run(scene: Scene, model: str = "engine", **settings) -> Trajectory:
 # over the same range of (u_max, v_max).
 FIG2_IMPACTS = ((2.5, 400.0), (3.11, 524.0), (3.5, 800.0), (4.10, 1166.0), (4.6, 1400.0))
 
-FIG4_IMPACTS = tuple((u, v) for u in (2.0, 3.0, 4.0, 5.0) for v in (500.0, 900.0, 1300.0))
-
-# the scene, the tracked row and the settings of each model Fig. 4 compares
-FIG4_MODELS = {
-    "chain": ("chain_40", 0, {"model": "chain", "variant": "energy"}),
-    "engine": ("sample_6x40", TRACKED_ROW, {"model": "engine"}),
-}
-
-
-def fig4_spec(model: str, impacts=FIG4_IMPACTS) -> dict:
-    """The sweep behind Fig. 4 for one model: one run per impact (each starting from rest,
-    t0 = 3 tau), recorded finely, U^max and V^max at the paper's squares."""
-    base, row, settings = FIG4_MODELS[model]
-    squares = list(paper_value("experiments.fig4_squares").value)
-    return {
-        "base": base,
-        "model": settings,
-        "set": {"run.record_rate_hz": FINE_HZ, "drive.t0_ms": "auto"},
-        "runs": [{"drive.u_max_mm": u, "drive.v_max_mm_s": v} for u, v in impacts],
-        "metrics": [{"name": "maxima", "squares": squares, "row": row}],
-    }
-
-
-def fig4_markers(model: str, impacts=FIG4_IMPACTS) -> dict:
-    """(U^max, V^max) at squares 1, 2, 5, 10, 15, 20 for each impact: dict impact -> (U, V).
-    Run as a sweep (all cores), kept under the cache directory as its results.csv."""
-    spec = fig4_spec(model, impacts)
-    code = cache.code_fingerprint(spec["model"]["model"])  # new code: a new sweep
-    digest = hashlib.sha256(json.dumps([spec, code], sort_keys=True).encode()).hexdigest()[:12]
-    res = sweep.run_sweep(spec, cache.cache_dir() / "sweeps" / f"fig4-{model}-{digest}")
-    if res.failed:
-        raise RuntimeError(f"Fig. 4 sweep: {res.failed} runs failed (see {res.out}/results.csv)")
-    squares = spec["metrics"][0]["squares"]
-    t = res.table  # rows in run order
-    return {
-        imp: tuple(np.array([t[f"{q}_max_{sq}"][n] for sq in squares]) for q in "UV")
-        for n, imp in enumerate(impacts)
-    }
+# Fig. 4's impacts, records, sweeps and ratios: evs.analysis.fig4.
 
 
 # ---- Fig. 3(b)-(d), S5: the continuum's maps -------------------------------------------------

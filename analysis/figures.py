@@ -306,35 +306,207 @@ def figure_figS5(out_dir: Path, *, pdf: bool = False) -> Path:
 
 
 # ---- Fig. 4 / S6 -----------------------------------------------------------------------------
+FIG4_FILLS = {"chain": "full", "engine": "none"}  # filled markers: the chain model
+FIG4_LABELS = {"chain": "chain model (S8), energy", "engine": "engine, free 6-row sample, row 3"}
+
+
 def plot_fig4(markers: dict, norm=None):
-    """The (S27) curve in the U^max - V^max plane and the simulated maxima."""
+    """(a) The (S27) curve in the U^max - V^max plane and the simulated maxima, zoomed to the
+    markers (inset: the whole curve); (b) each impact's ratio V^max / V_(S27)(U^max) (energy
+    variant) against the square. ``markers``: model -> impact -> (U^max, V^max) at the paper's
+    squares."""
+    from evs.analysis import fig4
+
     norm = norm or preset().normalized()
-    squares = paper_value("experiments.fig4_squares").value
-    fig, ax = plt.subplots(figsize=(7, 5.5), constrained_layout=True)
-    for variant, ls in (("printed", "-"), ("energy", "--")):
-        _, U, V = continuum.s27_curve(norm, variant)
-        ax.plot(U, V, color="purple", ls=ls, label=f"(S27), {variant}")
+    squares = fig4.fig4_squares()
+    fig, (ax, bx) = plt.subplots(
+        1, 2, figsize=(13, 6.4), constrained_layout=True, gridspec_kw={"width_ratios": [1.25, 1]}
+    )
+    inset = ax.inset_axes([0.68, 0.05, 0.3, 0.26])  # below the curve, where no marker is
+    curves = {v: continuum.s27_curve(norm, v)[1:] for v in ("energy", "printed")}
+    for variant, ls in (("energy", "-"), ("printed", "--")):
+        U, V = curves[variant]
+        for a in (ax, inset):
+            a.plot(U, V, color="purple", ls=ls, lw=1.2, label=f"(S27), {variant}")
     shapes = "os^vDP"
-    fills = {"chain": "full", "engine": "none"}  # filled markers: the chain model
+    allU = np.concatenate([U for m in markers.values() for U, _ in m.values()])
+    allV = np.concatenate([V for m in markers.values() for _, V in m.values()])
     for model, markers_m in markers.items():
-        fill = fills[model]
+        fill = FIG4_FILLS.get(model, "full")
         for U, V in markers_m.values():
-            for n, _sq in enumerate(squares):
-                ax.plot(U[n], V[n], shapes[n], color=f"C{n}", fillstyle=fill, ms=5)
+            for n in range(len(squares)):
+                ax.plot(U[n], V[n], shapes[n % 6], color=f"C{n}", fillstyle=fill, ms=5)
+            inset.plot(U, V, ".", color="0.3", ms=2)
+    paper = [imp for imp in fig4.PAPER_IMPACTS if imp in next(iter(markers.values()))]
+    first = next(iter(markers.values()))
+    for imp in paper:
+        U, V = first[imp]
+        ax.annotate(
+            f"paper ({imp[0]:g} mm, {imp[1]:g} mm/s)",
+            (U[0], V[0]),
+            xytext=(8, 6),
+            textcoords="offset points",
+            fontsize=7,
+        )
+    x0, x1 = allU.min(), allU.max()
+    y1 = allV.max()
+    pad = 0.06 * (x1 - x0)
+    ax.set_xlim(x0 - pad, x1 + pad)
+    ax.set_ylim(0.0, 1.08 * y1)
+    inset.add_patch(
+        matplotlib.patches.Rectangle(
+            (x0 - pad, 0.0), x1 - x0 + 2 * pad, 1.08 * y1, fill=False, ec="k", lw=0.8
+        )
+    )
+    inset.set_title("the whole (S27) curve", fontsize=7)
+    inset.tick_params(labelsize=6)
     for n, sq in enumerate(squares):
-        ax.plot([], [], shapes[n], color=f"C{n}", label=f"square {sq}")
-    ax.plot([], [], "ko", label="chain model (S8), energy")
-    ax.plot([], [], "ko", fillstyle="none", label="engine, 6x40 (x, y, rz), row 3")
+        ax.plot([], [], shapes[n % 6], color=f"C{n}", label=f"square {sq}")
+    for model in markers:
+        ax.plot([], [], "ko", fillstyle=FIG4_FILLS.get(model, "full"), label=FIG4_LABELS[model])
     ax.set_xlabel("U^max = max(u) / a")
     ax.set_ylabel("V^max = max(du/dt) / (a sqrt(k/m))")
-    ax.set_title(f"Fig. 4 / S6: {len(next(iter(markers.values())))} impacts per model")
-    ax.legend(fontsize=7, ncol=2)
+    n_imp = len(first)
+    ax.set_title(f"(a) Fig. 4 / S6: {n_imp} impacts per model, zoomed to the markers", fontsize=10)
+    ax.legend(fontsize=7, ncol=4, loc="upper center", bbox_to_anchor=(0.5, -0.1))
+    # (b) the ratio against the square
+    styles = {"chain": "-", "engine": "--"}
+    for k, imp in enumerate(first):
+        for model, markers_m in markers.items():
+            r = fig4.input_ratio(*markers_m[imp], norm)
+            bx.plot(squares, r, styles.get(model, "-"), color=f"C{k % 10}", marker=".", lw=1)
+    # label each impact at square 1 (where both models start from the drive's own ratio),
+    # spread out vertically (in log) so that no two labels overlap
+    r1 = {imp: float(fig4.input_ratio(*first[imp], norm)[0]) for imp in first}
+    order = sorted(first, key=lambda imp: r1[imp])
+    y = np.log([r1[imp] for imp in order])
+    for n in range(1, len(y)):
+        y[n] = max(y[n], y[n - 1] + 0.075)
+    for k, imp in enumerate(order):
+        bx.annotate(
+            f"({imp[0]:g}, {imp[1]:g})",
+            (squares[0], r1[imp]),
+            xytext=(-1.2, float(np.exp(y[k]))),
+            textcoords="data",
+            fontsize=6,
+            va="center",
+            ha="right",
+            color=f"C{list(first).index(imp) % 10}",
+            arrowprops={"arrowstyle": "-", "color": "0.7", "lw": 0.5},
+        )
+    bx.axhspan(0.9, 1.1, color="0.9", zorder=0, label="within 10% of (S27)")
+    bx.axhline(1.0, color="purple", lw=1)
+    for model in markers:
+        bx.plot([], [], styles.get(model, "-"), color="k", label=FIG4_LABELS[model])
+    bx.set_yscale("log")
+    bx.set_xlim(-8.5, squares[-1] + 1)
+    bx.set_xticks(squares)
+    bx.set_xlabel("square j")
+    bx.set_ylabel("V^max / V_(S27)(U^max), energy variant")
+    bx.set_title("(b) the ratio at each square, per impact (u_max mm, v_max mm/s)", fontsize=10)
+    bx.legend(fontsize=7, loc="upper right")
     return fig
 
 
 def figure_fig4(out_dir: Path, *, pdf: bool = False) -> Path:
-    markers = {m: experiments.fig4_markers(m) for m in experiments.FIG4_MODELS}
+    from evs.analysis import fig4
+
+    markers = {m: fig4.fig4_markers(m) for m in fig4.FIG4_MODELS}
     return save(plot_fig4(markers), out_dir, "fig4_Umax_Vmax", pdf=pdf)
+
+
+def _ratio_norm(*grids):
+    """A log colour scale centred on ratio 1 (symmetric in log)."""
+    r = np.concatenate([np.ravel(g) for g in grids])
+    r = r[np.isfinite(r) & (r > 0)]
+    top = float(np.exp(np.abs(np.log(r)).max())) if len(r) else 2.0
+    return matplotlib.colors.LogNorm(vmin=1.0 / top, vmax=top)
+
+
+def plot_fig4_ratio_map(summary, params=None):
+    """Fig. 4 at scale: V^max / V_(S27)(U^max) over the (u_max, v_max) grid, one panel per
+    square (a :class:`evs.analysis.fig4.MapSummary`), with the contours 0.9, 1, 1.1 and the line
+    v_max = V_(S27)(u_max) on which the drive itself lies on the curve; the last panel is the
+    ratio at the last square over the ratio at square 1."""
+    from evs.analysis import fig4
+
+    sq = summary.squares
+    n = len(sq) + 1
+    fig, axes = plt.subplots(1, n, figsize=(4.6 * n, 4.6), constrained_layout=True)
+    norm = _ratio_norm(*summary.ratio.values())
+    uu = np.linspace(summary.u[0], summary.u[-1], 200)
+    line = fig4.s27_impact_velocity(uu, params)
+    for ax, s in zip(axes, sq, strict=False):
+        g = summary.ratio[s]
+        art = ax.pcolormesh(summary.u, summary.v, g, shading="nearest", cmap="RdBu_r", norm=norm)
+        cs = ax.contour(summary.u, summary.v, g, levels=[0.9, 1.0, 1.1], colors="k")
+        ax.clabel(cs, fmt="%g", fontsize=7)
+        ax.set_title(f"V^max / V_(S27)(U^max) at square {s}", fontsize=9)
+    fig.colorbar(art, ax=list(axes[: len(sq)]), label="V^max / V_(S27)(U^max), energy variant")
+    ax = axes[-1]
+    change = summary.change(sq[-1]) + 1.0
+    top = float(np.nanmax(np.abs(np.log(change)))) or 0.01
+    cnorm = matplotlib.colors.LogNorm(vmin=np.exp(-top), vmax=np.exp(top))
+    art = ax.pcolormesh(summary.u, summary.v, change, shading="nearest", cmap="PuOr", norm=cnorm)
+    ax.set_title(f"ratio at square {sq[-1]} / ratio at square 1", fontsize=9)
+    fig.colorbar(art, ax=ax, label=f"ratio at {sq[-1]} / ratio at 1")
+    for ax in axes:
+        ax.plot(uu, line, ":", color="gold", lw=2, label="v_max = V_(S27)(u_max)")
+        for u, v in fig4.PAPER_IMPACTS:
+            ax.plot(u, v, "k*", ms=9)
+        ax.set_yscale("log")
+        ax.set_xlabel("u_max (mm)")
+        ax.set_ylabel("v_max (mm/s)")
+    axes[0].plot([], [], "k*", label="the paper's impacts")
+    axes[0].legend(fontsize=7, loc="upper left")
+    fig.suptitle(
+        f"Chain model (energy): {summary.ratio[sq[0]].size} impacts; each record covers its "
+        "drive and the pulse's passage before any reflection",
+        fontsize=10,
+    )
+    return fig
+
+
+def plot_fig4_ratio_distance(chain: list, sample: list):
+    """Fig. 4 at scale: the ratio against the square along a long chain (solid) and a long
+    free-edged 6-row sample (dashed), per impact (:class:`evs.analysis.fig4.Distance`)."""
+    fig, ax = plt.subplots(figsize=(8.5, 5.2), constrained_layout=True)
+    impacts = list(dict.fromkeys([d.impact for d in chain] + [d.impact for d in sample]))
+    colour = {imp: f"C{k % 10}" for k, imp in enumerate(impacts)}
+    for rows, ls, what in ((chain, "-", "chain"), (sample, "--", "6-row sample")):
+        for d in rows:
+            ax.plot(d.squares, d.ratio, ls, color=colour[d.impact], marker=".", ms=3, lw=1.2)
+        n = max(d.squares[-1] for d in rows)
+        ax.plot([], [], ls, color="k", label=f"{what}, squares 1-{n}")
+    for imp in impacts:
+        ax.plot([], [], "s", color=colour[imp], label=f"({imp[0]:g} mm, {imp[1]:g} mm/s)")
+    ax.axhspan(0.9, 1.1, color="0.9", zorder=0, label="within 10% of (S27)")
+    ax.axhline(1.0, color="purple", lw=1)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("square j")
+    ax.set_ylabel("V^max / V_(S27)(U^max), energy variant")
+    ax.set_title("Fig. 4 at scale: the ratio along the row", fontsize=10)
+    ax.legend(fontsize=7, ncol=2)
+    return fig
+
+
+def figure_fig4_scale(out_dir: Path, studies: dict, *, pdf: bool = False) -> list[Path]:
+    """The two at-scale figures from the three studies' results tables
+    (:func:`evs.analysis.fig4.load_studies`; ``python benchmarks/fig4_scale.py`` runs them)."""
+    from evs.analysis import fig4
+
+    summary = fig4.map_summary(studies["fig4_ratio_map"], fig4.SCALE["fig4_ratio_map"].squares)
+    chain = fig4.distance_summary(
+        studies["fig4_ratio_chain"], fig4.SCALE["fig4_ratio_chain"].squares
+    )
+    sample = fig4.distance_summary(
+        studies["fig4_ratio_sample"], fig4.SCALE["fig4_ratio_sample"].squares
+    )
+    return [
+        save(plot_fig4_ratio_map(summary), out_dir, "fig4_ratio_map", pdf=pdf),
+        save(plot_fig4_ratio_distance(chain, sample), out_dir, "fig4_ratio_distance", pdf=pdf),
+    ]
 
 
 # ---- Fig. S7 ---------------------------------------------------------------------------------

@@ -15,7 +15,7 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-from evs.analysis import crosscheck, experiments, figures
+from evs.analysis import crosscheck, experiments, fig4, figures
 from evs.analysis.compare import paper_rows, report_markdown
 from evs.analysis.paper import paper_value
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
@@ -157,6 +157,14 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
         "full-depth copper core (docs/physics.md, E7). What changes:",
         "",
         inertia.markdown(),
+        "## Fig. 4: V^max / V_(S27)(U^max) per impact (analysis/fig4.py)",
+        "",
+        step(  # the figure's cached sweeps, and the 6 x 150 sample's (8 s of runs, cached)
+            "Fig. 4 tables: the ratio per impact, and along a 6 x 150 sample", fig4.report_markdown
+        ),
+        "The 400-impact map and the 800-square chain: `python benchmarks/fig4_scale.py` "
+        '(README, "Fig. 4 at scale").',
+        "",
         "## Figures",
         "",
         *(f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in figs),

@@ -76,8 +76,8 @@ def test_fig4(tmp_path):
         }
         for m in ("chain", "engine")
     }
-    fig = figures.plot_fig4(markers)
-    assert _labels(fig) == [("U^max = max(u) / a", "V^max = max(du/dt) / (a sqrt(k/m))")]
+    fig = figures.plot_fig4(markers)  # more of Fig. 4 in tests/test_fig4.py
+    assert _labels(fig)[0] == ("U^max = max(u) / a", "V^max = max(du/dt) / (a sqrt(k/m))")
     _written(fig, tmp_path, "fig4")
 
 
