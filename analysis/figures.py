@@ -670,6 +670,96 @@ def plot_work_precision(result: dict[str, Any]):
     return fig
 
 
+# ---- E6, the explanation: edges, boundary, transverse stiffness (analysis/lateral.py) --------
+def plot_lateral(res):
+    """E6's explanation (:class:`evs.analysis.lateral.LateralResult`): the difference from the
+    chain against the number of rows, across the rows of the tallest sample, and against k_s/k;
+    full lines the printed impacts, dotted at 1% of their amplitude."""
+    from evs.analysis import lateral
+
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.4), constrained_layout=True)
+    imps = [i for i in lateral.IMPACTS if any(p.impact == i for p in res.rows)]
+    lo = min(lateral.SCALES)
+    styles = {1.0: {"ls": "-", "marker": "o"}, lo: {"ls": ":", "marker": "x"}}
+
+    def name(imp, s):
+        return f"({imp[0]:g} mm, {imp[1]:g} mm/s){', 1%' if s != 1.0 else ''}"
+
+    ax = axes[0]
+    for c, imp in enumerate(imps):
+        for s, st in styles.items():
+            pts = sorted(
+                (p for p in res.rows if p.impact == imp and p.scale == s), key=lambda p: p.rows
+            )
+            n = [p.rows for p in pts if p.row3 is not None]
+            ax.plot(
+                n,
+                [p.row3 for p in pts if p.row3 is not None],
+                color=f"C{c}",
+                **st,
+                label=f"row 3, {name(imp, s)}",
+            )
+            ax.plot(
+                [p.rows for p in pts],
+                [p.middle for p in pts],
+                color=f"C{c}",
+                alpha=0.45,
+                **st,
+                label=f"middle row, {name(imp, s)}" if s == 1.0 else None,
+            )
+        per = res.bound("periodic", imp).diff
+        ax.axhline(per, color=f"C{c}", lw=0.8, ls="--")
+    ax.axhline(lateral.TARGET, color="grey", lw=0.8)
+    ax.set_xscale("log", base=2)
+    ax.set_xlabel("rows N (free edges)")
+    ax.set_ylabel("max |u - u_chain| / max |u_chain|, t <= 10 ms")
+    ax.set_title("(a) rows; dashed: periodic, 6 rows; grey: 5%")
+    ax.legend(fontsize=6.5)
+    ax = axes[1]
+    for c, imp in enumerate(imps):
+        for s, st in styles.items():
+            prof = res.profile[(imp, s)]
+            half = len(prof) // 2
+            ax.plot(np.arange(1, half + 1), prof[:half], color=f"C{c}", **st, label=name(imp, s))
+    ax.axhline(lateral.TARGET, color="grey", lw=0.8)
+    ax.set_xlabel(f"row i (1-based) of the {max(p.rows for p in res.rows)}-row sample")
+    ax.set_ylabel("difference from the chain, t <= 10 ms")
+    ax.set_title("(a) across the tallest sample: the edge zone")
+    ax.legend(fontsize=7)
+    ax = axes[2]
+    for c, imp in enumerate(imps):
+        for s, st in styles.items():
+            pts = sorted(res.transverse_at(imp, s), key=lambda p: p.ratio)
+            r = [p.ratio for p in pts]
+            ax.plot(
+                r, [p.free for p in pts], color=f"C{c}", **st, label=f"free 6 rows, {name(imp, s)}"
+            )
+            if s == 1.0:
+                ax.plot(
+                    r,
+                    [p.chain_ks for p in pts],
+                    color=f"C{c}",
+                    alpha=0.45,
+                    ls="--",
+                    label=f"chain with k_s, {name(imp, s)}",
+                )
+    ax.axhline(lateral.TARGET, color="grey", lw=0.8)
+    ax.set_xscale("symlog", linthresh=0.01)
+    ax.set_xlim(0.0, 1.3 * max(p.ratio for p in res.transverse))
+    ax.set_xlabel("k_s / k")
+    ax.set_ylabel("row 3: difference from the chain (S8), t <= 10 ms")
+    ax.set_title("(c) transverse hinge stiffness")
+    ax.legend(fontsize=6.5)
+    fig.suptitle("E6: what makes row 3 of the free 6-row sample differ from the chain model")
+    return fig
+
+
+def figure_lateral(out_dir: Path, *, pdf: bool = False) -> Path:
+    from evs.analysis import lateral
+
+    return save(plot_lateral(lateral.study()), out_dir, "e6_lateral_edges", pdf=pdf)
+
+
 FIGURES: dict[str, Callable[..., Path]] = {
     "fig1": figure_fig1,
     "fig2": figure_fig2,
@@ -681,6 +771,7 @@ FIGURES: dict[str, Callable[..., Path]] = {
     "figS8": figure_figS8,
     "figS9": figure_figS9,
     "e6": figure_e6,
+    "lateral": figure_lateral,
 }
 
 

@@ -15,7 +15,7 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-from evs.analysis import crosscheck, experiments, fig4, figures
+from evs.analysis import crosscheck, experiments, fig4, figures, lateral
 from evs.analysis.compare import paper_rows, report_markdown
 from evs.analysis.paper import paper_value
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
@@ -141,6 +141,13 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
         f"{paper_value('experiments.damping_effect').value:.0%}. With the hinge damping of "
         f"`sample_6x40_damped`, c = {damping.c:g} N m s/rad (this project's choice: the paper "
         "gives no value), the incoming pulse's maxima in row 3 drop by:",
+        "## E6: what causes it (analysis/lateral.py)",
+        "",
+        "Row 3 (or the row named) against the chain (S8, energy), max |u - u_chain| / "
+        "max |u_chain| before 10 ms; lattice ODE, RK4. Computed once by the step `figure "
+        "lateral` (README, E6: what causes it, says what the numbers show).",
+        "",
+        lateral.study().markdown(),
         "",
         damping.markdown(),
         "## Which chain did the paper integrate?",

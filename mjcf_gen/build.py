@@ -21,6 +21,22 @@ collision and no mass.
 joints, vertex sites, geoms) and hinges. A new hinge law goes in :func:`_add_vertex_hinge` (the
 vertex spring; :func:`_add_torsion_spring` holds the torsional one).
 
+A periodic lattice (``lateral = "periodic"``) has wrap hinges, from the top vertex ``p_a`` of
+``[rows - 1, j]`` to the bottom vertex ``p_b`` of ``[0, j]``'s image one period up,
+``p_b + s`` with ``s = (0, rows a)``. Its vertex spring has the energy
+``k |p_b + s - p_a|^2 / 2 = k |p_b - p_a|^2 / 2 + k s.(p_b - p_a) + const`` exactly, and
+:func:`_add_wrap_hinge` builds both terms from MuJoCo elements: a spatial tendon between the
+two sites (stiffness k, spring length 0, as any hinge: it spans the sample and carries a
+tension of about k rows a), and two constant world-frame forces ``+k s`` on ``p_a`` and
+``-k s`` on ``p_b`` (site actuators measured from a world site ``lattice_frame``, gear along s,
+zero gain and a constant affine bias: force = bias). Together they are the force
+``F_a = k (p_b + s - p_a) = -F_b`` of the image spring, to rounding of the tendon's tension.
+The hinge law with a transverse stiffness (``physics.k_s_over_k``) has no such mapping and is
+not built (the engine refuses it, ``evs.models.runs.check``): its energy couples one
+world-frame component of the gap between two moving sites, ``(n.g)^2``, and MuJoCo's elements
+measure a path length (spatial tendons), a linear combination of joint coordinates (fixed
+tendons) or an actuator's own length, none of which is that component.
+
 ``MjSpec.to_xml()`` writes 6 significant digits, which would leave the vertex sites ~1e-9 m apart
 at rest. :func:`to_xml` therefore rewrites every number this module sets at full precision
 (``repr`` of the double), so that the XML is exactly the model the engine runs.
@@ -91,12 +107,32 @@ MEMORY_LIMIT_FRACTION = 0.5
 PROGRESS_ABOVE_S = 2.0
 
 
+# Why the engine has no transverse hinge stiffness (the module docstring): evs.models.runs.check
+# and build_spec refuse a scene with physics.k_s_over_k for the engine with this reason.
+NO_TRANSVERSE_STIFFNESS = (
+    "the engine has no element for the transverse hinge stiffness (physics.k_s_over_k): its "
+    "energy (k - k_s) (n.g)^2 / 2 couples one world-frame component of the gap between two "
+    "moving vertex sites, and MuJoCo's spatial tendons measure distances, its fixed tendons "
+    "linear combinations of joint coordinates and its actuators their own length only"
+)
+
+
 def body_name(i: int, j: int) -> str:
     return f"square_{i}_{j}"
 
 
 def hinge_name(kind: str, vertical: bool, i: int, j: int) -> str:
     return f"{kind}_{'v' if vertical else 'h'}_{i}_{j}"
+
+
+# the world site the wrap forces of a periodic lattice are measured from (:func:`_add_wrap_hinge`)
+LATTICE_FRAME = "lattice_frame"
+
+
+def wrap_force_name(end: str, j: int) -> str:
+    """The constant force on vertex ``end`` (``"a"``: the top row's, ``"b"``: the bottom row's)
+    of the wrap hinge of column ``j``."""
+    return f"wrap_{end}_{j}"
 
 
 def has_rz(scene: Scene, j: int) -> bool:
@@ -137,6 +173,8 @@ def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.M
         timestep: s; default the scene's, or a placeholder if it is "auto" (see
             :func:`resolve_timestep`).
     """
+    if scene.physics.k_s_over_k is not None:
+        raise ValueError(f"scene {scene.name!r}: {NO_TRANSVERSE_STIFFNESS}")
     exact = _Exact()
     spec = mujoco.MjSpec()
     spec.modelname = scene.name
@@ -232,14 +270,19 @@ def _add_hinges(spec: mujoco.MjSpec, scene: Scene, exact: _Exact) -> None:
     """Every hinge of the scene, in hinge order: its vertex spring, then its torsion spring."""
     p = scene.params
     hinges, weight = scene.hinges()
+    shift = hinges.shifts()
+    if np.any(shift):
+        spec.worldbody.add_site(name=LATTICE_FRAME, pos=[0.0, 0.0, 0.0], group=GROUP_SITES)
     for h in range(len(hinges)):
         ia, ja, pa = int(hinges.ia[h]), int(hinges.ja[h]), int(hinges.pa[h])
         ib, jb, pb = int(hinges.ib[h]), int(hinges.jb[h]), int(hinges.pb[h])
         vertical = bool(hinges.vertical[h])
         site_a, site_b = f"{body_name(ia, ja)}_v{pa}", f"{body_name(ib, jb)}_v{pb}"
-        _add_vertex_hinge(
-            spec, hinge_name("spring", vertical, ia, ja), site_a, site_b, p.k * weight[h], exact
-        )
+        name = hinge_name("spring", vertical, ia, ja)
+        if np.any(shift[h]):
+            _add_wrap_hinge(spec, name, site_a, site_b, p.k * weight[h], shift[h], ja, exact)
+        else:
+            _add_vertex_hinge(spec, name, site_a, site_b, p.k * weight[h], exact)
         joints = [(body_name(ib, jb), 1.0), (body_name(ia, ja), -1.0)]
         joints = [(b, c) for (b, c), jj in zip(joints, (jb, ja), strict=True) if has_rz(scene, jj)]
         if joints:
@@ -257,6 +300,38 @@ def _add_vertex_hinge(
     ten.wrap_site(site_a)
     ten.wrap_site(site_b)
     exact.set("spatial", name, stiffness=k)
+
+
+def _add_wrap_hinge(
+    spec: mujoco.MjSpec,
+    name: str,
+    site_a: str,
+    site_b: str,
+    k: float,
+    shift: np.ndarray,
+    j: int,
+    exact: _Exact,
+) -> None:
+    """The vertex spring of a wrap hinge, whose vertex b is on the image of its square one
+    period ``shift`` (2,) m away: ``F_a = k (p_b + shift - p_a) = -F_b``, as the tendon
+    ``k (p_b - p_a)`` of :func:`_add_vertex_hinge` plus the constant forces ``+k shift`` on
+    site a and ``-k shift`` on site b (the module docstring)."""
+    _add_vertex_hinge(spec, name, site_a, site_b, k, exact)
+    length = float(np.hypot(*shift))
+    gear = (shift[0] / length, shift[1] / length, 0.0, 0.0, 0.0, 0.0)
+    for end, site, sign in (("a", site_a, 1.0), ("b", site_b, -1.0)):
+        aname = wrap_force_name(end, j)
+        force = sign * k * length
+        act = spec.add_actuator(name=aname, target=site, refsite=LATTICE_FRAME)
+        act.trntype = mujoco.mjtTrn.mjTRN_SITE
+        act.gear = list(gear)
+        act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+        act.gainprm = [0.0] * 10
+        act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+        act.biasprm = [force] + [0.0] * 9
+        act.ctrllimited = mujoco.mjtLimited.mjLIMITED_FALSE
+        act.forcelimited = mujoco.mjtLimited.mjLIMITED_FALSE
+        exact.set("general", aname, gear=gear, biasprm=force)
 
 
 def _add_torsion_spring(
@@ -532,6 +607,12 @@ class FieldMap:
     spring: np.ndarray
     torsion: np.ndarray
     weight: np.ndarray
+    # a periodic lattice's wrap forces: actuator ids, the hinge of each, its sign (+1 on vertex
+    # a, -1 on vertex b) and the period |s| (m): force = sign (k w) |s|, as built
+    wrap: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    wrap_hinge: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    wrap_sign: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    wrap_length: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     @classmethod
     def of(cls, model: mujoco.MjModel, scene: Scene) -> FieldMap:
@@ -556,7 +637,25 @@ class FieldMap:
         torsion = np.array(
             [mujoco.mj_name2id(model, obj.mjOBJ_TENDON, hinge_name("torsion", *n)) for n in names]
         )
-        return cls(body=body, spring=spring, torsion=torsion, weight=weight)
+        wrap, of, sign, length = [], [], [], []
+        shift = hinges.shifts()
+        for h in np.flatnonzero(np.any(shift, axis=1)):
+            for end, sgn in (("a", 1.0), ("b", -1.0)):
+                name = wrap_force_name(end, int(hinges.ja[h]))
+                wrap.append(mujoco.mj_name2id(model, obj.mjOBJ_ACTUATOR, name))
+                of.append(h)
+                sign.append(sgn)
+                length.append(float(np.hypot(*shift[h])))
+        return cls(
+            body=body,
+            spring=spring,
+            torsion=torsion,
+            weight=weight,
+            wrap=np.array(wrap, dtype=int),
+            wrap_hinge=np.array(of, dtype=int),
+            wrap_sign=np.array(sign, dtype=float),
+            wrap_length=np.array(length, dtype=float),
+        )
 
 
 def set_fields(model: mujoco.MjModel, scene: Scene, fields: FieldMap) -> bool:
@@ -575,6 +674,9 @@ def set_fields(model: mujoco.MjModel, scene: Scene, fields: FieldMap) -> bool:
     b = fields.body
     w = fields.weight
     model.tendon_stiffness[fields.spring] = p.k * w
+    model.actuator_biasprm[fields.wrap, 0] = (
+        fields.wrap_sign * (p.k * w[fields.wrap_hinge]) * fields.wrap_length
+    )
     has_t = fields.torsion >= 0
     model.tendon_stiffness[fields.torsion[has_t]] = p.k_theta * w[has_t]
     model.tendon_damping[fields.torsion[has_t]] = scene.physics.damping * w[has_t]

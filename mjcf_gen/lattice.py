@@ -9,6 +9,12 @@ counter-clockwise) adds ``rz`` to every vertex angle; the paper's rotation is ``
 (S4) prints the sign as ``(-1)**j``. Vertically adjacent squares are mirror images, so it must be
 ``(-1)**(i + j)``; with ``(-1)**j`` the vertical hinges do not close at rest (E1). Both are
 available through ``sign_rule`` so that a test can show it.
+
+A ``periodic`` lattice (laterally periodic, period ``rows * a`` in y) has one more vertical hinge
+per column, the wrap hinge, from the top vertex of ``[rows - 1, j]`` to the bottom vertex of the
+image of ``[0, j]`` one period up (:attr:`Hinges.shift`). It closes at rest only if the rows are
+even: the signs ``(-1)**(i + j)`` must alternate across the wrap as they do between any two
+rows.
 """
 
 from __future__ import annotations
@@ -28,6 +34,9 @@ class Hinges:
 
     Horizontal hinges join a right vertex (0) to the left vertex (2) of the next column; vertical
     hinges join a top vertex (1) to the bottom vertex (3) of the next row. Each array is (nh,).
+    ``shift`` (nh, 2) m is where square b's image sits relative to square b: zero, except for
+    the wrap hinges of a periodic lattice (``(0, rows a)``: vertex b is the image's, one period
+    up); None means zero for every hinge.
     """
 
     ia: np.ndarray
@@ -37,9 +46,23 @@ class Hinges:
     jb: np.ndarray
     pb: np.ndarray
     vertical: np.ndarray  # bool
+    shift: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.ia)
+
+    def shifts(self) -> np.ndarray:
+        """``shift`` as an (nh, 2) array (zeros where it is None)."""
+        return np.zeros((len(self), 2)) if self.shift is None else self.shift
+
+    def axes(self) -> np.ndarray:
+        """The rest ligament axis ``n`` of every hinge, (nh, 2): the unit vector along the line
+        joining the rest centres of square a and square b (b's image for a wrap hinge),
+        ``(1, 0)`` for a horizontal hinge and ``(0, 1)`` for a vertical one, exactly."""
+        n = np.zeros((len(self), 2))
+        n[~self.vertical, 0] = 1.0
+        n[self.vertical, 1] = 1.0
+        return n
 
 
 @dataclass(frozen=True)
@@ -52,6 +75,7 @@ class Lattice:
     theta0: float
     l: float
     sign_rule: SignRule = "checkerboard"
+    periodic: bool = False
 
     def __post_init__(self) -> None:
         for name in ("rows", "cols"):
@@ -67,6 +91,12 @@ class Lattice:
         if self.sign_rule not in ("checkerboard", "printed_S4"):
             raise ValueError(
                 f"sign_rule = {self.sign_rule!r}: allowed 'checkerboard' or 'printed_S4'"
+            )
+        if self.periodic and self.rows % 2:
+            raise ValueError(
+                f"rows = {self.rows} is not allowed in a periodic lattice: allowed an even number "
+                "of rows (the orientation signs (-1)^(i+j) must alternate across the wrap, or "
+                "its hinges are open at rest)"
             )
 
     @property
@@ -102,20 +132,27 @@ class Lattice:
         return self.l * np.stack([np.cos(ang), np.sin(ang)], axis=-1)
 
     def hinges(self) -> Hinges:
-        """All hinges, horizontal first (row-major), then vertical (row-major)."""
+        """All hinges, horizontal first (row-major), then vertical (row-major); a periodic
+        lattice's wrap hinges last, ``[rows - 1, j]`` to ``[0, j]`` (column order)."""
         i, j = np.indices((self.rows, self.cols - 1))
         hi, hj = i.ravel(), j.ravel()
         i, j = np.indices((self.rows - 1, self.cols))
         vi, vj = i.ravel(), j.ravel()
-        nh, nv = len(hi), len(vi)
+        wj = np.arange(self.cols) if self.periodic else np.zeros(0, int)
+        nh, nv, nw = len(hi), len(vi), len(wj)
+        shift = None
+        if self.periodic:
+            shift = np.zeros((nh + nv + nw, 2))
+            shift[nh + nv :, 1] = self.rows * self.a
         return Hinges(
-            ia=np.concatenate([hi, vi]),
-            ja=np.concatenate([hj, vj]),
-            pa=np.concatenate([np.zeros(nh, int), np.ones(nv, int)]),
-            ib=np.concatenate([hi, vi + 1]),
-            jb=np.concatenate([hj + 1, vj]),
-            pb=np.concatenate([np.full(nh, 2), np.full(nv, 3)]),
-            vertical=np.concatenate([np.zeros(nh, bool), np.ones(nv, bool)]),
+            ia=np.concatenate([hi, vi, np.full(nw, self.rows - 1)]),
+            ja=np.concatenate([hj, vj, wj]),
+            pa=np.concatenate([np.zeros(nh, int), np.ones(nv + nw, int)]),
+            ib=np.concatenate([hi, vi + 1, np.zeros(nw, int)]),
+            jb=np.concatenate([hj + 1, vj, wj]),
+            pb=np.concatenate([np.full(nh, 2), np.full(nv + nw, 3)]),
+            vertical=np.concatenate([np.zeros(nh, bool), np.ones(nv + nw, bool)]),
+            shift=shift,
         )
 
     def hinge_gaps(self, displacement: np.ndarray | None = None, rz: np.ndarray | float = 0.0):
@@ -130,4 +167,4 @@ class Lattice:
             pos = pos + displacement
         vert = pos[:, :, None, :] + self.vertex_vectors(rz)
         h = self.hinges()
-        return vert[h.ib, h.jb, h.pb] - vert[h.ia, h.ja, h.pa]
+        return vert[h.ib, h.jb, h.pb] + h.shifts() - vert[h.ia, h.ja, h.pa]

@@ -10,9 +10,10 @@ Sections::
     [lattice]  rows, columns, preset, parameter overrides (theta0_deg, l_mm, m_g, J_g_mm2,
                k_N_m, k_theta_N_m_rad, or their SI forms), and defects (heavier or lighter
                squares: [{row, column, mass_factor}])
-    [physics]  dofs = ["x", "y", "rz"] or ["x", "rz"]; lateral = "free" | "chain" | "mirror";
-               right = "free" | "fixed"; contact (bool); damping_N_m_s_rad (or damping = 0:
-               none); visual (bool)
+    [physics]  dofs = ["x", "y", "rz"] or ["x", "rz"]; lateral = "free" | "chain" | "mirror" |
+               "periodic"; right = "free" | "fixed"; contact (bool); damping_N_m_s_rad (or
+               damping = 0: none); visual (bool); k_s_over_k (the hinges' transverse
+               stiffness over k; absent: the isotropic vertex spring)
     [drive]    kind = "impact" | "soliton" | "sech" | "table" | "none", and its parameters
                (impact: u_max, v_max and t0, the time of peak velocity, "auto" by default:
                3 tau, which starts from rest)
@@ -24,6 +25,15 @@ square of the chain has two vertical hinges (above and below) to squares in the 
 Lateral ``mirror`` is the same pair of rows with y free: the laterally periodic lattice in its
 mirror-symmetric motions, which include every homogeneous deformation (the row spacing changes
 by the same amount at both of a square's vertical hinges), laterally stress-free.
+Lateral ``periodic`` is the laterally periodic lattice itself, in all its motions, with its
+period fixed at rows x a (``mirror``'s period follows its rows' spacing): an even number of
+rows, the top row hinged to the bottom row's image one period up
+(:class:`evs.mjcf_gen.lattice.Lattice`, ``periodic``), y free or held.
+
+``k_s_over_k`` selects the anisotropic hinge law: the vertex spring's force on vertex a is
+``(k n n^T + k_s t t^T) g``, with g the hinge's gap, n its rest ligament axis (the line joining
+the two squares' rest centres: x for a horizontal hinge, y for a vertical one) and t the
+perpendicular; ``k_s = k`` is the isotropic spring, which is what a scene without the key has.
 
 ``right = "fixed"`` clamps the last column (x, y and rz held: no joints there), as the driven
 column is clamped but for its prescribed x: with it a slow drive compresses the lattice
@@ -49,7 +59,7 @@ from evs.mjcf_gen.lattice import Hinges, Lattice
 from evs.mjcf_gen.params import PRESETS, Params, preset
 
 DOFS = (("x", "y", "rz"), ("x", "rz"))
-LATERAL = ("free", "chain", "mirror")
+LATERAL = ("free", "chain", "mirror", "periodic")
 RIGHT = ("free", "fixed")
 DRIVES = ("impact", "soliton", "sech", "table", "none")
 INTEGRATORS = ("RK4", "Euler", "implicitfast", "mujoco-RK4")
@@ -239,6 +249,7 @@ class Physics:
     contact: bool = False
     damping: float = 0.0
     visual: bool = False
+    k_s_over_k: float | None = None  # None: the isotropic vertex spring (k_s = k)
 
 
 @dataclass(frozen=True)
@@ -482,7 +493,8 @@ class Scene:
     @property
     def lattice(self) -> Lattice:
         p = self.params
-        return Lattice(self.rows, self.columns, p.theta0, p.l)
+        periodic = self.physics.lateral == "periodic"
+        return Lattice(self.rows, self.columns, p.theta0, p.l, periodic=periodic)
 
     def mass_factors(self) -> np.ndarray:
         """(rows, cols) factor on each square's mass and rotational inertia (defects)."""
@@ -495,7 +507,8 @@ class Scene:
         """The hinges this scene builds and their stiffness multipliers (nh,).
 
         ``free``: every hinge of the lattice, weight 1. ``chain``: the horizontal hinges of both
-        rows and the vertical hinges between them with weight 2 (see the module docstring)."""
+        rows and the vertical hinges between them with weight 2 (see the module docstring).
+        ``periodic``: every hinge, the wrap hinges included, weight 1."""
         h = self.lattice.hinges()
         weight = np.ones(len(h))
         if self.physics.lateral in ("chain", "mirror"):
@@ -613,9 +626,13 @@ def _read_lattice(lat: _Reader) -> _LatticeSection:
 
 
 def _read_physics(phy: _Reader, rows: int) -> Physics:
-    """``[physics]``: dofs, lateral and right boundaries, contact, damping, visual; a
-    ``chain`` or ``mirror`` lateral boundary needs ``rows = 2`` and its own dofs."""
-    phy.expect(("dofs", "lateral", "right", "contact", "visual"), {"damping": {"N_m_s_rad": 1.0}})
+    """``[physics]``: dofs, lateral and right boundaries, contact, damping, visual and the
+    hinges' transverse stiffness; a ``chain`` or ``mirror`` lateral boundary needs
+    ``rows = 2`` and its own dofs, a ``periodic`` one an even number of rows."""
+    phy.expect(
+        ("dofs", "lateral", "right", "contact", "visual", "k_s_over_k"),
+        {"damping": {"N_m_s_rad": 1.0}},
+    )
     dofs = tuple(phy.take("dofs", list, ["x", "y", "rz"]))
     if dofs not in DOFS:
         raise phy.err("dofs", f"{list(dofs)} is not allowed: allowed {[list(d) for d in DOFS]}")
@@ -630,6 +647,10 @@ def _read_physics(phy: _Reader, rows: int) -> Physics:
         "damping", phy.quantity("damping", {"N_m_s_rad": 1.0}, 0.0), allow_zero=True
     )
     visual = phy.take("visual", bool, False)
+    k_s_over_k = phy.take("k_s_over_k", float, None)
+    if k_s_over_k is not None and not (math.isfinite(k_s_over_k) and k_s_over_k >= 0):
+        phy.written["k_s_over_k"] = ("k_s_over_k", k_s_over_k)
+        raise phy.err_value("k_s_over_k", "is out of range: allowed >= 0 (finite)")
     phy.done()
     if lateral in ("chain", "mirror"):
         if rows != 2:
@@ -641,6 +662,13 @@ def _read_physics(phy: _Reader, rows: int) -> Physics:
             raise phy.err("dofs", "lateral = 'chain' needs dofs = ['x', 'rz'] (y is fixed)")
         if lateral == "mirror" and dofs != ("x", "y", "rz"):
             raise phy.err("dofs", "lateral = 'mirror' needs dofs = ['x', 'y', 'rz']")
+    if lateral == "periodic" and rows % 2:
+        raise SceneError(
+            f"{phy.source}: lattice.rows: {rows} is not allowed with lateral = 'periodic': "
+            "allowed an even number of rows (the top row is hinged to the bottom row, and the "
+            "orientation signs (-1)^(i+j) must alternate across that wrap as between any two "
+            "rows, else its hinges are open at rest)"
+        )
     return Physics(
         dofs=dofs,
         lateral=lateral,
@@ -648,6 +676,7 @@ def _read_physics(phy: _Reader, rows: int) -> Physics:
         contact=contact,
         damping=damping,
         visual=visual,
+        k_s_over_k=k_s_over_k,
     )
 
 

@@ -1,7 +1,10 @@
 """Largest linear frequency of a compiled model and the largest stable timestep.
 
 The stiffness is the finite-difference Jacobian of MuJoCo's own passive force at rest,
-``K = -d qfrc_passive / d qpos`` (central differences), restricted to the free dofs; with the
+``K = -d qfrc_passive / d qpos`` (central differences), restricted to the free dofs (plus
+``qfrc_actuator`` in a model with actuators: the constant forces that complete a periodic
+lattice's wrap hinges, :func:`evs.mjcf_gen.build._add_wrap_hinge`, are part of the springs'
+balance); with the
 mass matrix M the highest frequency is ``omega_max = sqrt(max eig(K, M))``. For this lattice it
 is close to ``l sqrt(8 k / J)``, but it is computed from the model, so it holds for any scene
 (defects, other stiffnesses, the mirrored chain).
@@ -96,12 +99,9 @@ def stiffness_matrix(model: mujoco.MjModel, *, h: float = 1e-7) -> np.ndarray:
     for k in range(model.nv):
         cols = []
         for s in (h, -h):
-            data.qpos[:] = model.qpos0
-            data.qpos[k] += s
-            data.qvel[:] = 0
-            mujoco.mj_fwdPosition(model, data)
-            mujoco.mj_fwdVelocity(model, data)
-            cols.append(data.qfrc_passive.copy())
+            q = np.array(model.qpos0, dtype=float)
+            q[k] += s
+            cols.append(_passive(model, data, q))
         K[:, k] = -(cols[0] - cols[1]) / (2 * h)
     return 0.5 * (K + K.T)
 
@@ -168,10 +168,16 @@ class SparseStiffness:
 
 
 def _passive(model: mujoco.MjModel, data: mujoco.MjData, qpos: np.ndarray) -> np.ndarray:
+    """The springs' generalised force at ``qpos`` (at rest): ``qfrc_passive``, and with
+    actuators ``+ qfrc_actuator`` (a periodic lattice's constant wrap forces, which balance
+    the tension of its wrap tendons)."""
     data.qpos[:] = qpos
     data.qvel[:] = 0
     mujoco.mj_fwdPosition(model, data)
     mujoco.mj_fwdVelocity(model, data)
+    if model.nu:
+        mujoco.mj_fwdActuation(model, data)
+        return data.qfrc_passive + data.qfrc_actuator
     return data.qfrc_passive.copy()
 
 

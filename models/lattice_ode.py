@@ -8,8 +8,14 @@ The same energy as the MJCF, written directly:
 with ``c`` the rest centres, ``d`` the displacements, ``r`` the rest vertex vectors of the two
 vertices of hinge ``h`` and ``w_h`` its weight (2 for the mirrored chain's vertical hinges). The
 forces are ``-k w g`` on vertex b and ``+k w g`` on vertex a, and their torques ``R r x F``.
+A periodic lattice's wrap hinges take vertex b on the image of square b one period up
+(``Hinges.shift``: its rest centre is ``c_b + (0, rows a)``).
 A new hinge law goes in :meth:`LatticeODE._vertex_hinge` (numpy: forces and energy) and
 :func:`_vertex_hinge_force` (the compiled kernel's forces), the two places it is written.
+The anisotropic law of a scene with ``physics.k_s_over_k`` is the second such pair,
+:meth:`LatticeODE._anisotropic_hinge` and :func:`_anisotropic_hinge_force`:
+``V_h = w [k (n.g)^2 + k_s (t.g)^2] / 2``, n the hinge's rest ligament axis
+(``Hinges.axes``), t = (-n_y, n_x).
 Column 0 follows the drive exactly: its x and rz (and their rates) are known functions of time;
 its y is 0. The lattice has no damping (a scene's ``damping`` is not modelled here).
 
@@ -59,8 +65,11 @@ RHS = ("numba", "numpy")
 #   rest vertex vectors and rest gap; kw, ktw (nh,): k w and k_theta w; sx, sy, srz (nx,),
 #   (ny,), (nrz,) uint64: the square of each free x, y, rz dof in state order; imx, imy, ijz:
 #   the reciprocals of their mass or inertia; drv (rows,) uint64: the driven squares, sdrv their
-#   orientation sign; ws (8, n): scratch (X, Y, RZ, cos, sin, Fx, Fy, Tz).
-_Lattice = namedtuple("_Lattice", "a b ra rb gap kw ktw sx sy srz imx imy ijz drv sdrv ws")
+#   orientation sign; ws (8, n): scratch (X, Y, RZ, cos, sin, Fx, Fy, Tz); aniso (bool): the
+#   anisotropic hinge law, with ksw (nh,) k_s w and nax (nh, 2) the rest ligament axes.
+_Lattice = namedtuple(
+    "_Lattice", "a b ra rb gap kw ktw sx sy srz imx imy ijz drv sdrv ws aniso ksw nax"
+)
 
 
 # sin and cos for the compiled kernel: fdlibm's reduction by pi/2 (Cody-Waite with 33 + 53 bits
@@ -111,6 +120,18 @@ def _vertex_hinge_force(kw, gx, gy):  # pragma: no cover - compiled
     return kw * gx, kw * gy
 
 
+@numba.njit(cache=True, inline="always")
+def _anisotropic_hinge_force(kw, ksw, nx, ny, gx, gy):  # pragma: no cover - compiled
+    """The anisotropic hinge law in the compiled kernel, one hinge: ``F_a = (k w n n^T +
+    k_s w t t^T) g = -F_b``, n = ``(nx, ny)`` the rest ligament axis, t = ``(-ny, nx)``,
+    ``kw`` = k w and ``ksw`` = k_s w. The same law as :meth:`LatticeODE._anisotropic_hinge`;
+    with ``ksw == kw`` it is :func:`_vertex_hinge_force` to the bit (n and t are unit axes)."""
+    tx, ty = -ny, nx
+    gn = kw * (nx * gx + ny * gy)
+    gt = ksw * (tx * gx + ty * gy)
+    return gn * nx + gt * tx, gn * ny + gt * ty
+
+
 @numba.njit(cache=True)
 def _accelerations(q, u, th, acc, off, lat):  # pragma: no cover - compiled
     """``acc[off:off + nq]`` = the accelerations of the free dofs at positions ``q[:nq]``, the
@@ -151,7 +172,12 @@ def _accelerations(q, u, th, acc, off, lat):  # pragma: no cover - compiled
         rby = S[b] * rb0 + C[b] * rb1
         gx = gap[h, 0] + (X[b] - X[a]) + (rbx - rb0) - (rax - ra0)
         gy = gap[h, 1] + (Y[b] - Y[a]) + (rby - rb1) - (ray - ra1)
-        fx, fy = _vertex_hinge_force(kw[h], gx, gy)  # on vertex a; minus that on vertex b
+        if lat.aniso:  # on vertex a; minus that on vertex b
+            fx, fy = _anisotropic_hinge_force(
+                kw[h], lat.ksw[h], lat.nax[h, 0], lat.nax[h, 1], gx, gy
+            )
+        else:
+            fx, fy = _vertex_hinge_force(kw[h], gx, gy)
         tors = ktw[h] * (RZ[b] - RZ[a])
         Fx[a] += fx
         Fx[b] -= fx
@@ -247,9 +273,15 @@ class LatticeODE:
         self.ra = r0[h.ia, h.ja, h.pa]  # (nh, 2) rest vertex vectors
         self.rb = r0[h.ib, h.jb, h.pb]
         c = lat.centres().reshape(-1, 2)
-        self.rest_gap = (c[self.b_idx] + self.rb) - (c[self.a_idx] + self.ra)  # ~1e-18 m
+        # vertex b of a wrap hinge is on square b's image, one period up (h.shifts())
+        cb = c[self.b_idx] + h.shifts()
+        self.rest_gap = (cb + self.rb) - (c[self.a_idx] + self.ra)  # ~1e-18 m (~1e-16 wrapped)
         self.kw = p.k * w
         self.ktw = p.k_theta * w
+        ratio = scene.physics.k_s_over_k
+        self.anisotropic = ratio is not None
+        self.ksw = (p.k * ratio if self.anisotropic else p.k) * w  # k_s w
+        self.axis = h.axes()  # (nh, 2) rest ligament axes n
         self.n = self.rows * self.cols
         self.drive = from_spec(scene.drive, p)
         # free dofs per kind, flat over squares: column 0 is driven (x prescribed, y held, rz
@@ -307,6 +339,9 @@ class LatticeODE:
             drv=idx(drv),
             sdrv=f64(self.sign.ravel()[drv]),
             ws=np.zeros((8, self.n)),
+            aniso=bool(self.anisotropic),
+            ksw=f64(self.ksw),
+            nax=f64(self.axis),
         )
 
     # ---- mechanics -------------------------------------------------------------------------
@@ -340,6 +375,34 @@ class LatticeODE:
             return 0.5 * (self.kw * (gx**2 + gy**2))
         return self.kw * gx, self.kw * gy
 
+    def _anisotropic_hinge(self, gx: np.ndarray, gy: np.ndarray, *, energy: bool = False):
+        """The anisotropic hinge law (``physics.k_s_over_k``), hinge by hinge: a zero-length
+        spring of stiffness ``k w`` along the rest ligament axis n and ``k_s w`` across it
+        (t = (-n_y, n_x)), on the gap ``g = (gx, gy)`` (nh,) m,
+
+            F_a = (k w n n^T + k_s w t t^T) g = -F_b,
+            V_h = [k w (n.g)^2 + k_s w (t.g)^2] / 2.
+
+        ``k_s = k`` is :meth:`_vertex_hinge` (to the bit: n and t are unit axes).
+
+        Returns:
+            ``(fx, fy)``, the force on vertex a (N); with ``energy``, ``V_h`` (J) instead.
+            :func:`_anisotropic_hinge_force` is the same law in the compiled kernel.
+        """
+        nx, ny = self.axis[:, 0], self.axis[:, 1]
+        tx, ty = -ny, nx
+        if energy:
+            return 0.5 * (self.kw * (nx * gx + ny * gy) ** 2 + self.ksw * (tx * gx + ty * gy) ** 2)
+        gn = self.kw * (nx * gx + ny * gy)
+        gt = self.ksw * (tx * gx + ty * gy)
+        return gn * nx + gt * tx, gn * ny + gt * ty
+
+    def _hinge_law(self, gx: np.ndarray, gy: np.ndarray, *, energy: bool = False):
+        """The scene's hinge law: :meth:`_anisotropic_hinge` with ``physics.k_s_over_k``, else
+        :meth:`_vertex_hinge`."""
+        law = self._anisotropic_hinge if self.anisotropic else self._vertex_hinge
+        return law(gx, gy, energy=energy)
+
     def forces(self, X: np.ndarray, Y: np.ndarray, RZ: np.ndarray):
         """Spring forces and torques on every square: (Fx, Fy, Tz), each (rows*cols,) N, N m.
 
@@ -348,7 +411,7 @@ class LatticeODE:
         """
         a, b, n = self.a_idx, self.b_idx, self.n
         gx, gy, rax, ray, rbx, rby = self._gaps(X, Y, RZ)
-        fx, fy = self._vertex_hinge(gx, gy)  # force on vertex a; minus that on vertex b
+        fx, fy = self._hinge_law(gx, gy)  # force on vertex a; minus that on vertex b
         tors = self.ktw * (RZ[b] - RZ[a])
         Fx = np.bincount(a, fx, n) - np.bincount(b, fx, n)
         Fy = np.bincount(a, fy, n) - np.bincount(b, fy, n)
@@ -361,9 +424,7 @@ class LatticeODE:
         """Potential energy, J."""
         gx, gy, *_ = self._gaps(X, Y, RZ)
         dth = RZ[self.b_idx] - RZ[self.a_idx]
-        return float(
-            self._vertex_hinge(gx, gy, energy=True).sum() + 0.5 * (self.ktw * dth**2).sum()
-        )
+        return float(self._hinge_law(gx, gy, energy=True).sum() + 0.5 * (self.ktw * dth**2).sum())
 
     # ---- state <-> per-square arrays -------------------------------------------------------
     def _full(self, t: float, y: np.ndarray):

@@ -37,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from evs.mjcf_gen.build import Cost, build_cost, check_cost
+from evs.mjcf_gen.build import NO_TRANSVERSE_STIFFNESS, Cost, build_cost, check_cost
 from evs.mjcf_gen.scene import (
     INTEGRATORS,
     Scene,
@@ -307,7 +307,8 @@ def cost(scene: Scene, settings: Settings) -> Cost:
 def check(scene: Scene, settings: Settings) -> None:
     """Raise ValueError, before anything runs, if ``scene`` calls for what the model does not
     simulate (damping, contact) or describe (the chain: a laterally tied pair of rows, lateral
-    = "chain", free right end, no defects), if the timestep does not divide the record period
+    = "chain", free right end, no defects; the engine: no transverse hinge stiffness, no
+    energy of a periodic lattice), if the timestep does not divide the record period
     (engine: the given or the scene's; lattice RK4), or if the run is estimated above the
     limits (:func:`cost`, :func:`evs.mjcf_gen.build.check_cost`) and not ``settings.force``."""
     info = MODELS[settings.model]
@@ -320,6 +321,8 @@ def check(scene: Scene, settings: Settings) -> None:
         )
     if settings.model == "chain":
         _check_chain(scene)
+    if settings.model == "engine":
+        _check_engine(scene)
     given = settings.timestep
     what = "timestep"
     if given is None and settings.model == "engine" and scene.run.timestep != "auto":
@@ -329,10 +332,26 @@ def check(scene: Scene, settings: Settings) -> None:
     check_cost(cost(scene, settings), force=settings.force)
 
 
+def _check_engine(scene: Scene) -> None:
+    """What the engine's MJCF cannot express: the transverse hinge stiffness
+    (``physics.k_s_over_k``, :data:`evs.mjcf_gen.build.NO_TRANSVERSE_STIFFNESS`), and the
+    energy of a periodic lattice (MuJoCo's potential energy has its wrap tendons' tension but
+    not the work of the constant wrap forces that balance it, ``evs.mjcf_gen.build``)."""
+    if scene.physics.k_s_over_k is not None:
+        raise ValueError(f"scene {scene.name!r}: {NO_TRANSVERSE_STIFFNESS}: allowed with lattice")
+    if scene.physics.lateral == "periodic" and "energy" in scene.run.fields:
+        raise ValueError(
+            f"scene {scene.name!r} has lateral = 'periodic' and records energy, which the engine "
+            "does not give for it (MuJoCo's potential energy leaves out the constant wrap forces "
+            "that balance the wrap tendons' tension): allowed with lattice, or run.fields "
+            "without 'energy'"
+        )
+
+
 def _check_chain(scene: Scene) -> None:
     """The chain model (S8) is one row tied to its mirror images (S2), y fixed, free at the
-    right end, its squares all alike: a scene is that with lateral = "chain" (2 rows, dofs x,
-    rz), right = "free" and no defects (as chain_40)."""
+    right end, its squares all alike, its springs isotropic: a scene is that with lateral =
+    "chain" (2 rows, dofs x, rz), right = "free", no defects and no k_s_over_k (as chain_40)."""
     ph = scene.physics
     why = None
     if ph.lateral != "chain":
@@ -345,6 +364,11 @@ def _check_chain(scene: Scene) -> None:
         why = f"has right = {ph.right!r}; the chain model's right end is free"
     elif scene.defects:
         why = "has defects (squares of other mass); the chain model's squares are all alike"
+    elif ph.k_s_over_k is not None:
+        why = (
+            "has physics.k_s_over_k (a transverse hinge stiffness); the chain model's (S8) vertex "
+            "springs are isotropic (the lattice model on this scene is the chain with k_s)"
+        )
     if why is not None:
         raise ValueError(f"scene {scene.name!r} {why}: allowed with engine, lattice")
 

@@ -51,7 +51,7 @@ def test_units_are_converted():
         ({"lattice": {"k_N_m": -1.0}}, "lattice.k_N_m = -1.0 is out of range: allowed > 0"),
         ({"lattice": {"rows": 0}}, "lattice.rows: 0 is out of range"),
         ({"physics": {"dofs": ["x"]}}, "physics.dofs: ['x'] is not allowed"),
-        ({"physics": {"lateral": "periodic"}}, "allowed free, chain"),
+        ({"physics": {"lateral": "helical"}}, "allowed free, chain, mirror, periodic"),
         ({"run": {"integrator": "RK45"}}, "allowed RK4, Euler, implicitfast, mujoco-RK4"),
         ({"run": {"timestep": -1.0}}, "run.timestep: -1.0 is out of range"),
         ({"run": {"timestep": 1e-3, "record_rate_hz": 3000.0}}, "above 1/timestep"),
