@@ -135,12 +135,6 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
         "## E6: lateral motion of the free 6-row sample",
         "",
         e6.markdown(),
-        "## Damping",
-        "",
-        f"The paper (p. 2): damping reduces the displacement amplitude by less than "
-        f"{paper_value('experiments.damping_effect').value:.0%}. With the hinge damping of "
-        f"`sample_6x40_damped`, c = {damping.c:g} N m s/rad (this project's choice: the paper "
-        "gives no value), the incoming pulse's maxima in row 3 drop by:",
         "## E6: what causes it (analysis/lateral.py)",
         "",
         "Row 3 (or the row named) against the chain (S8, energy), max |u - u_chain| / "
@@ -148,6 +142,12 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
         "lateral` (README, E6: what causes it, says what the numbers show).",
         "",
         lateral.study().markdown(),
+        "## Damping",
+        "",
+        f"The paper (p. 2): damping reduces the displacement amplitude by less than "
+        f"{paper_value('experiments.damping_effect').value:.0%}. With the hinge damping of "
+        f"`sample_6x40_damped`, c = {damping.c:g} N m s/rad (this project's choice: the paper "
+        "gives no value), the incoming pulse's maxima in row 3 drop by:",
         "",
         damping.markdown(),
         "## Which chain did the paper integrate?",
