@@ -305,6 +305,283 @@ def figure_figS5(out_dir: Path, *, pdf: bool = False) -> Path:
     return save(plot_contours(panels, _maps(panels)), out_dir, "figS5_contours", pdf=pdf)
 
 
+# ---- Fig. 3(b)-(d), S5 from the discrete model (analysis.maps) -------------------------------
+# The maps are computed by `evs figure fig3_discrete` (or `python -m evs.analysis.maps`) into
+# OUT/cache/maps; evs reproduce draws these figures only from there (from_cache).
+_DISCRETE_AXES = ("theta0", "K", "alpha")
+
+
+def _chain_maps(loaded: dict) -> dict:
+    """(variant, axis) -> Map, from name -> :class:`evs.analysis.maps.Map`."""
+    return {(m.spec.variant, m.spec.axis): m for m in loaded.values()}
+
+
+def _hatch_missing(ax, m, Yp) -> None:
+    """Grey hatching where the continuum soliton does not exist (not simulated)."""
+    AA, _ = np.meshgrid(m.A, m.Y)
+    if (~m.exists).any():
+        ax.contourf(
+            AA, Yp, (~m.exists).astype(float), levels=[0.5, 1.5], colors=["0.85"], hatches=["//"]
+        )
+
+
+def _mark(ax, m, Yp, *, drift: bool = True) -> None:
+    """Black dots: not a soliton (drift > 1% over 100 squares); red crosses: no fit."""
+    AA, _ = np.meshgrid(m.A, m.Y)
+    failed = m["status"] == "failed"
+    if drift:
+        bad = m.not_soliton() & ~failed
+        ax.plot(AA[bad], Yp[bad], "k.", ms=2.5)
+    ax.plot(AA[failed], Yp[failed], "rx", ms=4)
+
+
+def _y(m):
+    return np.degrees(m.Y) if m.spec.axis == "theta0" else m.Y
+
+
+def plot_discrete_maps(chain: dict):
+    """c and W of the chain (S8) from direct simulation, both variants, over (A, theta0),
+    (A, K), (A, alpha): ``chain[(variant, axis)]`` is a :class:`evs.analysis.maps.Map`. Hatched:
+    no soliton (not simulated); dots: not a soliton (drift > 1% over 100 squares)."""
+    fig, axes = plt.subplots(4, 3, figsize=(15, 15.5), constrained_layout=True)
+    rows = [(v, f) for v in ("printed", "energy") for f in ("W", "c")]
+    for r, (variant, fld) in enumerate(rows):
+        for q, axis in enumerate(_DISCRETE_AXES):
+            m, ax = chain[(variant, axis)], axes[r, q]
+            n = f"{len(m.spec.Y)}×{len(m.spec.A)}"
+            title = f"discrete {fld}(A, {_AXIS_LABEL[axis].split()[0]}), {variant}, {n}"
+            _contour(ax, fig, m.contour_data(), axis, fld, title)
+            _mark(ax, m, np.meshgrid(m.A, _y(m))[1])
+    return fig
+
+
+_DEV_ROWS = (
+    ("dev_c", "c / c_cont − 1"),
+    ("dev_W", "W / W_cont − 1 (θ fit)"),
+    ("dev_W_U", "W_U / W_cont − 1 (U fit)"),
+    ("drift", "max(|ΔA'|, |ΔW|) / value, 100 squares"),
+)
+
+
+def _percent_panel(ax, fig, m, Z, label: str, *, signed: bool) -> None:
+    """``Z`` (fractions) in percent on the map's grid, the 1% contour, hatching and marks."""
+    Yp = _y(m)
+    AA, YY = np.meshgrid(m.A, Yp)
+    P = 100.0 * Z
+    if signed:
+        norm = matplotlib.colors.SymLogNorm(linthresh=1.0, linscale=1.0, vmin=-100, vmax=100)
+        cmap = "RdBu_r"
+    else:
+        norm = matplotlib.colors.LogNorm(vmin=0.01, vmax=100)
+        cmap = "magma_r"
+    art = ax.pcolormesh(
+        AA,
+        YY,
+        np.clip(P, -100, 100) if signed else np.clip(P, 0.01, 100),
+        shading="nearest",
+        cmap=cmap,
+        norm=norm,
+    )
+    fig.colorbar(art, ax=ax, label=f"{label} (%)")
+    A_ok = np.where(np.isfinite(P), np.abs(P), np.nan)
+    if np.isfinite(A_ok).sum() > 3 and np.nanmin(A_ok) < 1 < np.nanmax(A_ok):
+        ax.contour(AA, YY, A_ok, levels=[1.0], colors="k", linewidths=1.2)
+    _hatch_missing(ax, m, YY)
+    _mark(ax, m, YY, drift=False)
+    ax.set_xlabel("A (rad)")
+    ax.set_ylabel(_AXIS_LABEL[m.spec.axis])
+
+
+def plot_discrete_deviation(chain: dict, variant: str):
+    """Relative deviation of the discrete chain's c and W from the continuum's (9)-(11), and the
+    drift over 100 squares, over (A, theta0 | K | alpha) for one variant. Black line: 1%."""
+    fig, axes = plt.subplots(4, 3, figsize=(15, 15.5), constrained_layout=True)
+    for r, (attr, label) in enumerate(_DEV_ROWS):
+        for q, axis in enumerate(_DISCRETE_AXES):
+            m, ax = chain[(variant, axis)], axes[r, q]
+            _percent_panel(ax, fig, m, getattr(m, attr), label, signed=attr != "drift")
+            ax.set_title(f"{label}, {variant}", fontsize=10)
+    fig.suptitle(
+        f"Discrete chain ({variant}) against the continuum: black line 1%; hatched: no soliton; "
+        "red x: no fit"
+    )
+    return fig
+
+
+def plot_discrete_cut(cuts: dict):
+    """Along A at the paper's (theta0, K, alpha): |deviation| of c, W (theta and U fits) and the
+    fitted amplitude from the continuum's, and the drift of amplitude and width over 100
+    squares; ``cuts[variant]``."""
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.6), constrained_layout=True)
+    for variant, ls in (("printed", "-"), ("energy", "--")):
+        m = cuts[variant]
+        for attr, label, color in (
+            ("dev_c", "c", "C0"),
+            ("dev_W", "W (θ fit)", "C1"),
+            ("dev_W_U", "W (U fit)", "C2"),
+            ("dev_amp", "amplitude A'", "C5"),
+        ):
+            a1.plot(
+                m.A,
+                100 * np.abs(getattr(m, attr)[0]),
+                ls,
+                color=color,
+                marker=".",
+                label=f"{label}, {variant}",
+            )
+        for key, label, color in (("drift_A", "amplitude", "C3"), ("drift_W", "width", "C4")):
+            a2.plot(
+                m.A,
+                100 * np.abs(m[key][0]),
+                ls,
+                color=color,
+                marker=".",
+                label=f"{label}, {variant}",
+            )
+    for ax in (a1, a2):
+        ax.axhline(1.0, color="k", lw=0.8)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("A (rad)")
+        ax.legend(fontsize=7, ncol=2)
+    a1.set_ylabel("|discrete / continuum − 1| (%)")
+    a1.set_title("discrete chain against (9)-(11), (θ0, K, α) = (25°, 0.073, 1.70)")
+    a2.set_ylabel("|change over 100 squares| (%)")
+    a2.set_title("drift of the rotation pulse over 100 squares")
+    return fig
+
+
+def _annotate(ax, m, Z) -> None:
+    """Each cell's value in percent."""
+    for i, y in enumerate(_y(m)):
+        for j, a in enumerate(m.A):
+            v = 100 * Z[i, j]
+            if np.isfinite(v):
+                ax.text(
+                    a,
+                    y,
+                    f"{v:.0f}" if abs(v) >= 10 else f"{v:.2g}",
+                    ha="center",
+                    va="center",
+                    fontsize=6,
+                )
+
+
+def plot_sample_map(sample, chain):
+    """The free 6-row sample (lattice ODE) driven by the energy soliton, row 3: deviation of c
+    and W from the continuum and from the energy chain on the same grid, and the drift of
+    each over 100 squares (:class:`evs.analysis.maps.Map` both)."""
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8), constrained_layout=True)
+    both = sample.ok & chain.ok
+    with np.errstate(invalid="ignore"):
+        panels = [
+            (sample, sample.dev_c, "sample: c / c_cont − 1", True),
+            (sample, sample.dev_W, "sample: W / W_cont − 1 (θ fit)", True),
+            (sample, sample.drift, "sample: drift over 100 squares", False),
+            (sample, np.where(both, sample["c"] / chain["c"] - 1, np.nan), "c / c_chain − 1", True),
+            (
+                sample,
+                np.where(both, sample["W"] / chain["W"] - 1, np.nan),
+                "W / W_chain − 1 (θ fit)",
+                True,
+            ),
+            (chain, chain.drift, "chain (energy): drift over 100 squares", False),
+        ]
+    AA, YY = np.meshgrid(sample.A, sample.Y)
+    past = sample.ok & (sample["limits_exceeded"] > 0)
+    for ax, (m, Z, label, signed) in zip(axes.ravel(), panels, strict=True):
+        _percent_panel(ax, fig, m, Z, label, signed=signed)
+        _annotate(ax, m, Z)
+        ax.set_title(label, fontsize=10)
+        if m is sample:
+            ax.plot(AA[past], YY[past], "s", mfc="none", mec="k", ms=14)
+    fig.suptitle(
+        "Free 6-row sample (x, y, rz; lattice ODE, RK4), row 3, against the continuum and the "
+        "chain (numbers in %; open squares: past the contact or strain limit; red x: no fit)"
+    )
+    return fig
+
+
+def _discrete_specs(name: str) -> list:
+    from evs.analysis import maps
+
+    if name == "fig3_discrete_cut":
+        return [maps.cut_spec(v) for v in maps.VARIANTS]
+    if name == "fig3_sample":
+        return [maps.sample_spec(), maps.sample_chain_spec()]
+    return [maps.chain_spec(ax, v) for v in maps.VARIANTS for ax in maps.AXES]
+
+
+def _discrete_maps(name: str, compute: bool) -> dict | None:
+    from evs.analysis import maps
+
+    specs = _discrete_specs(name)
+    return maps.compute_all(specs) if compute else maps.load_all(specs)
+
+
+def _draw_discrete(name: str, loaded: dict, out_dir: Path, pdf: bool) -> Path:
+    if name == "fig3_discrete":
+        fig = plot_discrete_maps(_chain_maps(loaded))
+    elif name.startswith("fig3_discrete_dev_"):
+        fig = plot_discrete_deviation(_chain_maps(loaded), name.rsplit("_", 1)[1])
+    elif name == "fig3_discrete_cut":
+        fig = plot_discrete_cut({m.spec.variant: m for m in loaded.values()})
+    else:
+        sample, chain = loaded.values()
+        fig = plot_sample_map(sample, chain)
+    return save(fig, out_dir, name, pdf=pdf)
+
+
+def figure_fig3_discrete(out_dir: Path, *, pdf: bool = False) -> Path:
+    """The 2 x 3 chain maps of c and W (computed into the cache if not there: ~20 min)."""
+    return _draw_discrete("fig3_discrete", _discrete_maps("fig3_discrete", True), out_dir, pdf)
+
+
+def figure_fig3_discrete_dev_printed(out_dir: Path, *, pdf: bool = False) -> Path:
+    name = "fig3_discrete_dev_printed"
+    return _draw_discrete(name, _discrete_maps(name, True), out_dir, pdf)
+
+
+def figure_fig3_discrete_dev_energy(out_dir: Path, *, pdf: bool = False) -> Path:
+    name = "fig3_discrete_dev_energy"
+    return _draw_discrete(name, _discrete_maps(name, True), out_dir, pdf)
+
+
+def figure_fig3_discrete_cut(out_dir: Path, *, pdf: bool = False) -> Path:
+    name = "fig3_discrete_cut"
+    return _draw_discrete(name, _discrete_maps(name, True), out_dir, pdf)
+
+
+def figure_fig3_sample(out_dir: Path, *, pdf: bool = False) -> Path:
+    return _draw_discrete("fig3_sample", _discrete_maps("fig3_sample", True), out_dir, pdf)
+
+
+# figures whose data take minutes: evs reproduce draws them only if already computed
+FROM_CACHE = (
+    "fig3_discrete",
+    "fig3_discrete_dev_printed",
+    "fig3_discrete_dev_energy",
+    "fig3_discrete_cut",
+    "fig3_sample",
+)
+
+
+def from_cache(name: str, out_dir: Path, *, pdf: bool = False) -> list[Path]:
+    """Draw ``name`` (one of FROM_CACHE) if its maps are in the cache, else say how to compute
+    them (one line on stderr) and draw nothing."""
+    import sys
+
+    loaded = _discrete_maps(name, False)
+    if loaded is None:
+        print(
+            f"{name}: its maps are not computed under the cache; `evs figure {name} --out OUT` "
+            "computes them (the report then includes the figure)",
+            file=sys.stderr,
+        )
+        return []
+    return [_draw_discrete(name, loaded, out_dir, pdf)]
+
+
 # ---- Fig. 4 / S6 -----------------------------------------------------------------------------
 FIG4_FILLS = {"chain": "full", "engine": "none"}  # filled markers: the chain model
 FIG4_LABELS = {"chain": "chain model (S8), energy", "engine": "engine, free 6-row sample, row 3"}
@@ -766,6 +1043,11 @@ FIGURES: dict[str, Callable[..., Path]] = {
     "fig3a": figure_fig3a,
     "fig3bcd": figure_fig3bcd,
     "figS5": figure_figS5,
+    "fig3_discrete": figure_fig3_discrete,
+    "fig3_discrete_dev_printed": figure_fig3_discrete_dev_printed,
+    "fig3_discrete_dev_energy": figure_fig3_discrete_dev_energy,
+    "fig3_discrete_cut": figure_fig3_discrete_cut,
+    "fig3_sample": figure_fig3_sample,
     "fig4": figure_fig4,
     "figS7": figure_figS7,
     "figS8": figure_figS8,

@@ -110,9 +110,15 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
     )
     figs = []
     for name in figures.FIGURES:
-        if name == "e6":
-            continue  # drawn below from the same runs as its table
+        if name == "e6" or name in figures.FROM_CACHE:
+            continue  # e6: drawn below from the same runs as its table; FROM_CACHE: next step
         figs.extend(step(f"figure {name}", partial(figures.make, name, out_dir)))
+    figs.extend(
+        step(  # minutes to compute: drawn only if `evs figure NAME --out OUT` computed them
+            "figures of the discrete maps, Fig. 3(b)-(d)/S5 (from the cache, if computed)",
+            lambda: [p for n in figures.FROM_CACHE for p in figures.from_cache(n, out_dir)],
+        )
+    )
     e6 = step("figure e6 (and its table)", experiments.e6)
     damping = step("damping (4.10 mm impact, with and without)", experiments.damping_effect)
     inertia = step("E7: the geometric inertia preset", experiments.inertia_presets)

@@ -1,0 +1,877 @@
+"""Fig. 3(b)-(d) and S5 from the discrete model: c and W over (A, K), (A, theta0), (A, alpha)
+by direct simulation, against the continuum formulas (9)-(11) the paper's maps come from.
+
+Every point is the Fig. 3(a) experiment (:mod:`evs.analysis.discrete_soliton`): a chain (S8)
+of one variant, driven at its first square by that variant's own continuum soliton (9), (11)
+of amplitude A, the rotation peak passing the driven square at ``T = 8 W/c``; at the profile
+times ``T = 10, 20, 30`` after that the rotation is fitted with ``A' sech^2((X - X_c)/W)``
+and the displacement with ``B (1 - tanh((X - X_c)/W))``; c is the slope of ``X_c(T)`` and W the
+mean width. Two things differ from :func:`evs.analysis.discrete_soliton.run`, both needed
+off the paper's point:
+
+- the chain is long enough for the drift measurement below (its length follows W and the
+  fastest linear wave of the point's bands, so nothing reaches the free end in the run), and
+  the fit window is at least ``3 * MIN_WIDTH_GUESS`` squares (the same window as Fig. 3(a)'s
+  wherever ``W >= MIN_WIDTH_GUESS``; the continuum's W falls below one square near K = 0.4);
+- ``solve_ivp`` runs at rtol 1e-7 (c and W change by < 1e-6 relative from rtol 1e-10, see
+  ``tests/test_maps.py``).
+
+**Is it a soliton?** The same run goes on until the pulse has travelled ``DRIFT_SQUARES`` = 100
+squares past its fit at T = 30 (fits at 90, 100, 110 and 120 squares of nominal travel at the
+continuum's c); the amplitude and width at exactly 100 squares of fitted travel (linear
+interpolation in the fitted centre) against those at T = 30 are ``drift_A`` and ``drift_W``.
+A point whose pulse drifts by more than ``TOL`` = 1% in either, whose fit fails, or (the
+sample) whose squares pass the contact or strain limit, is *not a soliton*.
+
+Where no soliton exists ((S25) fails, or ``A >= pi/4 - theta0``) the point is marked and not
+simulated (status ``no_soliton``).
+
+The free 6-row sample (:func:`sample_spec`) is the same experiment on the lattice ODE (compiled
+RK4): the 6-row sample of ``sample_6x40`` (dofs x, y, rz, free lateral edges), lengthened,
+driven at its first column by the energy variant's soliton (``drive.kind = "soliton"`` as in
+``soliton_chain``), fitted in row 3 (the row the paper tracks) at the records (3 kHz) nearest
+the profile times. Its pulse is slower than the continuum's, so a first run to T = 30 gives the
+speed that places the drift fits.
+
+Results are kept as one ``results.csv`` per map (a row per point, written as each point is
+done, so an interrupted computation resumes where it stopped) under
+``cache_dir()/maps/<name>-<digest>``, the digest covering the map's grid and settings, the
+source of the modules its points run (:func:`code_digest`), the package versions and
+:data:`VERSION`. No plotting here (:mod:`evs.analysis.figures`).
+"""
+
+from __future__ import annotations
+
+import ast
+import concurrent.futures as cf
+import contextlib
+import csv
+import dataclasses
+import functools
+import hashlib
+import io
+import json
+import math
+import multiprocessing
+import os
+import sys
+import time
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from evs.analysis import cache
+from evs.analysis.discrete_soliton import LEAD_WIDTHS
+from evs.analysis.experiments import CONTOUR_RANGES
+from evs.analysis.paper import TRACKED_ROW
+from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
+from evs.analysis.sweep import read_results
+from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
+from evs.mjcf_gen.params import Normalized, normalized_preset
+from evs.models import continuum, dispersion
+from evs.models.chain import Chain
+from evs.models.runs import load_scene, simulate
+from evs.models.trajectory import versions
+
+VERSION = 1  # bump when the method changes: every cached map is then recomputed
+AXES = ("K", "theta0", "alpha")
+VARIANTS = ("printed", "energy")
+A_RANGE = (0.005, 0.33)  # the amplitudes of experiments.contour_data
+N_GRID = 20  # points per axis of the chain maps
+SAMPLE_GRID = 6  # points per axis of the sample's (A, K) map
+SAMPLE_K_RANGE = (0.02, 0.4)  # k_theta > 0 in a scene: the sample's K starts above 0
+FIT_TIMES = (10.0, 20.0, 30.0)  # Fig. 3(a)'s profile times
+DRIFT_SQUARES = 100.0
+DRIFT_TRAVEL = (90.0, 100.0, 110.0, 120.0)  # nominal travel (squares) of the drift fits
+MIN_WIDTH_GUESS = 2.0
+TOL = 0.01
+RTOL, ATOL = 1e-7, 1e-10
+SAMPLE_RECORD_HZ = 3000.0
+SAMPLE_TIMESTEP = 1.0 / SAMPLE_RECORD_HZ / 8  # s, T_rec/8 (the lattice RK4's 1e-6 setting)
+PAPER_CUT = 25  # amplitudes of the 1-D cut at the paper's parameters
+
+STATUSES = ("ok", "failed", "no_soliton")
+CHAIN, SAMPLE = "chain", "sample"  # MapSpec.kind
+# the modules a map's points run (code_digest follows their project imports): a change there
+# recomputes the maps, a change elsewhere (the scene reader, say, for a chain map) does not
+CHAIN_CODE = (
+    "evs.models.chain",
+    "evs.models.continuum",
+    "evs.models.dispersion",
+    "evs.analysis.profiles",
+    "evs.analysis.discrete_soliton",
+)
+SAMPLE_CODE = (*CHAIN_CODE, "evs.models.runs", "evs.models.lattice_ode")
+RESULT_COLUMNS = (
+    "c",
+    "W",
+    "c_U",
+    "W_U",
+    "amplitude",
+    "drift_A",
+    "drift_W",
+    "distance",
+    "n",
+    "limits_exceeded",
+    "end_ratio",
+)
+COLUMNS = (
+    "index",
+    "key",
+    "A",
+    "y",
+    "c_cont",
+    "W_cont",
+    *RESULT_COLUMNS,
+    "status",
+    "message",
+    "wall_s",
+)
+
+
+def _imports(path: Path) -> set[str]:
+    """The ``evs.*`` modules a source file imports (function-level imports included)."""
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names = [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
+        elif isinstance(node, ast.Import):
+            names = [a.name for a in node.names]
+        else:
+            continue
+        out.update(n for n in names if n.startswith("evs."))
+    return out
+
+
+def code_modules(modules: tuple[str, ...]) -> dict[str, Path]:
+    """The source files of ``modules`` and of every project module they import, transitively."""
+    root = Path(__file__).resolve().parents[1]
+    todo, seen = list(modules), {}
+    while todo:
+        mod = todo.pop()
+        path = root.joinpath(*mod.split(".")[1:]).with_suffix(".py")
+        if mod in seen or not path.is_file():
+            continue
+        seen[mod] = path
+        todo.extend(_imports(path) - set(seen))
+    return seen
+
+
+@functools.cache
+def code_digest(modules: tuple[str, ...]) -> str:
+    """SHA-256 (16 hex digits) of :func:`code_modules` and of the package versions."""
+    h = hashlib.sha256()
+    for mod, path in sorted(code_modules(modules).items()):
+        h.update(mod.encode() + b"\0" + path.read_bytes() + b"\0")
+    h.update(json.dumps(versions(), sort_keys=True).encode())
+    return h.hexdigest()[:16]
+
+
+# ---- the maps --------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class MapSpec:
+    """One map: what is simulated (``kind``: the ``chain`` or the free 6-row ``sample``), its
+    variant, the varied parameter and the grid, row-major over ``Y`` (rows) and ``A``
+    (columns) as in :func:`evs.analysis.experiments.contour_data`."""
+
+    name: str
+    kind: str
+    variant: str
+    axis: str
+    A: tuple[float, ...]
+    Y: tuple[float, ...]
+
+    def as_dict(self) -> dict[str, Any]:
+        d = dataclasses.asdict(self)
+        d = {("model" if k == "kind" else k): v for k, v in d.items()}  # map.json's spelling
+        return d | {
+            "version": VERSION,
+            "fit_times": FIT_TIMES,
+            "drift_travel": DRIFT_TRAVEL,
+            "drift_squares": DRIFT_SQUARES,
+            "min_width_guess": MIN_WIDTH_GUESS,
+            "rtol": RTOL,
+            "atol": ATOL,
+            "lead_widths": LEAD_WIDTHS,
+            **(
+                {"record_hz": SAMPLE_RECORD_HZ, "timestep": SAMPLE_TIMESTEP}
+                if self.is_sample
+                else {}
+            ),
+        }
+
+    def digest(self) -> str:
+        code = code_digest(SAMPLE_CODE if self.is_sample else CHAIN_CODE)
+        text = json.dumps([self.as_dict(), code], sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()[:12]
+
+    @property
+    def is_sample(self) -> bool:
+        return self.kind == SAMPLE
+
+    def points(self) -> list[tuple[int, float, float]]:
+        """(index, A, y) in row-major order."""
+        return [
+            (i * len(self.A) + j, a, y) for i, y in enumerate(self.Y) for j, a in enumerate(self.A)
+        ]
+
+
+def grid(axis: str, n: int = N_GRID) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """The amplitudes and ``axis`` values of an n x n map: the grid of
+    :func:`evs.analysis.experiments.contour_data` at ``n`` points."""
+    A = np.linspace(*A_RANGE, n)
+    Y = np.linspace(*CONTOUR_RANGES[axis], n)
+    return tuple(float(a) for a in A), tuple(float(y) for y in Y)
+
+
+def chain_spec(axis: str, variant: str, n: int = N_GRID) -> MapSpec:
+    """The discrete chain's map over (A, ``axis``), the others at the paper's values."""
+    A, Y = grid(axis, n)
+    return MapSpec(f"chain-{variant}-{axis}-{n}", CHAIN, variant, axis, A, Y)
+
+
+def sample_spec(n: int = SAMPLE_GRID) -> MapSpec:
+    """The free 6-row sample's map over (A, K), the energy variant's soliton driving it."""
+    A = np.linspace(*A_RANGE, n)
+    K = np.linspace(*SAMPLE_K_RANGE, n)
+    return MapSpec(
+        f"sample-K-{n}", SAMPLE, "energy", "K", tuple(map(float, A)), tuple(map(float, K))
+    )
+
+
+def sample_chain_spec(n: int = SAMPLE_GRID) -> MapSpec:
+    """The energy chain on the sample map's grid (what the sample would do without its rows)."""
+    s = sample_spec(n)
+    return dataclasses.replace(s, name=f"chain-energy-K-sample-{n}", kind=CHAIN)
+
+
+def cut_spec(variant: str, n: int = PAPER_CUT) -> MapSpec:
+    """A 1-D map over A at the paper's (theta0, K, alpha): one row, A spaced geometrically."""
+    A = np.geomspace(0.002, A_RANGE[1], n)
+    K = normalized_preset("prl2017").K
+    return MapSpec(f"cut-{variant}-{n}", CHAIN, variant, "K", tuple(map(float, A)), (K,))
+
+
+def all_specs(n: int = N_GRID, n_sample: int = SAMPLE_GRID) -> list[MapSpec]:
+    """Every map of ``evs figure fig3_discrete``: the 2 x 3 chain maps, the paper's cut for
+    both variants, the sample's map and the energy chain on its grid."""
+    return [
+        *(chain_spec(ax, v, n) for v in VARIANTS for ax in AXES),
+        *(cut_spec(v) for v in VARIANTS),
+        sample_spec(n_sample),
+        sample_chain_spec(n_sample),
+    ]
+
+
+def norm_at(axis: str, y: float) -> Normalized:
+    """The paper's normalised parameters with ``axis`` set to ``y``."""
+    return dataclasses.replace(normalized_preset("prl2017"), **{axis: float(y)})
+
+
+def continuum_point(A: float, norm: Normalized, variant: str) -> tuple[float, float, bool]:
+    """(c, W, exists) of (9)-(11): exists is (S25), a real W and ``A < pi/4 - theta0``,
+    the mask of :func:`evs.analysis.experiments.contour_data`."""
+    args = (A, norm.theta0, norm.K, norm.alpha, continuum.coupling(variant, norm.K))
+    c = float(continuum.speed_of(*args))
+    W = float(continuum.width_of(*args))
+    ok = bool(continuum.exists_of(*args)) and A < continuum.amplitude_limit(norm.theta0)
+    ok = ok and math.isfinite(W)
+    return (c, W, True) if ok else (math.nan, math.nan, False)
+
+
+# ---- one point -------------------------------------------------------------------------------
+def _cg_max(norm: Normalized, variant: str) -> float:
+    mu = np.linspace(0.0, math.pi, 400)
+    return float(np.nanmax(dispersion.group_velocity(mu, norm, variant)[:, 0]))
+
+
+def _times(speed: float) -> np.ndarray:
+    """Profile times: Fig. 3(a)'s, then the drift fits at ``DRIFT_TRAVEL`` squares of travel at
+    ``speed`` past the last of them (counted from the peak passing X = 0)."""
+    return np.array([*FIT_TIMES, *(FIT_TIMES[-1] + d / speed for d in DRIFT_TRAVEL)])
+
+
+def chain_length(sol: continuum.Soliton, norm: Normalized, T_last: float) -> int:
+    """Squares enough that neither the pulse (10 W past its centre at ``T_last`` after the peak
+    passed X = 0) nor the fastest linear wave started by the drive reaches the free end."""
+    T_peak = LEAD_WIDTHS * sol.W / sol.c
+    front = max(sol.c * T_last + 10.0 * sol.W, _cg_max(norm, sol.variant) * (T_peak + T_last))
+    return math.ceil(front + 20.0)
+
+
+def _fits(X, theta, U, W_guess: float) -> tuple[list[PulseFit], list[PulseFit]]:
+    """sech^2 fits of theta at every profile time, tanh fits of U at Fig. 3(a)'s."""
+    g = max(W_guess, MIN_WIDTH_GUESS)
+    th = []
+    for prof in theta:
+        f = fit_sech2(X, prof, width_guess=g)
+        if not (np.all(np.isfinite(f.errors)) and f.width > 0.1 and f.amplitude > 0):
+            raise ValueError(f"no sech^2 pulse (fit amplitude {f.amplitude:.3g}, W {f.width:.3g})")
+        th.append(f)
+    Uf = [
+        fit_front(X, prof, centre_guess=f.centre, width_guess=g)
+        for prof, f in zip(U[: len(FIT_TIMES)], th, strict=False)
+    ]
+    return th, Uf
+
+
+def _fig3a(times: np.ndarray, th: list[PulseFit], Uf: list[PulseFit]) -> dict[str, float]:
+    """c and W as in Fig. 3(a), from the fits at FIT_TIMES."""
+    k = len(FIT_TIMES)
+    return {
+        "c": speed_from_centres(times[:k], [f.centre for f in th[:k]]),
+        "W": float(np.mean([f.width for f in th[:k]])),
+        "c_U": speed_from_centres(times[:k], [f.centre for f in Uf]),
+        "W_U": float(np.mean([f.width for f in Uf])),
+        "amplitude": float(np.mean([f.amplitude for f in th[:k]])),
+    }
+
+
+def _drift(th: list[PulseFit]) -> dict[str, float]:
+    """Amplitude and width at ``DRIFT_SQUARES`` of fitted travel past the fit at the last of
+    FIT_TIMES (linear interpolation between the fits; linear scaling if the last fit is short
+    of it) against that fit's."""
+    th = th[len(FIT_TIMES) - 1 :]
+    travel = np.array([f.centre for f in th]) - th[0].centre
+    amp = np.array([f.amplitude for f in th])
+    wid = np.array([f.width for f in th])
+    if not np.all(np.diff(travel) > 0):
+        raise ValueError("the fitted pulse does not move forward")
+    if travel[-1] >= DRIFT_SQUARES:
+        dA = np.interp(DRIFT_SQUARES, travel, amp) / amp[0] - 1.0
+        dW = np.interp(DRIFT_SQUARES, travel, wid) / wid[0] - 1.0
+    else:
+        scale = DRIFT_SQUARES / travel[-1]
+        dA, dW = (amp[-1] / amp[0] - 1.0) * scale, (wid[-1] / wid[0] - 1.0) * scale
+    return {"drift_A": float(dA), "drift_W": float(dW), "distance": float(travel[-1])}
+
+
+def _end_ratio(theta: np.ndarray, amplitude: float) -> float:
+    """Largest |theta| on the last 5 squares at the fit times, over the pulse amplitude."""
+    return float(np.max(np.abs(theta[:, -5:])) / amplitude)
+
+
+def chain_point(
+    A: float, norm: Normalized, variant: str, *, rtol: float = RTOL, atol: float = ATOL
+) -> dict[str, float]:
+    """The chain of ``variant`` driven by its own soliton of amplitude A (module docstring)."""
+    sol = continuum.soliton(A, norm, variant)
+    times = _times(sol.c)
+    T_peak = LEAD_WIDTHS * sol.W / sol.c
+    n = chain_length(sol, norm, times[-1])
+    res = Chain(n=n, norm=norm, variant=variant).simulate(
+        T_peak + times[-1], drive=sol.drive(T_peak), T_eval=T_peak + times, rtol=rtol, atol=atol
+    )
+    th, Uf = _fits(np.arange(n, dtype=float), res.theta, res.U, sol.W)
+    out = _fig3a(times, th, Uf) | _drift(th)
+    return out | {"n": float(n), "limits_exceeded": 0.0, "end_ratio": _end_ratio(res.theta, A)}
+
+
+def sample_scene(A: float, K: float, columns: int, duration_s: float):
+    """The free 6-row sample (rows, dofs and lateral edges of ``sample_6x40``) driven at its
+    first column by the energy soliton of amplitude A (``soliton_chain``'s drive), K set
+    through k_theta."""
+    six = load_scene("sample_6x40")
+    p = load_scene("soliton_chain").params
+    over = {
+        "lattice.rows": six.rows,
+        "physics.dofs": list(six.physics.dofs),
+        "physics.lateral": six.physics.lateral,
+        "lattice.columns": int(columns),
+        "lattice.k_theta_N_m_rad": float(K * p.k * p.l**2),
+        "drive.amplitude_rad": float(A),
+        "drive.variant": "energy",
+        "run.duration_s": float(duration_s),
+        "run.record_rate_hz": SAMPLE_RECORD_HZ,
+    }
+    return load_scene("soliton_chain", over)
+
+
+def _sample_run(A: float, K: float, times: np.ndarray, sol, norm):
+    """Simulate the sample up to the last of ``times`` and fit row 3 at the nearest records."""
+    T_peak = LEAD_WIDTHS * sol.W / sol.c
+    n = chain_length(sol, norm, times[-1])
+    ts = sample_scene(A, K, 2, 1e-3).params.time_scale
+    scene = sample_scene(A, K, n, (T_peak + times[-1] + 2.0) * ts)
+    with contextlib.redirect_stderr(io.StringIO()):  # the limits warning: kept in the row
+        traj = simulate(scene, model="lattice", method="RK4", timestep=SAMPLE_TIMESTEP)
+    T = traj.t / ts - T_peak
+    rec = [int(np.argmin(np.abs(T - t))) for t in times]
+    limits = traj.meta.get("limits") or {}
+    exceeded = bool(limits.get("exceeded")) and limits["t_exceeded"] / ts - T_peak <= times[-1]
+    theta = traj.theta[rec, TRACKED_ROW, :]
+    U = traj.u[rec, TRACKED_ROW, :] / scene.params.a
+    th, Uf = _fits(np.arange(n, dtype=float), theta, U, sol.W)
+    return T[rec], th, Uf, n, exceeded, theta
+
+
+def sample_point(A: float, K: float) -> dict[str, float]:
+    """The free 6-row sample on the lattice ODE (compiled RK4), fitted in row 3 (0-based 2) at
+    the records nearest the profile times. Its pulse is slower than the continuum's, so a first
+    run to the last of FIT_TIMES gives the speed that places the drift fits."""
+    norm = sample_scene(A, K, 2, 1e-3).params.normalized()  # K from k_theta, as the lattice's
+    sol = continuum.soliton(A, norm, "energy")
+    T, th, Uf, *_ = _sample_run(A, K, np.array(FIT_TIMES), sol, norm)
+    speed = _fig3a(T, th, Uf)["c"]
+    if not speed > 0:
+        raise ValueError(f"the fitted pulse does not move forward (c = {speed:.3g})")
+    T, th, Uf, n, exceeded, theta = _sample_run(A, K, _times(speed), sol, norm)
+    out = _fig3a(T, th, Uf) | _drift(th)
+    return out | {
+        "n": float(n),
+        "limits_exceeded": float(exceeded),
+        "end_ratio": _end_ratio(theta, A),
+    }
+
+
+def compute_point(spec: MapSpec, A: float, y: float) -> dict[str, Any]:
+    """One CSV row's values (no index/key): the continuum's c and W, the discrete ones (if a
+    soliton exists), the status and the wall time."""
+    t0 = time.perf_counter()
+    norm = norm_at(spec.axis, y)
+    c_cont, W_cont, exists = continuum_point(A, norm, spec.variant)
+    row: dict[str, Any] = {"A": A, "y": y, "c_cont": c_cont, "W_cont": W_cont}
+    if not exists:
+        return row | {"status": "no_soliton", "message": "", "wall_s": 0.0}
+    try:
+        if spec.is_sample:
+            out = sample_point(A, y)
+        else:
+            out = chain_point(A, norm, spec.variant)
+        status, message = "ok", ""
+    except (ValueError, RuntimeError) as exc:
+        out, status, message = {}, "failed", f"{type(exc).__name__}: {exc}"
+    return row | out | {"status": status, "message": message, "wall_s": time.perf_counter() - t0}
+
+
+def _point_task(args: tuple[MapSpec, float, float]) -> dict[str, Any]:
+    return compute_point(*args)
+
+
+# ---- results: one resumable results.csv per map ---------------------------------------------
+def map_dir(spec: MapSpec, directory: str | Path | None = None) -> Path:
+    """Where a map's results live: ``DIR/<name>-<digest>`` (DIR: ``cache_dir()/maps``)."""
+    root = Path(directory) if directory is not None else cache.cache_dir() / "maps"
+    return root / f"{spec.name}-{spec.digest()}"
+
+
+def _point_key(spec: MapSpec, A: float, y: float) -> str:
+    text = json.dumps([spec.kind, spec.variant, spec.axis, repr(A), repr(y)])
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _format(value: Any) -> str:
+    return repr(float(value)) if isinstance(value, float | np.floating) else str(value)
+
+
+def _done_keys(path: Path) -> set[str]:
+    """Keys already in results.csv; a torn last line (a kill mid-write) is cut off."""
+    if not path.exists():
+        return set()
+    data = path.read_bytes()
+    if data and not data.endswith(b"\n"):
+        data = data[: data.rfind(b"\n") + 1]
+        path.write_bytes(data)
+    rows = list(csv.reader(io.StringIO(data.decode("utf-8"))))
+    if rows and rows[0] != list(COLUMNS):
+        raise ValueError(f"{path}: not a map's results (its columns differ): remove the file")
+    return {r[1] for r in rows[1:] if len(r) == len(COLUMNS)}
+
+
+def _results(tasks: list, workers: int) -> Iterator[dict[str, Any]]:
+    if workers <= 1 or len(tasks) <= 1:
+        yield from map(_point_task, tasks)
+        return
+    ctx = multiprocessing.get_context("fork" if os.name == "posix" else "spawn")
+    with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        yield from pool.map(_point_task, tasks)  # in order: rows stay in run order
+
+
+def compute(
+    spec: MapSpec,
+    directory: str | Path | None = None,
+    *,
+    workers: int = 1,
+    progress: bool | None = None,
+) -> Map:
+    """Compute (or resume) ``spec`` into :func:`map_dir` and return the whole map."""
+    d = check_writable_dir(map_dir(spec, directory))
+    path = d / "results.csv"
+    atomic_write_text(d / "map.json", json.dumps(spec.as_dict(), indent=2) + "\n")
+    done = _done_keys(path)
+    todo = [(i, a, y) for i, a, y in spec.points() if _point_key(spec, a, y) not in done]
+    bar = _bar(len(spec.points()), len(spec.points()) - len(todo), spec.name, progress)
+    new = not path.exists() or path.stat().st_size == 0
+    with open(path, "a", newline="", encoding="utf-8") as fh:
+        if new:
+            _write_row(fh, list(COLUMNS))
+        tasks = [(spec, a, y) for _, a, y in todo]
+        for (i, a, y), row in zip(todo, _results(tasks, workers), strict=True):
+            cells = {"index": i, "key": _point_key(spec, a, y), **row}
+            _write_row(fh, [_format(cells.get(c, "")) for c in COLUMNS])
+            if bar is not None:
+                bar.update(1)
+    if bar is not None:
+        bar.close()
+    m = load(spec, directory)
+    assert m is not None
+    return m
+
+
+def _write_row(fh, cells: list[str]) -> None:
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerow(cells)
+    fh.write(buf.getvalue())  # one write per row: a kill leaves whole rows (or a torn last one)
+    fh.flush()
+
+
+def _bar(total: int, initial: int, name: str, show: bool | None):
+    if show is None:
+        show = sys.stderr.isatty()
+    if not show:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, desc=name, unit="point")
+
+
+def load(spec: MapSpec, directory: str | Path | None = None) -> Map | None:
+    """The map from its results.csv under :func:`map_dir`, or None if it is not (completely)
+    computed."""
+    return read_map(spec, map_dir(spec, directory) / "results.csv")
+
+
+def read_map(spec: MapSpec, path: str | Path) -> Map | None:
+    """The map ``spec`` from a results.csv (its cache, or a copy), or None if the file is
+    missing or lacks some of the map's points."""
+    path = Path(path)
+    if not path.exists():
+        return None
+    table = read_results(path)
+    if not table:
+        return None
+    keys = [str(k) for k in table["key"]]
+    want = [_point_key(spec, a, y) for _, a, y in spec.points()]
+    if not set(want) <= set(keys):
+        return None
+    order = [keys.index(k) for k in want]
+    shape = (len(spec.Y), len(spec.A))
+    fields = {
+        name: np.asarray(col)[order].reshape(shape)
+        for name, col in table.items()
+        if name not in ("index", "key")
+    }
+    return Map(spec=spec, fields=fields, source=path)
+
+
+def compute_all(
+    specs: Iterable[MapSpec] | None = None,
+    directory: str | Path | None = None,
+    *,
+    workers: int = 1,
+    progress: bool | None = None,
+    say: Callable[[str], None] | None = None,
+) -> dict[str, Map]:
+    """Compute (or resume) every map; ``say`` gets one line per map with its wall time."""
+    out = {}
+    for spec in specs if specs is not None else all_specs():
+        t0 = time.perf_counter()
+        out[spec.name] = compute(spec, directory, workers=workers, progress=progress)
+        if say is not None:
+            say(f"{spec.name}: {time.perf_counter() - t0:.1f} s")
+    return out
+
+
+def load_all(
+    specs: Iterable[MapSpec] | None = None, directory: str | Path | None = None
+) -> dict[str, Map] | None:
+    """Every map from its results, or None if any is missing."""
+    out = {}
+    for spec in specs if specs is not None else all_specs():
+        m = load(spec, directory)
+        if m is None:
+            return None
+        out[spec.name] = m
+    return out
+
+
+# ---- a computed map --------------------------------------------------------------------------
+@dataclass
+class Map:
+    """A computed map: every CSV column as an (nY, nA) array (status, message as strings)."""
+
+    spec: MapSpec
+    fields: dict[str, np.ndarray] = field(repr=False)
+    source: Path | None = None
+
+    @property
+    def A(self) -> np.ndarray:
+        return np.asarray(self.spec.A)
+
+    @property
+    def Y(self) -> np.ndarray:
+        return np.asarray(self.spec.Y)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.fields[name]
+
+    @property
+    def exists(self) -> np.ndarray:
+        """The continuum soliton exists (so the point was simulated)."""
+        return self["status"] != "no_soliton"
+
+    @property
+    def ok(self) -> np.ndarray:
+        """Simulated and fitted."""
+        return self["status"] == "ok"
+
+    @property
+    def dev_c(self) -> np.ndarray:
+        """``c / c_cont - 1`` (NaN where not fitted)."""
+        return np.where(self.ok, self["c"] / self["c_cont"] - 1.0, np.nan)
+
+    @property
+    def dev_W(self) -> np.ndarray:
+        """``W / W_cont - 1`` (theta fit; NaN where not fitted)."""
+        return np.where(self.ok, self["W"] / self["W_cont"] - 1.0, np.nan)
+
+    @property
+    def dev_W_U(self) -> np.ndarray:
+        """``W_U / W_cont - 1`` (U fit; NaN where not fitted)."""
+        return np.where(self.ok, self["W_U"] / self["W_cont"] - 1.0, np.nan)
+
+    @property
+    def dev_amp(self) -> np.ndarray:
+        """``A' / A - 1``, the fitted rotation amplitude against the drive's (NaN where not
+        fitted)."""
+        return np.where(self.ok, self["amplitude"] / self["A"] - 1.0, np.nan)
+
+    @property
+    def drift(self) -> np.ndarray:
+        """``max(|drift_A|, |drift_W|)`` over 100 squares (NaN where not fitted)."""
+        return np.where(
+            self.ok, np.maximum(np.abs(self["drift_A"]), np.abs(self["drift_W"])), np.nan
+        )
+
+    def within(self, tol: float = TOL) -> np.ndarray:
+        """Fitted, with c and W both within ``tol`` of the continuum's."""
+        with np.errstate(invalid="ignore"):
+            return self.ok & (np.abs(self.dev_c) <= tol) & (np.abs(self.dev_W) <= tol)
+
+    def soliton(self, tol: float = TOL) -> np.ndarray:
+        """Fitted, within the rigid squares' contact and strain limits (the sample), and
+        amplitude and width drift by at most ``tol`` over 100 squares."""
+        with np.errstate(invalid="ignore"):
+            small = (np.abs(self["drift_A"]) <= tol) & (np.abs(self["drift_W"]) <= tol)
+        return self.ok & small & ~(self["limits_exceeded"] > 0)
+
+    def not_soliton(self, tol: float = TOL) -> np.ndarray:
+        """Simulated (the continuum soliton exists) but not a soliton: drift > tol or no fit."""
+        return self.exists & ~self.soliton(tol)
+
+    def contour_data(self):
+        """(AA, YY, c, W, exists) on the grid, the form of
+        :func:`evs.analysis.experiments.contour_data` (c, W NaN where not fitted)."""
+        AA, YY = np.meshgrid(self.A, self.Y)
+        c = np.where(self.ok, self["c"], np.nan)
+        W = np.where(self.ok, self["W"], np.nan)
+        return AA, YY, c, W, self.exists
+
+    def continuum_data(self):
+        """The continuum's (AA, YY, c, W, exists) on the same grid."""
+        AA, YY = np.meshgrid(self.A, self.Y)
+        return AA, YY, self["c_cont"], self["W_cont"], self.exists
+
+
+# ---- what the numbers show -------------------------------------------------------------------
+def threshold(A: np.ndarray, dev: np.ndarray, exists: np.ndarray, tol: float = TOL) -> float:
+    """Along one row of a map: the amplitude up to which ``|dev| <= tol`` holds, from the
+    smallest simulated A on, where ``|dev|`` first reaches ``tol`` (linear interpolation between
+    grid points). 0 if it fails at the row's first simulated point; the row's largest simulated
+    A if it never fails; NaN if nothing in the row was simulated. A point that was simulated
+    but not fitted counts as failing."""
+    idx = np.flatnonzero(exists)
+    if not len(idx):
+        return math.nan
+    x = np.abs(np.asarray(dev, dtype=float))[idx]
+    a = np.asarray(A, dtype=float)[idx]
+    bad = ~(x <= tol)  # NaN (no fit) fails
+    if not bad.any():
+        return float(a[-1])
+    k = int(np.argmax(bad))
+    if k == 0:
+        return 0.0
+    if not np.isfinite(x[k]):
+        return float(a[k - 1])
+    return float(np.interp(tol, [x[k - 1], x[k]], [a[k - 1], a[k]]))
+
+
+QUANTITIES = {  # what the tables compare: (label, the Map attribute)
+    "c": ("c", "dev_c"),
+    "W": ("W (θ fit)", "dev_W"),
+    "W_U": ("W (U fit)", "dev_W_U"),
+    "amplitude": ("amplitude A'", "dev_amp"),
+    "drift": ("drift over 100 squares", "drift"),
+}
+
+
+def thresholds(m: Map, quantity: str) -> np.ndarray:
+    """:func:`threshold` of every row of ``m`` for ``quantity`` (a key of QUANTITIES)."""
+    dev = getattr(m, QUANTITIES[quantity][1])
+    return np.array([threshold(m.A, dev[i], m.exists[i]) for i in range(len(m.Y))])
+
+
+def count_within(m: Map, quantity: str, tol: float = TOL) -> int:
+    """Points of ``m`` fitted with ``|quantity| <= tol``."""
+    with np.errstate(invalid="ignore"):
+        return int((m.ok & (np.abs(getattr(m, QUANTITIES[quantity][1])) <= tol)).sum())
+
+
+def _y_text(axis: str, y: float) -> str:
+    return f"θ0 = {math.degrees(y):.3g}°" if axis == "theta0" else f"{AXIS_LABEL[axis]} = {y:.3g}"
+
+
+def _range_text(m: Map, quantity: str) -> str:
+    """``lo–hi (at Y = ...)`` of the rows' thresholds: the smallest and largest over the rows
+    with a simulated point, and the rows where it is largest (``none``: every row fails at its
+    first simulated point)."""
+    th = thresholds(m, quantity)
+    keep = np.isfinite(th)
+    lo, hi = float(np.min(th[keep])), float(np.max(th[keep]))
+    if hi == 0.0:
+        return "none"
+    ys = m.Y[keep][th[keep] == hi]
+    where = _y_text(m.spec.axis, float(ys[0]))
+    if len(ys) > 1:
+        last = _y_text(m.spec.axis, float(ys[-1])).split(" = ")[1]
+        where = f"{where}–{last}"
+    if lo == hi:
+        return f"{_num(hi)} in every row"
+    return f"{_num(lo)}–{_num(hi)} (largest at {where})"
+
+
+def _pct(x: float) -> str:
+    return f"{100 * x:+.0f}%" if abs(x) >= 0.1 else f"{100 * x:+.2g}%"
+
+
+def _num(a: float) -> str:
+    return "0" if a == 0.0 else f"{a:.2g}"
+
+
+AXIS_LABEL = {"K": "K", "theta0": "θ0", "alpha": "α"}
+
+
+def cut_row(m: Map) -> list[str]:
+    """The cut's cells: per quantity, the amplitude up to which it holds to 1% (``all`` with
+    its largest deviation if it holds at every amplitude)."""
+    cells = []
+    for _, attr in QUANTITIES.values():
+        dev = np.abs(getattr(m, attr)[0])
+        a = threshold(m.A, dev, m.exists[0])
+        if np.all(dev[m.exists[0]] <= TOL):
+            cells.append(f"all A ≤ {m.A[-1]:.2g} (largest {100 * np.nanmax(dev):.2g}%)")
+        else:
+            cells.append(f"{a:.2g}")
+    return cells
+
+
+def markdown(maps: dict[str, Map]) -> str:
+    """The README's tables: the paper's cut, the 2-D maps (points within 1% and the rows'
+    thresholds), and the free sample against the continuum and the chain."""
+    labels = [label for label, _ in QUANTITIES.values()]
+    lines = [
+        "At (θ0, K, α) = (25°, 0.073, 1.70), A from 0.002 to 0.33: the amplitude up to which "
+        "each quantity is within 1% of the continuum's (the drift: below 1%).",
+        "",
+        "| variant | " + " | ".join(labels) + " |",
+        "|---|" + "---|" * len(labels),
+    ]
+    cuts = [m for m in maps.values() if m.spec.name.startswith("cut-")]
+    for m in cuts:
+        lines.append(f"| {m.spec.variant} | " + " | ".join(cut_row(m)) + " |")
+    if cuts:
+        t = ", ".join(f"{m.spec.variant} {np.sum(m['wall_s']):.0f} s" for m in cuts)
+        lines += ["", f"{len(cuts[0].spec.A)} amplitudes, geometrically spaced; computed in {t}."]
+    lines += [
+        "",
+        "Over each map: the points within 1% (of those where the soliton exists), then the "
+        "range over the map's rows of the amplitude up to which it holds from the row's "
+        "smallest simulated A on (0: not even there), and the first and last row where that "
+        "is largest.",
+        "",
+        "| map | variant | exists | " + " | ".join(labels) + " | fit failed | time (s) |",
+        "|---|---|---|" + "---|" * len(labels) + "---|---|",
+    ]
+    for m in maps.values():
+        if m.spec.name.startswith("cut-") or "sample" in m.spec.name:
+            continue
+        cells = [f"{count_within(m, q)}; {_range_text(m, q)}" for q in QUANTITIES]
+        lines.append(
+            f"| chain (A, {AXIS_LABEL[m.spec.axis]}), {len(m.spec.Y)}×{len(m.spec.A)} | "
+            f"{m.spec.variant} | {int(m.exists.sum())} | " + " | ".join(cells) + f" | "
+            f"{int((m['status'] == 'failed').sum())} | {np.sum(m['wall_s']):.0f} |"
+        )
+    samples = [m for m in maps.values() if m.spec.is_sample]
+    chains = {m.spec.name: m for m in maps.values() if "sample" in m.spec.name}
+    for s in samples:
+        ch = chains.get(s.spec.name.replace("sample-K", "chain-energy-K-sample"))
+        lines += [
+            "",
+            f"The free 6-row sample, (A, K) on a {len(s.spec.Y)}×{len(s.spec.A)} grid, row 3, "
+            "against the continuum (energy) and the energy chain on the same grid: the range "
+            "over the sample's fitted points.",
+            "",
+            "| quantity | smallest | largest |",
+            "|---|---|---|",
+        ]
+        rows = [("c / c_cont − 1", s.dev_c), ("W / W_cont − 1 (θ fit)", s.dev_W)]
+        if ch is not None:
+            both = s.ok & ch.ok
+            rows += [
+                ("c / c_chain − 1", np.where(both, s["c"] / ch["c"] - 1, np.nan)),
+                ("W / W_chain − 1 (θ fit)", np.where(both, s["W"] / ch["W"] - 1, np.nan)),
+            ]
+        rows += [("drift over 100 squares (largest of amplitude, width)", s.drift)]
+        for label, Z in rows:
+            lines.append(f"| {label} | {_pct(np.nanmin(Z))} | {_pct(np.nanmax(Z))} |")
+        n_lim = int((s.ok & (s["limits_exceeded"] > 0)).sum())
+        lines += [
+            "",
+            f"Points simulated: {int(s.exists.sum())}; fitted: {int(s.ok.sum())}; a soliton "
+            f"(drift ≤ 1%): {int(s.soliton().sum())}; past the contact or strain limit: {n_lim}; "
+            f"computed in {np.sum(s['wall_s']):.0f} s"
+            + (f" (the chain on its grid: {np.sum(ch['wall_s']):.0f} s)." if ch else "."),
+        ]
+    total = sum(float(np.sum(m["wall_s"])) for m in maps.values())
+    lines += ["", f"All {len(maps)} maps: {total:.0f} s of computing, one worker."]
+    return "\n".join(lines)
+
+
+# ---- command line ----------------------------------------------------------------------------
+def main(argv: list[str] | None = None) -> int:
+    """``python -m evs.analysis.maps``: compute (or resume) every map into the cache and print
+    the README's table; ``--export DIR`` also copies each map's results to ``DIR/<name>.csv``."""
+    import argparse
+    import shutil
+
+    ap = argparse.ArgumentParser(prog="python -m evs.analysis.maps", description=main.__doc__)
+    ap.add_argument("--cache", help="the maps' directory (default: cache_dir()/maps)")
+    ap.add_argument("--workers", type=int, default=1, help="worker processes (default 1)")
+    ap.add_argument("--export", help="copy each map's results.csv to DIR/<name>.csv")
+    args = ap.parse_args(argv)
+    say = lambda line: print(line, file=sys.stderr)  # noqa: E731
+    maps = compute_all(directory=args.cache, workers=args.workers, say=say)
+    if args.export:
+        out = check_writable_dir(args.export)
+        for m in maps.values():
+            assert m.source is not None
+            shutil.copyfile(m.source, out / f"{m.spec.name}.csv")
+    print(markdown(maps))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,349 @@
+"""Fig. 3(b)-(d) and S5 from the discrete model (analysis/maps.py): the grid, the cache, the
+method, and every claim of the README's "Fig. 3(b)-(d) and S5 from the discrete model".
+
+The full maps take ~30 min (README); the tests recompute a few of their points, and read the
+committed results (benchmarks/results/maps/*.csv, written by
+``python -m evs.analysis.maps --export benchmarks/results/maps``) for the README's tables.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from evs.analysis import maps
+from evs.analysis.experiments import contour_data
+from evs.analysis.profiles import PulseFit
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "benchmarks" / "results" / "maps"
+README = ROOT / "README.md"
+
+
+def committed() -> dict[str, maps.Map]:
+    out = {}
+    for spec in maps.all_specs():
+        m = maps.read_map(spec, RESULTS / f"{spec.name}.csv")
+        assert m is not None, f"{RESULTS}/{spec.name}.csv is missing or incomplete"
+        out[spec.name] = m
+    return out
+
+
+@pytest.fixture(scope="module")
+def results() -> dict[str, maps.Map]:
+    return committed()
+
+
+def cut_point(variant: str, k: int) -> tuple[float, dict]:
+    """Point k of the paper's cut, recomputed."""
+    A = maps.cut_spec(variant).A[k]
+    return A, maps.chain_point(A, maps.norm_at("K", maps.cut_spec(variant).Y[0]), variant)
+
+
+# ---- the grid and the marks ---------------------------------------------------------------
+@pytest.mark.parametrize("variant", maps.VARIANTS)
+@pytest.mark.parametrize("axis", maps.AXES)
+def test_grid_and_continuum_are_contour_datas(axis, variant):
+    """The maps' grid, continuum c and W, and existence mask are those of the paper's maps
+    (experiments.contour_data) at the same number of points."""
+    AA, YY, c, W, ok = contour_data(axis, variant, 5)
+    A, Y = maps.grid(axis, 5)
+    np.testing.assert_array_equal(AA[0], A)
+    np.testing.assert_array_equal(YY[:, 0], Y)
+    for i, y in enumerate(Y):
+        for j, a in enumerate(A):
+            cc, ww, ex = maps.continuum_point(a, maps.norm_at(axis, y), variant)
+            assert ex == ok[i, j]
+            if ex:
+                assert cc == pytest.approx(c[i, j], rel=1e-14)
+                assert ww == pytest.approx(W[i, j], rel=1e-14)
+
+
+def test_points_without_a_soliton_are_marked_and_not_simulated(monkeypatch):
+    """(S25) fails at K = 0, alpha = 0.5; A = 0.1 >= pi/4 - 40 deg: marked, never run."""
+
+    def boom(*a, **k):
+        raise AssertionError("simulated a point without a soliton")
+
+    monkeypatch.setattr(maps, "chain_point", boom)
+    monkeypatch.setattr(maps, "sample_point", boom)
+    cases = [
+        (maps.chain_spec("K", "printed"), 0.05, 0.0),
+        (maps.chain_spec("alpha", "energy"), 0.05, 0.5),
+        (maps.chain_spec("theta0", "printed"), 0.1, math.radians(40.0)),
+        (maps.sample_spec(), 0.33, 0.4),
+    ]
+    for spec, A, y in cases:
+        row = maps.compute_point(spec, A, y)
+        assert row["status"] == "no_soliton" and math.isnan(row["c_cont"])
+
+
+# ---- the cache ----------------------------------------------------------------------------
+def _fake_point(calls):
+    def point(A, norm, variant, **kw):
+        calls.append(A)
+        return {c: A * norm.K for c in maps.RESULT_COLUMNS}
+
+    return point
+
+
+def test_results_resume_after_a_torn_line(tmp_path, monkeypatch):
+    """A kill mid-row leaves a torn last line: the rerun cuts it and computes only the rows
+    that are missing; the map reads back the same."""
+    calls: list[float] = []
+    monkeypatch.setattr(maps, "chain_point", _fake_point(calls))
+    spec = maps.MapSpec("tiny", maps.CHAIN, "energy", "K", (0.05, 0.1), (0.0, 0.073, 0.1))
+    first = maps.compute(spec, tmp_path)
+    n = int(first.exists.sum())
+    assert len(calls) == n == 4  # no soliton at K = 0
+    csv = maps.map_dir(spec, tmp_path) / "results.csv"
+    data = csv.read_bytes()
+    csv.write_bytes(data[: data.rstrip(b"\n").rfind(b"\n") + 5])  # the last row, torn
+    second = maps.compute(spec, tmp_path)
+    assert len(calls) == n + 1
+    np.testing.assert_array_equal(first["c"], second["c"])
+    np.testing.assert_array_equal(first["status"], second["status"])
+
+
+def test_a_missing_point_is_not_a_map(tmp_path, monkeypatch):
+    monkeypatch.setattr(maps, "chain_point", _fake_point([]))
+    spec = dataclasses.replace(maps.chain_spec("K", "energy", 3), name="tiny")
+    maps.compute(spec, tmp_path)
+    bigger = dataclasses.replace(spec, A=(*spec.A, 0.3))
+    assert maps.load(bigger, tmp_path) is None  # another digest: another directory
+    assert maps.read_map(bigger, maps.map_dir(spec, tmp_path) / "results.csv") is None
+
+
+def test_digest_follows_grid_version_and_code(monkeypatch):
+    spec = maps.chain_spec("K", "energy", 3)
+    d = spec.digest()
+    assert dataclasses.replace(spec, A=spec.A[:2]).digest() != d
+    assert maps.chain_spec("K", "printed", 3).digest() != d
+    monkeypatch.setattr(maps, "VERSION", maps.VERSION + 1)
+    assert spec.digest() != d
+    # the chain maps follow the chain's code, not the scene reader's (the sample's do)
+    chain, sample = maps.code_modules(maps.CHAIN_CODE), maps.code_modules(maps.SAMPLE_CODE)
+    assert {"evs.models.chain", "evs.analysis.profiles", "evs.mjcf_gen.params"} <= set(chain)
+    assert "evs.mjcf_gen.scene" not in chain and "evs.mjcf_gen.scene" in sample
+
+
+# ---- the method ---------------------------------------------------------------------------
+def _fit(centre, amplitude, width):
+    return PulseFit(amplitude, centre, width, (0.0, 0.0, 0.0), 10)
+
+
+def test_drift_is_taken_at_100_squares_past_the_fit_at_T30():
+    """Amplitude linear in the travel from the T = 30 fit: the drift is read at exactly 100
+    squares (interpolated), the fits before T = 30 do not count; short of 100 it is scaled."""
+    fits = [_fit(5.0, 9.0, 1.0), _fit(12.0, 9.0, 1.0)]  # T = 10, 20: ignored
+    fits += [_fit(20.0 + d, 1.0 + 0.001 * d, 4.0 - 0.002 * d) for d in (0, 90, 105, 118)]
+    out = maps._drift(fits)
+    assert out["drift_A"] == pytest.approx(0.1, rel=1e-12)
+    assert out["drift_W"] == pytest.approx(-0.05, rel=1e-12)
+    assert out["distance"] == 118.0
+    short = [*fits[:2], _fit(20.0, 1.0, 4.0), _fit(70.0, 1.1, 4.0)]
+    assert maps._drift(short)["drift_A"] == pytest.approx(0.2, rel=1e-12)
+
+
+def test_rtol_1e7_gives_the_numbers_of_rtol_1e10():
+    """The maps' solve_ivp rtol 1e-7 against the default 1e-10 at a hard point (A = 0.3,
+    theta0 = 5 deg): measured |dc/c| 6e-9, |dW/W| 4.1e-8, drifts 5e-8 absolute
+    (`maps.chain_point` with rtol=1e-10, atol=1e-12); tolerances ~25x."""
+    norm = maps.norm_at("theta0", math.radians(5.0))
+    lo = maps.chain_point(0.3, norm, "printed")
+    hi = maps.chain_point(0.3, norm, "printed", rtol=1e-10, atol=1e-12)
+    for k in ("c", "W", "c_U", "W_U"):
+        assert lo[k] == pytest.approx(hi[k], rel=1e-6)
+    for k in ("drift_A", "drift_W"):
+        assert lo[k] == pytest.approx(hi[k], abs=1e-6)
+
+
+def test_nothing_reaches_the_free_end(results):
+    """Over every computed point the chain (or sample) is long enough: |theta| on its last 5
+    squares stays below 3e-5 of A at every fit (measured largest 1.5e-6, theta0 = 5 deg,
+    A = 0.31, in the committed maps; 20x)."""
+    worst = max(float(np.nanmax(m["end_ratio"])) for m in results.values())
+    assert worst < 3e-5
+    drifted = [m["distance"][m.ok] for m in results.values() if not m.spec.is_sample]
+    assert min(float(d.min()) for d in drifted) >= maps.DRIFT_SQUARES  # interpolated, not scaled
+
+
+# ---- the committed results are this code's, and the README shows them ----------------------
+SPOT = {  # one simulated point (A, y) of each committed map, recomputed by the test
+    "chain-printed-K-20": (0.1076, 0.1263),
+    "chain-printed-theta0-20": (0.2445, 0.5053),
+    "chain-printed-alpha-20": (0.1589, 1.6842),
+    "chain-energy-K-20": (0.0221, 0.0211),
+    "chain-energy-theta0-20": (0.1418, 0.2480),
+    "chain-energy-alpha-20": (0.3300, 2.8684),
+    "cut-printed-25": (0.0921, None),
+    "cut-energy-25": (0.1139, None),
+    "sample-K-6": (0.135, 0.172),
+    "chain-energy-K-sample-6": (0.135, 0.172),
+}
+
+
+@pytest.mark.parametrize("name", list(SPOT))
+def test_committed_results_are_this_codes(results, name):
+    """The nearest grid point to SPOT[name], recomputed now, equals the committed row (the
+    same code gives the same numbers: 1e-9 relative allows for another numpy or BLAS)."""
+    m = results[name]
+    a, y = SPOT[name]
+    j = int(np.argmin(np.abs(m.A - a)))
+    i = 0 if y is None else int(np.argmin(np.abs(m.Y - y)))
+    assert m.ok[i, j]
+    row = maps.compute_point(m.spec, float(m.A[j]), float(m.Y[i]))
+    assert row["status"] == "ok"
+    for k in ("c", "W", "c_U", "W_U", "amplitude", "drift_A", "drift_W"):
+        assert row[k] == pytest.approx(m[k][i, j], rel=1e-9, abs=1e-12), k
+
+
+def test_readme_tables_are_current(results):
+    text = README.read_text(encoding="utf-8")
+    begin, end = "<!-- maps:begin -->\n", "<!-- maps:end -->"
+    assert begin in text and end in text
+    table = text.split(begin)[1].split(end)[0].strip()
+    assert table == maps.markdown(results), (
+        "README maps tables are stale: paste `python -m evs.analysis.maps` (after computing)"
+    )
+
+
+# ---- the README's claims, on a few recomputed points --------------------------------------
+@pytest.mark.parametrize("variant", maps.VARIANTS)
+def test_paper_point_c_holds_to_1pct_up_to_A_033(variant):
+    """c of the discrete chain is within 1% of (10) at every A up to 0.33 (measured largest
+    0.98% printed, 0.93% energy, at A = 0.33; the deviation grows with A)."""
+    A, p = cut_point(variant, -1)
+    c = maps.continuum_point(A, maps.norm_at("K", 0.073), variant)[0]
+    assert abs(p["c"] / c - 1) < maps.TOL
+    assert abs(p["c"] / c - 1) > 0.009  # ... and only just
+
+
+@pytest.mark.parametrize("variant", maps.VARIANTS)
+def test_paper_point_width_from_theta_leaves_1pct_near_A_0026(variant):
+    """W of the theta fit crosses 1% between A = 0.0208 and 0.0257 (measured 0.83% / 1.00%
+    printed, 0.82% / 0.99% energy) while W of the U fit stays within 0.5% (0.07%, 0.11%)."""
+    norm = maps.norm_at("K", 0.073)
+    spec = maps.cut_spec(variant)
+    k_lo = int(np.argmin(np.abs(np.asarray(spec.A) - 0.0208)))
+    devs = []
+    for k in (k_lo, k_lo + 2):
+        A, p = cut_point(variant, k)
+        _, W, _ = maps.continuum_point(A, norm, variant)
+        devs.append((p["W"] / W - 1, p["W_U"] / W - 1))
+    assert devs[0][0] < maps.TOL < devs[1][0]
+    assert all(abs(u) < 0.005 for _, u in devs)
+
+
+@pytest.mark.parametrize("variant", maps.VARIANTS)
+def test_paper_point_stops_being_a_soliton_near_A_01(variant):
+    """Over 100 squares the pulse keeps its amplitude and width to 1% at A = 0.0921 (measured
+    largest drift 0.87% printed, 0.70% energy, of the width) and not at A = 0.1139 (1.35%,
+    1.16%)."""
+    spec = maps.cut_spec(variant)
+    k = int(np.argmin(np.abs(np.asarray(spec.A) - 0.0921)))
+    drift = []
+    for kk in (k, k + 1):
+        _, p = cut_point(variant, kk)
+        drift.append(max(abs(p["drift_A"]), abs(p["drift_W"])))
+    assert drift[0] < maps.TOL < drift[1]
+
+
+def test_paper_point_amplitude_leaves_1pct_near_A_0012():
+    """The fitted amplitude A' is within 1% of the drive's A at A = 0.0110 and not at 0.0136
+    (measured -0.94% / -1.16% printed, -0.93% / -1.14% energy)."""
+    spec = maps.cut_spec("printed")
+    k = int(np.argmin(np.abs(np.asarray(spec.A) - 0.0110)))
+    for variant in maps.VARIANTS:
+        dev = [p["amplitude"] / A - 1 for A, p in (cut_point(variant, kk) for kk in (k, k + 1))]
+        assert abs(dev[0]) < maps.TOL < abs(dev[1])
+
+
+def test_maps_claims(results):
+    """The README's statements about the 2-D maps and the cut, from the committed results
+    (which test_committed_results_are_this_codes ties to the code)."""
+    chain = {k: m for k, m in results.items() if k.startswith("chain-") and "sample" not in k}
+    for m in chain.values():
+        AA = np.meshgrid(m.A, m.Y)[0]
+        with np.errstate(invalid="ignore"):
+            # W of the theta fit holds to 1% only at the two smallest amplitudes of the grid
+            assert np.all(AA[m.ok & (np.abs(m.dev_W) <= maps.TOL)] <= m.A[1])
+            # A' only at the smallest
+            assert np.all(AA[m.ok & (np.abs(m.dev_amp) <= maps.TOL)] <= m.A[0])
+        if m.spec.axis == "alpha":  # c holds to 1% at every point of the (A, alpha) maps
+            assert maps.count_within(m, "c") == int(m.exists.sum())
+    # W of the U fit holds to 0.5% along the whole cut
+    for v in maps.VARIANTS:
+        cut = results[f"cut-{v}-{maps.PAPER_CUT}"]
+        assert np.nanmax(np.abs(cut.dev_W_U)) < 0.005
+    # the continuum's W falls below one square at large K (why the fit window has a floor)
+    assert np.nanmin(results["chain-printed-K-20"]["W_cont"]) < 1.0
+    # where a soliton reaches furthest: K = 0.021 (every amplitude), theta0 = 28.9 deg
+    for v, a_min in (("printed", 0.25), ("energy", 0.28)):
+        K = results[f"chain-{v}-K-20"]
+        assert maps.thresholds(K, "drift")[1] == K.A[-1] and K.Y[1] == pytest.approx(0.0211, 0.01)
+        th = results[f"chain-{v}-theta0-20"]
+        i = int(np.nanargmax(maps.thresholds(th, "drift")))
+        assert math.degrees(th.Y[i]) == pytest.approx(28.9, abs=0.1)
+        assert maps.thresholds(th, "drift")[i] >= a_min - 0.005
+
+
+def test_free_sample_is_not_the_chains_soliton(results):
+    """The free 6-row sample carries no soliton anywhere on its grid: every fitted point drifts
+    by more than 2% over 100 squares (measured 2.9% or more), and its c is more than 4% below
+    the energy chain's (measured 4.1% to 68%)."""
+    s = results["sample-K-6"]
+    ch = results["chain-energy-K-sample-6"]
+    assert s.ok.sum() > 0 and not s.soliton().any()
+    assert np.nanmin(s.drift) > 0.02
+    assert np.all(s["c"][s.ok] < ch["c"][s.ok] * (1 - 0.04))
+
+
+# ---- figures and the report ----------------------------------------------------------------
+def _tiny(monkeypatch, tmp_path):
+    from evs.analysis import cache, figures
+
+    monkeypatch.setattr(maps, "chain_point", _fake_point([]))
+    monkeypatch.setattr(maps, "sample_point", lambda A, K: {c: A for c in maps.RESULT_COLUMNS})
+    tiny = {
+        "fig3_discrete_cut": [
+            dataclasses.replace(maps.cut_spec(v), A=(0.01, 0.1)) for v in maps.VARIANTS
+        ],
+        "fig3_sample": [maps.sample_spec(3), maps.sample_chain_spec(3)],
+    }
+
+    def specs(name):
+        return tiny.get(name) or [
+            maps.chain_spec(ax, v, 4) for v in maps.VARIANTS for ax in maps.AXES
+        ]
+
+    monkeypatch.setattr(figures, "_discrete_specs", specs)
+    monkeypatch.setattr(cache, "_chosen", tmp_path / "cache")
+    monkeypatch.delenv("EVS_CACHE", raising=False)
+    return figures
+
+
+def test_figures_draw_from_the_cache_only_when_computed(monkeypatch, tmp_path, capsys):
+    figures = _tiny(monkeypatch, tmp_path)
+    assert set(figures.FROM_CACHE) <= set(figures.FIGURES)
+    for name in figures.FROM_CACHE:
+        assert figures.from_cache(name, tmp_path / "a") == []
+        assert f"evs figure {name}" in capsys.readouterr().err
+    for name in figures.FROM_CACHE:
+        path = figures.make(name, tmp_path / "b")[0]  # computes into the cache
+        assert path.stat().st_size > 0
+    (again,) = figures.from_cache(name, tmp_path / "c")  # now it is there
+    assert again.name == path.name
+
+
+def test_report_takes_these_figures_from_the_cache():
+    """evs reproduce spends no time on the maps: it draws them only from the cache."""
+    import inspect
+
+    from evs.analysis import report
+
+    assert "from_cache" in inspect.getsource(report.report_text)
