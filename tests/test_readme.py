@@ -63,7 +63,8 @@ def test_reproduce_writes_everything(tmp_path, monkeypatch):
         "| quantity | paper | ours | variant/model | deviation | tolerance | pass? | expected? "
         "| command |" in report
     )
-    assert len(list(out.glob("*.png"))) == len(figures.FIGURES)
+    # the discrete maps (figures.FROM_CACHE) take minutes: drawn only when already computed
+    assert len(list(out.glob("*.png"))) == len(figures.FIGURES) - len(figures.FROM_CACHE)
     assert (out / "impact_4p10mm.mp4").stat().st_size > 10_000
     assert (out / "soliton_chain.mp4").stat().st_size > 10_000
 
