@@ -48,16 +48,17 @@ def cache_dir() -> Path:
 
 
 def _project_imports(path: Path) -> set[str]:
-    """The project modules (``evs.models.*``, ``evs.mjcf_gen.*``) that a source file imports."""
+    """The project modules (``evs.*``) that a source file imports, at any depth (``from a
+    import b`` gives ``a`` and ``a.b``: b may be a module)."""
     out = set()
-    for node in ast.walk(ast.parse(path.read_text())):
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
         if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
             names = [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
         elif isinstance(node, ast.Import):
             names = [a.name for a in node.names]
         else:
             continue
-        out.update(n for n in names if n.split(".")[:2] in (["evs", "models"], ["evs", "mjcf_gen"]))
+        out.update(n for n in names if n.startswith("evs."))
     return out
 
 
@@ -66,15 +67,9 @@ def _source(module: str) -> Path | None:
     return path if path.is_file() else None
 
 
-@functools.cache
-def code_fingerprint(model: str) -> str:
-    """SHA-256 (16 hex digits) of the source files ``model`` runs and of the package versions.
-
-    The files are the model's module (``MODELS[model].module``) and every project module it
-    imports, transitively, plus ``models/runs.py`` (the front door) itself; a change in another
-    model's code leaves this model's fingerprint alone."""
-    todo = [MODELS[model].module, "evs.models.scene_drive", "evs.models.trajectory"]
-    seen: dict[str, Path] = {"evs.models.runs": ROOT / "models" / "runs.py"}
+def code_modules(modules: tuple[str, ...]) -> dict[str, Path]:
+    """The source files of ``modules`` and of every project module they import, transitively."""
+    todo, seen = list(modules), {}
     while todo:
         mod = todo.pop()
         path = _source(mod)
@@ -82,11 +77,28 @@ def code_fingerprint(model: str) -> str:
             continue
         seen[mod] = path
         todo.extend(_project_imports(path) - set(seen))
+    return seen
+
+
+@functools.cache
+def code_digest(modules: tuple[str, ...], alone: tuple[str, ...] = ()) -> str:
+    """SHA-256 (16 hex digits) of the source files of ``modules`` and of what they import
+    (:func:`code_modules`), of the modules ``alone`` (their own file, not what they import),
+    and of the package versions."""
+    files = code_modules(modules) | {m: p for m in alone if (p := _source(m)) is not None}
     h = hashlib.sha256()
-    for mod in sorted(seen):
-        h.update(mod.encode() + b"\0" + seen[mod].read_bytes() + b"\0")
+    for mod in sorted(files):
+        h.update(mod.encode() + b"\0" + files[mod].read_bytes() + b"\0")
     h.update(json.dumps(versions(), sort_keys=True).encode())
     return h.hexdigest()[:16]
+
+
+def code_fingerprint(model: str) -> str:
+    """The code digest of what ``model`` runs: its module (``MODELS[model].module``), the drive
+    and trajectory modules and every project module they import, plus ``models/runs.py`` (the
+    front door) itself; a change in another model's code leaves this model's alone."""
+    modules = (MODELS[model].module, "evs.models.scene_drive", "evs.models.trajectory")
+    return code_digest(modules, alone=("evs.models.runs",))
 
 
 def key(scene: Scene, settings: Settings) -> str:

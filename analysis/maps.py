@@ -42,12 +42,10 @@ source of the modules its points run (:func:`code_digest`), the package versions
 
 from __future__ import annotations
 
-import ast
 import concurrent.futures as cf
 import contextlib
 import csv
 import dataclasses
-import functools
 import hashlib
 import io
 import json
@@ -68,13 +66,12 @@ from evs.analysis.discrete_soliton import LEAD_WIDTHS
 from evs.analysis.experiments import CONTOUR_RANGES
 from evs.analysis.paper import TRACKED_ROW
 from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
-from evs.analysis.sweep import read_results
+from evs.analysis.sweep import read_results, rows_done
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.params import Normalized, normalized_preset
 from evs.models import continuum, dispersion
 from evs.models.chain import Chain
 from evs.models.runs import load_scene, simulate
-from evs.models.trajectory import versions
 
 VERSION = 1  # bump when the method changes: every cached map is then recomputed
 AXES = ("K", "theta0", "alpha")
@@ -132,42 +129,13 @@ COLUMNS = (
 )
 
 
-def _imports(path: Path) -> set[str]:
-    """The ``evs.*`` modules a source file imports (function-level imports included)."""
-    out = set()
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            names = [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
-        elif isinstance(node, ast.Import):
-            names = [a.name for a in node.names]
-        else:
-            continue
-        out.update(n for n in names if n.startswith("evs."))
-    return out
+# the map's code digest: evs.analysis.cache.code_digest over the modules its points run
+code_modules = cache.code_modules
 
 
-def code_modules(modules: tuple[str, ...]) -> dict[str, Path]:
-    """The source files of ``modules`` and of every project module they import, transitively."""
-    root = Path(__file__).resolve().parents[1]
-    todo, seen = list(modules), {}
-    while todo:
-        mod = todo.pop()
-        path = root.joinpath(*mod.split(".")[1:]).with_suffix(".py")
-        if mod in seen or not path.is_file():
-            continue
-        seen[mod] = path
-        todo.extend(_imports(path) - set(seen))
-    return seen
-
-
-@functools.cache
 def code_digest(modules: tuple[str, ...]) -> str:
     """SHA-256 (16 hex digits) of :func:`code_modules` and of the package versions."""
-    h = hashlib.sha256()
-    for mod, path in sorted(code_modules(modules).items()):
-        h.update(mod.encode() + b"\0" + path.read_bytes() + b"\0")
-    h.update(json.dumps(versions(), sort_keys=True).encode())
-    return h.hexdigest()[:16]
+    return cache.code_digest(modules)
 
 
 # ---- the maps --------------------------------------------------------------------------------
@@ -468,14 +436,8 @@ def _format(value: Any) -> str:
 
 
 def _done_keys(path: Path) -> set[str]:
-    """Keys already in results.csv; a torn last line (a kill mid-write) is cut off."""
-    if not path.exists():
-        return set()
-    data = path.read_bytes()
-    if data and not data.endswith(b"\n"):
-        data = data[: data.rfind(b"\n") + 1]
-        path.write_bytes(data)
-    rows = list(csv.reader(io.StringIO(data.decode("utf-8"))))
+    """Keys already in results.csv (:func:`evs.analysis.sweep.rows_done`)."""
+    rows = rows_done(path)
     if rows and rows[0] != list(COLUMNS):
         raise ValueError(f"{path}: not a map's results (its columns differ): remove the file")
     return {r[1] for r in rows[1:] if len(r) == len(COLUMNS)}

@@ -389,15 +389,21 @@ def read_results(path: str | Path) -> dict[str, np.ndarray]:
     return out
 
 
-def _existing(path: Path, header: list[str], spec_keys: list[str]) -> set[str]:
-    """Keys already in results.csv; a torn last line (a kill mid-write) is cut off."""
+def rows_done(path: Path) -> list[list[str]]:
+    """The rows of a results.csv written one row per write (none if it does not exist); a torn
+    last line (a kill mid-write) is cut off the file first."""
     if not path.exists():
-        return set()
+        return []
     data = path.read_bytes()
     if data and not data.endswith(b"\n"):
         data = data[: data.rfind(b"\n") + 1]
         path.write_bytes(data)
-    rows = list(csv.reader(io.StringIO(data.decode("utf-8"))))
+    return list(csv.reader(io.StringIO(data.decode("utf-8"))))
+
+
+def _existing(path: Path, header: list[str], spec_keys: list[str]) -> set[str]:
+    """Keys already in results.csv (:func:`rows_done`), checked against the spec."""
+    rows = rows_done(path)
     if not rows:
         return set()
     if rows[0] != header:

@@ -110,12 +110,12 @@ def test_code_fingerprint_follows_the_models_sources(monkeypatch, tmp_path):
     monkeypatch.setattr(
         cache, "_source", lambda mod: edited if mod == "evs.models.engine" else real(mod)
     )
-    cache.code_fingerprint.cache_clear()
+    cache.code_digest.cache_clear()
     try:
         assert cache.code_fingerprint("engine") != before["engine"]
         assert cache.code_fingerprint("chain") == before["chain"]
     finally:
-        cache.code_fingerprint.cache_clear()
+        cache.code_digest.cache_clear()
 
 
 def test_cache_truncated_file_is_a_miss(tmp_path, capsys):
