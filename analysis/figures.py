@@ -567,19 +567,29 @@ FROM_CACHE = (
 
 
 def from_cache(name: str, out_dir: Path, *, pdf: bool = False) -> list[Path]:
-    """Draw ``name`` (one of FROM_CACHE) if its maps are in the cache, else say how to compute
-    them (one line on stderr) and draw nothing."""
+    """Draw ``name`` (one of FROM_CACHE) if its maps are in the cache, else draw nothing."""
+    loaded = _discrete_maps(name, False)
+    return [] if loaded is None else [_draw_discrete(name, loaded, out_dir, pdf)]
+
+
+def all_from_cache(out_dir: Path, *, pdf: bool = False) -> list[Path]:
+    """Every FROM_CACHE figure whose maps are in the cache; one line on stderr names those that
+    are not and the command that computes them."""
     import sys
 
-    loaded = _discrete_maps(name, False)
-    if loaded is None:
+    drawn, missing = [], []
+    for name in FROM_CACHE:
+        paths = from_cache(name, out_dir, pdf=pdf)
+        drawn += paths
+        if not paths:
+            missing.append(name)
+    if missing:
         print(
-            f"{name}: its maps are not computed under the cache; `evs figure {name} --out OUT` "
-            "computes them (the report then includes the figure)",
+            f"not computed under the cache, so not drawn: {', '.join(missing)} "
+            "(`evs figure fig3_discrete --out OUT` computes their maps, ~19 min on 2 cores)",
             file=sys.stderr,
         )
-        return []
-    return [_draw_discrete(name, loaded, out_dir, pdf)]
+    return drawn
 
 
 # ---- Fig. 4 / S6 -----------------------------------------------------------------------------

@@ -36,8 +36,8 @@ speed that places the drift fits.
 Results are kept as one ``results.csv`` per map (a row per point, written as each point is
 done, so an interrupted computation resumes where it stopped) under
 ``cache_dir()/maps/<name>-<digest>``, the digest covering the map's grid and settings, the
-source of the modules its points run (:func:`code_digest`), the package versions and
-:data:`VERSION`. No plotting here (:mod:`evs.analysis.figures`).
+source of the modules its points run (:func:`evs.analysis.cache.code_digest`), the package
+versions and :data:`VERSION`. No plotting here (:mod:`evs.analysis.figures`).
 """
 
 from __future__ import annotations
@@ -92,7 +92,7 @@ PAPER_CUT = 25  # amplitudes of the 1-D cut at the paper's parameters
 
 STATUSES = ("ok", "failed", "no_soliton")
 CHAIN, SAMPLE = "chain", "sample"  # MapSpec.kind
-# the modules a map's points run (code_digest follows their project imports): a change there
+# the modules a map's points run (cache.code_digest follows their project imports): a change there
 # recomputes the maps, a change elsewhere (the scene reader, say, for a chain map) does not
 CHAIN_CODE = (
     "evs.models.chain",
@@ -129,15 +129,6 @@ COLUMNS = (
 )
 
 
-# the map's code digest: evs.analysis.cache.code_digest over the modules its points run
-code_modules = cache.code_modules
-
-
-def code_digest(modules: tuple[str, ...]) -> str:
-    """SHA-256 (16 hex digits) of :func:`code_modules` and of the package versions."""
-    return cache.code_digest(modules)
-
-
 # ---- the maps --------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class MapSpec:
@@ -172,7 +163,7 @@ class MapSpec:
         }
 
     def digest(self) -> str:
-        code = code_digest(SAMPLE_CODE if self.is_sample else CHAIN_CODE)
+        code = cache.code_digest(SAMPLE_CODE if self.is_sample else CHAIN_CODE)
         text = json.dumps([self.as_dict(), code], sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:12]
 

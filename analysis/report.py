@@ -116,7 +116,7 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
     figs.extend(
         step(  # minutes to compute: drawn only if `evs figure NAME --out OUT` computed them
             "figures of the discrete maps, Fig. 3(b)-(d)/S5 (from the cache, if computed)",
-            lambda: [p for n in figures.FROM_CACHE for p in figures.from_cache(n, out_dir)],
+            partial(figures.all_from_cache, out_dir),
         )
     )
     e6 = step("figure e6 (and its table)", experiments.e6)

@@ -25,10 +25,6 @@ def pairings():
     return {(p.chain, p.soliton): p for p in experiments.pairings()}
 
 
-def _within(x: float, pv) -> bool:
-    return pv.agrees(x)
-
-
 def test_printed_soliton_matches_the_paper_on_either_chain(pairings, pv):
     """The paper drove its chain with the printed soliton (9), (11), and its c ~ 0.8030,
     W ~ 5.8824 are matched by that soliton on either chain, each with one fit: the printed
@@ -36,10 +32,10 @@ def test_printed_soliton_matches_the_paper_on_either_chain(pairings, pv):
     rotation pulse (W_theta 5.8934, +0.19%; c -0.77%)."""
     c, W = pv("discrete_numerics.c_numeric"), pv("discrete_numerics.W_numeric")
     pr, en = pairings["printed", "printed"], pairings["energy", "printed"]
-    assert _within(pr.c_theta, c) and _within(pr.W_U, W)
-    assert _within(en.c_theta, c) and _within(en.W_theta, W)
+    assert c.agrees(pr.c_theta) and W.agrees(pr.W_U)
+    assert c.agrees(en.c_theta) and W.agrees(en.W_theta)
     # ... and each chain only with that fit: the other misses by more than the 1% tolerance
-    assert not _within(pr.W_theta, W) and not _within(en.W_U, W)
+    assert not W.agrees(pr.W_theta) and not W.agrees(en.W_U)
 
 
 def test_energy_soliton_misses_the_papers_width(pairings, pv):
@@ -49,13 +45,13 @@ def test_energy_soliton_misses_the_papers_width(pairings, pv):
     W = pv("discrete_numerics.W_numeric")
     for chain in ("printed", "energy"):
         p = pairings[chain, "energy"]
-        assert not _within(p.W_theta, W) and not _within(p.W_U, W)
+        assert not W.agrees(p.W_theta) and not W.agrees(p.W_U)
 
 
 def test_speed_does_not_tell_the_chains_apart(pairings, pv):
     """c is within the paper's 1.5% for all four pairings (measured -0.77% .. +1.34%)."""
     c = pv("discrete_numerics.c_numeric")
-    assert all(_within(p.c_theta, c) and _within(p.c_U, c) for p in pairings.values())
+    assert all(c.agrees(p.c_theta) and c.agrees(p.c_U) for p in pairings.values())
 
 
 def test_pulse_keeps_its_shape(runs):

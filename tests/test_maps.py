@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from evs.analysis import maps
+from evs.analysis import cache, maps
 from evs.analysis.experiments import contour_data
 from evs.analysis.profiles import PulseFit
 
@@ -126,7 +126,7 @@ def test_digest_follows_grid_version_and_code(monkeypatch):
     monkeypatch.setattr(maps, "VERSION", maps.VERSION + 1)
     assert spec.digest() != d
     # the chain maps follow the chain's code, not the scene reader's (the sample's do)
-    chain, sample = maps.code_modules(maps.CHAIN_CODE), maps.code_modules(maps.SAMPLE_CODE)
+    chain, sample = cache.code_modules(maps.CHAIN_CODE), cache.code_modules(maps.SAMPLE_CODE)
     assert {"evs.models.chain", "evs.analysis.profiles", "evs.mjcf_gen.params"} <= set(chain)
     assert "evs.mjcf_gen.scene" not in chain and "evs.mjcf_gen.scene" in sample
 
@@ -332,7 +332,10 @@ def test_figures_draw_from_the_cache_only_when_computed(monkeypatch, tmp_path, c
     assert set(figures.FROM_CACHE) <= set(figures.FIGURES)
     for name in figures.FROM_CACHE:
         assert figures.from_cache(name, tmp_path / "a") == []
-        assert f"evs figure {name}" in capsys.readouterr().err
+    assert figures.all_from_cache(tmp_path / "a") == []
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and all(name in err for name in figures.FROM_CACHE)
+    assert "evs figure fig3_discrete --out OUT" in err
     for name in figures.FROM_CACHE:
         path = figures.make(name, tmp_path / "b")[0]  # computes into the cache
         assert path.stat().st_size > 0
