@@ -48,7 +48,7 @@ import hashlib
 import json
 import math
 import tomllib
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -462,16 +462,30 @@ class Scene:
         )
 
     # ---- overrides -------------------------------------------------------------------------
-    def with_overrides(self, settings: list[str] | dict[str, Any]) -> Scene:
-        """A new scene with ``section.key=value`` settings applied (values parsed as TOML)."""
+    def with_overrides(self, settings: Mapping[str, Any] | Sequence[str]) -> Scene:
+        """A new scene with overrides applied: a mapping ``{"section.key": value}``, or the
+        CLI's ``--set`` strings ``["section.key=value", ...]`` (values parsed as TOML).
+
+        Raises:
+            TypeError: ``settings`` is neither a mapping nor a list of strings.
+            SceneError: a malformed setting, an unknown key or a bad value.
+        """
         raw = copy.deepcopy(self.raw)
-        items = settings.items() if isinstance(settings, dict) else map(_split_setting, settings)
+        if isinstance(settings, Mapping):
+            items = settings.items()
+        elif isinstance(settings, list | tuple) and all(isinstance(x, str) for x in settings):
+            items = map(_split_setting, settings)
+        else:
+            raise TypeError(
+                f"overrides: {settings!r} ({type(settings).__name__}) is not allowed: allowed a "
+                "dict {'section.key': value} or a list of 'section.key=value' strings"
+            )
         for dotted, value in items:
             section, _, key = dotted.partition(".")
             if not key or section not in SECTIONS:
                 raise SceneError(
-                    f"--set {dotted}: allowed section.key with section lattice, physics, drive "
-                    "or run"
+                    f"override {dotted!r}: allowed section.key with section lattice, physics, "
+                    "drive or run"
                 )
             table = raw.setdefault(section, {})
             # a new unit suffix replaces the old spelling of the same quantity
@@ -526,7 +540,9 @@ class Scene:
 
 def _split_setting(text: str) -> tuple[str, Any]:
     if "=" not in text:
-        raise SceneError(f"--set {text!r}: expected section.key=value")
+        raise SceneError(
+            f"override {text!r}: expected 'section.key=value' (e.g. drive.u_max_mm=3.11)"
+        )
     key, _, value = text.partition("=")
     try:
         parsed = tomllib.loads(f"v = {value}")["v"]

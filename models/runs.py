@@ -30,7 +30,7 @@ import dataclasses
 import math
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -85,9 +85,22 @@ def scene_path(name_or_path: str | Path) -> Path:
     raise SceneError(f"{str(name_or_path)!r}: no such scene file or shipped scene: allowed {names}")
 
 
-def load_scene(name_or_path: str | Path, overrides: dict[str, Any] | None = None) -> Scene:
+def load_scene(
+    name_or_path: str | Path, overrides: Mapping[str, Any] | Sequence[str] | None = None
+) -> Scene:
     """A scene by path or shipped name, with dotted ``section.key`` overrides (unit suffixes as
-    in the TOML, e.g. ``{"drive.u_max_mm": 3.11}``)."""
+    in the TOML, e.g. ``{"drive.u_max_mm": 3.11}``, or the CLI's ``["drive.u_max_mm=3.11"]``).
+
+    Raises:
+        TypeError: ``name_or_path`` is not a str or Path, or ``overrides`` is neither a mapping
+            nor a list of ``section.key=value`` strings.
+        SceneError: (a ValueError) no such file or shipped scene, or a bad key or value.
+    """
+    if not isinstance(name_or_path, str | Path):
+        raise TypeError(
+            f"name_or_path: {name_or_path!r} ({type(name_or_path).__name__}) is not a scene: "
+            "allowed a shipped scene's name or a path to a scene TOML (str or pathlib.Path)"
+        )
     scene = Scene.load(scene_path(name_or_path))
     return scene.with_overrides(overrides) if overrides else scene
 
@@ -374,7 +387,7 @@ def _check_chain(scene: Scene) -> None:
 
 
 def simulate(
-    scene: Scene,
+    scene: Scene | str | Path,
     *,
     settings: Settings | None = None,
     progress: bool | None = False,
@@ -383,14 +396,29 @@ def simulate(
     """Simulate ``scene`` with the model and settings given, recorded on the scene's grid.
 
     Args:
-        scene: a validated scene (see :func:`load_scene`).
+        scene: a validated scene (see :func:`load_scene`), or a shipped scene's name or a scene
+            file's path (loaded with :func:`load_scene`, no overrides).
         settings: the model and its settings; or give them as keywords
             (``simulate(scene, model="chain", variant="printed")``), not both.
         progress: show a progress bar (engine; None: when stderr is a terminal).
 
     Returns:
         A Trajectory whose ``meta`` has every key of :data:`META_KEYS`.
+
+    Raises:
+        TypeError: ``scene`` is not a Scene, name or path; settings given twice.
+        ValueError: a setting the model does not accept, a scene the model does not describe,
+            a timestep that is unstable or does not divide the record period, or a run
+            estimated above the limits (:func:`check`).
+        RuntimeError: the run diverged or the solver failed.
     """
+    if isinstance(scene, str | Path):
+        scene = load_scene(scene)
+    elif not isinstance(scene, Scene):
+        raise TypeError(
+            f"scene: {scene!r} ({type(scene).__name__}) is not a scene: allowed a Scene "
+            "(evs.models.runs.load_scene), a shipped scene's name or a scene file's path"
+        )
     if settings is None:
         settings = Settings(**kwargs)
     elif kwargs:

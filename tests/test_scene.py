@@ -84,7 +84,7 @@ def test_overrides_and_hash():
     assert t.drive.values["u_max"] == 0.002  # the _m spelling replaced the _mm one
     assert t.content_hash() != s.content_hash()
     assert s.with_overrides([]).content_hash() == s.content_hash()
-    with pytest.raises(SceneError, match=r"--set 'nope': expected section\.key=value"):
+    with pytest.raises(SceneError, match=r"override 'nope': expected 'section\.key=value'"):
         s.with_overrides(["nope"])
     with pytest.raises(SceneError, match=r"allowed section\.key"):
         s.with_overrides(["foo.bar=1"])
