@@ -106,3 +106,18 @@ def test_readme_inertia_table_is_current():
     from evs.analysis import experiments
 
     assert _block("inertia") == experiments.inertia_presets().markdown()
+
+
+def test_readme_movie_frame_size_is_the_default():
+    """The README's default frame size of the 6x40 sample is what `evs movie` renders (it once
+    said 960x276 when the frames were 960x300)."""
+    import re
+
+    from evs.analysis.movie import MovieSettings
+    from evs.models.runs import load_scene
+
+    found = re.findall(r"(\d+)×(\d+) for the 6×40 sample", README.read_text(encoding="utf-8"))
+    assert found, "README no longer states the 6x40 sample's default frame size"
+    s = MovieSettings()
+    for w, h in found:
+        assert (int(w), int(h)) == (s.width, s.frame_height(load_scene("sample_6x40")))
