@@ -294,7 +294,8 @@ def cmd_bench(args: argparse.Namespace) -> None:
     from evs.analysis import bench
 
     scenes = bench.SCENES if args.scene == "all" else (args.scene,)
-    check_writable_dir(args.results, "--results")
+    results = args.out if args.results is None else args.results
+    check_writable_dir(results, "--results")
     check_writable_dir(args.out, "--out")
     out = {}
     for name in scenes:
@@ -302,7 +303,7 @@ def cmd_bench(args: argparse.Namespace) -> None:
             None if args.json or args.quiet else (lambda m, n=name: print(f"[{n}] {m}", flush=True))
         )
         res = bench.study(name, repeats=args.repeats, progress=say)
-        path, png = bench.write(res, results_dir=args.results, out_dir=args.out)
+        path, png = bench.write(res, results_dir=results, out_dir=args.out)
         out[name] = {
             "json": str(path),
             "plot": str(png),
@@ -499,8 +500,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("study", choices=["accuracy"])
     p.add_argument("--scene", default="all", choices=["all", "sample_6x40", "soliton_chain"])
     p.add_argument("--repeats", type=int, default=5, help="timed runs per setting (median)")
-    p.add_argument("--results", default="benchmarks/results", help="where the JSON goes")
-    p.add_argument("--out", default="out", help="where the plot goes")
+    p.add_argument("--out", default="out", help="output directory (default: out)")
+    p.add_argument(
+        "--results",
+        help="write the JSON here instead (default: --out; the repository's "
+        "committed results: benchmarks/results)",
+    )
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_bench)

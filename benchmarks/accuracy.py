@@ -16,4 +16,5 @@ import sys
 from evs.analysis.cli import main
 
 if __name__ == "__main__":
-    sys.exit(main(["bench", "accuracy", *sys.argv[1:]]))
+    # the committed results: evs bench itself writes only under its --out
+    sys.exit(main(["bench", "accuracy", "--results", "benchmarks/results", *sys.argv[1:]]))

@@ -39,3 +39,21 @@ def test_bad_scene_and_repeats():
         bench.study("x")
     with pytest.raises(ValueError, match="repeats = 0"):
         bench.study("soliton_chain", repeats=0)
+
+
+def test_evs_bench_writes_only_under_its_out(tmp_path, monkeypatch):
+    """`evs bench` once wrote ./benchmarks/results into whatever directory it ran from."""
+    from evs.analysis import cli
+
+    real = bench.study
+    monkeypatch.setattr(
+        bench, "study", lambda name, **kw: real(name, repeats=1, methods=("engine RK4",))
+    )
+    cwd = tmp_path / "cwd"
+    cwd.mkdir()
+    monkeypatch.chdir(cwd)
+    out = tmp_path / "out"
+    assert cli.main(["bench", "accuracy", "--scene", "soliton_chain", "--out", str(out)]) == 0
+    assert list(cwd.iterdir()) == []
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["accuracy_soliton_chain.json", "work_precision_soliton_chain.png"]
