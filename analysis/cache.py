@@ -24,6 +24,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from evs.mjcf_gen.digest import canonical, digest
 from evs.mjcf_gen.scene import Scene
 from evs.models.runs import MODELS, Settings, simulate
 from evs.models.trajectory import Trajectory, versions
@@ -102,16 +103,15 @@ def code_fingerprint(model: str) -> str:
 
 
 def key(scene: Scene, settings: Settings) -> str:
-    text = json.dumps(
+    """The cache file's key: the scene's content hash, the settings and the code fingerprint,
+    the floats rounded (:func:`evs.mjcf_gen.digest.digest`): the same on every machine."""
+    return digest(
         {
             "scene": scene.content_hash(),
             "settings": settings.as_dict(),
             "code": code_fingerprint(settings.model),
-        },
-        sort_keys=True,
-        default=str,
+        }
     )
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
 def _mismatch(traj: Trajectory, scene: Scene, settings: Settings, k: str) -> str | None:
@@ -120,7 +120,7 @@ def _mismatch(traj: Trajectory, scene: Scene, settings: Settings, k: str) -> str
     stored = (meta.get("scene") or {}).get("hash")
     if stored != scene.content_hash():
         return f"it holds another scene (hash {stored}, expected {scene.content_hash()})"
-    if meta.get("settings") != json.loads(json.dumps(settings.as_dict(), default=str)):
+    if canonical(meta.get("settings")) != canonical(settings.as_dict()):  # as the key rounds
         return f"it holds other settings ({meta.get('settings')}, expected {settings.as_dict()})"
     if (meta.get("cache") or {}).get("key") != k:
         return "it was written by other code or package versions"

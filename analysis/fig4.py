@@ -21,7 +21,6 @@ conservative chain that the chain model, the lattice and the engine realise.
 from __future__ import annotations
 
 import functools
-import hashlib
 import json
 import math
 from collections.abc import Iterable, Sequence
@@ -34,6 +33,7 @@ import numpy as np
 from evs.analysis import cache, sweep
 from evs.analysis.experiments import FINE_HZ  # velocities are differentiated from u
 from evs.analysis.paper import TRACKED_ROW, paper_value
+from evs.mjcf_gen.digest import digest
 from evs.mjcf_gen.params import Normalized, Params, preset
 from evs.models import continuum, dispersion
 from evs.models.drives import START_FROM_REST_TAUS
@@ -177,8 +177,7 @@ def fig4_spec(model: str, impacts=FIG4_IMPACTS) -> dict:
 def _sweep_dir(spec: dict, name: str) -> Path:
     """A cache folder named by the spec and the code that runs it (new code: a new sweep)."""
     code = cache.code_fingerprint(spec["model"]["model"])
-    digest = hashlib.sha256(json.dumps([spec, code], sort_keys=True).encode()).hexdigest()[:12]
-    return cache.cache_dir() / "sweeps" / f"{name}-{digest}"
+    return cache.cache_dir() / "sweeps" / f"{name}-{digest([spec, code], length=12)}"
 
 
 def run_cached(spec: dict, name: str, *, workers: int | None = None) -> dict[str, np.ndarray]:
@@ -326,7 +325,7 @@ class ScaleStudy:
 
 
 MAP_U_MM = tuple(float(x) for x in np.round(np.linspace(2.0, 5.0, 20), 6))
-MAP_V_MM_S = tuple(float(x) for x in np.round(np.geomspace(100.0, 1600.0, 20), 3))
+MAP_V_MM_S = tuple(float(x) for x in np.round(sweep.spaced(100.0, 1600.0, 20, "log"), 3))
 
 SCALE = {
     s.name: s

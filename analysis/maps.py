@@ -46,7 +46,6 @@ import concurrent.futures as cf
 import contextlib
 import csv
 import dataclasses
-import hashlib
 import io
 import json
 import math
@@ -66,7 +65,8 @@ from evs.analysis.discrete_soliton import LEAD_WIDTHS
 from evs.analysis.experiments import CONTOUR_RANGES
 from evs.analysis.paper import TRACKED_ROW
 from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
-from evs.analysis.sweep import read_results, rows_done
+from evs.analysis.sweep import read_results, rows_done, spaced
+from evs.mjcf_gen.digest import canonical, digest
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.params import Normalized, normalized_preset
 from evs.models import continuum, dispersion
@@ -163,9 +163,10 @@ class MapSpec:
         }
 
     def digest(self) -> str:
+        """12 hex digits of the grid, the settings and the code (:func:`map_dir`), the floats
+        rounded (:func:`evs.mjcf_gen.digest.digest`): the same on every machine."""
         code = cache.code_digest(SAMPLE_CODE if self.is_sample else CHAIN_CODE)
-        text = json.dumps([self.as_dict(), code], sort_keys=True)
-        return hashlib.sha256(text.encode()).hexdigest()[:12]
+        return digest([self.as_dict(), code], length=12)
 
     @property
     def is_sample(self) -> bool:
@@ -181,9 +182,7 @@ class MapSpec:
 def grid(axis: str, n: int = N_GRID) -> tuple[tuple[float, ...], tuple[float, ...]]:
     """The amplitudes and ``axis`` values of an n x n map: the grid of
     :func:`evs.analysis.experiments.contour_data` at ``n`` points."""
-    A = np.linspace(*A_RANGE, n)
-    Y = np.linspace(*CONTOUR_RANGES[axis], n)
-    return tuple(float(a) for a in A), tuple(float(y) for y in Y)
+    return tuple(spaced(*A_RANGE, n)), tuple(spaced(*CONTOUR_RANGES[axis], n))
 
 
 def chain_spec(axis: str, variant: str, n: int = N_GRID) -> MapSpec:
@@ -194,11 +193,8 @@ def chain_spec(axis: str, variant: str, n: int = N_GRID) -> MapSpec:
 
 def sample_spec(n: int = SAMPLE_GRID) -> MapSpec:
     """The free 6-row sample's map over (A, K), the energy variant's soliton driving it."""
-    A = np.linspace(*A_RANGE, n)
-    K = np.linspace(*SAMPLE_K_RANGE, n)
-    return MapSpec(
-        f"sample-K-{n}", SAMPLE, "energy", "K", tuple(map(float, A)), tuple(map(float, K))
-    )
+    A, K = tuple(spaced(*A_RANGE, n)), tuple(spaced(*SAMPLE_K_RANGE, n))
+    return MapSpec(f"sample-K-{n}", SAMPLE, "energy", "K", A, K)
 
 
 def sample_chain_spec(n: int = SAMPLE_GRID) -> MapSpec:
@@ -208,10 +204,11 @@ def sample_chain_spec(n: int = SAMPLE_GRID) -> MapSpec:
 
 
 def cut_spec(variant: str, n: int = PAPER_CUT) -> MapSpec:
-    """A 1-D map over A at the paper's (theta0, K, alpha): one row, A spaced geometrically."""
-    A = np.geomspace(0.002, A_RANGE[1], n)
+    """A 1-D map over A at the paper's (theta0, K, alpha): one row, A spaced geometrically
+    (:func:`evs.analysis.sweep.spaced`: the same amplitudes on every machine)."""
+    A = tuple(spaced(0.002, A_RANGE[1], n, "log"))
     K = normalized_preset("prl2017").K
-    return MapSpec(f"cut-{variant}-{n}", CHAIN, variant, "K", tuple(map(float, A)), (K,))
+    return MapSpec(f"cut-{variant}-{n}", CHAIN, variant, "K", A, (K,))
 
 
 def all_specs(n: int = N_GRID, n_sample: int = SAMPLE_GRID) -> list[MapSpec]:
@@ -418,8 +415,10 @@ def map_dir(spec: MapSpec, directory: str | Path | None = None) -> Path:
 
 
 def _point_key(spec: MapSpec, A: float, y: float) -> str:
-    text = json.dumps([spec.kind, spec.variant, spec.axis, repr(A), repr(y)])
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
+    """A point's key in results.csv: what is simulated and its (A, y), rounded
+    (:func:`evs.mjcf_gen.digest.digest`), so a grid value a few ulps off on another CPU keys
+    the same."""
+    return digest([spec.kind, spec.variant, spec.axis, A, y])
 
 
 def _format(value: Any) -> str:
@@ -518,6 +517,56 @@ def read_map(spec: MapSpec, path: str | Path) -> Map | None:
         if name not in ("index", "key")
     }
     return Map(spec=spec, fields=fields, source=path)
+
+
+def rekey(spec: MapSpec, path: str | Path) -> int:
+    """Rewrite the ``key`` column of a map's results.csv under the current key scheme: each row
+    gets the :func:`_point_key` of the point its ``index`` names, after its ``A`` and ``y`` are
+    checked to be that point's (to :func:`evs.mjcf_gen.digest.canonical`'s rounding); every
+    other cell is written back as it was. For results written under an earlier key scheme
+    (``benchmarks/rekey_results.py``); the number of keys that changed is returned.
+
+    Raises:
+        ValueError: the file is missing, is not a map's results, holds a torn or short row, or
+            a row whose index is not a point of ``spec`` or whose A or y is not that point's.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ValueError(f"{path}: no such results file") from None
+    rows = list(csv.reader(io.StringIO(text)))
+    if not rows or rows[0] != list(COLUMNS):
+        raise ValueError(f"{path}: not a map's results (its columns differ)")
+    points = spec.points()
+    changed = 0
+    for line, row in enumerate(rows[1:], start=2):
+        if len(row) != len(COLUMNS):
+            raise ValueError(f"{path}, line {line}: {len(row)} cells: allowed {len(COLUMNS)}")
+        cells = dict(zip(COLUMNS, row, strict=True))
+        index = int(cells["index"]) if cells["index"].isdigit() else -1
+        if not 0 <= index < len(points):
+            raise ValueError(
+                f"{path}, line {line}: index {cells['index']!r}: allowed 0 to {len(points) - 1}"
+            )
+        _, a, y = points[index]
+        for name, want in (("A", a), ("y", y)):
+            try:
+                got = float(cells[name])
+            except ValueError:
+                got = math.nan
+            if canonical(got) != canonical(want):
+                raise ValueError(
+                    f"{path}, line {line}: {name} = {cells[name]}, but point {index} of "
+                    f"{spec.name} has {want!r}"
+                )
+        key = _point_key(spec, a, y)
+        changed += cells["key"] != key
+        row[COLUMNS.index("key")] = key
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerows(rows)
+    atomic_write_text(path, buf.getvalue())
+    return changed
 
 
 def compute_all(

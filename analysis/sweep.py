@@ -38,7 +38,7 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import csv
-import hashlib
+import decimal
 import io
 import itertools
 import json
@@ -57,6 +57,7 @@ from typing import Any
 import numpy as np
 
 from evs.analysis import metrics
+from evs.mjcf_gen.digest import canonical, digest
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.scene import Scene, SceneError
 from evs.models.engine import DivergenceError
@@ -149,19 +150,57 @@ def _axis_values(key: str, value: Any) -> list[Any]:
     for name, x in (("start", start), ("stop", stop)):
         if not (isinstance(x, int | float) and not isinstance(x, bool) and math.isfinite(x)):
             raise SweepError(f"{where}.{name}: {x!r} is not a finite number")
+    if spacing not in SPACINGS:
+        raise SweepError(f"{where}.spacing: {spacing!r} is not allowed: allowed linear, log")
+    if spacing == "log" and (start <= 0 or stop <= 0):
+        raise SweepError(f"{where}: spacing = 'log' needs start > 0 and stop > 0")
+    return spaced(start, stop, num, spacing)
+
+
+SPACINGS = ("linear", "log")
+
+
+def spaced(start: float, stop: float, num: int, spacing: str = "linear") -> list[float]:
+    """``num`` values from ``start`` to ``stop`` (both included, exactly), the same bits on
+    every machine: ``linear`` is ``np.linspace`` (a product and a sum per value, which IEEE 754
+    rounds the same on every CPU); ``log`` is ``start * (stop/start)**(k/(num-1))`` computed in
+    :mod:`decimal` (software arithmetic, 50 digits) from the numbers as written (their
+    ``repr``) and rounded once to a float, where ``np.geomspace`` takes the CPU's SIMD ``log``
+    and ``power`` and differs by a few ulps between machines.
+
+    Raises:
+        TypeError: ``start`` or ``stop`` is not a number, or ``num`` not an integer.
+        ValueError: a non-finite ``start`` or ``stop``, ``num < 1``, another ``spacing``, or
+            ``log`` with ``start <= 0`` or ``stop <= 0``.
+    """
+    for name, x in (("start", start), ("stop", stop)):
+        if isinstance(x, bool) or not isinstance(x, int | float | np.integer | np.floating):
+            raise TypeError(f"spaced: {name} = {x!r}: allowed a number")
+        if not math.isfinite(x):
+            raise ValueError(f"spaced: {name} = {x!r}: allowed a finite number")
+    if isinstance(num, bool) or not isinstance(num, int | np.integer):
+        raise TypeError(f"spaced: num = {num!r}: allowed an integer >= 1")
+    if num < 1:
+        raise ValueError(f"spaced: num = {num!r}: allowed an integer >= 1")
+    if spacing not in SPACINGS:
+        raise ValueError(f"spaced: spacing = {spacing!r}: allowed {', '.join(SPACINGS)}")
     if spacing == "linear":
-        return [float(x) for x in np.linspace(start, stop, num)]
-    if spacing == "log":
-        if start <= 0 or stop <= 0:
-            raise SweepError(f"{where}: spacing = 'log' needs start > 0 and stop > 0")
-        return [float(x) for x in np.geomspace(start, stop, num)]
-    raise SweepError(f"{where}.spacing: {spacing!r} is not allowed: allowed linear, log")
+        return [float(x) for x in np.linspace(float(start), float(stop), int(num))]
+    if start <= 0 or stop <= 0:
+        raise ValueError(f"spaced: start = {start!r}, stop = {stop!r}: 'log' needs both > 0")
+    if num == 1:
+        return [float(start)]
+    with decimal.localcontext(decimal.Context(prec=50)):
+        lo, hi = decimal.Decimal(repr(float(start))), decimal.Decimal(repr(float(stop)))
+        ratio = hi / lo
+        inner = [float(lo * ratio ** (decimal.Decimal(k) / (num - 1))) for k in range(1, num - 1)]
+    return [float(start), *inner, float(stop)]
 
 
 def run_key(scene: Scene, settings: Settings) -> str:
-    """A run's key: its scene's content hash and its model settings."""
-    text = json.dumps([scene.content_hash(), settings.as_dict()], sort_keys=True)
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
+    """A run's key: its scene's content hash and its model settings, their floats rounded
+    (:func:`evs.mjcf_gen.digest.digest`): the same on every machine."""
+    return digest([scene.content_hash(), settings.as_dict()])
 
 
 def load_spec(
@@ -513,6 +552,60 @@ def run_sweep(
     )
     _write_json(out, spec, backend, (result, counts))
     return result
+
+
+def _cell_value(cell: str) -> Any:
+    """A results.csv cell as the value :func:`_format` wrote (JSON where it parses)."""
+    try:
+        return json.loads(cell)
+    except ValueError:
+        return cell
+
+
+def rekey(spec: str | Path | dict[str, Any] | Spec, path: str | Path) -> int:
+    """Rewrite the ``key`` column of a sweep's results.csv under the current key scheme: each
+    row gets the :func:`run_key` of the run its ``index`` names, after its varied values are
+    checked to be that run's (to :func:`evs.mjcf_gen.digest.canonical`'s rounding); every other
+    cell is written back as it was. For results written under an earlier key scheme; the number
+    of keys that changed is returned.
+
+    Raises:
+        SweepError: the file is missing, has other columns than the spec's, holds a torn or
+            short row, or a row whose index is not a run of the spec or whose varied values
+            are not that run's.
+    """
+    spec = spec if isinstance(spec, Spec) else load_spec(spec)
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise SweepError(f"{path}: no such results file") from None
+    rows = list(csv.reader(io.StringIO(text)))
+    if not rows or rows[0] != spec.columns:
+        raise SweepError(f"{path}: its columns are not those of {spec.source}")
+    changed = 0
+    for line, row in enumerate(rows[1:], start=2):
+        if len(row) != len(spec.columns):
+            raise SweepError(f"{path}, line {line}: {len(row)} cells: allowed {len(spec.columns)}")
+        cells = dict(zip(spec.columns, row, strict=True))
+        index = int(cells["index"]) if cells["index"].isdigit() else -1
+        if not 0 <= index < len(spec.runs):
+            raise SweepError(
+                f"{path}, line {line}: index {cells['index']!r}: allowed 0 to {len(spec.runs) - 1}"
+            )
+        run = spec.runs[index]
+        for k in spec.varied:
+            want = _format(run.values.get(k, ""))
+            if canonical(_cell_value(cells[k])) != canonical(_cell_value(want)):
+                raise SweepError(
+                    f"{path}, line {line}: {k} = {cells[k]!r}, but run {index} has {want!r}"
+                )
+        changed += row[1] != run.key
+        row[1] = run.key
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerows(rows)
+    atomic_write_text(path, buf.getvalue())
+    return changed
 
 
 def _output_dir(out: str | Path) -> Path:

@@ -578,7 +578,10 @@ def structure_key(scene: Scene) -> str:
     """Hash of what decides the compiled model's elements and geometry: size, rest geometry
     (theta0, l), dofs, lateral and right boundaries, contact and visual geoms, and whether the
     driven column rotates. Two scenes with the same key compile to the same bodies, joints,
-    sites, tendons and geoms; they differ at most in the values :func:`set_fields` writes."""
+    sites, tendons and geoms; they differ at most in the values :func:`set_fields` writes.
+
+    Exact (``float.hex``), not :func:`evs.mjcf_gen.digest.digest`'s rounding: the key never
+    leaves the process (the compiled-structure cache), and reuse must be bit-exact."""
     p = scene.params
     text = json.dumps(
         {

@@ -44,8 +44,6 @@ from __future__ import annotations
 
 import copy
 import difflib
-import hashlib
-import json
 import math
 import tomllib
 from collections.abc import Callable
@@ -55,6 +53,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from evs.mjcf_gen.digest import digest
 from evs.mjcf_gen.lattice import Hinges, Lattice
 from evs.mjcf_gen.params import PRESETS, Params, preset
 
@@ -516,9 +515,10 @@ class Scene:
         return h, weight
 
     def content_hash(self) -> str:
-        """SHA-256 (first 16 hex digits) of the scene's canonical content."""
-        text = json.dumps(self.raw, sort_keys=True, default=str)
-        return hashlib.sha256(text.encode()).hexdigest()[:16]
+        """SHA-256 (first 16 hex digits) of the scene's content, its floats rounded
+        (:func:`evs.mjcf_gen.digest.digest`: an override computed a few ulps off on another CPU
+        hashes the same)."""
+        return digest(self.raw)
 
     def as_dict(self) -> dict[str, Any]:
         return {"name": self.name, "source": self.source, "hash": self.content_hash(), **self.raw}

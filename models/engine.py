@@ -140,6 +140,8 @@ def structure(scene: Scene) -> tuple[Structure, bool]:
 
 
 def _stability_key(scene: Scene) -> str:
+    # exact floats (repr), not evs.mjcf_gen.digest's rounding: the key never leaves the process
+    # (the omega_max cache) and a reused limit must be the scene's own, bit for bit
     p = scene.params
     text = json.dumps(
         [structure_key(scene), p.k, p.k_theta, p.m, p.J, scene.defects], default=float

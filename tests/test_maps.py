@@ -189,8 +189,13 @@ SPOT = {  # one simulated point (A, y) of each committed map, recomputed by the 
 
 @pytest.mark.parametrize("name", list(SPOT))
 def test_committed_results_are_this_codes(results, name):
-    """The nearest grid point to SPOT[name], recomputed now, equals the committed row (the
-    same code gives the same numbers: 1e-9 relative allows for another numpy or BLAS)."""
+    """The nearest grid point to SPOT[name], recomputed now, equals the committed row: the same
+    code gives the same numbers, up to the CPU. Bit for bit on the machine that wrote them;
+    on another CPU (another SIMD exp/log, numba's FMA) the adaptive steps differ, and measured
+    (an AMD EPYC against the committing machine, all ten spots): c, W, c_U, W_U and the
+    amplitude within 9.9e-9 relative (the sample's W; the chain's 1.1e-9), the drifts (which
+    are themselves relative changes, judged against maps.TOL = 1e-2) within 1.4e-8 absolute.
+    Hence rel 2e-7 and abs 3e-7 (about 20x; the solver's rtol is 1e-7)."""
     m = results[name]
     a, y = SPOT[name]
     j = int(np.argmin(np.abs(m.A - a)))
@@ -198,8 +203,10 @@ def test_committed_results_are_this_codes(results, name):
     assert m.ok[i, j]
     row = maps.compute_point(m.spec, float(m.A[j]), float(m.Y[i]))
     assert row["status"] == "ok"
-    for k in ("c", "W", "c_U", "W_U", "amplitude", "drift_A", "drift_W"):
-        assert row[k] == pytest.approx(m[k][i, j], rel=1e-9, abs=1e-12), k
+    for k in ("c", "W", "c_U", "W_U", "amplitude"):
+        assert row[k] == pytest.approx(m[k][i, j], rel=2e-7), k
+    for k in ("drift_A", "drift_W"):
+        assert row[k] == pytest.approx(m[k][i, j], abs=3e-7), k
 
 
 def test_readme_tables_are_current(results):

@@ -1,19 +1,11 @@
-"""The project's copy of paper_values.toml is the shared one, and the report reads it."""
+"""The paper values (the project's own ``analysis/paper_values.toml``, the reference) and the
+report's lookups of them."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
-from evs.analysis.paper import PAPER_VALUES, all_keys, paper_value
-
-SHARED = Path(__file__).resolve().parents[2] / "shared" / "reference" / "paper_values.toml"
-
-
-@pytest.mark.skipif(not SHARED.exists(), reason="no shared/ checkout beside the repository")
-def test_copy_is_in_sync_with_shared():
-    assert PAPER_VALUES.read_bytes() == SHARED.read_bytes()
+from evs.analysis.paper import all_keys, paper_value
 
 
 def test_lookup():
