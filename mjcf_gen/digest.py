@@ -2,9 +2,10 @@
 
 A key, hash or file name that is kept (a cache file's name, a results row's ``key`` column, a
 map's folder) must be the same on every machine for the same input. A float that was computed
-(``np.geomspace``, a unit conversion, ``1 / 3000 / 8``) can differ in its last bits between
-CPUs: numpy's ``exp``, ``log`` and ``power`` take SIMD paths (AVX2, AVX-512) whose results
-differ by a few ulps, and ``repr`` of such a float shows every bit. :func:`digest` hashes its
+through a transcendental function (``np.geomspace``, ``np.exp``, ``np.log``) can differ in its
+last bits between CPUs: numpy takes SIMD paths (AVX2, AVX-512) whose results differ by a few
+ulps (``+ - * /`` and ``sqrt`` are rounded the same everywhere), and ``repr`` of such a float
+shows every bit. :func:`digest` hashes its
 input after :func:`canonical` has rounded every float to :data:`SIGNIFICANT_DIGITS` significant
 digits.
 
@@ -12,9 +13,9 @@ Why 12: a float64 holds 15.95 decimal digits; the SIMD paths differ by up to 4 u
 ``np.geomspace(0.002, 0.33, 25)`` against the correctly rounded values), i.e. in the 16th
 digit, so 12 digits leave a factor of 1000 between the noise and the last digit kept, while any
 two values that a user writes or a grid spaces apart (relative steps far above 1e-12) still
-key differently. Rounding alone cannot be perfect: a value within a few ulps of a rounding
-midpoint of the 12th digit (a chance of about 1e-4 per value) can still round two ways; that is
-why the grids themselves are computed the same on every machine
+key differently. Rounding alone cannot be perfect: a value within an ulp of a rounding midpoint
+of the 12th digit (a chance of 2e-5 to 4e-4 per value and ulp) can still round two ways; that
+is why the grids themselves are computed the same on every machine
 (:func:`evs.analysis.sweep.spaced`) and ``tests/test_keys.py`` nudges every shipped key's input
 floats by one ulp.
 
