@@ -67,6 +67,7 @@ from evs.models.trajectory import versions
 
 SPEC_KEYS = ("base", "model", "set", "axes", "runs", "metrics", "output", "description")
 RANGE_KEYS = {"start", "stop", "num", "spacing"}
+SPACINGS = ("linear", "log")
 SECTIONS = ("lattice", "physics", "drive", "run")
 FIXED_COLUMNS = ("index", "key")
 TAIL_COLUMNS = ("status", "message", "wall_s")
@@ -155,9 +156,6 @@ def _axis_values(key: str, value: Any) -> list[Any]:
     if spacing == "log" and (start <= 0 or stop <= 0):
         raise SweepError(f"{where}: spacing = 'log' needs start > 0 and stop > 0")
     return spaced(start, stop, num, spacing)
-
-
-SPACINGS = ("linear", "log")
 
 
 def spaced(start: float, stop: float, num: int, spacing: str = "linear") -> list[float]:
@@ -583,7 +581,7 @@ def rekey(spec: str | Path | dict[str, Any] | Spec, path: str | Path) -> int:
     rows = list(csv.reader(io.StringIO(text)))
     if not rows or rows[0] != spec.columns:
         raise SweepError(f"{path}: its columns are not those of {spec.source}")
-    changed = 0
+    changed, at = 0, spec.columns.index("key")
     for line, row in enumerate(rows[1:], start=2):
         if len(row) != len(spec.columns):
             raise SweepError(f"{path}, line {line}: {len(row)} cells: allowed {len(spec.columns)}")
@@ -600,8 +598,8 @@ def rekey(spec: str | Path | dict[str, Any] | Spec, path: str | Path) -> int:
                 raise SweepError(
                     f"{path}, line {line}: {k} = {cells[k]!r}, but run {index} has {want!r}"
                 )
-        changed += row[1] != run.key
-        row[1] = run.key
+        changed += row[at] != run.key
+        row[at] = run.key
     buf = io.StringIO()
     csv.writer(buf, lineterminator="\n").writerows(rows)
     atomic_write_text(path, buf.getvalue())
