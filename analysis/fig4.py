@@ -369,7 +369,7 @@ SCALE = {
 
 
 def scale_spec(name: str) -> dict[str, Any]:
-    """The sweep spec of one study of :data:`SCALE` (what ``benchmarks/sweeps/NAME.toml``
+    """The sweep spec of one study of :data:`SCALE` (what ``analysis/sweeps/NAME.toml``
     holds)."""
     s = SCALE[name]
     return {

@@ -65,6 +65,8 @@ from evs.models.runs import Settings, load_scene, scene_path, simulate
 from evs.models.runs import check as check_model
 from evs.models.trajectory import versions
 
+SPECS_DIR = Path(__file__).resolve().parent / "sweeps"  # the shipped specs (package data)
+
 SPEC_KEYS = ("base", "model", "set", "axes", "runs", "metrics", "output", "description")
 RANGE_KEYS = {"start", "stop", "num", "spacing"}
 SPACINGS = ("linear", "log")
@@ -201,14 +203,45 @@ def run_key(scene: Scene, settings: Settings) -> str:
     return digest([scene.content_hash(), settings.as_dict()])
 
 
+def shipped_specs() -> list[Path]:
+    """The sweep specs the project ships (``analysis/sweeps/*.toml``, installed with the
+    package), sorted by name."""
+    return sorted(SPECS_DIR.glob("*.toml"))
+
+
+def spec_path(name_or_path: str | Path) -> Path:
+    """A sweep spec file: an existing path as given, else the shipped spec of that name
+    (``impacts_lattice``).
+
+    Raises:
+        SweepError: neither a file nor a shipped spec's name (the names are listed).
+    """
+    p = Path(name_or_path)
+    if p.is_file():
+        return p
+    if p.suffix in ("", ".toml") and p.parent == Path("."):
+        shipped = SPECS_DIR / f"{p.stem}.toml"
+        if shipped.is_file():
+            return shipped
+    names = ", ".join(s.stem for s in shipped_specs())
+    raise SweepError(
+        f"{str(name_or_path)!r}: no such sweep spec file or shipped spec: allowed {names}"
+    )
+
+
 def load_spec(
     spec: str | Path | dict[str, Any], *, source: str | None = None, force: bool = False
 ) -> Spec:
-    """Read (if a path) and validate a sweep spec, building every run's scene. ``force``
-    (``evs sweep --force``, or ``force = true`` in ``[model]``) runs scenes estimated above
-    the build-time or memory limits (:func:`evs.models.runs.cost`)."""
+    """Read (if a path or a shipped spec's name, :func:`spec_path`) and validate a sweep spec,
+    building every run's scene. ``force`` (``evs sweep --force``, or ``force = true`` in
+    ``[model]``) runs scenes estimated above the build-time or memory limits
+    (:func:`evs.models.runs.cost`).
+
+    Raises:
+        SweepError: (a ValueError) no such spec, not TOML, or a bad key, value or scene.
+    """
     if isinstance(spec, str | Path):
-        path = Path(spec)
+        path = spec_path(spec)
         try:
             raw = tomllib.loads(path.read_text(encoding="utf-8"))
         except FileNotFoundError:

@@ -2,11 +2,11 @@
 
     python benchmarks/fig4_scale.py                    # all three studies, 1 worker
     python benchmarks/fig4_scale.py --only fig4_ratio_sample --workers 2
-    python benchmarks/fig4_scale.py --write-specs      # regenerate benchmarks/sweeps/fig4_*.toml
+    python benchmarks/fig4_scale.py --write-specs      # regenerate analysis/sweeps/fig4_*.toml
 
-Each study is the sweep spec ``benchmarks/sweeps/NAME.toml``, written from
+Each study is the sweep spec ``analysis/sweeps/NAME.toml``, written from
 ``evs.analysis.fig4.scale_spec`` (``tests/test_fig4.py`` checks the files are current); running it
-here is the same as ``evs sweep benchmarks/sweeps/NAME.toml --out OUT/NAME``, and is resumed if
+here is the same as ``evs sweep analysis/sweeps/NAME.toml --out OUT/NAME``, and is resumed if
 ``OUT/NAME`` has results. Then the script draws ``OUT/fig4_ratio_map.png`` and
 ``OUT/fig4_ratio_distance.png`` (``--readme``: also into ``analysis/readme_figures/``) and
 prints the README's table (``fig4.scale_markdown``) and the compute time of each study (the sum
@@ -24,12 +24,12 @@ from pathlib import Path
 from evs.analysis import fig4, figures, sweep
 
 ROOT = Path(__file__).resolve().parents[1]
-SPECS = ROOT / "benchmarks" / "sweeps"
+SPECS = ROOT / "analysis" / "sweeps"
 READMEFIG = ROOT / "analysis" / "readme_figures"
 
 
 def write_specs() -> list[Path]:
-    """benchmarks/sweeps/NAME.toml for every study of fig4.SCALE."""
+    """analysis/sweeps/NAME.toml for every study of fig4.SCALE."""
     out = []
     for name in fig4.SCALE:
         path = SPECS / f"{name}.toml"

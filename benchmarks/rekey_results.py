@@ -8,7 +8,7 @@ earlier key scheme read as incomplete. This script gives every row of
 
 - ``maps/<map>.csv`` (the maps of ``evs.analysis.maps.all_specs``, by their name) and
 - ``fig4/<study>/results.csv`` and ``sweep_impacts_<model>.csv`` (the sweeps of
-  ``benchmarks/sweeps/<study>.toml`` and ``benchmarks/sweeps/impacts_<model>.toml``)
+  ``analysis/sweeps/<study>.toml`` and ``analysis/sweeps/impacts_<model>.toml``)
 
 the key of the point or run its ``index`` names, after checking that the row's grid values (A
 and y of a map; the varied keys of a sweep) are that point's or run's
@@ -25,7 +25,7 @@ from pathlib import Path
 from evs.analysis import maps, sweep
 
 ROOT = Path(__file__).resolve().parents[1]
-SPECS = ROOT / "benchmarks" / "sweeps"
+SPECS = ROOT / "analysis" / "sweeps"
 
 
 def sweep_files(results: Path) -> dict[Path, Path]:

@@ -4,7 +4,7 @@
 
 writes ``benchmarks/results/sweep.json``. In one run, on this machine:
 
-1. 1000 impacts on the 6x40 sample (``benchmarks/sweeps/impacts_engine.toml``, engine RK4)
+1. 1000 impacts on the 6x40 sample (``analysis/sweeps/impacts_engine.toml``, engine RK4)
    and the same grid with the lattice fast path (``impacts_lattice.toml``, numba RK4), each with
    1 and with 2 workers: wall time, runs/s, the scaling 1 -> 2.
 2. Accuracy: a seeded sample of the runs against converged references (lattice ODE, DOP853,
@@ -42,7 +42,7 @@ from evs.models.trajectory import versions
 
 ROOT = Path(__file__).resolve().parents[1]
 
-SPECS = ROOT / "benchmarks" / "sweeps"
+SPECS = ROOT / "analysis" / "sweeps"
 OUT = ROOT / "benchmarks" / "results" / "sweep.json"
 # the lattice fast path at error <= 1e-6 (benchmarks/lattice_fast.py picks it)
 FAST_1E6 = ["--model", "lattice", "--method", "RK4", "--timestep", str(1 / 3000 / 8)]

@@ -202,7 +202,7 @@ VERBS = {
     "figure": lambda d: ["figure", "fig1", "--out", str(d / "figs")],
     "reproduce": lambda d: ["reproduce", "--out", str(d / "out")],
     "bench": lambda d: ["bench", "accuracy", "--results", str(d), "--out", str(d)],
-    "sweep": lambda d: ["sweep", str(ROOT / "benchmarks/sweeps/impacts_lattice.toml"),
+    "sweep": lambda d: ["sweep", str(ROOT / "analysis/sweeps/impacts_lattice.toml"),
                         "--out", str(d / "sweep")],
 }  # fmt: skip
 

@@ -21,7 +21,7 @@ from evs.models.runs import load_scene, simulate
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 RESULTS = ROOT / "benchmarks" / "results" / "fig4"
-SPECS = ROOT / "benchmarks" / "sweeps"
+SPECS = ROOT / "analysis" / "sweeps"
 SLOWEST, FASTEST = (5.0, 500.0), (2.0, 1300.0)  # of FIG4_IMPACTS: largest and smallest tau
 
 
@@ -200,7 +200,7 @@ def test_ratio_table_formats(chain_markers):
 # ---- at scale: specs, committed results, README ------------------------------------------
 @pytest.mark.parametrize("name", list(fig4.SCALE))
 def test_scale_specs_are_current(name):
-    """benchmarks/sweeps/NAME.toml is `python benchmarks/fig4_scale.py --write-specs`."""
+    """analysis/sweeps/NAME.toml is `python benchmarks/fig4_scale.py --write-specs`."""
     text = (SPECS / f"{name}.toml").read_text(encoding="utf-8")
     assert text == fig4.spec_toml(fig4.scale_spec(name), name)
     assert tomllib.loads(text) == fig4.scale_spec(name)

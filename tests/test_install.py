@@ -58,6 +58,8 @@ def test_only_evs_at_the_top_of_site_packages(installed):
     assert {n for n in new if not n.endswith(".dist-info")} == {"evs"}, new
     assert {"models", "analysis", "mjcf_gen"}.isdisjoint(names)
     assert (Path(out) / "evs" / "models" / "scenes" / "sample_6x40.toml").is_file()
+    # the example sweep specs are package data: `evs sweep impacts_lattice` works after pip
+    assert (Path(out) / "evs" / "analysis" / "sweeps" / "impacts_lattice.toml").is_file()
 
 
 def test_installed_package_runs_from_another_directory(installed, tmp_path):
@@ -79,3 +81,6 @@ def test_installed_package_runs_from_another_directory(installed, tmp_path):
     gen = subprocess.run([installed / "bin" / "python", "-m", "evs.mjcf_gen", "--help"],
                          capture_output=True, text=True, cwd=tmp_path)  # fmt: skip
     assert gen.returncode == 0 and "python -m evs.mjcf_gen" in gen.stdout
+    code = "from evs.analysis import sweep; print(sweep.load_spec('impacts_lattice').source)"
+    res = subprocess.run([py, "-c", code], capture_output=True, text=True, cwd=tmp_path)
+    assert res.returncode == 0 and res.stdout.strip().startswith(str(installed)), res.stderr

@@ -27,7 +27,7 @@ from evs.models.runs import Settings, load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results"
-SPECS = ROOT / "benchmarks" / "sweeps"
+SPECS = ROOT / "analysis" / "sweeps"
 # each committed sweep results file and the shipped spec that wrote it
 SWEEP_RESULTS = {
     "fig4/fig4_ratio_map/results.csv": "fig4_ratio_map",

@@ -313,3 +313,14 @@ def test_a_run_the_model_cannot_simulate_is_a_spec_error(tmp_path):
     )
     with pytest.raises(sweep.SweepError, match=r"run 6: .*has damping, which the chain model"):
         sweep.load_spec(_spec(tmp_path, text))
+
+
+def test_shipped_specs_load_by_name():
+    """`evs sweep impacts_lattice`: the example specs ship with the package (analysis/sweeps)."""
+    names = [p.stem for p in sweep.shipped_specs()]
+    assert {"impacts_engine", "impacts_lattice"} <= set(names)
+    by_name = sweep.load_spec("impacts_lattice")
+    by_path = sweep.load_spec(sweep.SPECS_DIR / "impacts_lattice.toml")
+    assert [r.key for r in by_name.runs] == [r.key for r in by_path.runs]
+    with pytest.raises(sweep.SweepError, match=r"'impacts_nope': no such sweep spec .* allowed "):
+        sweep.load_spec("impacts_nope")
