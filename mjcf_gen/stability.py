@@ -54,6 +54,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import mujoco
@@ -185,54 +186,73 @@ def _cat(parts: list[np.ndarray], dtype: type) -> np.ndarray:
     return np.concatenate(parts) if parts else np.zeros(0, dtype=dtype)
 
 
-def sparse_stiffness(model: mujoco.MjModel, *, h: float = 1e-7, seed: int = 0) -> SparseStiffness:
-    """``-d qfrc_passive / d qpos`` at ``qpos0`` by coloured central differences (see the module
-    docstring), with its cost and its check along a random direction (``seed``).
+def coloured_stiffness(
+    force: Callable[[np.ndarray], np.ndarray],
+    q0: np.ndarray,
+    graph: sp.csr_matrix,
+    dof_tree: np.ndarray,
+    dof_slot: np.ndarray,
+    *,
+    h: float = 1e-7,
+    seed: int = 0,
+    coupling: str = "the force couples dofs that the graph does not join",
+) -> SparseStiffness:
+    """``-d force / dq`` at ``q0`` by coloured central differences (see the module docstring):
+    the colouring of any model whose dofs belong to trees (squares) coupled as ``graph`` says.
+
+    Args:
+        force: the generalised force at ``q`` (nv,), for ``q`` (nv,).
+        q0: (nv,) where K is taken (at rest).
+        graph: (ntree, ntree) boolean, symmetric, diagonal set (:func:`coupling_graph`): trees
+            i and j are coupled when the force on a dof of one depends on a dof of the other.
+        dof_tree: (nv,) the tree of each dof; dof_slot: (nv,) its index among its tree's dofs
+            (a tree has at most one dof per slot).
+        coupling: what a failed check means, in words (the message's end).
 
     Raises:
-        ValueError: the model has other than slide and hinge joints, or flexes.
-        RuntimeError: the check failed (a passive coupling the tendons do not show).
+        RuntimeError: the check along a random direction (``seed``) failed: the force couples
+            dofs that ``graph`` does not.
     """
-    _check_slide_hinge(model, "sparse_stiffness")
-    nv = model.nv
-    graph = coupling_graph(model)
+    q0 = np.asarray(q0, dtype=float)
+    nv = len(q0)
+    dof_tree = np.asarray(dof_tree, dtype=np.int64)
+    dof_slot = np.asarray(dof_slot, dtype=np.int64)
     colour = tree_colours(graph)
     ncol = int(colour.max()) + 1 if len(colour) else 0
-    # dofs are contiguous per tree: dof s of tree t is tree_dofadr[t] + s
-    dofadr, dofnum = np.asarray(model.tree_dofadr), np.asarray(model.tree_dofnum)
-    dof_tree = np.asarray(model.dof_treeid)
-    qadr = np.asarray(model.jnt_qposadr)[np.asarray(model.dof_jntid)]
+    nslot = int(dof_slot.max()) + 1 if nv else 0
+    # slot_dof[t, s]: the dof in slot s of tree t, -1 if none
+    slot_dof = np.full((graph.shape[0], nslot), -1, dtype=np.int64)
+    slot_dof[dof_tree, dof_slot] = np.arange(nv)
     # owner[c, t]: the tree of colour c in N[t] (unique by the colouring), -1 if none
-    owner = np.full((ncol, model.ntree), -1, dtype=np.int64)
+    owner = np.full((ncol, graph.shape[0]), -1, dtype=np.int64)
     coo = graph.tocoo()
     owner[colour[coo.col], coo.row] = coo.col
-    data = mujoco.MjData(model)
-    q0 = np.asarray(model.qpos0, dtype=float)
+    dof_colour = colour[dof_tree]
     rows, cols, vals = [], [], []
     evaluations = 0
     for c in range(ncol):
-        moved = np.flatnonzero(colour == c)
         own = owner[c, dof_tree]  # per dof: the moved tree it sees
-        seen = own >= 0
-        for s in range(int(dofnum[moved].max())):
-            has = moved[dofnum[moved] > s]
+        seen = np.flatnonzero(own >= 0)
+        for s in range(nslot):
+            moved = np.flatnonzero((dof_colour == c) & (dof_slot == s))
+            if not len(moved):
+                continue
             plus, minus = q0.copy(), q0.copy()
-            plus[qadr[dofadr[has] + s]] += h
-            minus[qadr[dofadr[has] + s]] -= h
-            df = _passive(model, data, plus) - _passive(model, data, minus)
+            plus[moved] += h
+            minus[moved] -= h
+            df = force(plus) - force(minus)
             evaluations += 2
-            r = np.flatnonzero(seen & (dofnum[np.maximum(own, 0)] > s))
+            col = slot_dof[own[seen], s]
+            r = seen[col >= 0]
             rows.append(r)
-            cols.append(dofadr[own[r]] + s)
+            cols.append(col[col >= 0])
             vals.append(-df[r] / (2 * h))
     K = sp.csr_matrix(
         (_cat(vals, float), (_cat(rows, np.int64), _cat(cols, np.int64))), shape=(nv, nv)
     )
     # the check: K v against the difference along a random v (before symmetrising)
     v = np.random.default_rng(seed).standard_normal(nv)
-    dq = np.zeros(model.nq)
-    dq[qadr] = h * v
-    fd = -(_passive(model, data, q0 + dq) - _passive(model, data, q0 - dq)) / (2 * h)
+    fd = -(force(q0 + h * v) - force(q0 - h * v)) / (2 * h)
     evaluations += 2
     kv = K @ v
     scale = float(np.abs(kv).max()) if nv else 0.0
@@ -240,10 +260,45 @@ def sparse_stiffness(model: mujoco.MjModel, *, h: float = 1e-7, seed: int = 0) -
     if not check <= CHECK_TOLERANCE:
         raise RuntimeError(
             f"sparse stiffness check failed: |K v - dF/dv| / |K v| = {check:.3g} > "
-            f"{CHECK_TOLERANCE:g}: the passive force couples dofs that no tendon joins"
+            f"{CHECK_TOLERANCE:g}: {coupling}"
         )
     K = (0.5 * (K + K.T)).tocsr()
     return SparseStiffness(K=K, colours=ncol, evaluations=evaluations, check=check)
+
+
+def sparse_stiffness(model: mujoco.MjModel, *, h: float = 1e-7, seed: int = 0) -> SparseStiffness:
+    """``-d qfrc_passive / d qpos`` at ``qpos0`` by coloured central differences (see the module
+    docstring), with its cost and its check along a random direction (``seed``):
+    :func:`coloured_stiffness` of MuJoCo's passive force over the kinematic trees.
+
+    Raises:
+        ValueError: the model has other than slide and hinge joints, or flexes.
+        RuntimeError: the check failed (a passive coupling the tendons do not show).
+    """
+    _check_slide_hinge(model, "sparse_stiffness")
+    graph = coupling_graph(model)
+    # dofs are contiguous per tree: dof s of tree t is tree_dofadr[t] + s
+    dof_tree = np.asarray(model.dof_treeid)
+    dof_slot = np.arange(model.nv) - np.asarray(model.tree_dofadr)[dof_tree]
+    qadr = np.asarray(model.jnt_qposadr)[np.asarray(model.dof_jntid)]
+    data = mujoco.MjData(model)
+    qpos0 = np.asarray(model.qpos0, dtype=float)
+
+    def passive(q: np.ndarray) -> np.ndarray:  # q per dof; qpos at qadr (nq == nv)
+        qpos = qpos0.copy()
+        qpos[qadr] = q
+        return _passive(model, data, qpos)
+
+    return coloured_stiffness(
+        passive,
+        qpos0[qadr],
+        graph,
+        dof_tree,
+        dof_slot,
+        h=h,
+        seed=seed,
+        coupling="the passive force couples dofs that no tendon joins",
+    )
 
 
 def stiffness_matrix_sparse(model: mujoco.MjModel, *, h: float = 1e-7) -> sp.csr_matrix:
@@ -353,10 +408,17 @@ def max_frequency(model: mujoco.MjModel, free_dofs: np.ndarray | None = None) ->
     """Largest linear angular frequency, rad/s, of the free dofs (default all): the sparse
     stiffness, the diagonal mass, ``sqrt`` of the largest eigenvalue of ``M^-1/2 K M^-1/2``."""
     K = stiffness_matrix_sparse(model)
-    inv = 1.0 / np.sqrt(diagonal_mass(model))
-    idx = np.arange(model.nv) if free_dofs is None else np.asarray(free_dofs, dtype=np.int64)
+    return frequency_of(K, diagonal_mass(model), free_dofs)
+
+
+def frequency_of(K: sp.spmatrix, mass: np.ndarray, free_dofs: np.ndarray | None = None) -> float:
+    """Largest linear angular frequency, rad/s, of the stiffness ``K`` (nv, nv) with the
+    diagonal mass ``mass`` (nv,) on the dofs ``free_dofs`` (default all): ``sqrt`` of the
+    largest eigenvalue of ``M^-1/2 K M^-1/2`` (:func:`largest_eigenvalue`)."""
+    inv = 1.0 / np.sqrt(np.asarray(mass, dtype=float))
+    idx = np.arange(K.shape[0]) if free_dofs is None else np.asarray(free_dofs, dtype=np.int64)
     S = sp.diags(inv[idx])
-    A = (S @ K[idx][:, idx] @ S).tocsr()
+    A = (S @ sp.csr_matrix(K)[idx][:, idx] @ S).tocsr()
     return float(math.sqrt(max(largest_eigenvalue(A), 0.0)))
 
 

@@ -22,8 +22,9 @@ limit omega_max is cached per structure and those values.
 Divergence is detected at every recorded step: a non-finite state, a MuJoCo warning, or kinetic
 energy above ``n_squares * k * a^2`` (every square carrying the energy of a spring stretched by a
 whole lattice spacing: far outside the model). The run stops with a :class:`DivergenceError`
-naming the time and the timestep, and the likely cause: a timestep above the stability limit
-(then the largest stable one), or, at a stable timestep ("auto" or one at or below the limit),
+naming the time and the timestep, and the likely cause (:func:`evs.models.divergence.divergence`):
+a timestep above the stability limit (then the limit, and a stable timestep that divides the
+record period), or, at a stable timestep ("auto" or one at or below the limit),
 the state by then against the limits of rigid squares on hinges
 (:func:`evs.mjcf_gen.scene.physical_limits`: past the contact limit, squares would touch).
 
@@ -55,22 +56,22 @@ from evs.mjcf_gen.build import (
     set_fields,
     structure_key,
 )
-from evs.mjcf_gen.scene import Scene, describe_limits, physical_limits, record_substeps
+from evs.mjcf_gen.scene import Scene, record_substeps
 from evs.mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
+from evs.models.divergence import (
+    DivergenceError,  # noqa: F401 (re-exported: evs.models.engine.DivergenceError)
+    UnstableTimestepError,  # noqa: F401 (re-exported)
+    divergence,
+    energy_bound,
+    is_above,
+    unstable_timestep,
+)
 from evs.models.drives import Drive
 from evs.models.scene_drive import drive_of
 from evs.models.trajectory import Trajectory, model_meta
 
 # compiled structures kept per process (a sweep worker keeps the few it meets)
 CACHE_SIZE = 8
-
-
-class DivergenceError(RuntimeError):
-    """The integration blew up; the message names time, timestep and the stable timestep."""
-
-
-class UnstableTimestepError(ValueError):
-    """The requested timestep is above the integrator's stability limit."""
 
 
 @dataclass
@@ -306,14 +307,14 @@ def simulate(
     wall0 = time.perf_counter()
     eng = Engine.load(scene, timestep=timestep)
     dt = eng.timestep
-    if check_timestep and not auto:
-        limit = eng.stable_timestep()
-        if dt > limit:
-            raise UnstableTimestepError(
-                f"timestep {dt:.4g} s is above the {integ} stability limit {limit:.4g} s "
-                f"({LIMIT[integ]:.3g}/omega_max): allowed timestep <= {limit:.4g} s, "
-                f"e.g. {0.5 * limit:.3g} s or 'auto'"
-            )
+    if check_timestep and not auto and is_above(dt, eng.stable_timestep()):
+        raise unstable_timestep(
+            dt,
+            method=integ,
+            omega_max=eng.omega_max,
+            record_rate_hz=scene.run.record_rate_hz,
+            offer_auto=True,
+        )
     run = scene.run
     nsteps = round(run.duration / dt)
     # record at the step nearest each record time (exact if dt divides the record period)
@@ -323,7 +324,7 @@ def simulate(
     U, V, TH = (np.zeros((nrec, rows, cols)) for _ in range(3))
     T = rec_steps * dt
     E = np.zeros(nrec) if "energy" in run.fields else None
-    e_bound = rows * cols * scene.params.k * scene.params.a**2
+    e_bound = energy_bound(scene)
     model, d = eng.model, eng.data
     mujoco.mj_resetData(model, d)
     eng.set_drive(0.0)
@@ -343,7 +344,17 @@ def simulate(
             why = _diverged(eng, e_bound)
             if why is not None:
                 rec = (T[: k + 1], U[: k + 1], V[: k + 1], TH[: k + 1])
-                raise _divergence(eng, t, dt, why, auto=auto, records=rec)
+                raise divergence(
+                    scene,
+                    t,
+                    dt,
+                    why,
+                    method=integ,
+                    omega_max=eng.omega_max,
+                    auto=auto,
+                    records=rec,
+                    offer_auto=True,
+                )
             k += 1
         if n == nsteps:
             break
@@ -381,42 +392,6 @@ def _diverged(eng: Engine, e_bound: float) -> str | None:
     if eng.kinetic_energy() > e_bound:
         return f"kinetic energy {eng.kinetic_energy():.3g} J exceeds the bound {e_bound:.3g} J"
     return None
-
-
-def _divergence(
-    eng: Engine, t: float, dt: float, why: str, *, auto: bool, records: tuple
-) -> DivergenceError:
-    """The error for a divergence at ``t``, with its likely cause: a timestep above the
-    stability limit, else (``auto`` or a stable timestep) the state in ``records`` (t, u, v,
-    theta so far) against the contact and strain limits."""
-    scene = eng.scene
-    integ = scene.run.integrator
-    limit = eng.stable_timestep()
-    head = f"simulation diverged at t = {t * 1e3:.4g} ms ({why}) with timestep {dt:.4g} s"
-    if not auto and dt > limit * (1 + 1e-12):
-        return DivergenceError(
-            f"{head}; the largest stable timestep for {integ} is {limit:.4g} s: use e.g. "
-            f"{0.5 * limit:.3g} s or timestep = 'auto'"
-        )
-    head += f" ({'auto' if auto else 'given'}; the {integ} stability limit is {limit:.4g} s)"
-    lim = physical_limits(scene, *records)
-    if not lim["exceeded"]:
-        lo, hi = lim["contact_limits"]
-        return DivergenceError(
-            f"{head}: the state stayed inside the contact limits ({lo:.3g} < theta < {hi:.3g} "
-            f"rad; theta {lim['theta_min']:.3g} to {lim['theta_max']:.3g}) and the strain limit "
-            f"(+-{lim['strain_limit']:g}): try a smaller timestep, e.g. {0.5 * dt:.3g} s"
-        )
-    drive = ", ".join(f"{k} = {v!r}" for k, v in scene.raw.get("drive", {}).items() if k != "kind")
-    cause = (
-        "is too strong for a model without contact"
-        if "contact" in lim["exceeded"]
-        else "stretches the hinges far past what vertex springs describe"
-    )
-    return DivergenceError(
-        f"{head}: not the timestep: by then {describe_limits(lim)}: the drive "
-        f"({scene.drive.kind}{': ' + drive if drive else ''}) {cause}"
-    )
 
 
 def _progress(total: int, name: str, show: bool | None):

@@ -49,9 +49,12 @@ from collections import namedtuple
 
 import numba
 import numpy as np
+import scipy.sparse as sp
 from scipy.integrate import solve_ivp
 
+from evs.mjcf_gen import stability
 from evs.mjcf_gen.scene import Scene, record_substeps
+from evs.models.divergence import divergence, energy_bound, is_above, unstable_timestep
 from evs.models.drives import Drive
 from evs.models.scene_drive import from_spec
 from evs.models.trajectory import Trajectory, model_meta, versions
@@ -308,6 +311,7 @@ class LatticeODE:
         self.driven[:, 0] = True
         self.driven = self.driven.ravel()
         self._lat = self._compiled_lattice()
+        self._omega_max: float | None = None
         # the base class's rotation is identically 0: skip evaluating it per RHS call
         self._rotates = type(self.drive).rotation is not Drive.rotation
 
@@ -426,6 +430,75 @@ class LatticeODE:
         dth = RZ[self.b_idx] - RZ[self.a_idx]
         return float(self._hinge_law(gx, gy, energy=True).sum() + 0.5 * (self.ktw * dth**2).sum())
 
+    # ---- stability -------------------------------------------------------------------------
+    def free_forces(self, q: np.ndarray) -> np.ndarray:
+        """The spring forces and torques on the free dofs (nq,) at free positions ``q`` (nq,),
+        the driven column at rest (:meth:`forces`, the numpy reference)."""
+        nx, ny = self.nx, self.ny
+        X, Y, RZ = np.zeros(self.n), np.zeros(self.n), np.zeros(self.n)
+        X[self.fx], Y[self.fy], RZ[self.frz] = q[:nx], q[nx : nx + ny], q[nx + ny :]
+        Fx, Fy, Tz = self.forces(X, Y, RZ)
+        return np.concatenate([Fx[self.fx], Fy[self.fy], Tz[self.frz]])
+
+    def free_mass(self) -> np.ndarray:
+        """The mass (x, y) or rotational inertia (rz) of each free dof, (nq,) kg or kg m^2."""
+        m, J = self.mass, self.inertia
+        return np.concatenate([m[self.fx], m[self.fy], J[self.frz]])
+
+    def stiffness(self) -> stability.SparseStiffness:
+        """``K = -d F / d q`` of the free dofs at rest, (nq, nq) sparse: the engine's coloured
+        central differences (:func:`evs.mjcf_gen.stability.coloured_stiffness`) of this
+        lattice's own forces (:meth:`free_forces`, the hinge law of the scene: with
+        ``physics.k_s_over_k``, the transverse stiffness k_s), squares coupled by hinges."""
+        a, b, n = self.a_idx, self.b_idx, self.n
+        ones = np.ones(len(a), dtype=bool)
+        adj = sp.csr_matrix((ones, (a, b)), shape=(n, n))
+        graph = (adj + adj.T + sp.identity(n, format="csr", dtype=bool)).astype(bool).tocsr()
+        tree = np.concatenate([np.flatnonzero(f) for f in (self.fx, self.fy, self.frz)])
+        slot = np.repeat([0, 1, 2], [self.nx, self.ny, self.nrz])
+        return stability.coloured_stiffness(
+            self.free_forces,
+            np.zeros(self.nq),
+            graph,
+            tree,
+            slot,
+            coupling="the lattice's forces couple squares that no hinge joins",
+        )
+
+    def max_frequency(self) -> float:
+        """omega_max, rad/s: the largest linear frequency of the free dofs at rest, from
+        :meth:`stiffness` and the diagonal masses (:func:`evs.mjcf_gen.stability.frequency_of`,
+        the engine's analysis). Computed once per instance."""
+        if self._omega_max is None:
+            self._omega_max = stability.frequency_of(self.stiffness().K, self.free_mass())
+        return self._omega_max
+
+    def stable_timestep(self, method: str = "RK4") -> float:
+        """The largest stable timestep, s: ``LIMIT[method] / omega_max``
+        (:data:`evs.mjcf_gen.stability.LIMIT`)."""
+        return stability.LIMIT[method] / self.max_frequency()
+
+    def _diverged(self, t: np.ndarray, states: np.ndarray) -> tuple[int, str] | None:
+        """The first record (index) whose state counts as diverged, as the engine counts it
+        (non-finite, or kinetic energy above :func:`evs.models.divergence.energy_bound`; the
+        driven column's included), and why; None if none."""
+        nq = self.nq
+        with np.errstate(over="ignore", invalid="ignore"):
+            kin = 0.5 * (states[:, nq:] ** 2 @ self.free_mass())
+            vd = self.drive.displacement(t)[1]
+            om = self.drive.rotation(t)[1]
+            d = self.driven
+            kin = kin + 0.5 * (self.mass[d].sum() * vd**2 + self.inertia[d].sum() * om**2)
+        bound = energy_bound(self.scene)
+        finite = np.isfinite(states).all(axis=1)
+        bad = np.flatnonzero(~finite | ~(kin <= bound))
+        if not len(bad):
+            return None
+        k = int(bad[0])
+        if not finite[k]:
+            return k, "the state is not finite"
+        return k, f"kinetic energy {kin[k]:.3g} J exceeds the bound {bound:.3g} J"
+
     # ---- state <-> per-square arrays -------------------------------------------------------
     def _full(self, t: float, y: np.ndarray):
         """Positions and velocities of all squares from the free state and the drive at t."""
@@ -508,6 +581,7 @@ class LatticeODE:
         y0: np.ndarray | None = None,
         rhs: str = "numba",
         timestep: float | None = None,
+        check_timestep: bool = True,
     ) -> Trajectory:
         """Integrate the scene and record at the scene's rate.
 
@@ -523,12 +597,24 @@ class LatticeODE:
             timestep: s, RK4's step (required there, not allowed otherwise); it must divide
                 the record period to ``evs.mjcf_gen.scene.DIVIDES_RTOL`` (the step used is exactly
                 ``period / round(period / timestep)``).
+            check_timestep: RK4: refuse a timestep above the stability limit
+                (:meth:`stable_timestep`) before running; if False, run, and a state that
+                diverges (as the engine counts it) stops it with a DivergenceError.
 
         Returns:
             The trajectory; ``meta`` has ``model``, ``method``, ``rhs``, ``nfev`` (RHS
             evaluations), ``wall_s`` (stepping only), ``compile_s`` (this call's JIT compile
             or cache load, 0 if already compiled), and ``rtol``, ``atol`` (``solve_ivp``) or
-            ``timestep``, ``steps`` (RK4).
+            ``timestep``, ``steps``, ``omega_max`` (RK4).
+
+        Raises:
+            ValueError: an unknown method or rhs, options that do not go together, a y0 of
+                the wrong shape, an RK4 timestep that does not divide the record period; an
+                :class:`evs.models.divergence.UnstableTimestepError` for one above the
+                stability limit (``check_timestep``).
+            DivergenceError: RK4 diverged (:func:`evs.models.divergence.divergence`: the
+                timestep named as the cause when it is above the limit, else the drive).
+            RuntimeError: ``solve_ivp`` failed.
         """
         if method not in METHODS + FIXED_STEP:
             allowed = ", ".join(METHODS + FIXED_STEP)
@@ -553,12 +639,35 @@ class LatticeODE:
                 raise ValueError("method 'RK4' records at the scene's record times: no t_eval")
             sub = record_substeps(float(timestep), period)
             h, steps = period / sub, nrec * sub
+            omega = self.max_frequency()
+            if check_timestep and is_above(h, self.stable_timestep("RK4")):
+                raise unstable_timestep(
+                    h,
+                    method="RK4",
+                    omega_max=omega,
+                    record_rate_hz=run.record_rate_hz,
+                    offer_auto=False,
+                )
             compile_s = _compile_time(_rk4_kernel, lambda: self._rk4_run(y0, h, 1, 1))
             wall = time.perf_counter()
             states = self._rk4_run(y0, h, steps, sub)
             wall = time.perf_counter() - wall
             t = record_t
-            solver = {"timestep": h, "steps": steps, "nfev": 4 * steps}
+            diverged = self._diverged(t, states)
+            if diverged is not None:
+                k, why = diverged
+                part = self._trajectory(t[: k + 1], states[: k + 1], {})
+                raise divergence(
+                    self.scene,
+                    float(t[k]),
+                    h,
+                    why,
+                    method="RK4",
+                    omega_max=omega,
+                    auto=False,
+                    records=(part.t, part.u, part.v, part.theta),
+                )
+            solver = {"timestep": h, "steps": steps, "nfev": 4 * steps, "omega_max": omega}
         else:
             if timestep is not None:
                 raise ValueError(f"timestep is for method 'RK4', not {method!r}")

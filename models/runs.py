@@ -46,7 +46,9 @@ from evs.mjcf_gen.scene import (
     physical_limits,
     record_substeps,
 )
+from evs.mjcf_gen.stability import LIMIT
 from evs.models import chain, engine, lattice_ode
+from evs.models.divergence import is_above, timestep_cause
 from evs.models.drives import Scaled
 from evs.models.scene_drive import drive_of
 from evs.models.trajectory import MODEL_META_KEYS, Trajectory, versions
@@ -106,7 +108,8 @@ class Settings:
             normalised for the chain).
         variant: chain only, ``energy`` or ``printed`` (default ``energy``).
         rhs: lattice only, ``numba`` (compiled, default) or ``numpy`` (the reference).
-        check_timestep: engine: refuse a timestep above the stability limit.
+        check_timestep: engine and lattice RK4: refuse a timestep above the stability limit
+            (:mod:`evs.models.divergence`); if False, run, and stop a run that diverges.
         force: run a scene estimated above the build-time or memory limits (:func:`cost`).
             It changes no result, so :meth:`as_dict` (the run's key) leaves it out.
     """
@@ -203,6 +206,7 @@ def _run_lattice(scene: Scene, s: Settings, progress: bool | None) -> Trajectory
     kw: dict[str, Any] = {"method": s.method or "DOP853", "rhs": s.rhs or "numba"}
     if s.method == "RK4":  # records on the scene's grid itself
         kw["timestep"] = s.timestep
+        kw["check_timestep"] = s.check_timestep
     else:
         kw["rtol"] = s.rtol if s.rtol is not None else 1e-10
         kw["atol"] = s.atol if s.atol is not None else 1e-14
@@ -411,16 +415,24 @@ def simulate(
     meta |= {k: v for k, v in raw.items() if k not in meta}  # model-specific extras
     traj.meta = meta
     if limits["exceeded"]:
-        _warn_limits(scene, settings, limits)
+        _warn_limits(scene, settings, meta)
     return traj
 
 
-def _warn_limits(scene: Scene, settings: Settings, limits: dict[str, Any]) -> None:
-    """One line on stderr for a run past the contact or strain limit (``meta["limits"]``)."""
-    nocontact = "the model has no contact, so" if not scene.physics.contact else "so"
+def _warn_limits(scene: Scene, settings: Settings, meta: dict[str, Any]) -> None:
+    """One line on stderr for a run past the contact or strain limit (``meta["limits"]``). The
+    cause it names is a timestep above the stability limit where the run had one (a fixed-step
+    run with ``check_timestep`` off: ``meta`` has ``omega_max``), else the missing contact."""
+    limits = meta["limits"]
+    dt, method, omega = meta.get("timestep"), meta.get("method"), meta.get("omega_max")
+    if dt and omega and method in LIMIT and is_above(dt, LIMIT[method] / omega):
+        rate = scene.run.record_rate_hz
+        why = f"{timestep_cause(dt, method=method, omega_max=omega, record_rate_hz=rate)}; so"
+    else:
+        why = "the model has no contact, so" if not scene.physics.contact else "so"
     print(
         f"warning: {scene.name} ({settings.model} model): {describe_limits(limits)} (first at "
-        f"t = {limits['t_exceeded'] * 1e3:.4g} ms); {nocontact} the records from then on are "
+        f"t = {limits['t_exceeded'] * 1e3:.4g} ms); {why} the records from then on are "
         "not physical (meta['limits'])",
         file=sys.stderr,
         flush=True,
