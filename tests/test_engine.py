@@ -7,7 +7,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from evs.analysis.crosscheck import tolerance
-from evs.mjcf_gen.scene import Scene
+from evs.mjcf_gen.scene import Scene, record_substeps
 from evs.models import engine, lattice_ode, runs
 from evs.models.engine import DivergenceError, Engine, UnstableTimestepError
 from evs.models.runs import shipped_scenes
@@ -109,6 +109,18 @@ def test_timestep_above_limit_is_refused():
     with pytest.raises(UnstableTimestepError, match="above the RK4 stability limit") as exc:
         engine.simulate(scene, timestep=1.05 * limit)
     assert f"{limit:.4g}" in str(exc.value)
+
+
+def test_refusal_suggests_a_timestep_that_divides_the_record_period():
+    """The engine's refusal of T_rec on the sample (above 216 us) names a timestep that the
+    record period accepts, in full, to be typed back in (before: 0.5 x the limit, 0.000108 s,
+    which does not divide it)."""
+    scene = Scene.load(SCENES["sample_6x40"]).with_overrides({"run.duration_ms": 2.0})
+    with pytest.raises(UnstableTimestepError) as exc:
+        engine.simulate(scene, timestep=PERIOD)
+    msg = str(exc.value)
+    assert msg.endswith("e.g. 8.333333333333333e-05 s (the record period / 4) or 'auto'"), msg
+    assert record_substeps(8.333333333333333e-05, PERIOD) == 4
 
 
 def test_divergence_is_detected_and_named():

@@ -28,6 +28,7 @@ from evs.mjcf_gen.scene import (
     record_substeps,
 )
 from evs.models import engine, runs
+from evs.models.engine import Engine
 from evs.models.runs import Settings, load_scene
 from evs.models.trajectory import Trajectory
 
@@ -306,6 +307,67 @@ def test_c_divergence_at_the_auto_timestep_names_the_drive_not_the_timestep(tmp_
     )
     assert "use e.g." not in line and "dt = None" not in line
     assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("argv", "limit", "suggested"),
+    [  # the issue's two: theta = 252 rad and 1.4e4 rad, exit 0, before
+        (["--timestep", "3.3333333333333335e-4"], "0.000216", "8.333333333333333e-05 s (the "
+         "record period / 4)"),
+        (["--timestep", "4.1666666666666665e-05", "--set", "physics.k_s_over_k=100"],
+         "2.171e-05", "1.075268817204301e-05 s (the record period / 31)"),
+    ],
+)  # fmt: skip
+def test_c_lattice_rk4_above_the_stability_limit_is_refused(
+    tmp_path, capsys, no_build, argv, limit, suggested
+):
+    """The compiled lattice RK4 refuses a timestep above its own limit (k_s included) as the
+    engine does: exit 2, naming the limit and a timestep that divides the record period."""
+    out = tmp_path / "unstable.npz"
+    lattice = ["--model", "lattice", "--method", "RK4"]
+    rc, _, err = _evs(capsys, "run", "sample_6x40", *lattice, *argv, "--out", str(out))
+    line = _one_error_line(err, "run")
+    assert rc == 2
+    assert f"is above the RK4 stability limit {limit} s (2.83/omega_max" in line
+    assert line.endswith(f"allowed timestep <= {limit} s, e.g. {suggested}")
+    assert not out.exists()
+    again = ["--timestep", suggested.split()[0], *argv[2:], "--set", "run.duration_ms=2"]
+    rc, _, _ = _evs(capsys, "run", "sample_6x40", *lattice, *again, "--out", str(out), "--quiet")
+    assert rc == 0 and out.exists()
+
+
+def test_c_lattice_rk4_divergence_at_a_stable_timestep_names_the_drive(tmp_path, capsys):
+    """The lattice RK4 at T_rec/8 (stable) with the drive of test_c above: it stops as the
+    engine does (it ran to the end before, exit 0), and blames the drive, not the timestep."""
+    out = tmp_path / "diverged.npz"
+    over = ["--set", "drive.u_max_mm=1000", "--set", "drive.v_max_mm_s=1e6"]
+    lattice = ["--model", "lattice", "--method", "RK4", "--timestep", repr(1 / 3000 / 8)]
+    rc, _, err = _evs(capsys, "run", "sample_6x40", *lattice, *over, "--out", str(out))
+    line = _one_error_line(err, "run")
+    assert rc == 1
+    assert "with timestep 4.167e-05 s (given; the RK4 stability limit is 0.000216 s)" in line
+    assert "not the timestep: by then theta = " in line and "is too strong for a model" in line
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("model", [{}, {"model": "lattice", "method": "RK4"}])
+def test_c_a_run_past_contact_above_the_limit_names_the_timestep(capsys, model):
+    """With the check off, at 1.05 x the limit (a record every step), the issue's absurd drive
+    passes the contact limit in 3 ms without diverging: the warning names the timestep as the
+    cause (before: "the model has no contact")."""
+    base = load_scene(
+        "sample_6x40", {"run.duration_ms": 3.0, "drive.u_max_mm": 50, "drive.v_max_mm_s": 1e5}
+    )
+    limit = Engine.load(base).stable_timestep()
+    dt = 1.05 * limit
+    scene = base.with_overrides({"run.record_rate_hz": 1 / dt})
+    capsys.readouterr()
+    traj = runs.simulate(scene, timestep=dt, check_timestep=False, **model)
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("warning: sample_6x40 (")
+    assert f"; the timestep {dt:.4g} s is above the RK4 stability limit {limit:.4g} s: " in err
+    assert "no contact" not in err
+    assert traj.meta["limits"]["exceeded"] == ["contact", "strain"]
 
 
 # ---- D. record times -------------------------------------------------------------------------

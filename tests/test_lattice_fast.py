@@ -4,6 +4,7 @@ lattice keeps its energy."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -12,6 +13,7 @@ from numpy.testing import assert_allclose
 
 from evs.mjcf_gen.scene import Scene
 from evs.models import lattice_ode
+from evs.models.divergence import DivergenceError, UnstableTimestepError
 from evs.models.lattice_ode import LatticeODE, record_substeps
 
 SCENES = Path(__file__).resolve().parents[1] / "models" / "scenes"
@@ -185,6 +187,45 @@ def test_rk4_timestep_must_divide_the_record_period():
         ode.simulate(timestep=PERIOD / 4)
     with pytest.raises(ValueError, match="unknown rhs"):
         ode.simulate(rhs="fortran")
+
+
+@pytest.mark.parametrize(
+    ("over", "n"),
+    [({}, 1), ({"physics.k_s_over_k": 100.0}, 8)],  # the issue's two: T_rec, and T_rec/8 at k_s
+)
+def test_rk4_timestep_above_the_stability_limit_is_refused(over, n):
+    """The compiled RK4 checks its timestep against the lattice's own omega_max (k_s included:
+    k_s = 100 k lifts it ~10x) and refuses one above 2 sqrt 2 / omega_max before stepping,
+    naming the limit and a timestep that divides the record period; that one runs."""
+    scene = Scene.load(SCENES / "sample_6x40.toml").with_overrides(over | {"run.duration_ms": 2.0})
+    ode = LatticeODE(scene)
+    limit = ode.stable_timestep("RK4")
+    assert PERIOD / n > limit
+    with pytest.raises(UnstableTimestepError) as exc:
+        ode.simulate(method="RK4", timestep=PERIOD / n)
+    msg = str(exc.value)
+    assert f"is above the RK4 stability limit {limit:.4g} s (2.83/omega_max, omega_max = " in msg
+    got = re.search(r"e\.g\. (\S+) s \(the record period / (\d+)\)$", msg)
+    suggested, k = float(got.group(1)), int(got.group(2))
+    assert record_substeps(suggested, PERIOD) == k and suggested <= limit
+    traj = ode.simulate(method="RK4", timestep=suggested)
+    assert traj.meta["omega_max"] == ode.max_frequency()
+    assert np.abs(traj.theta).max() < 0.1  # rad: the impact's pulse, not a blow-up
+
+
+def test_rk4_divergence_above_the_limit_names_the_timestep():
+    """With the check off, the T_rec run (theta = 252 rad before) stops as the engine's does,
+    and the cause it names is the timestep, not the contact limit."""
+    ode = LatticeODE(Scene.load(SCENES / "sample_6x40.toml"))
+    with pytest.raises(DivergenceError) as exc:
+        ode.simulate(method="RK4", timestep=PERIOD, check_timestep=False)
+    msg = str(exc.value)
+    assert msg.startswith("simulation diverged at t = ") and "exceeds the bound" in msg
+    assert msg.endswith(
+        "with timestep 0.0003333 s; the timestep 0.0003333 s is above the RK4 stability limit "
+        "0.000216 s: use e.g. 8.333333333333333e-05 s (the record period / 4)"
+    )
+    assert "contact" not in msg and "drive" not in msg
 
 
 @pytest.fixture(scope="module")

@@ -3,6 +3,7 @@ the dense reference (one difference per dof, ``mj_fullM``, dense ``eigh``)."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import mujoco
@@ -184,3 +185,68 @@ def test_stable_timestep_uses_the_limit():
         assert stability.stable_timestep(model, integ) == pytest.approx(limit / w, rel=1e-15)
     with pytest.raises(ValueError, match="unknown integrator 'x'"):
         stability.stable_timestep(model, "x")
+
+
+# ---- the lattice ODE's own omega_max (what its compiled RK4 checks its timestep against) -----
+# |omega_lattice / omega_engine - 1|: measured 1.2e-10 (sample_6x40), 2.8e-10 (chain_40), 1.3e-10
+# (sample_6x40_noy): the same springs differenced by two codes (MuJoCo's site kinematics, the
+# lattice's own gaps), each rounding a ~1e-9 m difference of ~5e-3 m vertex vectors (~1e-10
+# relative); ~35x the largest.
+LATTICE_VS_ENGINE = 1e-8
+# |omega_lattice / omega_hessian - 1| on the 3x4 lattice below: measured 1.4e-10 at most over the
+# four k_s (second differences of the potential at h = 1e-5, 4 energies each); ~20x.
+LATTICE_VS_HESSIAN = 3e-9
+
+
+@pytest.mark.parametrize("name", ["sample_6x40", "chain_40", "sample_6x40_noy"])
+def test_lattice_omega_max_is_the_engines(name):
+    """Without k_s the lattice ODE is the MJCF's spring network: its own coloured stiffness
+    (its forces, squares coupled by hinges) gives the engine's omega_max."""
+    from evs.models.lattice_ode import LatticeODE
+
+    scene = Scene.load(SCENES / f"{name}.toml")
+    model = _model(scene)
+    w_engine = stability.max_frequency(model, stability.free_dof_indices(model))
+    ode = LatticeODE(scene)
+    assert abs(ode.max_frequency() / w_engine - 1) <= LATTICE_VS_ENGINE
+    res = ode.stiffness()
+    assert res.evaluations <= 2 * res.colours * 3 + 2 < 2 * ode.nq  # colours, not the size
+    assert ode.stable_timestep("RK4") == stability.LIMIT["RK4"] / ode.max_frequency()
+
+
+@pytest.mark.parametrize("ratio", [None, 0.0, 0.25, 100.0])
+def test_lattice_omega_max_with_k_s_is_the_dense_hessians(ratio):
+    """The transverse hinge stiffness k_s (physics.k_s_over_k) enters omega_max: the sparse
+    analysis of the lattice's forces against the dense Hessian of its potential energy
+    (central second differences), ``sqrt(max eig(H, M))``; k_s = 100 k lifts it ~10x."""
+    from scipy.linalg import eigh
+
+    from evs.models.lattice_ode import LatticeODE
+
+    raw = {
+        "lattice": {"rows": 3, "columns": 4},
+        "physics": {"dofs": ["x", "y", "rz"]} | ({} if ratio is None else {"k_s_over_k": ratio}),
+        "drive": {"kind": "none"},
+        "run": {"duration_ms": 1.0},
+    }
+    ode = LatticeODE(Scene.from_dict(raw, name="k_s"))
+    nx, ny, nq = ode.nx, ode.ny, ode.nq
+
+    def energy(q: np.ndarray) -> float:
+        X, Y, RZ = np.zeros(ode.n), np.zeros(ode.n), np.zeros(ode.n)
+        X[ode.fx], Y[ode.fy], RZ[ode.frz] = q[:nx], q[nx : nx + ny], q[nx + ny :]
+        return ode.potential(X, Y, RZ)
+
+    h = 1e-5  # m and rad
+    E = np.eye(nq) * h
+    H = np.zeros((nq, nq))
+    for i in range(nq):
+        for j in range(i, nq):
+            pp, pm = energy(E[i] + E[j]), energy(E[i] - E[j])
+            mp, mm = energy(E[j] - E[i]), energy(-E[i] - E[j])
+            H[i, j] = H[j, i] = (pp - pm - mp + mm) / (4 * h * h)
+    w_dense = math.sqrt(eigh(H, np.diag(ode.free_mass()), eigvals_only=True)[-1])
+    assert abs(ode.max_frequency() / w_dense - 1) <= LATTICE_VS_HESSIAN
+    iso = LatticeODE(Scene.from_dict(raw | {"physics": {"dofs": ["x", "y", "rz"]}}, name="k"))
+    if ratio == 100.0:
+        assert 8 < ode.max_frequency() / iso.max_frequency() < 12
