@@ -13,7 +13,7 @@ from numpy.testing import assert_allclose
 
 from evs.mjcf_gen.scene import Scene
 from evs.models import lattice_ode
-from evs.models.divergence import DivergenceError, UnstableTimestepError
+from evs.models.engine import DivergenceError, UnstableTimestepError  # (evs.models.divergence)
 from evs.models.lattice_ode import LatticeODE, record_substeps
 
 SCENES = Path(__file__).resolve().parents[1] / "models" / "scenes"
