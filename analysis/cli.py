@@ -237,7 +237,7 @@ def cmd_movie(args: argparse.Namespace) -> None:
         check_writable_file(args.still, (".png",), "--still")
     movie.select_gl()
     from evs.mjcf_gen.scene import Scene
-    from evs.models.trajectory import Trajectory
+    from evs.models.trajectory import Trajectory, scene_of
 
     if args.still_at_ms is not None and not args.still:
         raise ValueError(f"--still-at-ms {args.still_at_ms:g}: needs --still F.png")
@@ -250,7 +250,7 @@ def cmd_movie(args: argparse.Namespace) -> None:
     traj = None
     if source.suffix == ".npz":
         traj = Trajectory.load(source)
-        scene = Scene.load(args.scene) if args.scene else movie.scene_of(traj)
+        scene = Scene.load(args.scene) if args.scene else scene_of(traj)
         end_s = float(traj.t[-1])
     else:
         from evs.models import runs

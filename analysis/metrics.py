@@ -1,8 +1,13 @@
 """Named scalar metrics of one Trajectory: what a sweep writes per run.
 
-Each metric is a function ``(traj, scene, **params) -> {column: value}`` in :data:`METRICS`,
-with the parameters it accepts. Rows are 0-based (as in the MJCF names: row 2 is the paper's
-row 3); squares are 1-based (as in the paper's Fig. 4: square 1 is the driven column).
+Each metric is a function ``(traj, scene=None, **params) -> {column: value}`` in
+:data:`METRICS`, with the parameters it accepts. The scene is the trajectory's: without one it
+is read from ``traj.meta["scene"]`` (:func:`evs.models.trajectory.scene_of`), and one given is
+checked against it (:func:`evs.models.trajectory.check_belongs`: shape and content hash), so
+that a metric never reads a trajectory with another scene's parameters. Rows are 0-based (as in
+the MJCF names: row 2 is the paper's row 3); squares are 1-based (as in the paper's Fig. 4:
+square 1 is the driven column). Rows and squares out of range, or not integers, are refused
+(``ValueError``, ``TypeError``: one line naming the parameter, its value and what is allowed).
 
 - ``pulse(row)``: the sech^2 fits of the incoming rotation pulse
   (:func:`evs.analysis.profiles.track_pulse`): speed ``c`` (units of a sqrt(k/m)), median width
@@ -34,9 +39,79 @@ from evs.analysis import profiles
 from evs.mjcf_gen.scene import Scene
 from evs.models.runs import Settings, simulate
 from evs.models.scene_drive import drive_of
-from evs.models.trajectory import Trajectory
+from evs.models.trajectory import Trajectory, check_belongs, scene_of
 
 Values = dict[str, float]
+
+
+def _scene(name: str, traj: Trajectory, scene: Scene | None) -> Scene:
+    """The scene metric ``name`` reads: ``scene`` checked against ``traj``, or (None) the
+    trajectory's own, from its meta."""
+    try:
+        if scene is None:
+            return scene_of(traj)
+        check_belongs(traj, scene)
+    except TypeError as exc:
+        raise TypeError(f"metric {name}: {exc}") from None
+    except ValueError as exc:
+        raise ValueError(f"metric {name}: {exc}") from None
+    return scene
+
+
+def _is_int(x: Any) -> bool:
+    return isinstance(x, int | np.integer) and not isinstance(x, bool)
+
+
+def check_row(name: str, row: Any, scene: Scene) -> int:
+    """``row`` as metric ``name`` takes it: an int, 0-based, ``0 .. rows - 1``.
+
+    Raises:
+        TypeError: not an int. ValueError: out of range (a negative row included).
+    """
+    allowed = f"allowed 0..{scene.rows - 1} (0-based)"
+    if not _is_int(row):
+        raise TypeError(
+            f"metric {name}: row = {row!r} is a {type(row).__name__}, not an int: {allowed}"
+        )
+    if not 0 <= row < scene.rows:
+        raise ValueError(f"metric {name}: row = {row!r} is out of range: {allowed}")
+    return int(row)
+
+
+def check_square(name: str, square: Any, scene: Scene) -> int:
+    """A square as metric ``name`` takes it: an int, 1-based (1 is the driven column),
+    ``1 .. columns``.
+
+    Raises:
+        TypeError: not an int. ValueError: out of range (0 included).
+    """
+    allowed = f"allowed 1..{scene.columns} (1-based: 1 is the driven column)"
+    if not _is_int(square):
+        kind = type(square).__name__
+        raise TypeError(f"metric {name}: square {square!r} is a {kind}, not an int: {allowed}")
+    if not 1 <= square <= scene.columns:
+        raise ValueError(f"metric {name}: square {square!r} is out of range: {allowed}")
+    return int(square)
+
+
+def check_squares(name: str, squares: Any, scene: Scene) -> list[int]:
+    """``squares`` as metric ``name`` takes them: a non-empty list of squares
+    (:func:`check_square`).
+
+    Raises:
+        TypeError: not a list or tuple, or a square not an int. ValueError: empty, or a square
+            out of range.
+    """
+    if not isinstance(squares, list | tuple):
+        raise TypeError(
+            f"metric {name}: squares = {squares!r} is a {type(squares).__name__}, not a list: "
+            f"allowed a list of squares 1..{scene.columns}, e.g. [{min(20, scene.columns)}]"
+        )
+    if not squares:
+        raise ValueError(
+            f"metric {name}: squares = []: allowed a list of squares 1..{scene.columns}"
+        )
+    return [check_square(name, sq, scene) for sq in squares]
 
 
 def relative(a: np.ndarray, b: np.ndarray) -> float:
@@ -45,7 +120,15 @@ def relative(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.abs(a - b).max() / np.abs(b).max())
 
 
-def pulse(traj: Trajectory, scene: Scene, *, row: int = 2) -> Values:
+def pulse(traj: Trajectory, scene: Scene | None = None, *, row: int = 2) -> Values:
+    """Speed, width and amplitude of the pulse in ``row`` (see the module docstring).
+
+    Raises:
+        TypeError, ValueError: a scene that is not the trajectory's, a bad row; ValueError: no
+            trackable pulse.
+    """
+    scene = _scene("pulse", traj, scene)
+    row = check_row("pulse", row, scene)
     p = scene.params
     track = profiles.track_pulse(traj, row=row, time_scale=p.time_scale)
     return {
@@ -55,9 +138,18 @@ def pulse(traj: Trajectory, scene: Scene, *, row: int = 2) -> Values:
     }
 
 
-def maxima(traj: Trajectory, scene: Scene, *, squares: list[int], row: int = 2) -> Values:
+def maxima(
+    traj: Trajectory, scene: Scene | None = None, *, squares: list[int], row: int = 2
+) -> Values:
     """U^max, V^max; the reflection cut-off needs the pulse speed, from :func:`pulse`'s fits,
-    and without a trackable pulse the whole record is used (as Fig. 4 does)."""
+    and without a trackable pulse the whole record is used (as Fig. 4 does).
+
+    Raises:
+        TypeError, ValueError: a scene that is not the trajectory's, bad squares or row.
+    """
+    scene = _scene("maxima", traj, scene)
+    squares = check_squares("maxima", squares, scene)
+    row = check_row("maxima", row, scene)
     p = scene.params
     try:
         track = profiles.track_pulse(traj, row=row, time_scale=p.time_scale)
@@ -70,8 +162,21 @@ def maxima(traj: Trajectory, scene: Scene, *, squares: list[int], row: int = 2) 
 
 
 def arrival(
-    traj: Trajectory, scene: Scene, *, square: int, row: int = 2, fraction: float = 0.5
+    traj: Trajectory,
+    scene: Scene | None = None,
+    *,
+    square: int,
+    row: int = 2,
+    fraction: float = 0.5,
 ) -> Values:
+    """When u at ``square`` first reaches ``fraction`` of the driven column's peak (ms).
+
+    Raises:
+        TypeError, ValueError: a scene that is not the trajectory's, a bad square or row.
+    """
+    scene = _scene("arrival", traj, scene)
+    square = check_square("arrival", square, scene)
+    row = check_row("arrival", row, scene)
     level = fraction * np.abs(traj.u[:, row, 0]).max()
     u = np.abs(traj.u[:, row, square - 1])
     above = np.flatnonzero(u >= level)
@@ -85,11 +190,24 @@ def arrival(
     return {f"arrival_ms_{square}": float(t) * 1e3}
 
 
-def lateral(traj: Trajectory, scene: Scene) -> Values:
+def lateral(traj: Trajectory, scene: Scene | None = None) -> Values:
+    """The largest |v| of any square, mm.
+
+    Raises:
+        TypeError, ValueError: a scene that is not the trajectory's.
+    """
+    _scene("lateral", traj, scene)
     return {"lateral_max_mm": float(np.abs(traj.v).max()) * 1e3}
 
 
-def energy_drift(traj: Trajectory, scene: Scene, *, quiet: float = 1e-6) -> Values:
+def energy_drift(traj: Trajectory, scene: Scene | None = None, *, quiet: float = 1e-6) -> Values:
+    """The relative energy drift once the drive is quiet (see the module docstring).
+
+    Raises:
+        TypeError, ValueError: a scene that is not the trajectory's; ValueError: no energy
+            recorded.
+    """
+    scene = _scene("energy_drift", traj, scene)
     if traj.energy is None:
         raise ValueError("energy_drift needs run.fields to include 'energy'")
     speed = np.abs(drive_of(scene).displacement(traj.t)[1])
@@ -103,12 +221,20 @@ def energy_drift(traj: Trajectory, scene: Scene, *, quiet: float = 1e-6) -> Valu
 
 def diff(
     traj: Trajectory,
-    scene: Scene,
+    scene: Scene | None = None,
     *,
     set: dict[str, Any] | None = None,  # the spec's word for scene overrides
     model: dict[str, Any] | None = None,
     row: int = 2,
 ) -> Values:
+    """The difference from a reference variant of the same run (see the module docstring).
+
+    Raises:
+        TypeError, ValueError: a scene that is not the trajectory's, a bad row, bad overrides
+            or settings.
+    """
+    scene = _scene("diff", traj, scene)
+    row = check_row("diff", row, scene)
     ref_scene = scene.with_overrides(set) if set else scene
     settings = Settings.from_dict(model) if model else Settings.from_dict(traj.meta["settings"])
     ref = simulate(ref_scene, settings=settings)
@@ -164,17 +290,15 @@ def check(spec: dict[str, Any], scene: Scene) -> None:
     for k in m.required:
         if k not in params:
             raise ValueError(f"metric {name}: {k!r} is missing")
-    row = params.get("row", 2 if "row" in m.params else 0)
-    if not (isinstance(row, int) and 0 <= row < scene.rows):
-        raise ValueError(
-            f"metric {name}: row = {row!r} is out of range: allowed 0..{scene.rows - 1}"
-        )
-    squares = params.get("squares", [params["square"]] if "square" in params else [])
-    for sq in squares:
-        if not (isinstance(sq, int) and 1 <= sq <= scene.columns):
-            raise ValueError(
-                f"metric {name}: square {sq!r} is out of range: allowed 1..{scene.columns}"
-            )
+    try:  # a spec's value of the wrong type is a bad value of the spec: ValueError
+        if "row" in m.params:
+            check_row(name, params.get("row", 2), scene)
+        if "squares" in params:
+            check_squares(name, params["squares"], scene)
+        if "square" in params:
+            check_square(name, params["square"], scene)
+    except TypeError as exc:
+        raise ValueError(str(exc)) from None
     if name == "energy_drift" and "energy" not in scene.run.fields:
         raise ValueError("metric energy_drift needs run.fields to include 'energy'")
     if name == "diff":
@@ -184,8 +308,9 @@ def check(spec: dict[str, Any], scene: Scene) -> None:
             Settings.from_dict(params["model"])
 
 
-def compute(spec: dict[str, Any], traj: Trajectory, scene: Scene) -> Values:
-    """The columns of one metric for one run."""
+def compute(spec: dict[str, Any], traj: Trajectory, scene: Scene | None = None) -> Values:
+    """The columns of one metric for one run (``scene``: the trajectory's, or None: from its
+    meta)."""
     params = {k: v for k, v in spec.items() if k != "name"}
     return METRICS[spec["name"]].fn(traj, scene, **params)
 

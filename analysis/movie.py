@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from evs.models.trajectory import check_belongs
+
 COLOR_FIELDS = ("rotation", "displacement", "none")
 _PROBE = (
     "import mujoco; m = mujoco.MjModel.from_xml_string('<mujoco/>'); "
@@ -176,32 +178,6 @@ def entry_time(traj, fraction: float = 1e-2) -> float:
     u = np.abs(traj.u).max(axis=(1, 2))
     k = int(np.argmax(u >= fraction * u.max())) if u.max() > 0 else 0
     return float(traj.t[0] + 0.9 * (traj.t[k] - traj.t[0]))
-
-
-def check_belongs(traj, scene) -> None:
-    """Raise ValueError unless ``traj`` was recorded from ``scene`` (shape, and hash if stored)."""
-    if traj.shape != (scene.rows, scene.columns):
-        raise ValueError(
-            f"trajectory has {traj.shape[0]} x {traj.shape[1]} squares but scene {scene.name!r} "
-            f"has {scene.rows} x {scene.columns}: allowed a trajectory of this scene"
-        )
-    stored = traj.meta.get("scene", {}).get("hash")
-    if stored is not None and stored != scene.content_hash():
-        raise ValueError(
-            f"trajectory was recorded from scene hash {stored}, not {scene.content_hash()} "
-            f"({scene.name!r}): allowed a trajectory of this scene"
-        )
-
-
-def scene_of(traj):
-    """The Scene a trajectory's metadata describes."""
-    from evs.mjcf_gen.scene import Scene
-
-    s = traj.meta.get("scene")
-    if not isinstance(s, dict):
-        raise ValueError("trajectory has no scene in its metadata: pass the scene too")
-    raw = {k: v for k, v in s.items() if k not in ("name", "source", "hash")}
-    return Scene.from_dict(raw, name=s.get("name", "scene"), source=s.get("source", "<npz>"))
 
 
 class Renderer:

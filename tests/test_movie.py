@@ -122,9 +122,9 @@ def test_failure_mid_movie_leaves_no_file(tmp_path, small, monkeypatch):
 def test_scene_of_trajectory_round_trip(tmp_path, small):
     scene, traj = small
     path = traj.save(tmp_path / "t.npz")
-    from evs.models.trajectory import Trajectory
+    from evs.models.trajectory import Trajectory, scene_of
 
-    back = movie.scene_of(Trajectory.load(path))
+    back = scene_of(Trajectory.load(path))
     assert back.content_hash() == scene.content_hash()
 
 

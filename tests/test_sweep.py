@@ -225,7 +225,7 @@ def test_arrival_interpolates_the_crossing():
     u = np.zeros((11, 3))
     u[:, 0] = 1.0
     u[:, 2] = np.clip((t - 3e-3) / 2e-3, 0, 1)  # reaches 0.5 at t = 4 ms
-    scene = load_scene("chain_40")
+    scene = load_scene("sample_6x40", {"lattice.rows": 1, "lattice.columns": 3})  # its shape
     got = metrics.arrival(_synthetic(u, t), scene, square=3, row=0)
     assert got == {"arrival_ms_3": pytest.approx(4.0, rel=1e-12)}
     u[:, 2] = 0.0
