@@ -62,6 +62,12 @@ def _is_int(x: Any) -> bool:
     return isinstance(x, int | np.integer) and not isinstance(x, bool)
 
 
+def _a(x: Any) -> str:
+    """``x``'s type with its article: 'a str', 'an int'."""
+    kind = type(x).__name__
+    return f"{'an' if kind[0] in 'aeiou' else 'a'} {kind}"
+
+
 def check_row(name: str, row: Any, scene: Scene) -> int:
     """``row`` as metric ``name`` takes it: an int, 0-based, ``0 .. rows - 1``.
 
@@ -70,9 +76,7 @@ def check_row(name: str, row: Any, scene: Scene) -> int:
     """
     allowed = f"allowed 0..{scene.rows - 1} (0-based)"
     if not _is_int(row):
-        raise TypeError(
-            f"metric {name}: row = {row!r} is a {type(row).__name__}, not an int: {allowed}"
-        )
+        raise TypeError(f"metric {name}: row = {row!r} is {_a(row)}, not an int: {allowed}")
     if not 0 <= row < scene.rows:
         raise ValueError(f"metric {name}: row = {row!r} is out of range: {allowed}")
     return int(row)
@@ -87,8 +91,7 @@ def check_square(name: str, square: Any, scene: Scene) -> int:
     """
     allowed = f"allowed 1..{scene.columns} (1-based: 1 is the driven column)"
     if not _is_int(square):
-        kind = type(square).__name__
-        raise TypeError(f"metric {name}: square {square!r} is a {kind}, not an int: {allowed}")
+        raise TypeError(f"metric {name}: square {square!r} is {_a(square)}, not an int: {allowed}")
     if not 1 <= square <= scene.columns:
         raise ValueError(f"metric {name}: square {square!r} is out of range: {allowed}")
     return int(square)
@@ -104,7 +107,7 @@ def check_squares(name: str, squares: Any, scene: Scene) -> list[int]:
     """
     if not isinstance(squares, list | tuple):
         raise TypeError(
-            f"metric {name}: squares = {squares!r} is a {type(squares).__name__}, not a list: "
+            f"metric {name}: squares = {squares!r} is {_a(squares)}, not a list: "
             f"allowed a list of squares 1..{scene.columns}, e.g. [{min(20, scene.columns)}]"
         )
     if not squares:

@@ -193,7 +193,7 @@ def check_belongs(traj: Trajectory, scene: Scene) -> None:
     """
     if not isinstance(scene, Scene):
         raise TypeError(
-            f"scene = {scene!r} is a {type(scene).__name__}, not a Scene: allowed a Scene "
+            f"scene = {scene!r} is {_a(scene)}, not a Scene: allowed a Scene "
             "(evs.models.runs.load_scene) or none (the trajectory's own)"
         )
     if traj.shape != (scene.rows, scene.columns):
@@ -213,6 +213,12 @@ def check_belongs(traj: Trajectory, scene: Scene) -> None:
 
 class TrajectoryFileError(ValueError):
     """A file that :meth:`Trajectory.load` cannot read as a Trajectory (a user error)."""
+
+
+def _a(x: Any) -> str:
+    """``x``'s type with its article: 'a str', 'an int'."""
+    kind = type(x).__name__
+    return f"{'an' if kind[0] in 'aeiou' else 'a'} {kind}"
 
 
 def _jsonable(x: Any) -> Any:
