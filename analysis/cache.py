@@ -7,7 +7,9 @@ directory is ``$EVS_CACHE`` if set, else the one :func:`use` sets (``OUT/cache``
 ``--out`` of ``evs figure`` and ``evs reproduce``), else ``out/cache``.
 
 On load the file's own meta must match the key: the scene hash, the settings and the code
-fingerprint it was written with. A file that does not match (copied over another's key, say)
+fingerprint it was written with, and its arrays the checksum in its meta
+(:meth:`evs.models.trajectory.Trajectory.load`). A file that does not match (copied over
+another's key, another run's arrays under the right meta, written before checksums were stored)
 or cannot be read (truncated, damaged) is a miss: one line on stderr names the file and why, the
 run is recomputed and the file replaced atomically. Every run goes through
 :func:`evs.models.runs.simulate`.
@@ -141,7 +143,7 @@ def trajectory(
     path = d / f"{scene.name}-{model}-{k}.npz"
     if path.exists():
         try:
-            traj = Trajectory.load(path)
+            traj = Trajectory.load(path, unverified="refuse")  # no checksum: a miss
             why = _mismatch(traj, scene, s, k)
         except ValueError as exc:
             why = str(exc).removeprefix(f"{path}: ")

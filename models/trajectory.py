@@ -4,14 +4,23 @@ Arrays (SI): ``t`` (nt,) s; ``u``, ``v`` (nt, rows, cols) m, x and y displacemen
 centre; ``theta`` (nt, rows, cols) rad in the paper's convention ``theta = (-1)^(i+j) rz``;
 optionally ``energy`` (nt,) J. ``meta`` holds the scene, parameters, model, variant, integrator,
 timestep, wall time and package versions. Files are written atomically.
+
+A file's meta also holds :data:`CHECKSUM_KEY`, the SHA-256 of its arrays
+(:func:`arrays_checksum`), written by :meth:`Trajectory.save`; :meth:`Trajectory.load` checks
+the arrays against it (a file whose arrays are not the ones its meta was written with, another
+run's under this meta, is refused) and leaves it out of the loaded ``meta``. A file written
+before checksums were stored is loaded with one warning line on stderr, or refused with
+``unverified="refuse"`` (the trajectory cache: a miss).
 """
 
 from __future__ import annotations
 
 import functools
+import hashlib
 import io
 import json
 import platform
+import sys
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
@@ -30,6 +39,25 @@ MODEL_META_KEYS = ("model", "method", "variant", "timestep", "rtol", "atol", "st
 
 
 PACKAGES = ("elastic-vector-solitons", "mujoco", "numpy", "scipy", "numba")
+# The key of a file's meta that holds arrays_checksum() of its arrays.
+CHECKSUM_KEY = "arrays_sha256"
+UNVERIFIED = ("warn", "refuse")  # what Trajectory.load does with a file without a checksum
+
+
+def arrays_checksum(arrays: dict[str, np.ndarray | None]) -> str:
+    """SHA-256 (64 hex digits) of a trajectory's arrays: for each of :data:`ARRAYS` present
+    (not None), in that order (t, u, v, theta, energy), the line ``"<name> <dtype> <shape>\n"``
+    (numpy's ``dtype.str``, e.g. ``<f8``, and the shape as a Python tuple, e.g. ``(61, 6, 40)``),
+    then the array's bytes in C order."""
+    h = hashlib.sha256()
+    for name in ARRAYS:
+        a = arrays.get(name)
+        if a is None:
+            continue
+        a = np.ascontiguousarray(a)
+        h.update(f"{name} {a.dtype.str} {tuple(a.shape)}\n".encode())
+        h.update(a.tobytes())
+    return h.hexdigest()
 
 
 @functools.cache
@@ -107,9 +135,11 @@ class Trajectory:
         return self.u.shape[1], self.u.shape[2]
 
     def save(self, path: str | Path) -> Path:
-        """Write an NPZ (arrays plus ``meta`` as JSON) atomically."""
+        """Write an NPZ (arrays plus ``meta`` as JSON, with the arrays' checksum
+        :data:`CHECKSUM_KEY`) atomically."""
         arrays = {k: getattr(self, k) for k in ARRAYS if getattr(self, k) is not None}
-        meta = json.dumps(self.meta, sort_keys=True, default=_jsonable)
+        meta = self.meta | {CHECKSUM_KEY: arrays_checksum(arrays)}
+        meta = json.dumps(meta, sort_keys=True, default=_jsonable)
 
         def write(fh) -> None:
             buf = io.BytesIO()
@@ -119,14 +149,25 @@ class Trajectory:
         return atomic_write(path, write)
 
     @classmethod
-    def load(cls, path: str | Path) -> Trajectory:
-        """Read a file written by :meth:`save`.
+    def load(cls, path: str | Path, *, unverified: str = "warn") -> Trajectory:
+        """Read a file written by :meth:`save`, its arrays checked against the checksum in
+        its meta (:data:`CHECKSUM_KEY`, left out of the loaded ``meta``).
+
+        Args:
+            unverified: a file without a checksum (written before they were stored):
+                ``"warn"``, load it with one warning line on stderr; ``"refuse"``, a
+                TrajectoryFileError.
 
         Raises:
             TrajectoryFileError: (a ValueError) one line naming the file and what is wrong with
                 it: missing, empty, not an NPZ (a text file, say), truncated or damaged (a bad
-                CRC), holding other arrays than a trajectory's, or arrays of the wrong shape.
+                CRC), holding other arrays than a trajectory's, or arrays of the wrong shape;
+                arrays that do not match its checksum (another run's arrays under its meta);
+                no checksum, with ``unverified="refuse"``.
+            ValueError: ``unverified`` is not one of :data:`UNVERIFIED`.
         """
+        if unverified not in UNVERIFIED:
+            raise ValueError(f"unverified = {unverified!r}: allowed {', '.join(UNVERIFIED)}")
         path = Path(path)
 
         def bad(why: str) -> TrajectoryFileError:
@@ -162,10 +203,26 @@ class Trajectory:
             raise bad(f"damaged or truncated ({exc})") from None
         except Exception as exc:  # zipfile.BadZipFile (bad CRC, cut short), EOFError, zlib
             raise bad(f"damaged or truncated ({type(exc).__name__}: {exc})") from None
+        stored = meta.pop(CHECKSUM_KEY, None) if isinstance(meta, dict) else None
         try:
-            return cls(meta=meta, **arrays)
+            traj = cls(meta=meta, **arrays)
         except (TypeError, ValueError) as exc:
             raise bad(f"not a trajectory: {exc}") from None
+        if stored is None:
+            why = (
+                f"no arrays checksum in its meta ({CHECKSUM_KEY}): written before checksums "
+                "were stored, so its arrays cannot be checked against its meta"
+            )
+            if unverified == "refuse":
+                raise bad(why)
+            print(f"warning: {path}: {why}", file=sys.stderr, flush=True)
+        elif stored != (actual := arrays_checksum(arrays)):
+            raise bad(
+                f"its arrays are not the ones its meta was written with (checksum "
+                f"{str(stored)[:16]}..., the arrays' {actual[:16]}...): another run's arrays, "
+                "or a damaged file"
+            )
+        return traj
 
 
 def scene_of(traj: Trajectory) -> Scene:

@@ -8,6 +8,7 @@ immutable directory): as root, ``chmod`` blocks nothing.
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import signal
@@ -118,6 +119,61 @@ def test_code_fingerprint_follows_the_models_sources(monkeypatch, tmp_path):
         cache.code_digest.cache_clear()
 
 
+def test_cache_refuses_another_runs_arrays_under_the_right_meta(tmp_path, capsys):
+    """The issue's forged file (fig1 drew the 3.11 mm run under the 4.10 mm title): the meta of
+    this run, the arrays of another. The arrays' checksum in the meta makes it a miss: one line,
+    recomputed, replaced."""
+    a, b = _small(), _small(**{"drive.u_max_mm": 2.0})
+    ta, tb = cache.trajectory(a, directory=tmp_path), cache.trajectory(b, directory=tmp_path)
+    assert not np.allclose(ta.u, tb.u)
+    path_b = next(p for p in tmp_path.glob("*.npz") if Trajectory.load(p).meta["scene"]["hash"]
+                  == b.content_hash())  # fmt: skip
+    path_a = next(p for p in tmp_path.glob("*.npz") if p != path_b)
+    with np.load(path_b) as zb, np.load(path_a) as za:
+        forged = {k: za[k] for k in za.files} | {"meta": zb["meta"]}
+    np.savez(path_b, **forged)
+    capsys.readouterr()
+    got = cache.trajectory(b, directory=tmp_path)
+    err = capsys.readouterr().err
+    assert err == (
+        f"cache: {path_b}: its arrays are not the ones its meta was written with (checksum "
+        + err.split("(checksum ", 1)[1]
+    )
+    assert err.endswith("): another run's arrays, or a damaged file; recomputing\n")
+    assert np.array_equal(got.u, tb.u)  # the 2 mm run, not the forged 4.1 mm arrays
+    assert np.array_equal(Trajectory.load(path_b).u, tb.u)  # the file replaced
+
+
+def test_cache_file_without_a_checksum_is_a_miss_and_a_user_file_a_warning(tmp_path, capsys):
+    """A file written before checksums were stored: the cache cannot trust it (a miss, one
+    line); a user's file (evs movie, Trajectory.load) loads with one warning line."""
+    s = _small()
+    traj = cache.trajectory(s, directory=tmp_path)
+    (path,) = tmp_path.glob("*.npz")
+    with np.load(path) as z:
+        old = {k: z[k] for k in z.files}
+    meta = json.loads(str(old["meta"]))
+    del meta["arrays_sha256"]
+    np.savez(path, **old | {"meta": np.array(json.dumps(meta))})
+    capsys.readouterr()
+    back = Trajectory.load(path)
+    err = capsys.readouterr().err
+    assert err == (
+        f"warning: {path}: no arrays checksum in its meta (arrays_sha256): written before "
+        "checksums were stored, so its arrays cannot be checked against its meta\n"
+    )
+    assert np.array_equal(back.u, traj.u) and "arrays_sha256" not in back.meta
+    with pytest.raises(ValueError, match="no arrays checksum in its meta"):
+        Trajectory.load(path, unverified="refuse")
+    cache.trajectory(s, directory=tmp_path)
+    err = capsys.readouterr().err
+    assert err.startswith(f"cache: {path}: no arrays checksum") and err.count("\n") == 1
+    assert err.endswith("; recomputing\n")
+    capsys.readouterr()
+    Trajectory.load(path)  # rewritten with its checksum: silent
+    assert capsys.readouterr().err == ""
+
+
 def test_cache_truncated_file_is_a_miss(tmp_path, capsys):
     s = _small()
     cache.trajectory(s, directory=tmp_path)
@@ -170,6 +226,10 @@ def _damaged(tmp_path: Path) -> dict[str, Path]:
     np.savez(files["foreign arrays"], x=np.zeros(3))
     files["missing arrays"] = tmp_path / "missing.npz"
     np.savez(files["missing arrays"], meta=np.array("{}"), t=t, u=z)
+    with np.load(good) as zf:  # its meta (and checksum), another run's u
+        forged = {k: zf[k] for k in zf.files} | {"u": np.full_like(z, 1e-3)}
+    files["other run's arrays"] = tmp_path / "forged.npz"
+    np.savez(files["other run's arrays"], **forged)
     return files
 
 
@@ -180,6 +240,7 @@ MESSAGES = {
     "text": "not a trajectory file (a trajectory is an NPZ",
     "foreign arrays": "not a trajectory file: arrays missing meta, t, u, v, theta; unexpected x",
     "missing arrays": "not a trajectory file: arrays missing v, theta",
+    "other run's arrays": "its arrays are not the ones its meta was written with (checksum ",
 }
 
 
