@@ -236,8 +236,9 @@ def cmd_movie(args: argparse.Namespace) -> None:
     if args.still:
         check_writable_file(args.still, (".png",), "--still")
     movie.select_gl()
+    from evs.analysis.origin import scene_of
     from evs.mjcf_gen.scene import Scene
-    from evs.models.trajectory import Trajectory, scene_of
+    from evs.models.trajectory import Trajectory
 
     if args.still_at_ms is not None and not args.still:
         raise ValueError(f"--still-at-ms {args.still_at_ms:g}: needs --still F.png")

@@ -2,8 +2,8 @@
 
 Each metric is a function ``(traj, scene=None, **params) -> {column: value}`` in
 :data:`METRICS`, with the parameters it accepts. The scene is the trajectory's: without one it
-is read from ``traj.meta["scene"]`` (:func:`evs.models.trajectory.scene_of`), and one given is
-checked against it (:func:`evs.models.trajectory.check_belongs`: shape and content hash), so
+is read from ``traj.meta["scene"]`` (:func:`evs.analysis.origin.scene_of`), and one given is
+checked against it (:func:`evs.analysis.origin.check_belongs`: shape and content hash), so
 that a metric never reads a trajectory with another scene's parameters. Rows are 0-based (as in
 the MJCF names: row 2 is the paper's row 3); squares are 1-based (as in the paper's Fig. 4:
 square 1 is the driven column). Rows and squares out of range, or not integers, are refused
@@ -36,10 +36,11 @@ from typing import Any
 import numpy as np
 
 from evs.analysis import profiles
+from evs.analysis.origin import check_belongs, scene_of
 from evs.mjcf_gen.scene import Scene
 from evs.models.runs import Settings, simulate
 from evs.models.scene_drive import drive_of
-from evs.models.trajectory import Trajectory, check_belongs, scene_of
+from evs.models.trajectory import Trajectory
 
 Values = dict[str, float]
 

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from evs.models.trajectory import check_belongs
+from evs.analysis.origin import check_belongs
 
 COLOR_FIELDS = ("rotation", "displacement", "none")
 _PROBE = (

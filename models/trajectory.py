@@ -29,7 +29,6 @@ from typing import Any
 import numpy as np
 
 from evs.mjcf_gen.files import atomic_write
-from evs.mjcf_gen.scene import Scene
 
 ARRAYS = ("t", "u", "v", "theta", "energy")
 REQUIRED = ("t", "u", "v", "theta")
@@ -225,57 +224,8 @@ class Trajectory:
         return traj
 
 
-def scene_of(traj: Trajectory) -> Scene:
-    """The Scene a trajectory's metadata describes (``meta["scene"]``, as
-    :func:`evs.models.runs.simulate` writes it).
-
-    Raises:
-        ValueError: the trajectory has no scene in its metadata.
-    """
-    s = traj.meta.get("scene")
-    if not isinstance(s, dict):
-        raise ValueError("trajectory has no scene in its metadata: pass the scene too")
-    raw = {k: v for k, v in s.items() if k not in ("name", "source", "hash")}
-    return Scene.from_dict(raw, name=s.get("name", "scene"), source=s.get("source", "<npz>"))
-
-
-def check_belongs(traj: Trajectory, scene: Scene) -> None:
-    """Check that ``traj`` was recorded from ``scene``: its shape, and its content hash
-    (:meth:`Scene.content_hash`) against ``meta["scene"]["hash"]`` where the trajectory has one.
-
-    Raises:
-        TypeError: ``scene`` is not a Scene.
-        ValueError: the trajectory has another shape or was recorded from another scene (one
-            line naming both).
-    """
-    if not isinstance(scene, Scene):
-        raise TypeError(
-            f"scene = {scene!r} is {_a(scene)}, not a Scene: allowed a Scene "
-            "(evs.models.runs.load_scene) or none (the trajectory's own)"
-        )
-    if traj.shape != (scene.rows, scene.columns):
-        raise ValueError(
-            f"trajectory has {traj.shape[0]} x {traj.shape[1]} squares but scene {scene.name!r} "
-            f"has {scene.rows} x {scene.columns}: allowed a trajectory of this scene"
-        )
-    meta = traj.meta.get("scene")
-    stored = meta.get("hash") if isinstance(meta, dict) else None
-    if stored is not None and stored != scene.content_hash():
-        raise ValueError(
-            f"trajectory was recorded from scene hash {stored} ({meta.get('name')!r}), not "
-            f"{scene.content_hash()} ({scene.name!r}): allowed a trajectory of this scene, or "
-            "no scene (the trajectory's own)"
-        )
-
-
 class TrajectoryFileError(ValueError):
     """A file that :meth:`Trajectory.load` cannot read as a Trajectory (a user error)."""
-
-
-def _a(x: Any) -> str:
-    """``x``'s type with its article: 'a str', 'an int'."""
-    kind = type(x).__name__
-    return f"{'an' if kind[0] in 'aeiou' else 'a'} {kind}"
 
 
 def _jsonable(x: Any) -> Any:

@@ -50,8 +50,12 @@ def test_a_scene_that_is_not_the_trajectorys_is_refused(stiff, name):
         f"('sample_6x40'), not {base.content_hash()} ('sample_6x40'): allowed a trajectory of "
         "this scene, or no scene (the trajectory's own)"
     )
-    with pytest.raises(TypeError, match=f"^metric {name}: scene = 'sample_6x40' is a str, not"):
+    with pytest.raises(TypeError) as exc:
         metrics.METRICS[name].fn(traj, "sample_6x40", **CALLS[name])
+    assert str(exc.value) == (
+        f"metric {name}: scene = 'sample_6x40' is not a Scene (str): allowed a Scene "
+        "(evs.models.runs.load_scene) or none (the trajectory's own)"
+    )
 
 
 def test_without_a_scene_a_metric_reads_the_trajectorys(stiff, tmp_path):

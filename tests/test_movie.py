@@ -122,7 +122,8 @@ def test_failure_mid_movie_leaves_no_file(tmp_path, small, monkeypatch):
 def test_scene_of_trajectory_round_trip(tmp_path, small):
     scene, traj = small
     path = traj.save(tmp_path / "t.npz")
-    from evs.models.trajectory import Trajectory, scene_of
+    from evs.analysis.origin import scene_of
+    from evs.models.trajectory import Trajectory
 
     back = scene_of(Trajectory.load(path))
     assert back.content_hash() == scene.content_hash()
