@@ -36,7 +36,11 @@ in numba. Before the loop the drive is evaluated, vectorised, at every stage tim
 ``t_n + h/2``, ``t_n + h`` (the forces need only the driven column's position; its velocity
 enters the energy, computed afterwards from the records). The timestep must divide the record
 period (:func:`evs.mjcf_gen.scene.record_substeps`), and the state is recorded at the scene's
-record times.
+record times. It must also be stable: at most ``2 sqrt 2 / omega_max``, omega_max the lattice's
+own largest linear frequency (:meth:`LatticeODE.max_frequency`: the engine's coloured stiffness
+of this lattice's forces, k_s included), else it is refused before stepping
+(:func:`evs.models.divergence.unstable_timestep`); with the check off, a state that diverges as
+the engine counts it stops the run with the engine's DivergenceError and cause.
 Compilation, or loading numba's on-disk cache, happens once per process in a warm-up call timed
 apart from the stepping (``meta["compile_s"]``; ``meta["wall_s"]`` is the stepping alone).
 """
