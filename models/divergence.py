@@ -12,6 +12,8 @@ be typed back in.
 
 from __future__ import annotations
 
+import math
+
 from evs.mjcf_gen.build import auto_timestep
 from evs.mjcf_gen.scene import Scene, describe_limits, physical_limits
 from evs.mjcf_gen.stability import LIMIT
@@ -36,6 +38,12 @@ def energy_bound(scene: Scene) -> float:
     return scene.rows * scene.columns * p.k * p.a**2
 
 
+def stability_limit(method: str, omega_max: float) -> float:
+    """The largest stable timestep, s: ``LIMIT[method] / omega_max`` (infinite without a free
+    dof, omega_max = 0)."""
+    return LIMIT[method] / omega_max if omega_max > 0 else math.inf
+
+
 def is_above(dt: float, limit: float) -> bool:
     """Whether the timestep ``dt`` is above the stability ``limit`` (both s)."""
     return dt > limit * (1 + ABOVE_RTOL)
@@ -56,7 +64,7 @@ def unstable_timestep(
     """The refusal of ``dt`` (s), above ``method``'s limit ``LIMIT[method] / omega_max``: the
     limit, and a stable timestep that divides the record period (``offer_auto``: or 'auto', for
     a model that takes it)."""
-    limit = LIMIT[method] / omega_max
+    limit = stability_limit(method, omega_max)
     return UnstableTimestepError(
         f"timestep {dt:.4g} s is above the {method} stability limit {limit:.4g} s "
         f"({LIMIT[method]:.3g}/omega_max, omega_max = {omega_max:.5g} rad/s): allowed timestep "
@@ -68,7 +76,7 @@ def unstable_timestep(
 def timestep_cause(dt: float, *, method: str, omega_max: float, record_rate_hz: float) -> str:
     """The clause that names a timestep above the limit as the cause (for a divergence or a
     run past the physical limits)."""
-    limit = LIMIT[method] / omega_max
+    limit = stability_limit(method, omega_max)
     return (
         f"the timestep {dt:.4g} s is above the {method} stability limit {limit:.4g} s: use e.g. "
         f"{stable_suggestion(limit, record_rate_hz)}"
@@ -91,7 +99,7 @@ def divergence(
     its likely cause: a timestep above the stability limit, else (``auto``, the timestep the
     scene's "auto" chose, or a stable one) the state in ``records`` (t, u, v, theta so far)
     against the contact and strain limits. ``offer_auto``: the model takes timestep = 'auto'."""
-    limit = LIMIT[method] / omega_max
+    limit = stability_limit(method, omega_max)
     head = f"simulation diverged at t = {t * 1e3:.4g} ms ({why}) with timestep {dt:.4g} s"
     if is_above(dt, limit):
         cause = timestep_cause(

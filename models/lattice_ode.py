@@ -58,7 +58,13 @@ from scipy.integrate import solve_ivp
 
 from evs.mjcf_gen import stability
 from evs.mjcf_gen.scene import Scene, record_substeps
-from evs.models.divergence import divergence, energy_bound, is_above, unstable_timestep
+from evs.models.divergence import (
+    divergence,
+    energy_bound,
+    is_above,
+    stability_limit,
+    unstable_timestep,
+)
 from evs.models.drives import Drive
 from evs.models.scene_drive import from_spec
 from evs.models.trajectory import Trajectory, model_meta, versions
@@ -474,13 +480,15 @@ class LatticeODE:
         :meth:`stiffness` and the diagonal masses (:func:`evs.mjcf_gen.stability.frequency_of`,
         the engine's analysis). Computed once per instance."""
         if self._omega_max is None:
-            self._omega_max = stability.frequency_of(self.stiffness().K, self.free_mass())
+            free = self.nq > 0  # without a free dof (all driven or held) nothing oscillates
+            K = self.stiffness().K if free else None
+            self._omega_max = stability.frequency_of(K, self.free_mass()) if free else 0.0
         return self._omega_max
 
     def stable_timestep(self, method: str = "RK4") -> float:
         """The largest stable timestep, s: ``LIMIT[method] / omega_max``
-        (:data:`evs.mjcf_gen.stability.LIMIT`)."""
-        return stability.LIMIT[method] / self.max_frequency()
+        (:data:`evs.mjcf_gen.stability.LIMIT`; infinite without a free dof)."""
+        return stability_limit(method, self.max_frequency())
 
     def _diverged(self, t: np.ndarray, states: np.ndarray) -> tuple[int, str] | None:
         """The first record (index) whose state counts as diverged, as the engine counts it

@@ -48,7 +48,7 @@ from evs.mjcf_gen.scene import (
 )
 from evs.mjcf_gen.stability import LIMIT
 from evs.models import chain, engine, lattice_ode
-from evs.models.divergence import is_above, timestep_cause
+from evs.models.divergence import is_above, stability_limit, timestep_cause
 from evs.models.drives import Scaled
 from evs.models.scene_drive import drive_of
 from evs.models.trajectory import MODEL_META_KEYS, Trajectory, versions
@@ -425,7 +425,7 @@ def _warn_limits(scene: Scene, settings: Settings, meta: dict[str, Any]) -> None
     run with ``check_timestep`` off: ``meta`` has ``omega_max``), else the missing contact."""
     limits = meta["limits"]
     dt, method, omega = meta.get("timestep"), meta.get("method"), meta.get("omega_max")
-    if dt and omega and method in LIMIT and is_above(dt, LIMIT[method] / omega):
+    if dt and omega and method in LIMIT and is_above(dt, stability_limit(method, omega)):
         rate = scene.run.record_rate_hz
         why = f"{timestep_cause(dt, method=method, omega_max=omega, record_rate_hz=rate)}; so"
     else:

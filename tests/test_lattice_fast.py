@@ -213,6 +213,14 @@ def test_rk4_timestep_above_the_stability_limit_is_refused(over, n):
     assert np.abs(traj.theta).max() < 0.1  # rad: the impact's pulse, not a blow-up
 
 
+def test_rk4_without_a_free_dof_has_no_limit():
+    """Two columns, the driven one and a clamped right end: nothing oscillates (omega_max = 0),
+    so no timestep is refused (a guard: the check must not break what ran before)."""
+    ode = LatticeODE(_small(3, 2, right="fixed", duration_ms=1.0))
+    assert ode.nq == 0 and ode.max_frequency() == 0.0 and ode.stable_timestep() == np.inf
+    assert ode.simulate(method="RK4", timestep=PERIOD).u.shape == (4, 3, 2)
+
+
 def test_rk4_divergence_above_the_limit_names_the_timestep():
     """With the check off, the T_rec run (theta = 252 rad before) stops as the engine's does,
     and the cause it names is the timestep, not the contact limit."""
