@@ -479,10 +479,9 @@ class LatticeODE:
         """omega_max, rad/s: the largest linear frequency of the free dofs at rest, from
         :meth:`stiffness` and the diagonal masses (:func:`evs.mjcf_gen.stability.frequency_of`,
         the engine's analysis). Computed once per instance."""
-        if self._omega_max is None:
-            free = self.nq > 0  # without a free dof (all driven or held) nothing oscillates
-            K = self.stiffness().K if free else None
-            self._omega_max = stability.frequency_of(K, self.free_mass()) if free else 0.0
+        if self._omega_max is None:  # without a free dof (all driven or held): 0
+            w = stability.frequency_of(self.stiffness().K, self.free_mass()) if self.nq else 0.0
+            self._omega_max = w
         return self._omega_max
 
     def stable_timestep(self, method: str = "RK4") -> float:
