@@ -236,6 +236,7 @@ def cmd_movie(args: argparse.Namespace) -> None:
     if args.still:
         check_writable_file(args.still, (".png",), "--still")
     movie.select_gl()
+    from evs.analysis.origin import scene_of
     from evs.mjcf_gen.scene import Scene
     from evs.models.trajectory import Trajectory
 
@@ -250,7 +251,7 @@ def cmd_movie(args: argparse.Namespace) -> None:
     traj = None
     if source.suffix == ".npz":
         traj = Trajectory.load(source)
-        scene = Scene.load(args.scene) if args.scene else movie.scene_of(traj)
+        scene = Scene.load(args.scene) if args.scene else scene_of(traj)
         end_s = float(traj.t[-1])
     else:
         from evs.models import runs
