@@ -320,26 +320,18 @@ def cmd_bench(args: argparse.Namespace) -> None:
 def cmd_sweep(args: argparse.Namespace) -> int:
     from evs.analysis import sweep
 
-    if args.workers is not None and args.workers < 1:
-        raise ValueError(f"--workers {args.workers}: allowed >= 1")
+    sweep.check_workers(args.workers, "--workers")
     spec = sweep.load_spec(args.spec, force=args.force)
     check_writable_dir(args.out, "--out")
     quiet = args.quiet or args.json
-    try:
-        res = sweep.run_sweep(
-            spec,
-            args.out,
-            workers=args.workers,
-            scheduler=args.scheduler,
-            progress=False if quiet else None,
-        )
-    except sweep.Interrupted as exc:
-        print(
-            f"evs sweep: interrupted by {exc}; {args.out}/results.csv holds the runs done so far"
-            " (rerun to resume)",
-            file=sys.stderr,
-        )
-        return 128 + exc.signum
+    res = sweep.run_sweep(  # a signal: sweep.Interrupted, reported by main
+        spec,
+        args.out,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        progress=False if quiet else None,
+        repair=args.repair,
+    )
     summary = {
         "out": str(res.out),
         "runs": res.total,
@@ -374,7 +366,9 @@ def cmd_plot(args: argparse.Namespace) -> None:
     if not path.is_file():
         raise ValueError(f"{args.results!r}: no results.csv there (run `evs sweep` first)")
     out = check_writable_file(args.out, (".png", ".pdf"))
-    fig = figures.plot_sweep(sweep.read_results(path), args.x, args.y, args.z, log_z=args.log)
+    hint = "`evs sweep SPEC --out DIR --repair` drops the damaged rows and runs them again"
+    table = sweep.read_results(path, hint=hint)
+    fig = figures.plot_sweep(table, args.x, args.y, args.z, log_z=args.log)
     written = figures.save(fig, out.parent, out.stem, pdf=out.suffix == ".pdf")
     if args.json:
         print(json.dumps({"figure": str(written)}))
@@ -510,6 +504,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="output directory (resumed if it has results)")
     p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
     p.add_argument("--scheduler", help="dask.distributed scheduler address, e.g. tcp://host:8786")
+    p.add_argument(
+        "--repair",
+        action="store_true",
+        help="drop the damaged rows of DIR/results.csv (one line says which) and run them again",
+    )
     _add_force(p, "run")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--json", action="store_true")
@@ -539,6 +538,22 @@ class Terminated(KeyboardInterrupt):
     """SIGTERM, raised where the process is, so that it unwinds as Ctrl-C does: every atomic
     writer removes its temporary file and ``evs reproduce`` its staging folder."""
 
+    signum = signal.SIGTERM
+
+
+def _interrupted(exc: KeyboardInterrupt, verb: str) -> tuple[str, int]:
+    """The line and exit code of a SIGINT (Ctrl-C) or SIGTERM in any verb, a sweep's
+    (``evs.analysis.sweep.Interrupted``, with its ``signum`` and ``results``) included."""
+    signum = signal.Signals(getattr(exc, "signum", signal.SIGINT))
+    results = getattr(exc, "results", None)
+    if results is None:
+        left = "no partial output left"
+    elif verb == "sweep":
+        left = f"{results} holds the runs done so far (rerun to resume)"
+    else:
+        left = f"no partial output left (a rerun resumes the sweep kept in {results})"
+    return f"evs {verb}: interrupted by {signum.name}; {left}", 128 + signum
+
 
 def _terminate(signum: int, frame: Any) -> None:
     raise Terminated
@@ -553,12 +568,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"evs {args.verb}: error: {exc}", file=sys.stderr)
         return EXIT_USER_ERROR
     except KeyboardInterrupt as exc:  # SIGINT or SIGTERM: exit 128 + the signal's number
-        signum = signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT
-        print(
-            f"evs {args.verb}: interrupted by {signum.name}; no partial output left",
-            file=sys.stderr,
-        )
-        return 128 + signum
+        line, rc = _interrupted(exc, args.verb)
+        print(line, file=sys.stderr)
+        return rc
     except RuntimeError as exc:  # a run that diverged or a solver that failed: no traceback
         print(f"evs {args.verb}: error: {exc}", file=sys.stderr)
         return 1

@@ -182,8 +182,9 @@ def _sweep_dir(spec: dict, name: str) -> Path:
 
 
 def run_cached(spec: dict, name: str, *, workers: int | None = None) -> dict[str, np.ndarray]:
-    """Run (or load) a sweep under the cache directory; its results table."""
-    res = sweep.run_sweep(spec, _sweep_dir(spec, name), workers=workers)
+    """Run (or load) a sweep under the cache directory; its results table. The cache's own
+    file: a damaged row is dropped (one line on stderr) and run again."""
+    res = sweep.run_sweep(spec, _sweep_dir(spec, name), workers=workers, repair=True)
     if res.failed:
         raise RuntimeError(f"{name} sweep: {res.failed} runs failed (see {res.out}/results.csv)")
     return res.table

@@ -516,7 +516,8 @@ def _discrete_maps(name: str, compute: bool) -> dict | None:
     from evs.analysis import maps
 
     specs = _discrete_specs(name)
-    return maps.compute_all(specs) if compute else maps.load_all(specs)
+    # the cache's own files: a damaged row is dropped (one line on stderr) and recomputed
+    return maps.compute_all(specs, repair=True) if compute else maps.load_all(specs)
 
 
 def _draw_discrete(name: str, loaded: dict, out_dir: Path, pdf: bool) -> Path:

@@ -66,7 +66,7 @@ from evs.analysis.discrete_soliton import LEAD_WIDTHS
 from evs.analysis.experiments import CONTOUR_RANGES
 from evs.analysis.paper import TRACKED_ROW
 from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
-from evs.analysis.sweep import read_results, rows_done
+from evs.analysis.sweep import die_with_parent, local_workers, read_results, rows_done
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.params import Normalized, normalized_preset
 from evs.models import continuum, dispersion
@@ -426,20 +426,30 @@ def _format(value: Any) -> str:
     return repr(float(value)) if isinstance(value, float | np.floating) else str(value)
 
 
-def _done_keys(path: Path) -> set[str]:
-    """Keys already in results.csv (:func:`evs.analysis.sweep.rows_done`)."""
-    rows = rows_done(path)
+REPAIR_HINT = (
+    "rerun with --repair (python -m evs.analysis.maps; Python: repair=True) to drop the "
+    "damaged rows and compute them again"
+)
+
+
+def _done_keys(path: Path, repair: bool = False) -> set[str]:
+    """Keys already in results.csv (:func:`evs.analysis.sweep.rows_done`: every row checked;
+    a damaged one is an error, or dropped with ``repair``)."""
+    rows = rows_done(path, statuses=STATUSES, repair=repair, hint=REPAIR_HINT)
     if rows and rows[0] != list(COLUMNS):
         raise ValueError(f"{path}: not a map's results (its columns differ): remove the file")
-    return {r[1] for r in rows[1:] if len(r) == len(COLUMNS)}
+    return {r[1] for r in rows[1:]}
 
 
 def _results(tasks: list, workers: int) -> Iterator[dict[str, Any]]:
-    if workers <= 1 or len(tasks) <= 1:
+    workers = local_workers(workers, len(tasks))
+    if workers == 1:
         yield from map(_point_task, tasks)
         return
     ctx = multiprocessing.get_context("fork" if os.name == "posix" else "spawn")
-    with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+    with cf.ProcessPoolExecutor(
+        max_workers=workers, mp_context=ctx, initializer=die_with_parent, initargs=(os.getpid(),)
+    ) as pool:
         yield from pool.map(_point_task, tasks)  # in order: rows stay in run order
 
 
@@ -449,12 +459,20 @@ def compute(
     *,
     workers: int = 1,
     progress: bool | None = None,
+    repair: bool = False,
 ) -> Map:
-    """Compute (or resume) ``spec`` into :func:`map_dir` and return the whole map."""
+    """Compute (or resume) ``spec`` into :func:`map_dir` and return the whole map. ``repair``
+    drops the damaged rows of its results.csv (one line on stderr) and computes them again.
+
+    Raises:
+        ResultsError: a damaged row in results.csv (without ``repair``): the file, the line and
+            the column.
+        TypeError, ValueError: ``workers`` not an int >= 1.
+    """
     d = check_writable_dir(map_dir(spec, directory))
     path = d / "results.csv"
     atomic_write_text(d / "map.json", json.dumps(spec.as_dict(), indent=2) + "\n")
-    done = _done_keys(path)
+    done = _done_keys(path, repair)
     todo = [(i, a, y) for i, a, y in spec.points() if _point_key(spec, a, y) not in done]
     bar = _bar(len(spec.points()), len(spec.points()) - len(todo), spec.name, progress)
     new = not path.exists() or path.stat().st_size == 0
@@ -499,11 +517,15 @@ def load(spec: MapSpec, directory: str | Path | None = None) -> Map | None:
 
 def read_map(spec: MapSpec, path: str | Path) -> Map | None:
     """The map ``spec`` from a results.csv (its cache, or a copy), or None if the file is
-    missing or lacks some of the map's points."""
+    missing or lacks some of the map's points.
+
+    Raises:
+        ResultsError: a damaged row: the file, the line and the column.
+    """
     path = Path(path)
     if not path.exists():
         return None
-    table = read_results(path)
+    table = read_results(path, statuses=STATUSES, hint=REPAIR_HINT)
     if not table:
         return None
     keys = [str(k) for k in table["key"]]
@@ -527,12 +549,18 @@ def compute_all(
     workers: int = 1,
     progress: bool | None = None,
     say: Callable[[str], None] | None = None,
+    repair: bool = False,
 ) -> dict[str, Map]:
-    """Compute (or resume) every map; ``say`` gets one line per map with its wall time."""
+    """Compute (or resume) every map; ``say`` gets one line per map with its wall time;
+    ``repair``: see :func:`compute`.
+
+    Raises:
+        ResultsError: see :func:`compute`.
+    """
     out = {}
     for spec in specs if specs is not None else all_specs():
         t0 = time.perf_counter()
-        out[spec.name] = compute(spec, directory, workers=workers, progress=progress)
+        out[spec.name] = compute(spec, directory, workers=workers, progress=progress, repair=repair)
         if say is not None:
             say(f"{spec.name}: {time.perf_counter() - t0:.1f} s")
     return out
@@ -814,9 +842,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--cache", help="the maps' directory (default: cache_dir()/maps)")
     ap.add_argument("--workers", type=int, default=1, help="worker processes (default 1)")
     ap.add_argument("--export", help="copy each map's results.csv to DIR/<name>.csv")
+    ap.add_argument(
+        "--repair",
+        action="store_true",
+        help="drop the damaged rows of a map's results.csv (one line says which), recompute them",
+    )
     args = ap.parse_args(argv)
     say = lambda line: print(line, file=sys.stderr)  # noqa: E731
-    maps = compute_all(directory=args.cache, workers=args.workers, say=say)
+    try:
+        maps = compute_all(directory=args.cache, workers=args.workers, say=say, repair=args.repair)
+    except ValueError as exc:  # a damaged results.csv, a bad --workers: one line, exit 2
+        print(f"{ap.prog}: error: {exc}", file=sys.stderr)
+        return 2
     if args.export:
         out = check_writable_dir(args.export)
         for m in maps.values():

@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import csv
+import ctypes
 import hashlib
 import io
 import itertools
@@ -45,6 +46,7 @@ import json
 import math
 import multiprocessing
 import os
+import re
 import signal
 import sys
 import time
@@ -69,18 +71,30 @@ RANGE_KEYS = {"start", "stop", "num", "spacing"}
 SECTIONS = ("lattice", "physics", "drive", "run")
 FIXED_COLUMNS = ("index", "key")
 TAIL_COLUMNS = ("status", "message", "wall_s")
+STATUSES = ("ok", "diverged", "error")  # a sweep row's status
+REPAIR_HINT = (
+    "rerun with --repair (Python: repair=True) to drop the damaged rows and run them again"
+)
 
 
 class SweepError(ValueError):
     """A sweep spec that cannot run, with the key that makes it so."""
 
 
-class Interrupted(Exception):
-    """SIGINT or SIGTERM during a sweep (results.csv is consistent)."""
+class ResultsError(ValueError):
+    """A damaged row of a results file: one line naming the file, the line and the column."""
 
-    def __init__(self, signum: int):
+
+class Interrupted(KeyboardInterrupt):
+    """SIGINT or SIGTERM during a sweep (``results``, its results.csv, is consistent). A
+    KeyboardInterrupt, as Ctrl-C is: whatever runs the sweep (``evs figure fig4``, ``evs
+    reproduce``) unwinds through its cleanup and ``evs`` reports it in one line, exit 128 +
+    ``signum``."""
+
+    def __init__(self, signum: int, results: Path | None = None):
         super().__init__(signal.Signals(signum).name)
         self.signum = signum
+        self.results = results
 
 
 # ---- the spec --------------------------------------------------------------------------------
@@ -290,7 +304,10 @@ class _Local:
         self.workers = workers
         ctx = multiprocessing.get_context("fork" if os.name == "posix" else "spawn")
         self.pool = cf.ProcessPoolExecutor(
-            max_workers=workers, mp_context=ctx, initializer=_worker_signals
+            max_workers=workers,
+            mp_context=ctx,
+            initializer=_worker_signals,
+            initargs=(os.getpid(),),
         )
 
     def submit(self, fn: Callable, arg: Any):
@@ -307,11 +324,30 @@ class _Local:
         self.pool.shutdown(wait=not cancel, cancel_futures=cancel)
 
 
-def _worker_signals() -> None:
+def _worker_signals(parent: int) -> None:
     """Workers leave SIGINT to the driver (a Ctrl-C reaches the whole process group) and die
-    plainly on SIGTERM: the driver stops them and keeps results.csv consistent."""
+    plainly on SIGTERM: the driver stops them and keeps results.csv consistent. They die with
+    the driver too (:func:`die_with_parent`)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    die_with_parent(parent)
+
+
+PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
+
+
+def die_with_parent(parent: int) -> None:
+    """Have this (worker) process killed when ``parent``, the process that started it, dies,
+    even by SIGKILL: on Linux the kernel sends it SIGKILL then (``prctl(PR_SET_PDEATHSIG)``).
+    Elsewhere nothing is set. A worker pool's initializer: otherwise a killed driver leaves its
+    idle workers behind, holding its pipes open."""
+    if not sys.platform.startswith("linux"):
+        return
+    libc = ctypes.CDLL(None, use_errno=True)
+    if libc.prctl(PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0) != 0:
+        return  # (not allowed here: the worker lives on, as it would without)
+    if os.getppid() != parent:  # the parent died before prctl: no signal will come
+        os._exit(1)
 
 
 class _Serial:
@@ -373,15 +409,26 @@ class Result:
         return self.done / self.wall_s if self.wall_s > 0 else math.nan
 
 
-def read_results(path: str | Path) -> dict[str, np.ndarray]:
-    """``results.csv`` as columns: numbers as float arrays, status/message/key as strings."""
+def read_results(
+    path: str | Path, *, statuses: tuple[str, ...] = STATUSES, hint: str = ""
+) -> dict[str, np.ndarray]:
+    """``results.csv`` as columns: numbers as float arrays, status/message/key as strings (and a
+    scene-key column as strings unless all of it is numbers). Every row is checked first
+    (:func:`check_rows`); ``statuses`` are the allowed statuses (a map's differ).
+
+    Raises:
+        ResultsError: a damaged row: the file, the line and the column, then ``hint``.
+    """
+    path = Path(path)
     with open(path, newline="", encoding="utf-8") as fh:
-        rows = list(csv.DictReader(fh))
-    if not rows:
+        records = _records(fh.read())
+    _raise_first(path, check_rows(records, statuses), hint)
+    if len(records) < 2:
         return {}
+    header, rows = records[0][1], [r for _, r in records[1:]]
     out = {}
-    for name in rows[0]:
-        col = [r[name] for r in rows]
+    for n, name in enumerate(header):
+        col = [r[n] for r in rows]
         try:
             out[name] = np.array([float(x) if x != "" else math.nan for x in col])
         except ValueError:
@@ -389,29 +436,157 @@ def read_results(path: str | Path) -> dict[str, np.ndarray]:
     return out
 
 
-def rows_done(path: Path) -> list[list[str]]:
-    """The rows of a results.csv written one row per write (none if it does not exist); a torn
-    last line (a kill mid-write) is cut off the file first."""
-    if not path.exists():
+def rows_done(
+    path: Path,
+    *,
+    statuses: tuple[str, ...] = STATUSES,
+    repair: bool = False,
+    hint: str = REPAIR_HINT,
+) -> list[list[str]]:
+    """The rows of a results.csv written one row per write (none if it does not exist), header
+    first. A torn last line (a kill mid-write) is cut off the file first. Every other row is
+    checked (:func:`check_rows`): a damaged one is an error, or with ``repair`` it is dropped
+    from the file (the others kept, in order), so that its run is run again, and one line on
+    stderr says so.
+
+    Raises:
+        ResultsError: a damaged row (without ``repair``): the file, the line and the column,
+            then ``hint``.
+    """
+    data = _cut_torn_line(path)
+    if data is None:
         return []
+    records = _records(data.decode("utf-8", errors="replace"))
+    damaged = check_rows(records, statuses)
+    if damaged and (not repair or damaged[0][0] == 1):  # (a damaged header: nothing to keep)
+        _raise_first(path, damaged, hint if damaged[0][0] != 1 else "remove the file")
+    if damaged:
+        bad = {line for line, _ in damaged}
+        records = [(line, r) for line, r in records if line not in bad]
+        atomic_write_text(path, "".join(_csv_line(r) for _, r in records))
+        line, why = damaged[0]
+        more = f" (and {len(damaged) - 1} more)" if len(damaged) > 1 else ""
+        print(
+            f"{path}: line {line}, {why}{more}: dropped {len(damaged)} damaged "
+            f"row{'s' if len(damaged) > 1 else ''}, to be run again",
+            file=sys.stderr,
+        )
+    return [r for _, r in records]
+
+
+def _cut_torn_line(path: Path) -> bytes | None:
+    """The bytes of ``path`` (None if it does not exist), a torn last line cut off the file."""
+    if not path.exists():
+        return None
     data = path.read_bytes()
     if data and not data.endswith(b"\n"):
         data = data[: data.rfind(b"\n") + 1]
         path.write_bytes(data)
-    return list(csv.reader(io.StringIO(data.decode("utf-8"))))
+    return data
 
 
-def _existing(path: Path, header: list[str], spec_keys: list[str]) -> set[str]:
+_INDEX = re.compile(r"[0-9]+")
+_KEY = re.compile(r"[0-9a-f]+")
+
+
+def check_rows(
+    records: list[tuple[int, list[str]]], statuses: tuple[str, ...] = STATUSES
+) -> list[tuple[int, str]]:
+    """The damaged rows of a results file: ``(line, what is wrong, naming the column)``.
+
+    ``records`` are (line, cells) with the header first (:func:`_records`). The header starts
+    with index, key and ends with status, message, wall_s. In every row: as many cells as the
+    header; ``index`` a whole number; ``key`` hexadecimal, and no key twice; ``status`` one of
+    ``statuses``; ``wall_s`` a number; a scene key column (a dotted name: ``drive.u_max_mm``) as
+    written; every other (metric) column a number, ``nan`` or empty."""
+    if not records:
+        return []
+    line, header = records[0]
+    n_fixed, n_tail = len(FIXED_COLUMNS), len(TAIL_COLUMNS)
+    if (
+        len(header) < n_fixed + n_tail
+        or tuple(header[:n_fixed]) != FIXED_COLUMNS
+        or tuple(header[-n_tail:]) != TAIL_COLUMNS
+    ):
+        return [
+            (line, "the header: not a results header (index, key, ..., status, message, wall_s)")
+        ]
+    seen: dict[str, int] = {}
+    damaged = []
+    for line, row in records[1:]:
+        why = _row_problem(header, row, statuses)
+        if why is None:
+            key = row[1]
+            if key in seen:
+                why = f"column 'key': {key!r} is on line {seen[key]} already"
+            else:
+                seen[key] = line
+        if why is not None:
+            damaged.append((line, why))
+    return damaged
+
+
+def _row_problem(header: list[str], row: list[str], statuses: tuple[str, ...]) -> str | None:
+    if len(row) < len(header):
+        return f"column {header[len(row)]!r}: missing ({len(row)} of {len(header)} cells)"
+    if len(row) > len(header):
+        return f"{len(row)} cells, more than the {len(header)} columns"
+    for name, cell in zip(header, row, strict=True):
+        if name == "index":
+            ok = bool(_INDEX.fullmatch(cell))
+            allowed = "a whole number >= 0"
+        elif name == "key":
+            ok, allowed = bool(_KEY.fullmatch(cell)), "a hexadecimal key"
+        elif name == "status":
+            ok, allowed = cell in statuses, ", ".join(statuses)
+        elif name == "message" or "." in name:  # free text, or a scene key's value as written
+            continue
+        else:  # wall_s and the metrics
+            ok, allowed = _is_number(cell, empty=name != "wall_s"), "a number or nan"
+        if not ok:
+            return f"column {name!r}: {cell!r} is not allowed: allowed {allowed}"
+    return None
+
+
+def _is_number(cell: str, *, empty: bool) -> bool:
+    if cell == "":
+        return empty
+    try:
+        float(cell)
+    except ValueError:
+        return False
+    return True
+
+
+def _records(text: str) -> list[tuple[int, list[str]]]:
+    """CSV text -> (line where the record starts, cells); a cell may hold a newline."""
+    reader = csv.reader(io.StringIO(text))
+    out, line = [], 1
+    for cells in reader:
+        out.append((line, cells))
+        line = reader.line_num + 1
+    return out
+
+
+def _raise_first(path: Path, damaged: list[tuple[int, str]], hint: str) -> None:
+    if damaged:
+        line, why = damaged[0]
+        more = f" (and {len(damaged) - 1} more damaged rows)" if len(damaged) > 1 else ""
+        raise ResultsError(f"{path}: line {line}, {why}{more}" + (f"; {hint}" if hint else ""))
+
+
+def _existing(path: Path, header: list[str], spec_keys: list[str], repair: bool) -> set[str]:
     """Keys already in results.csv (:func:`rows_done`), checked against the spec."""
-    rows = rows_done(path)
-    if not rows:
-        return set()
-    if rows[0] != header:
+    _cut_torn_line(path)
+    if _header(path) not in (None, header):
         raise SweepError(
             f"{path} holds the results of another spec (its columns differ): use another --out "
             "or remove the file"
         )
-    keys = {r[1] for r in rows[1:] if len(r) == len(header)}
+    rows = rows_done(path, repair=repair)
+    if not rows:
+        return set()
+    keys = {r[1] for r in rows[1:]}
     foreign = keys - set(spec_keys)
     if foreign:
         raise SweepError(
@@ -419,6 +594,63 @@ def _existing(path: Path, header: list[str], spec_keys: list[str]) -> set[str]:
             "another --out or remove the file"
         )
     return keys
+
+
+def _header(path: Path) -> list[str] | None:
+    """The first record of a results file (None if there is none)."""
+    if not path.exists():
+        return None
+    with open(path, newline="", encoding="utf-8", errors="replace") as fh:
+        return next(csv.reader(fh), None)
+
+
+def _in_run_order(path: Path) -> None:
+    """Rewrite results.csv in run order if it is not (a repaired row was run again last)."""
+    rows = rows_done(path)
+    body = sorted(rows[1:], key=lambda r: int(r[0]))
+    if body != rows[1:]:
+        atomic_write_text(path, "".join(_csv_line(r) for r in [rows[0], *body]))
+
+
+def check_workers(workers: Any, what: str = "workers") -> int | None:
+    """``workers`` if it is a worker count (an int >= 1) or None (one per core).
+
+    Raises:
+        TypeError: not an int.
+        ValueError: below 1.
+    """
+    if workers is None:
+        return None
+    if not isinstance(workers, int) or isinstance(workers, bool):
+        raise TypeError(f"{what}: {workers!r} is a {type(workers).__name__}: allowed an int >= 1")
+    if workers < 1:
+        raise ValueError(f"{what}: {workers} is out of range: allowed an int >= 1")
+    return workers
+
+
+def local_workers(workers: int | None, runs: int, what: str = "workers") -> int:
+    """The local worker processes for ``runs`` runs: ``workers`` (default: one per core) but no
+    more than the runs; one line on stderr if that is more than the cores.
+
+    Raises:
+        TypeError, ValueError: see :func:`check_workers`.
+    """
+    cores = cpu_count()
+    n = min(check_workers(workers, what) or cores, max(runs, 1))
+    if n > cores:
+        print(
+            f"warning: {what} = {workers}: {n} worker processes on {cores} cores share them "
+            "(the default is one per core)",
+            file=sys.stderr,
+        )
+    return n
+
+
+def cpu_count() -> int:
+    """The cores this process may run on."""
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1
 
 
 def _format(value: Any) -> str:
@@ -436,36 +668,41 @@ def run_sweep(
     workers: int | None = None,
     scheduler: str | None = None,
     progress: bool | None = None,
+    repair: bool = False,
 ) -> Result:
     """Run (or resume) a sweep into ``out``; see the module docstring.
 
     Args:
         spec: a spec file, its dict, or a validated :class:`Spec`.
         out: the output directory (created).
-        workers: local worker processes (default: one per core; 1 runs in this process).
+        workers: local worker processes (default: one per core; 1 runs in this process), no
+            more than the runs to do; more than the cores: one line on stderr.
         scheduler: a ``dask.distributed`` scheduler address; then ``workers`` is ignored.
         progress: a progress bar (default: when stderr is a terminal).
+        repair: drop the damaged rows of an existing results.csv (one line on stderr), so that
+            their runs are run again; without it a damaged row is an error.
 
     Raises:
         SweepError: a bad spec or output directory, before anything runs.
+        ResultsError: a damaged row in an existing results.csv (without ``repair``).
+        TypeError, ValueError: ``workers`` not an int >= 1.
         Interrupted: on SIGINT/SIGTERM, after the workers are stopped and partial files removed.
     """
+    check_workers(workers)
     spec = spec if isinstance(spec, Spec) else load_spec(spec)
     out = _output_dir(out)
     csv_path = out / "results.csv"
-    done_keys = _existing(csv_path, spec.columns, [r.key for r in spec.runs])
+    done_keys = _existing(csv_path, spec.columns, [r.key for r in spec.runs], repair)
     todo = [r for r in spec.runs if r.key not in done_keys]
     runs_dir = out / "runs"
     if spec.save_trajectories:
         runs_dir.mkdir(exist_ok=True)
-    n_cpu = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    workers = workers or n_cpu or 1
     if scheduler is not None:
         backend: Any = _Dask(scheduler)
-    elif workers == 1 or len(todo) <= 1:
+    elif (n := local_workers(workers, len(todo))) == 1:
         backend = _Serial()
     else:
-        backend = _Local(min(workers, len(todo)))
+        backend = _Local(n)
     _write_json(out, spec, backend, None)
     counts = {"ok": 0, "diverged": 0, "error": 0}
     t0 = time.perf_counter()
@@ -473,7 +710,7 @@ def run_sweep(
     old = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
 
     def stop(signum, _frame):
-        raise Interrupted(signum)
+        raise Interrupted(signum, csv_path)
 
     for s in old:
         signal.signal(s, stop)
@@ -499,6 +736,7 @@ def run_sweep(
         if bar is not None:
             bar.close()
     backend.close()
+    _in_run_order(csv_path)
     wall = time.perf_counter() - t0
     table = read_results(csv_path)
     n_ok = int(np.sum(table["status"] == "ok")) if table else 0
@@ -548,10 +786,14 @@ def _ordered(backend, spec: Spec, todo: list[Run], runs_dir: Path) -> Iterator[t
             nxt += 1
 
 
-def _write_row(fh, cells: list[str]) -> None:
+def _csv_line(cells: list[str]) -> str:
     buf = io.StringIO()
     csv.writer(buf, lineterminator="\n").writerow(cells)
-    fh.write(buf.getvalue())  # one write per row: a kill leaves whole rows (or a torn last one)
+    return buf.getvalue()
+
+
+def _write_row(fh, cells: list[str]) -> None:
+    fh.write(_csv_line(cells))  # one write per row: a kill leaves whole rows (or a torn last one)
     fh.flush()
 
 
