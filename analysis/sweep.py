@@ -37,6 +37,7 @@ Backends: local worker processes (default, one per core) or a ``dask.distributed
 from __future__ import annotations
 
 import concurrent.futures as cf
+import contextlib
 import csv
 import ctypes
 import hashlib
@@ -311,7 +312,11 @@ class _Local:
         )
 
     def submit(self, fn: Callable, arg: Any):
-        return self.pool.submit(fn, arg)
+        # the first submit forks the workers: a signal then would reach the driver inside an
+        # at-fork hook, which swallows the exception (the sweep ran on), so it waits until
+        # after (the workers unblock it for themselves: _worker_signals)
+        with _signals_blocked():
+            return self.pool.submit(fn, arg)
 
     def wait(self, futures: set) -> set:
         done, _ = cf.wait(futures, return_when=cf.FIRST_COMPLETED)
@@ -324,12 +329,31 @@ class _Local:
         self.pool.shutdown(wait=not cancel, cancel_futures=cancel)
 
 
+_STOP_SIGNALS = {signal.SIGINT, signal.SIGTERM}
+
+
+@contextlib.contextmanager
+def _signals_blocked() -> Iterator[None]:
+    """SIGINT and SIGTERM held back (delivered on leaving) in this thread, and in any process
+    it forks, until that process unblocks them."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
 def _worker_signals(parent: int) -> None:
     """Workers leave SIGINT to the driver (a Ctrl-C reaches the whole process group) and die
     plainly on SIGTERM: the driver stops them and keeps results.csv consistent. They die with
     the driver too (:func:`die_with_parent`)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    if hasattr(signal, "pthread_sigmask"):  # (forked with them blocked: _Local.submit)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOP_SIGNALS)
     die_with_parent(parent)
 
 

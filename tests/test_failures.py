@@ -266,15 +266,15 @@ def test_reproduce_interrupted_midway_leaves_out_as_it_was(tmp_path, monkeypatch
 
 
 # ---- 3. signals ----------------------------------------------------------------------------
-def _terminate_when(proc, ready, timeout_s=120.0):
-    """Send SIGTERM once ``ready()`` is true; return (rc, stderr)."""
+def _terminate_when(proc, ready, timeout_s=120.0, signum=signal.SIGTERM):
+    """Send ``signum`` once ``ready()`` is true; return (rc, stderr)."""
     t_end = time.monotonic() + timeout_s
     while not ready():
         if proc.poll() is not None or time.monotonic() > t_end:
             proc.kill()
             pytest.fail(f"never got ready; stderr: {proc.communicate()[1]}")
         time.sleep(0.05)
-    proc.send_signal(signal.SIGTERM)
+    proc.send_signal(signum)
     _, err = proc.communicate(timeout=60)
     return proc.returncode, err
 
@@ -306,6 +306,43 @@ def test_sigterm_during_reproduce_leaves_nothing(tmp_path):
     assert err.endswith("evs reproduce: interrupted by SIGTERM; no partial output left\n")
     assert sorted(p.name for p in out.iterdir()) == ["report.md"]
     assert (out / "report.md").read_text() == "old report\n"
+
+
+# `evs reproduce` with every step before Fig. 4's skipped: the step runs as in report_text
+REPRODUCE_FIG4_ONLY = """
+import sys
+from evs.analysis import cli, fig4, report
+report.report_text = lambda out_dir, *, still_dir=None, say=None: fig4.report_markdown()
+sys.exit(cli.main(sys.argv[1:]))
+"""
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+@pytest.mark.parametrize("verb", ["figure", "reproduce"])
+def test_signal_during_the_fig4_sweep_of_another_verb_is_one_line(verb, signum, tmp_path):
+    """The Fig. 4 sweep inside `evs figure fig4` or `evs reproduce` stopped by a signal: one
+    line and exit 128 + the signal (it was a 40-line traceback of sweep.Interrupted, exit 1);
+    the output folder is left as it was, the sweep's cache keeps the runs done (resumable)."""
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "report.md").write_text("old report\n")
+    if verb == "figure":
+        cmd = [*EVS, "figure", "fig4", "--out", str(out)]
+    else:
+        cmd = [sys.executable, "-c", REPRODUCE_FIG4_ONLY, "reproduce", "--out", str(out), "--quiet"]
+    proc = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
+    started = lambda: any(out.glob("cache/sweeps/fig4-*/results.csv"))  # noqa: E731
+    rc, err = _terminate_when(proc, started, signum=signum)
+    (results,) = out.glob("cache/sweeps/fig4-*/results.csv")
+    assert rc == 128 + signum, err
+    assert err == (
+        f"evs {verb}: interrupted by {signum.name}; no partial output left (a rerun resumes the "
+        f"sweep kept in {results})\n"
+    )
+    assert sorted(p.name for p in out.iterdir()) == ["cache", "report.md"]
+    assert (out / "report.md").read_text() == "old report\n"
+    kept = results.read_text()
+    assert kept == "" or kept.endswith("\n")  # whole rows (none yet if stopped before them)
 
 
 # ---- 5. headless GL ------------------------------------------------------------------------

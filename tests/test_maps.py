@@ -109,6 +109,47 @@ def test_results_resume_after_a_torn_line(tmp_path, monkeypatch):
     np.testing.assert_array_equal(first["status"], second["status"])
 
 
+@pytest.mark.parametrize(
+    ("edit", "why"),
+    [
+        (lambda cells: cells[:3], f"column 'y': missing (3 of {len(maps.COLUMNS)} cells)"),
+        (lambda cells: [*cells[:6], "banana", *cells[7:]], "column 'c': 'banana' is not allowed"),
+        (lambda cells: [*cells[:-3], "fine", *cells[-2:]], "column 'status': 'fine' is not"),
+    ],
+    ids=["torn middle row", "non-numeric metric", "unknown status"],
+)
+def test_a_damaged_row_is_an_error_and_repair_recomputes_it(tmp_path, monkeypatch, capsys, edit,
+                                                            why):  # fmt: skip
+    """A damaged middle row of a map's results.csv: computing (resuming) it or reading it names
+    the file, the line and the column; ``repair=True`` drops that row, recomputes only it, and
+    the map reads back the same."""
+    calls: list[float] = []
+    monkeypatch.setattr(maps, "chain_point", _fake_point(calls))
+    spec = maps.MapSpec("tiny", maps.CHAIN, "energy", "K", (0.05, 0.1), (0.0, 0.073, 0.1))
+    first = maps.compute(spec, tmp_path)
+    csv = maps.map_dir(spec, tmp_path) / "results.csv"
+    lines = csv.read_text().splitlines(keepends=True)
+    lines[4] = ",".join(edit(lines[4].rstrip("\n").split(","))) + "\n"  # line 5: a simulated point
+    csv.write_text("".join(lines))
+    damaged = csv.read_text()
+    for call in (lambda: maps.compute(spec, tmp_path), lambda: maps.read_map(spec, csv)):
+        with pytest.raises(ValueError) as info:
+            call()
+        assert str(info.value).startswith(f"{csv}: line 5, {why}")
+        assert "--repair" in str(info.value) and "\n" not in str(info.value)
+    assert csv.read_text() == damaged and len(calls) == 4
+    assert maps.main(["--cache", str(tmp_path), "--workers", "0"]) == 2
+    assert capsys.readouterr().err.endswith("workers: 0 is out of range: allowed an int >= 1\n")
+    second = maps.compute(spec, tmp_path, repair=True)
+    err = capsys.readouterr().err
+    assert err.startswith(f"{csv}: line 5, {why}") and err.endswith(
+        "dropped 1 damaged row, to be run again\n"
+    )
+    assert len(calls) == 5
+    for name in ("c", "status", "y"):
+        np.testing.assert_array_equal(first[name], second[name])
+
+
 def test_a_missing_point_is_not_a_map(tmp_path, monkeypatch):
     monkeypatch.setattr(maps, "chain_point", _fake_point([]))
     spec = dataclasses.replace(maps.chain_spec("K", "energy", 3), name="tiny")

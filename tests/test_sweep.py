@@ -213,6 +213,185 @@ def test_unwritable_out_is_found_before_any_run(tmp_path):
     assert res.returncode == 2 and "--out" in res.stderr
 
 
+def test_sigterm_in_a_one_worker_sweep_stops_it(tmp_path):
+    """With one worker the runs are in this process: the signal stops the sweep there, and is
+    never recorded as a failed run (it was: status error, "Interrupted: SIGTERM", and the sweep
+    went on)."""
+    spec = _spec(tmp_path, SPEC.replace("num = 3}", "num = 40}"))
+    out = tmp_path / "o"
+    proc = subprocess.Popen([*EVS, "sweep", str(spec), "--out", str(out), "--workers", "1"],
+                            stderr=subprocess.PIPE, text=True)  # fmt: skip
+    csv_path = out / "results.csv"
+    deadline = time.time() + 60
+    while time.time() < deadline and (not csv_path.exists() or len(_rows(csv_path)) < 1):
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=30)
+    assert proc.returncode == 143, err
+    assert err == f"evs sweep: interrupted by SIGTERM; {csv_path} holds the runs done so far " \
+        "(rerun to resume)\n"  # fmt: skip
+    rows = _rows(csv_path)
+    assert 1 <= len(rows) < 81 and {r["status"] for r in rows} == {"ok"}
+    assert [int(r["index"]) for r in rows] == list(range(len(rows)))
+
+
+def _workers_of(pid: int) -> list:
+    import psutil
+
+    return psutil.Process(pid).children(recursive=True)
+
+
+def _alive(procs: list) -> list:
+    import psutil
+
+    alive = []
+    for p in procs:
+        try:
+            if p.status() != psutil.STATUS_ZOMBIE:
+                alive.append(p)
+        except psutil.NoSuchProcess:
+            pass
+    return alive
+
+
+def test_workers_die_with_a_killed_sweep(tmp_path):
+    """``kill -9`` of ``evs sweep``: its workers exit at once (PR_SET_PDEATHSIG) instead of
+    staying idle, holding its pipes open."""
+    spec = _spec(tmp_path, SPEC.replace("num = 3}", "num = 40}"))
+    out = tmp_path / "o"
+    proc = subprocess.Popen([*EVS, "sweep", str(spec), "--out", str(out), "--workers", "2"],
+                            stderr=subprocess.DEVNULL)  # fmt: skip
+    csv_path = out / "results.csv"
+    deadline = time.time() + 60
+    while time.time() < deadline and (not csv_path.exists() or len(_rows(csv_path)) < 1):
+        time.sleep(0.05)  # a row done: the workers have started (and run their initializer)
+    workers = _workers_of(proc.pid)
+    assert len(workers) >= 2 and proc.poll() is None
+    proc.kill()
+    proc.wait()
+    deadline = time.time() + 5.0  # the issue's bound
+    while _alive(workers) and time.time() < deadline:
+        time.sleep(0.05)
+    left = _alive(workers)
+    for p in left:  # (the old code's workers: do not leave them running)
+        p.kill()
+    assert not left, f"{len(left)} workers still alive 5 s after the sweep was killed"
+
+
+DAMAGE = {  # what is written over one line of a finished results.csv, and what is reported
+    "garbage line": (3, lambda line: "garbage\n", "column 'key': missing (1 of 14 cells)"),
+    "non-numeric metric": (
+        4,
+        lambda line: line.replace(line.split(",")[5], "banana", 1),
+        "column 'U_max_1': 'banana' is not allowed: allowed a number or nan",
+    ),
+}
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory) -> tuple[Path, Path]:
+    """A spec and its finished sweep (one worker, in this process)."""
+    d = tmp_path_factory.mktemp("finished")
+    spec = _spec(d)
+    sweep.run_sweep(spec, d / "o", workers=1, progress=False)
+    return spec, d / "o" / "results.csv"
+
+
+@pytest.mark.parametrize("damage", DAMAGE)
+def test_a_damaged_row_is_one_line_exit_2_and_repair_runs_it_again(finished, damage, tmp_path,
+                                                                   capsys):  # fmt: skip
+    """A garbage middle line, or a metric that is no number: the rerun and ``evs plot`` name
+    the file, the line and the column (exit 2, nothing changed); ``--repair`` drops that row,
+    runs it again and leaves the file in run order, as a sweep without damage."""
+    from evs.analysis import cli
+
+    spec, full = finished
+    line, edit, why = DAMAGE[damage]
+    out = tmp_path / "o"
+    out.mkdir()
+    csv_path = out / "results.csv"
+    lines = full.read_text().splitlines(keepends=True)
+    lines[line - 1] = edit(lines[line - 1])
+    csv_path.write_text("".join(lines))
+    damaged = csv_path.read_text()
+    capsys.readouterr()
+    argv = ["sweep", str(spec), "--out", str(out), "--workers", "1", "--json"]
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"evs sweep: error: {csv_path}: line {line}, {why}; rerun with --repair")
+    assert err.count("\n") == 1 and csv_path.read_text() == damaged
+    png = tmp_path / "map.png"
+    plot = ["plot", str(out), "--x", "drive.u_max_mm", "--y", "drive.v_max_mm_s", "--z", "V_max_10"]
+    assert cli.main([*plot, "--out", str(png)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"evs plot: error: {csv_path}: line {line}, {why}; `evs sweep SPEC")
+    assert err.count("\n") == 1 and not png.exists()
+    assert cli.main([*argv, "--repair"]) == 0
+    captured = capsys.readouterr()
+    assert json.loads(captured.out)["done_now"] == 1
+    assert (
+        captured.err == f"{csv_path}: line {line}, {why}: dropped 1 damaged row, to be run again\n"
+    )
+    assert _rows(csv_path) == _rows(full)  # the same rows, in run order
+    assert cli.main([*plot, "--out", str(png)]) == 0
+
+
+def test_check_rows_names_the_line_and_the_column():
+    """Every rule of a results row, with a message holding a newline (a quoted cell over two
+    lines: the line numbers are the file's)."""
+    header = "index,key,drive.u_max_mm,c,status,message,wall_s\n"
+    good = "0,00ff,auto,1.5,ok,,0.1\n"
+    cases = {
+        '1,0a,3.0,,error,"two\nlines",0.2\n': None,  # a failed run: no metric
+        "-1,0b,3.0,nan,ok,,0.1\n": "column 'index': '-1' is not allowed: allowed a whole",
+        "2,XY,3.0,1,ok,,0.1\n": "column 'key': 'XY' is not allowed: allowed a hexadecimal key",
+        "2,0c,3.0,1,done,,0.1\n": "column 'status': 'done' is not allowed: allowed ok, diverged",
+        "2,0d,3.0,1,ok,,\n": "column 'wall_s': '' is not allowed: allowed a number or nan",
+        "2,0e,3.0,1,ok,,0.1,9\n": "8 cells, more than the 7 columns",
+        "\n": "column 'index': missing (0 of 7 cells)",
+        "2,00ff,3.0,1,ok,,0.1\n": "column 'key': '00ff' is on line 2 already",
+    }
+    for row, why in cases.items():
+        text = header + good + '1,0a,3.0,,error,"two\nlines",0.2\n' + row
+        got = sweep.check_rows(sweep._records(text))
+        if why is None:
+            assert got == [(5, "column 'key': '0a' is on line 3 already")]  # (itself, again)
+        else:
+            assert len(got) == 1 and got[0][0] == 5 and got[0][1].startswith(why), got
+    assert sweep.check_rows(sweep._records("index,x,status\n")) == [
+        (1, "the header: not a results header (index, key, ..., status, message, wall_s)")
+    ]
+
+
+def test_worker_count_is_checked_capped_and_warned(tmp_path, monkeypatch, capsys):
+    """0, a negative count or not an int: one line (ValueError, TypeError; exit 2 in the CLI).
+    More workers than runs: capped at the runs; more than the cores: one line says so."""
+    spec = sweep.load_spec(
+        {"base": "chain_40", "set": {"run.duration_ms": 2.0}, "metrics": ["lateral"],
+         "axes": {"drive.u_max_mm": [2.0, 3.0, 4.0]}}
+    )  # fmt: skip
+    for bad, exc in ((0, ValueError), (-2, ValueError), ("2", TypeError), (True, TypeError)):
+        with pytest.raises(exc, match=rf"^workers: {bad!r} .*allowed an int >= 1$"):
+            sweep.run_sweep(spec, tmp_path / "bad", workers=bad)
+    assert not (tmp_path / "bad").exists()
+    monkeypatch.setattr(sweep, "cpu_count", lambda: 2)
+    capsys.readouterr()
+    res = sweep.run_sweep(spec, tmp_path / "o", workers=1000, progress=False)
+    assert res.ok == 3
+    assert json.loads((tmp_path / "o" / "sweep.json").read_text())["workers"] == 3
+    assert capsys.readouterr().err == (
+        "warning: workers = 1000: 3 worker processes on 2 cores share them (the default is one "
+        "per core)\n"
+    )
+    for n in ("0", "-3"):
+        res = _evs("sweep", str(_spec(tmp_path)), "--out", str(tmp_path / "cli"), "--workers", n)
+        assert res.returncode == 2
+        assert (
+            res.stderr == f"evs sweep: error: --workers: {n} is out of range: allowed an int >= 1\n"
+        )
+    assert not (tmp_path / "cli").exists()
+
+
 # ---- metrics -------------------------------------------------------------------------------
 def _synthetic(u_row: np.ndarray, t: np.ndarray) -> Trajectory:
     u = np.zeros((len(t), 1, u_row.shape[1]))
