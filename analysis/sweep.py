@@ -27,7 +27,9 @@ status ok|diverged|error, message, wall_s), ``sweep.json`` (the spec, versions, 
 if asked, ``runs/<key>.npz``. Rows are written in run order as soon as every earlier run is
 done, each in one write, so the file is always a consistent prefix of the sweep: a rerun skips
 the runs already there (by key: the run's scene hash and model settings), and its results do
-not depend on the backend or the number of workers (wall times apart).
+not depend on the backend or the number of workers (wall times apart). Every row read is checked
+(:func:`check_rows`): a damaged one is an error naming the file, the line and the column, or
+with ``repair`` it is dropped and run again (the file is put back in run order at the end).
 
 Backends: local worker processes (default, one per core) or a ``dask.distributed`` scheduler
 (``scheduler="tcp://HOST:PORT"``). Each worker keeps its compiled structures between runs
@@ -444,8 +446,8 @@ def read_results(
         ResultsError: a damaged row: the file, the line and the column, then ``hint``.
     """
     path = Path(path)
-    with open(path, newline="", encoding="utf-8") as fh:
-        records = _records(fh.read())
+    with open(path, newline="", encoding="utf-8", errors="replace") as fh:  # (bad bytes: a
+        records = _records(fh.read())  # damaged row, named below)
     _raise_first(path, check_rows(records, statuses), hint)
     if len(records) < 2:
         return {}
