@@ -304,11 +304,12 @@ def test_committed_sweep_is_complete(path, name):
 
 # ---- re-keying results written under an earlier key scheme --------------------------------
 def _scramble_keys(path: Path) -> None:
+    """Every row's key replaced by another, distinct one (an earlier scheme's keys)."""
     lines = path.read_text(encoding="utf-8").splitlines(keepends=True)
     out = [lines[0]]
     for line in lines[1:]:
         index, _key, rest = line.split(",", 2)
-        out.append(f"{index},{'0' * 16},{rest}")
+        out.append(f"{index},{int(index):016x},{rest}")
     path.write_text("".join(out), encoding="utf-8")
 
 
