@@ -12,7 +12,7 @@ import json
 import math
 import signal
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -24,8 +24,40 @@ EXIT_USER_ERROR = 2
 
 
 class _Parser(argparse.ArgumentParser):
+    # a text for the end of --help that needs a heavy import (the models, the figures): made
+    # only when help is asked for, so that `evs movie` still picks the GL back-end first
+    epilog_of: Callable[[], str] | None = None
+
     def error(self, message: str) -> None:  # one line, exit 2 (argparse prints usage too)
         self.exit(EXIT_USER_ERROR, f"evs: error: {message}\n")
+
+    def format_help(self) -> str:
+        if self.epilog_of is not None:
+            self.epilog = self.epilog_of()
+        return super().format_help()
+
+
+def _models_help() -> str:
+    """The models, each with its methods and options (``evs run --help``)."""
+    from evs.models.runs import MODELS
+
+    lines = ["models (--model; default engine), their methods (--method) and options:"]
+    for m in MODELS.values():
+        lines.append(f"  {m.name}: {m.summary}")
+        lines.append(f"    methods: {', '.join(m.methods)}")
+        lines.append(f"    options: {', '.join(sorted(m.options))}")
+    return "\n".join(lines)
+
+
+def _figures_help() -> str:
+    """The figure names (``evs figure --help``)."""
+    from evs.analysis import figures
+
+    cached = ", ".join(figures.FROM_CACHE)
+    return (
+        f"figures: all, {', '.join(figures.FIGURES)}. These compute their maps into "
+        f"OUT/cache/maps first (minutes): {cached}."
+    )
 
 
 def _emit(obj: dict, as_json: bool) -> None:
@@ -412,7 +444,12 @@ def build_parser() -> argparse.ArgumentParser:
     def common(p: argparse.ArgumentParser, *, variant: bool = True) -> None:
         p.add_argument("--preset", default="prl2017", choices=list(PRESETS))
         if variant:
-            p.add_argument("--variant", default="printed", choices=list(VARIANTS))
+            p.add_argument(
+                "--variant",
+                default="printed",
+                choices=list(VARIANTS),
+                help="which form of (S8) (default: printed, the paper's)",
+            )
         p.add_argument("--json", action="store_true", help="print one JSON object")
 
     p = sub.add_parser("params", help="physical parameters of a preset and derived K, alpha, a")
@@ -448,6 +485,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("run", help="simulate a scene with a model and save the Trajectory (NPZ)")
     p.add_argument("scene", help="scene TOML file, or the name of a shipped scene")
+    p.formatter_class = argparse.RawDescriptionHelpFormatter
+    p.epilog_of = _models_help
     _add_model_options(p)
     p.add_argument(
         "--set",
@@ -466,7 +505,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_crosscheck)
 
     p = sub.add_parser("figure", help="draw a figure: NAME or all")
-    p.add_argument("name")
+    p.add_argument("name", help="a figure's name, or all (listed below)")
+    p.epilog_of = _figures_help
     p.add_argument("--out", default="out", help="output directory (default: out)")
     p.add_argument("--pdf", action="store_true", help="write PDF instead of PNG")
     p.add_argument("--json", action="store_true")

@@ -96,3 +96,30 @@ def test_parser_does_not_import_mujoco():
     code = "import sys, analysis.cli as c; c.build_parser(); print('mujoco' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def _help(*argv: str) -> str:
+    import contextlib
+    import io
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf), pytest.raises(SystemExit):
+        main([*argv, "--help"])
+    return " ".join(buf.getvalue().split())  # argparse wraps lines
+
+
+def test_help_lists_the_choices_and_defaults():
+    """--help names the figures, the models with their methods, and the variants' defaults."""
+    from evs.analysis import figures
+    from evs.models.runs import MODELS
+
+    text = _help("figure")
+    for name in ["all", *figures.FIGURES]:
+        assert f" {name}," in text or f" {name}." in text, name
+    text = _help("run")
+    for m in MODELS.values():
+        assert f"{m.name}: {m.summary}" in text
+        assert f"methods: {', '.join(m.methods)}" in text
+    assert "chain model only (default energy)" in text
+    for verb in ("soliton", "existence", "dispersion"):
+        assert "(default: printed, the paper's)" in _help(verb)
