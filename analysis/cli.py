@@ -149,12 +149,33 @@ def _settings(args: argparse.Namespace):
     return Settings(**{k: v for k, v in given.items() if v is not None}, force=args.force)
 
 
+def _timestep(text: str) -> float | str:
+    """``--timestep``: seconds, ``T_rec/N`` or ``auto`` (``evs.mjcf_gen.scene.parse_timestep``)."""
+    from evs.mjcf_gen.scene import TIMESTEP_GRAMMAR, parse_timestep
+
+    try:
+        value: float | str = float(text)
+    except ValueError:
+        value = text
+    try:
+        return parse_timestep(value)
+    except (TypeError, ValueError):
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not a timestep: allowed {TIMESTEP_GRAMMAR}"
+        ) from None
+
+
 def _add_model_options(p: argparse.ArgumentParser) -> None:
     # models.runs (and MuJoCo) is imported only when a verb runs: `evs movie` and `evs
     # reproduce` pick the GL back-end first. Settings names the allowed models.
     p.add_argument("--model", default="engine", help="engine, lattice or chain")
     p.add_argument("--method", help="engine integrator, or solve_ivp method / RK4 (lattice)")
-    p.add_argument("--timestep", type=float, help="s: engine, or lattice with --method RK4")
+    p.add_argument(
+        "--timestep",
+        type=_timestep,
+        help="engine, or lattice with --method RK4: seconds, T_rec/N (the record period over a "
+        "whole number N, e.g. T_rec/8) or auto (engine: half the stability limit)",
+    )
     p.add_argument("--rtol", type=float, help="solve_ivp relative tolerance (lattice, chain)")
     p.add_argument("--atol", type=float, help="solve_ivp absolute tolerance (lattice, chain)")
     p.add_argument("--variant", choices=list(VARIANTS), help="chain model only (default energy)")

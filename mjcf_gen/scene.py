@@ -47,6 +47,7 @@ import difflib
 import hashlib
 import json
 import math
+import re
 import tomllib
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -285,10 +286,16 @@ DIVIDES_RTOL = 1e-9
 
 
 def record_substeps(timestep: float, period: float, *, what: str = "timestep") -> int:
-    """``period / timestep`` when it is an integer to :data:`DIVIDES_RTOL`, else ValueError
-    naming ``what`` (the timestep as the user gave it: ``--timestep``, ``run.timestep``) and
-    the nearest timesteps that divide the record period, above and below (``period/n``):
-    another timestep would put the records off the record grid."""
+    """``period / timestep`` when it is an integer n to :data:`DIVIDES_RTOL` (the timestep is
+    then T_rec/n to that relative error, and is used as exactly T_rec/n: :func:`grid_timestep`),
+    else ValueError naming ``what`` (the timestep as the user gave it: ``--timestep``,
+    ``run.timestep``) and the nearest timesteps that divide the record period, above and below,
+    in full precision (``repr``: typed back, they are accepted) and as ``T_rec/n``: another
+    timestep would put the records off the record grid.
+
+    Raises:
+        ValueError: the timestep is not > 0 or does not divide the record period.
+    """
     if not (math.isfinite(timestep) and timestep > 0):
         raise ValueError(f"{what} = {timestep!r} s is out of range: allowed > 0")
     ratio = period / timestep
@@ -296,12 +303,67 @@ def record_substeps(timestep: float, period: float, *, what: str = "timestep") -
     if abs(ratio - n) <= DIVIDES_RTOL * n:
         return n
     ns = sorted({max(1, math.floor(ratio)), math.ceil(ratio)})
-    near = " or ".join(f"{period / k:.4g} s (n = {k})" for k in ns)
+    near = " or ".join(f"{period / k!r} s (T_rec/{k})" for k in ns)
     raise ValueError(
-        f"{what} = {timestep:.6g} s does not divide the record period {period:.4g} s "
+        f"{what} = {timestep!r} s does not divide the record period T_rec = {period:.6g} s "
         f"({1 / period:.6g} Hz), so the records would be off the record grid: allowed "
-        f"period/n, e.g. {near}"
+        f"T_rec/n, e.g. {near}"
     )
+
+
+# A timestep written as a fraction of the record period T_rec = 1/record_rate_hz: "T_rec/N",
+# N a whole number >= 1 (spaces around the slash allowed), e.g. "T_rec/8".
+TIMESTEP_FRACTION = re.compile(r"T_rec\s*/\s*(\d+)")
+TIMESTEP_GRAMMAR = "seconds > 0 (a number), 'auto' or 'T_rec/N' (N a whole number >= 1)"
+
+
+def parse_timestep(value: Any, *, what: str = "timestep") -> float | str:
+    """A timestep as given, validated: seconds > 0 (an int or float, returned as float),
+    ``"auto"`` (the engine's: half its stability limit, rounded down to divide the record
+    period) or ``"T_rec/N"`` (:data:`TIMESTEP_FRACTION`; returned as ``"T_rec/N"``).
+
+    Raises:
+        TypeError: ``value`` is neither a number nor a string (a bool, a list), or a string
+            that is neither ``"auto"`` nor ``T_rec/N`` (``"1e-4"``: write the number).
+        ValueError: a number that is not finite and > 0, or ``T_rec/0``.
+    """
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"{what} = {value!r} s is out of range: allowed {TIMESTEP_GRAMMAR}")
+        return float(value)
+    if isinstance(value, str):
+        if value == "auto":
+            return value
+        m = TIMESTEP_FRACTION.fullmatch(value.strip())
+        if m is not None:
+            if int(m.group(1)) < 1:
+                raise ValueError(f"{what} = {value!r} is out of range: allowed T_rec/N, N >= 1")
+            return f"T_rec/{int(m.group(1))}"
+    raise TypeError(
+        f"{what} = {value!r} ({type(value).__name__}) is not a timestep: allowed {TIMESTEP_GRAMMAR}"
+    )
+
+
+def grid_timestep(
+    value: float | str, period: float, *, what: str = "timestep"
+) -> tuple[float, int]:
+    """The timestep used for ``value`` (seconds or ``"T_rec/N"``, :func:`parse_timestep`) on a
+    record grid of ``period`` s: ``(period / n, n)``, n the substeps per record period. A
+    number within :data:`DIVIDES_RTOL` of a divisor is snapped to it (the models say so in
+    ``meta["timestep_given"]``, the value as given, next to ``meta["timestep"]``, the one used).
+
+    Raises:
+        TypeError, ValueError: as :func:`parse_timestep` (``"auto"`` is not resolved here), or
+            a number that does not divide the period (:func:`record_substeps`).
+    """
+    value = parse_timestep(value, what=what)
+    if value == "auto":
+        raise ValueError(f"{what} = 'auto' is resolved by the engine: allowed seconds or T_rec/N")
+    if isinstance(value, str):
+        n = int(TIMESTEP_FRACTION.fullmatch(value).group(1))
+    else:
+        n = record_substeps(value, period, what=what)
+    return period / n, n
 
 
 # |strain| above which a run is flagged (:func:`physical_limits`), the strain of a hinge being
@@ -709,6 +771,8 @@ def _read_run(run: _Reader) -> RunSpec:
     if bad or not fields:
         raise run.err("fields", f"{bad or fields!r} is not allowed: allowed {', '.join(FIELDS)}")
     run.done()
+    if isinstance(timestep, str) and timestep != "auto":  # T_rec/N: stored in seconds
+        timestep = grid_timestep(timestep, 1.0 / rate)[0]
     if isinstance(timestep, float) and rate > 1.0 / timestep * (1 + 1e-12):
         raise SceneError(
             f"{run.source}: run.record_rate_hz: {rate:g} Hz is above 1/timestep = "
@@ -726,15 +790,13 @@ def _read_run(run: _Reader) -> RunSpec:
 
 
 def _read_timestep(run: _Reader) -> float | str:
-    """``run.timestep``: ``"auto"`` (the default) or seconds > 0."""
+    """``run.timestep``: ``"auto"`` (the default), seconds > 0, or ``"T_rec/N"`` (returned as
+    written; :func:`_read_run` turns it into seconds once the record rate is known)."""
     timestep = run.table.pop("timestep", "auto")
-    if isinstance(timestep, int) and not isinstance(timestep, bool):
-        timestep = float(timestep)
-    if timestep != "auto" and not (
-        isinstance(timestep, float) and math.isfinite(timestep) and timestep > 0
-    ):
-        raise run.err("timestep", f"{timestep!r} is out of range: allowed 'auto' or seconds > 0")
-    return timestep
+    try:
+        return parse_timestep(timestep, what="run.timestep")
+    except (TypeError, ValueError) as exc:
+        raise SceneError(f"{run.source}: {exc}") from None
 
 
 def _read_defects(lat: _Reader, rows: int, cols: int):

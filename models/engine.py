@@ -27,8 +27,9 @@ naming the time and the timestep, and the likely cause: a timestep above the sta
 the state by then against the limits of rigid squares on hinges
 (:func:`evs.mjcf_gen.scene.physical_limits`: past the contact limit, squares would touch).
 
-An explicit timestep must divide the record period (:func:`evs.mjcf_gen.scene.record_substeps`),
-else the records would be off the grid: it is refused before anything is built. A build
+An explicit timestep must divide the record period (:func:`evs.mjcf_gen.scene.grid_timestep`:
+seconds within ``DIVIDES_RTOL`` of T_rec/n, run as T_rec/n, or "T_rec/N"), else the records
+would be off the grid: it is refused before anything is built. A build
 estimated above ``evs.mjcf_gen.build.PROGRESS_ABOVE_S`` says so on stderr first.
 """
 
@@ -55,7 +56,13 @@ from evs.mjcf_gen.build import (
     set_fields,
     structure_key,
 )
-from evs.mjcf_gen.scene import Scene, describe_limits, physical_limits, record_substeps
+from evs.mjcf_gen.scene import (
+    Scene,
+    describe_limits,
+    grid_timestep,
+    parse_timestep,
+    physical_limits,
+)
 from evs.mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
 from evs.models.drives import Drive
 from evs.models.scene_drive import drive_of
@@ -177,9 +184,10 @@ class Engine:
         return self.structure.free
 
     @classmethod
-    def load(cls, scene: Scene, *, timestep: float | None = None) -> Engine:
+    def load(cls, scene: Scene, *, timestep: float | str | None = None) -> Engine:
         """The scene on its (cached) compiled structure, with the timestep set: ``timestep``
-        if given, else the scene's ("auto" resolved from the cached omega_max)."""
+        if given (seconds or "T_rec/N", on the record grid: :func:`grid_timestep`; or "auto"),
+        else the scene's ("auto" resolved from the cached omega_max)."""
         st, reused = structure(scene)
         set_fields(st.model, scene, st.fields)
         skey = _stability_key(scene)
@@ -188,9 +196,11 @@ class Engine:
         omega = _CACHE.omega[skey]
         if timestep is None:
             timestep = scene.run.timestep
-            if timestep == "auto":
-                limit = LIMIT[scene.run.integrator] / omega
-                timestep = auto_timestep(limit, scene.run.record_rate_hz)
+        elif timestep != "auto":  # seconds or T_rec/N, on the record grid
+            timestep = grid_timestep(timestep, 1.0 / scene.run.record_rate_hz)[0]
+        if timestep == "auto":
+            limit = LIMIT[scene.run.integrator] / omega
+            timestep = auto_timestep(limit, scene.run.record_rate_hz)
         st.model.opt.timestep = float(timestep)
         sign = scene.lattice.sign()
         rz0 = st.rz_adr[:, 0]
@@ -285,24 +295,32 @@ def simulate(
 
     Args:
         scene: validated scene.
-        timestep: s, overrides the scene's (default: the scene's, "auto" resolved).
+        timestep: overrides the scene's (default: the scene's): seconds, "T_rec/N" or
+            "auto" (:func:`evs.mjcf_gen.scene.parse_timestep`); seconds within
+            ``DIVIDES_RTOL`` of T_rec/n run as T_rec/n (``meta["timestep_given"]``).
         integrator: overrides the scene's (RK4, Euler, implicitfast, mujoco-RK4).
         check_timestep: refuse a timestep above the stability limit before running (a
             :class:`UnstableTimestepError`); if False, run and let divergence detection stop it.
         progress: show a progress bar (default: when stderr is a terminal).
 
     Returns:
-        Trajectory with ``meta`` holding the integrator, timestep, steps, build and wall times
-        (the common schema is written by ``evs.models.runs``).
+        Trajectory with ``meta`` holding the integrator, timestep (as used), timestep_given,
+        steps, build and wall times (the common schema is written by ``evs.models.runs``).
+
+    Raises:
+        TypeError: a timestep that is not a number, "auto" or "T_rec/N" (``"1e-4"``).
+        ValueError: a timestep that does not divide the record period;
+            :class:`UnstableTimestepError` (a ValueError), one above the stability limit.
+        DivergenceError: (a RuntimeError) the run blew up.
     """
     if integrator is not None and integrator != scene.run.integrator:
         scene = scene.with_overrides({"run.integrator": integrator})
     integ = scene.run.integrator
-    auto = timestep is None and scene.run.timestep == "auto"
-    if not auto:  # before building: records off the grid are refused
-        given = timestep if timestep is not None else scene.run.timestep
+    given = scene.run.timestep if timestep is None else parse_timestep(timestep)
+    auto = given == "auto"
+    if not auto:  # before building: records off the grid are refused, T_rec/n snapped
         what = "timestep" if timestep is not None else "run.timestep"
-        record_substeps(float(given), 1.0 / scene.run.record_rate_hz, what=what)
+        timestep = grid_timestep(given, 1.0 / scene.run.record_rate_hz, what=what)[0]
     wall0 = time.perf_counter()
     eng = Engine.load(scene, timestep=timestep)
     dt = eng.timestep
@@ -366,6 +384,7 @@ def simulate(
         wall_s=step_s,
         compiled=not eng.reused,
         omega_max=eng.omega_max,
+        timestep_given=given,  # as given (a number, T_rec/N or auto); timestep: as used
     )
     return Trajectory(t=T, u=U, v=V, theta=TH, energy=E, meta=meta)
 

@@ -35,7 +35,7 @@ Integrators: the ``solve_ivp`` methods (:data:`METHODS`) with either right-hand 
 in numba. Before the loop the drive is evaluated, vectorised, at every stage time ``t_n``,
 ``t_n + h/2``, ``t_n + h`` (the forces need only the driven column's position; its velocity
 enters the energy, computed afterwards from the records). The timestep must divide the record
-period (:func:`evs.mjcf_gen.scene.record_substeps`), and the state is recorded at the scene's
+period (:func:`evs.mjcf_gen.scene.grid_timestep`), and the state is recorded at the scene's
 record times.
 Compilation, or loading numba's on-disk cache, happens once per process in a warm-up call timed
 apart from the stepping (``meta["compile_s"]``; ``meta["wall_s"]`` is the stepping alone).
@@ -51,7 +51,7 @@ import numba
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from evs.mjcf_gen.scene import Scene, record_substeps
+from evs.mjcf_gen.scene import Scene, grid_timestep
 from evs.models.drives import Drive
 from evs.models.scene_drive import from_spec
 from evs.models.trajectory import Trajectory, model_meta, versions
@@ -507,7 +507,7 @@ class LatticeODE:
         t_eval: np.ndarray | None = None,
         y0: np.ndarray | None = None,
         rhs: str = "numba",
-        timestep: float | None = None,
+        timestep: float | str | None = None,
     ) -> Trajectory:
         """Integrate the scene and record at the scene's rate.
 
@@ -520,9 +520,10 @@ class LatticeODE:
                 methods only: RK4 records at the scene's record times.
             y0: initial free state (default at rest).
             rhs: ``"numba"`` (compiled) or ``"numpy"`` (the reference); RK4 is compiled only.
-            timestep: s, RK4's step (required there, not allowed otherwise); it must divide
+            timestep: RK4's step (required there, not allowed otherwise): seconds that divide
                 the record period to ``evs.mjcf_gen.scene.DIVIDES_RTOL`` (the step used is exactly
-                ``period / round(period / timestep)``).
+                ``period / round(period / timestep)``; ``meta["timestep_given"]`` keeps the
+                number given), or ``"T_rec/N"`` (:func:`evs.mjcf_gen.scene.grid_timestep`).
 
         Returns:
             The trajectory; ``meta`` has ``model``, ``method``, ``rhs``, ``nfev`` (RHS
@@ -551,14 +552,14 @@ class LatticeODE:
                 raise ValueError("method 'RK4' needs a timestep (s)")
             if t_eval is not None:
                 raise ValueError("method 'RK4' records at the scene's record times: no t_eval")
-            sub = record_substeps(float(timestep), period)
-            h, steps = period / sub, nrec * sub
+            h, sub = grid_timestep(timestep, period)  # T_rec/sub: snapped, or T_rec/N
+            steps = nrec * sub
             compile_s = _compile_time(_rk4_kernel, lambda: self._rk4_run(y0, h, 1, 1))
             wall = time.perf_counter()
             states = self._rk4_run(y0, h, steps, sub)
             wall = time.perf_counter() - wall
             t = record_t
-            solver = {"timestep": h, "steps": steps, "nfev": 4 * steps}
+            solver = {"timestep": h, "steps": steps, "nfev": 4 * steps, "timestep_given": timestep}
         else:
             if timestep is not None:
                 raise ValueError(f"timestep is for method 'RK4', not {method!r}")

@@ -43,8 +43,9 @@ from evs.mjcf_gen.scene import (
     Scene,
     SceneError,
     describe_limits,
+    grid_timestep,
+    parse_timestep,
     physical_limits,
-    record_substeps,
 )
 from evs.models import chain, engine, lattice_ode
 from evs.models.drives import Scaled
@@ -114,7 +115,11 @@ class Settings:
         model: ``engine``, ``lattice`` or ``chain``.
         method: engine: integrator (default the scene's ``run.integrator``); lattice:
             ``solve_ivp`` method or ``RK4`` (compiled fixed step); chain: ``solve_ivp`` method.
-        timestep: s; engine (default the scene's, "auto" resolved) and lattice ``RK4``.
+        timestep: engine (default the scene's) and lattice ``RK4``: seconds, ``"T_rec/N"``
+            (the record period over a whole number N) or, engine only, ``"auto"``
+            (:func:`evs.mjcf_gen.scene.parse_timestep`); a number within
+            :data:`evs.mjcf_gen.scene.DIVIDES_RTOL` of T_rec/n is run as T_rec/n
+            (``meta["timestep_given"]`` keeps it as given).
         rtol, atol: ``solve_ivp`` tolerances (atol in the state's units: SI for the lattice,
             normalised for the chain).
         variant: chain only, ``energy`` or ``printed`` (default ``energy``).
@@ -122,11 +127,16 @@ class Settings:
         check_timestep: engine: refuse a timestep above the stability limit.
         force: run a scene estimated above the build-time or memory limits (:func:`cost`).
             It changes no result, so :meth:`as_dict` (the run's key) leaves it out.
+
+    Raises:
+        ValueError: an unknown model or method, an option that does not apply to the model or
+            to its method (``rtol`` with the lattice's fixed-step ``RK4``), a value out of range.
+        TypeError: a timestep that is not a number, ``"auto"`` or ``"T_rec/N"``.
     """
 
     model: str = "engine"
     method: str | None = None
-    timestep: float | None = None
+    timestep: float | str | None = None
     rtol: float | None = None
     atol: float | None = None
     variant: str | None = None
@@ -154,7 +164,11 @@ class Settings:
         for name in ("check_timestep", "force"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"{name} = {getattr(self, name)!r}: allowed true or false")
-        for name in ("timestep", "rtol", "atol"):
+        if self.timestep is not None:
+            ts = parse_timestep(self.timestep)  # TypeError for "1e-4": write the number
+            if isinstance(ts, str):
+                object.__setattr__(self, "timestep", ts)  # "T_rec / 8" spelled "T_rec/8"
+        for name in ("rtol", "atol"):
             value = getattr(self, name)
             if value is not None and not (isinstance(value, int | float) and 0 < value < np.inf):
                 raise ValueError(f"{name} = {value!r} is out of range: allowed > 0")
@@ -162,9 +176,25 @@ class Settings:
             chain.check_variant(self.variant)
         if self.rhs is not None and self.rhs not in ("numba", "numpy"):
             raise ValueError(f"rhs {self.rhs!r}: allowed numba, numpy")
-        if self.model == "lattice" and (self.method == "RK4") != (self.timestep is not None):
+        method = self.method or info.default_method
+        for name, methods in info.method_options.items():
+            if getattr(self, name) is not None and method not in methods:
+                default = " (the default)" if self.method is None else ""
+                raise ValueError(
+                    f"{name} = {getattr(self, name)!r} does not apply to the {self.model} "
+                    f"model's method {method!r}{default}: allowed with method "
+                    f"{', '.join(methods)}"
+                )
+        if self.timestep is None and method in info.needs_timestep:
             raise ValueError(
-                "the lattice model takes a timestep with method 'RK4' only, and RK4 needs one"
+                f"the {self.model} model's method {method!r} needs a timestep: allowed seconds "
+                "or T_rec/N, e.g. 'T_rec/8'"
+            )
+        if self.timestep == "auto" and self.model != "engine":
+            raise ValueError(
+                f"timestep = 'auto' does not apply to the {self.model} model: it is the "
+                "engine's (half its stability limit, rounded down to divide the record period): "
+                "allowed seconds or T_rec/N"
             )
 
     @classmethod
@@ -197,6 +227,13 @@ class Model:
     length_unit: Callable[[Scene], float] = lambda scene: 1.0
     # the scene effects beyond the spring network that the model simulates
     effects: frozenset[str] = frozenset()
+    # the method used when none is given (None: the model has no such default, the engine's
+    # is the scene's run.integrator)
+    default_method: str | None = None
+    # options that apply to some of the model's methods only (option -> those methods), and
+    # the methods that need a timestep (fixed step, no default)
+    method_options: Mapping[str, tuple[str, ...]] = dataclasses.field(default_factory=dict)
+    needs_timestep: tuple[str, ...] = ()
 
 
 def _run_engine(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
@@ -275,6 +312,13 @@ MODELS: dict[str, Model] = {
             _run_lattice,
             "the same vertex-spring lattice in numpy/numba (the engine's reference)",
             "evs.models.lattice_ode",
+            default_method="DOP853",
+            method_options={
+                "timestep": lattice_ode.FIXED_STEP,
+                "rtol": lattice_ode.METHODS,
+                "atol": lattice_ode.METHODS,
+            },
+            needs_timestep=lattice_ode.FIXED_STEP,
         ),
         Model(
             "chain",
@@ -340,8 +384,8 @@ def check(scene: Scene, settings: Settings) -> None:
     what = "timestep"
     if given is None and settings.model == "engine" and scene.run.timestep != "auto":
         given, what = scene.run.timestep, "run.timestep"
-    if given is not None:
-        record_substeps(float(given), 1.0 / scene.run.record_rate_hz, what=what)
+    if given is not None and given != "auto":
+        grid_timestep(given, 1.0 / scene.run.record_rate_hz, what=what)
     check_cost(cost(scene, settings), force=settings.force)
 
 

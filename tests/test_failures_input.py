@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -323,11 +324,123 @@ def test_d_a_timestep_off_the_record_grid_is_refused(tmp_path, capsys, no_build,
     line = _one_error_line(err, "run")
     assert rc == 2
     assert line.endswith(
-        f"{what} = 0.00011 s does not divide the record period 0.0003333 s (3000 Hz), so the "
-        "records would be off the record grid: allowed period/n, e.g. 0.0001111 s (n = 3) or "
-        "8.333e-05 s (n = 4)"
+        f"{what} = 0.00011 s does not divide the record period T_rec = 0.000333333 s (3000 Hz), "
+        "so the records would be off the record grid: allowed T_rec/n, e.g. "
+        "0.0001111111111111111 s (T_rec/3) or 8.333333333333333e-05 s (T_rec/4)"
     )
     assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    "model", [[], ["--model", "lattice", "--method", "RK4"]], ids=["engine", "lattice"]
+)
+def test_d_the_suggested_timestep_typed_back_is_accepted(tmp_path, capsys, model):
+    """The refusal's suggestions are printed in full precision: typed back as printed, each
+    runs, on the record grid (before: it suggested 8.333e-05, and refused it again)."""
+    out = tmp_path / "back.npz"
+    short = ["--set", "run.duration_ms=2", "--quiet"]
+    rc, _, err = _evs(
+        capsys, "run", "sample_6x40", *model, *short, "--timestep", "8.333e-05", "--out", str(out)
+    )
+    assert rc == 2 and "8.333e-05 s does not divide" in err and not out.exists()
+    suggested = re.findall(r"e\.g\. (\S+) s \(T_rec/(\d+)\) or (\S+) s \(T_rec/(\d+)\)", err)
+    assert len(suggested) == 1, err
+    for text, n in (suggested[0][:2], suggested[0][2:]):
+        rc, _, err = _evs(
+            capsys, "run", "sample_6x40", *model, *short, "--timestep", text, "--out", str(out)
+        )
+        assert rc == 0, err
+        meta = Trajectory.load(out).meta
+        assert meta["timestep"] == 1 / 3000 / int(n)  # exactly T_rec/n
+
+
+@pytest.mark.parametrize(
+    "settings", [{}, {"model": "lattice", "method": "RK4"}], ids=["engine", "lattice"]
+)
+def test_d_a_timestep_within_1e9_of_a_divisor_is_snapped_and_meta_says_so(settings):
+    """T_rec/4 off by 3e-10 relative (inside DIVIDES_RTOL): run as exactly T_rec/4, and meta
+    keeps the number given (before: the engine ran the number given, and meta said nothing)."""
+    scene = load_scene("sample_6x40", {"run.duration_ms": 2.0})
+    given = 1 / 3000 / 4 * (1 + 3e-10)
+    traj = runs.simulate(scene, timestep=given, **settings)
+    assert traj.meta["timestep"] == 1 / 3000 / 4 and traj.meta["timestep_given"] == given
+    assert traj.meta["steps"] == 6 * 4
+    np.testing.assert_allclose(traj.t, scene.run.record_times(), rtol=0, atol=1e-15)
+    with pytest.raises(ValueError, match=r"does not divide"):  # 2e-9 off: refused
+        runs.simulate(scene, timestep=1 / 3000 / 4 * (1 + 2e-9), **settings)
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["--timestep", "T_rec/8"],
+        ["--timestep", "T_rec / 8"],
+        ["--set", "run.timestep=T_rec/8"],
+        ["--model", "lattice", "--method", "RK4", "--timestep", "T_rec/8"],
+    ],
+)
+def test_d_a_timestep_as_a_fraction_of_the_record_period(tmp_path, capsys, argv):
+    """``T_rec/8`` is the record period over 8, exactly, for the engine, the scene's
+    run.timestep and the lattice's RK4 (before: argparse refused it, not a float)."""
+    out = tmp_path / "frac.npz"
+    rc, _, err = _evs(
+        capsys,
+        "run",
+        "sample_6x40",
+        "--set",
+        "run.duration_ms=2",
+        *argv,
+        "--out",
+        str(out),
+        "--quiet",
+    )
+    assert rc == 0, err
+    meta = Trajectory.load(out).meta
+    assert meta["timestep"] == 1 / 3000 / 8 and meta["steps"] == 6 * 8
+    if "--timestep" in argv:
+        assert meta["timestep_given"] == "T_rec/8" == meta["settings"]["timestep"]
+
+
+@pytest.mark.parametrize("text", ["T_rec/0", "T_rec/2.5", "T/8", "abc", "0", "-1e-4", "nan"])
+def test_d_a_timestep_that_is_none_of_the_forms_is_refused(tmp_path, capsys, text):
+    out = tmp_path / "bad.npz"
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as exc:  # argparse's errors exit through SystemExit
+        cli.main(["run", "sample_6x40", f"--timestep={text}", "--out", str(out)])
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and not out.exists()
+    assert err == (
+        f"evs: error: argument --timestep: {text!r} is not a timestep: allowed seconds > 0 "
+        "(a number), 'auto' or 'T_rec/N' (N a whole number >= 1)\n"
+    )
+
+
+def test_d_timestep_types_in_the_api():
+    """§5: ``timestep="1e-4"`` is a type error (before: "out of range"), and ``"auto"``, the
+    scene's own documented value, is accepted (before: "out of range"): it overrides a scene
+    whose run.timestep is a number with the engine's auto timestep."""
+    for call in (
+        lambda: Settings(timestep="1e-4"),
+        lambda: engine.simulate(load_scene("sample_6x40"), timestep="1e-4"),
+        lambda: runs.simulate(load_scene("sample_6x40"), timestep=[1e-4]),
+    ):
+        with pytest.raises(TypeError, match=r"^timestep = .* is not a timestep: allowed seconds"):
+            call()
+    with pytest.raises(ValueError, match=r"^timestep = 0 s is out of range: allowed seconds"):
+        Settings(timestep=0)
+    fixed = load_scene("sample_6x40", {"run.duration_ms": 2.0, "run.timestep": 1 / 6000})
+    auto = load_scene("sample_6x40", {"run.duration_ms": 2.0})
+    want = runs.simulate(auto).meta["timestep"]
+    assert want != 1 / 6000
+    for traj in (
+        runs.simulate(fixed, timestep="auto"),
+        runs.simulate(fixed, settings=Settings(timestep="auto")),
+        engine.simulate(fixed, timestep="auto"),
+    ):
+        assert traj.meta["timestep"] == want and traj.meta["timestep_given"] == "auto"
+    assert runs.simulate(fixed).meta["timestep_given"] == 1 / 6000
+    with pytest.raises(ValueError, match="timestep = 'auto' does not apply to the lattice"):
+        Settings(model="lattice", method="RK4", timestep="auto")
 
 
 def test_d_a_dividing_timestep_records_on_the_grid():
@@ -337,7 +450,7 @@ def test_d_a_dividing_timestep_records_on_the_grid():
     traj = runs.simulate(scene, timestep=1 / 3000 / 3)
     np.testing.assert_allclose(traj.t, scene.run.record_times(), rtol=0, atol=1e-15)
     assert traj.t[-1] <= scene.run.duration * (1 + 1e-12)
-    with pytest.raises(ValueError, match=r"e\.g\. 0\.0003333 s \(n = 1\)$"):
+    with pytest.raises(ValueError, match=r"e\.g\. 0\.0003333333333333333 s \(T_rec/1\)$"):
         record_substeps(1e-3, 1 / 3000)
 
 
@@ -352,6 +465,41 @@ def test_e_variant_with_a_model_that_has_none(tmp_path, capsys, model):
     assert line.endswith(
         f"variant = 'printed' does not apply to the {model} model: allowed with chain"
     )
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (
+            ["--method", "RK4", "--timestep", "T_rec/8", "--rtol", "1e-6"],
+            "rtol = 1e-06 does not apply to the lattice model's method 'RK4': allowed with "
+            "method RK45, DOP853, LSODA, Radau, BDF, RK23",
+        ),
+        (
+            ["--method", "RK4", "--timestep", "T_rec/8", "--atol", "1e-12"],
+            "atol = 1e-12 does not apply to the lattice model's method 'RK4': allowed with "
+            "method RK45, DOP853, LSODA, Radau, BDF, RK23",
+        ),
+        (
+            ["--timestep", "1e-5"],
+            "timestep = 1e-05 does not apply to the lattice model's method 'DOP853' (the "
+            "default): allowed with method RK4",
+        ),
+        (
+            ["--method", "RK4"],
+            "the lattice model's method 'RK4' needs a timestep: allowed seconds or T_rec/N, "
+            "e.g. 'T_rec/8'",
+        ),
+    ],
+)
+def test_e_an_option_that_does_not_apply_to_the_method(tmp_path, capsys, argv, message):
+    """The lattice's fixed-step RK4 has no tolerances: --rtol and --atol with it are errors,
+    as an option the model does not take is (before: ignored, and meta said rtol None while
+    settings said 1e-06)."""
+    out = tmp_path / "m.npz"
+    rc, _, err = _evs(capsys, "run", "sample_6x40", "--model", "lattice", *argv, "--out", str(out))
+    assert rc == 2 and _one_error_line(err, "run") == f"evs run: error: {message}"
     assert not out.exists()
 
 

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evs.mjcf_gen.scene import Scene
+from evs.mjcf_gen.scene import Scene, record_substeps
 from evs.models import lattice_ode
-from evs.models.lattice_ode import LatticeODE, record_substeps
+from evs.models.lattice_ode import LatticeODE
 
 SCENES = Path(__file__).resolve().parents[1] / "models" / "scenes"
 PERIOD = 1 / 3000.0  # record period of the shipped scenes and of _small, s
@@ -171,7 +171,9 @@ def test_rk4_meta_and_compile_once():
 def test_rk4_timestep_must_divide_the_record_period():
     assert record_substeps(PERIOD / 8 * (1 + 1e-12), PERIOD) == 8
     with pytest.raises(
-        ValueError, match=r"e\.g\. 4\.762e-05 s \(n = 7\) or 4\.167e-05 s \(n = 8\)"
+        ValueError,
+        match=r"e\.g\. 4\.761904761904762e-05 s \(T_rec/7\) or "
+        r"4\.1666666666666665e-05 s \(T_rec/8\)",
     ):
         record_substeps(45e-6, PERIOD)
     ode = LatticeODE(_small(duration_ms=1.0))

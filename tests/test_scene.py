@@ -53,7 +53,7 @@ def test_units_are_converted():
         ({"physics": {"dofs": ["x"]}}, "physics.dofs: ['x'] is not allowed"),
         ({"physics": {"lateral": "helical"}}, "allowed free, chain, mirror, periodic"),
         ({"run": {"integrator": "RK45"}}, "allowed RK4, Euler, implicitfast, mujoco-RK4"),
-        ({"run": {"timestep": -1.0}}, "run.timestep: -1.0 is out of range"),
+        ({"run": {"timestep": -1.0}}, "run.timestep = -1.0 s is out of range"),
         ({"run": {"timestep": 1e-3, "record_rate_hz": 3000.0}}, "above 1/timestep"),
         ({"run": {"fields": ["u", "stress"]}}, "run.fields: ['stress'] is not allowed"),
         ({"drive": {"kind": "hammer"}}, "drive.kind: 'hammer' is not allowed"),
