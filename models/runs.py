@@ -367,19 +367,18 @@ def check(scene: Scene, settings: Settings) -> None:
     = "chain", free right end, no defects; the engine: no transverse hinge stiffness, no
     energy of a periodic lattice), if the timestep does not divide the record period
     (engine: the given or the scene's; lattice RK4), or if the run is estimated above the
-    limits (:func:`cost`, :func:`evs.mjcf_gen.build.check_cost`) and not ``settings.force``."""
-    info = MODELS[settings.model]
-    used = {"damping": scene.physics.damping > 0, "contact": scene.physics.contact}
-    for effect in sorted(e for e, on in used.items() if on and e not in info.effects):
-        users = [m for m, i in MODELS.items() if effect in i.effects]
-        raise ValueError(
-            f"scene {scene.name!r} has {effect}, which the {settings.model} model does not "
-            f"simulate: allowed with {', '.join(users)}"
-        )
-    if settings.model == "chain":
-        _check_chain(scene)
-    if settings.model == "engine":
-        _check_engine(scene)
+    limits (:func:`cost`, :func:`evs.mjcf_gen.build.check_cost`) and not ``settings.force``.
+    A scene the model does not run is refused naming the models that do run it, if any.
+
+    Raises:
+        ValueError: as above (:class:`evs.mjcf_gen.build.TooLargeError` for the estimate).
+    """
+    refused = _refusal(scene, settings.model)
+    if refused is not None:
+        why, otherwise = refused
+        users = [m for m in MODELS if m != settings.model and _refusal(scene, m) is None]
+        allowed = f"allowed with {', '.join(users)}" if users else "no other model runs it either"
+        raise ValueError(f"scene {scene.name!r}{why}: {allowed}{otherwise}")
     given = settings.timestep
     what = "timestep"
     if given is None and settings.model == "engine" and scene.run.timestep != "auto":
@@ -389,23 +388,39 @@ def check(scene: Scene, settings: Settings) -> None:
     check_cost(cost(scene, settings), force=settings.force)
 
 
-def _check_engine(scene: Scene) -> None:
+def _refusal(scene: Scene, model: str) -> tuple[str, str] | None:
+    """Why ``model`` does not run ``scene`` (None: it does): the reason, as it follows the
+    scene's name in the message, and another way out than another model ("" if none). The
+    message names the models that do run the scene (those with no refusal)."""
+    info = MODELS[model]
+    used = {"damping": scene.physics.damping > 0, "contact": scene.physics.contact}
+    for effect in sorted(e for e, on in used.items() if on and e not in info.effects):
+        return f" has {effect}, which the {model} model does not simulate", ""
+    if model == "chain":
+        return _chain_refusal(scene)
+    if model == "engine":
+        return _engine_refusal(scene)
+    return None
+
+
+def _engine_refusal(scene: Scene) -> tuple[str, str] | None:
     """What the engine's MJCF cannot express: the transverse hinge stiffness
     (``physics.k_s_over_k``, :data:`evs.mjcf_gen.build.NO_TRANSVERSE_STIFFNESS`), and the
     energy of a periodic lattice (MuJoCo's potential energy has its wrap tendons' tension but
     not the work of the constant wrap forces that balance it, ``evs.mjcf_gen.build``)."""
     if scene.physics.k_s_over_k is not None:
-        raise ValueError(f"scene {scene.name!r}: {NO_TRANSVERSE_STIFFNESS}: allowed with lattice")
+        return f": {NO_TRANSVERSE_STIFFNESS}", ""
     if scene.physics.lateral == "periodic" and "energy" in scene.run.fields:
-        raise ValueError(
-            f"scene {scene.name!r} has lateral = 'periodic' and records energy, which the engine "
-            "does not give for it (MuJoCo's potential energy leaves out the constant wrap forces "
-            "that balance the wrap tendons' tension): allowed with lattice, or run.fields "
-            "without 'energy'"
+        return (
+            " has lateral = 'periodic' and records energy, which the engine does not give for "
+            "it (MuJoCo's potential energy leaves out the constant wrap forces that balance the "
+            "wrap tendons' tension)",
+            ", or run.fields without 'energy'",
         )
+    return None
 
 
-def _check_chain(scene: Scene) -> None:
+def _chain_refusal(scene: Scene) -> tuple[str, str] | None:
     """The chain model (S8) is one row tied to its mirror images (S2), y fixed, free at the
     right end, its squares all alike, its springs isotropic: a scene is that with lateral =
     "chain" (2 rows, dofs x, rz), right = "free", no defects and no k_s_over_k (as chain_40)."""
@@ -426,8 +441,7 @@ def _check_chain(scene: Scene) -> None:
             "has physics.k_s_over_k (a transverse hinge stiffness); the chain model's (S8) vertex "
             "springs are isotropic (the lattice model on this scene is the chain with k_s)"
         )
-    if why is not None:
-        raise ValueError(f"scene {scene.name!r} {why}: allowed with engine, lattice")
+    return None if why is None else (f" {why}", "")
 
 
 def simulate(

@@ -534,6 +534,32 @@ def test_e_the_chain_model_on_a_scene_it_does_not_describe(tmp_path, capsys):
         )
 
 
+def test_e_a_refusal_names_only_the_models_that_run_the_scene(tmp_path, capsys):
+    """The chain model refuses k_s naming the lattice only: the engine refuses k_s too
+    (before: "allowed with engine, lattice"); a scene no model runs says so."""
+    out = tmp_path / "k.npz"
+    argv = ["run", "chain_40", "--model", "chain", "--set", "physics.k_s_over_k=0.5"]
+    rc, _, err = _evs(capsys, *argv, "--out", str(out))
+    assert rc == 2 and _one_error_line(err, "run").endswith(
+        "has physics.k_s_over_k (a transverse hinge stiffness); the chain model's (S8) vertex "
+        "springs are isotropic (the lattice model on this scene is the chain with k_s): allowed "
+        "with lattice"
+    )
+    assert not out.exists()
+    for scene, model, allowed in (
+        (load_scene("chain_40", {"physics.k_s_over_k": 0.5}), "engine", ": allowed with lattice"),
+        (load_scene("chain_40", {"physics.contact": True}), "chain", ": allowed with engine"),
+        (
+            load_scene("sample_6x40", {"physics.contact": True, "physics.k_s_over_k": 0.5}),
+            "lattice",
+            "has contact, which the lattice model does not simulate: no other model runs it either",
+        ),
+    ):
+        with pytest.raises(ValueError) as exc:
+            runs.check(scene, Settings(model=model))
+        assert str(exc.value).endswith(allowed), exc.value
+
+
 @pytest.mark.skipif(GL_BACKEND is None, reason="no headless OpenGL (EGL or OSMesa)")
 def test_e_movie_scene_option_with_a_scene_source(tmp_path, capsys):
     out = tmp_path / "m.mp4"
