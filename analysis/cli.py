@@ -257,7 +257,6 @@ def cmd_movie(args: argparse.Namespace) -> None:
     if args.still:
         check_writable_file(args.still, (".png",), "--still")
     movie.select_gl()
-    from evs.mjcf_gen.scene import Scene
     from evs.models.trajectory import Trajectory
 
     if args.still_at_ms is not None and not args.still:
@@ -268,16 +267,18 @@ def cmd_movie(args: argparse.Namespace) -> None:
             f"--scene {args.scene}: applies to a trajectory .npz source only (the scene "
             f"{args.source!r} is the one simulated)"
         )
+    from evs.models import runs
+
     traj = None
     if source.suffix == ".npz":
         traj = Trajectory.load(source)
-        scene = Scene.load(args.scene) if args.scene else movie.scene_of(traj)
+        # a scene file or a shipped scene's name, as every verb takes
+        scene = runs.load_scene(args.scene) if args.scene else movie.scene_of(traj)
         end_s = float(traj.t[-1])
     else:
-        from evs.models import runs
-
         scene = runs.load_scene(source)
         end_s = float(scene.run.record_times()[-1])
+    settings.check_scene(scene)  # before a simulation
     still_at = None if args.still_at_ms is None else args.still_at_ms * 1e-3
     if still_at is not None and not 0.0 <= still_at <= end_s + 1e-12:
         raise ValueError(
@@ -503,7 +504,11 @@ def build_parser() -> argparse.ArgumentParser:
         "source", help="scene .toml or shipped name (run by the engine), or a trajectory .npz"
     )
     p.add_argument("--out", required=True, help="output .mp4 (or .gif)")
-    p.add_argument("--scene", help="with a .npz: the scene it belongs to (default: its metadata)")
+    p.add_argument(
+        "--scene",
+        help="with a .npz: the scene it belongs to, a file or a shipped scene's name "
+        "(default: its metadata)",
+    )
     p.add_argument("--fps", type=float, default=30.0)
     p.add_argument("--width", type=int, default=960, help="px")
     p.add_argument("--height", type=int, help="px (default: the framed sample's aspect ratio)")

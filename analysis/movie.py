@@ -133,6 +133,19 @@ class MovieSettings:
         if not (np.isfinite(self.start) and self.start >= 0):
             raise ValueError(f"start = {self.start!r} s is out of range: allowed >= 0")
 
+    def check_scene(self, scene) -> None:
+        """Raise ValueError if ``columns`` asks for more columns than ``scene`` has (a frame of
+        the first N columns of a sample with fewer would be the whole sample, silently).
+
+        Raises:
+            ValueError: ``columns`` above ``scene.columns``.
+        """
+        if self.columns is not None and self.columns > scene.columns:
+            raise ValueError(
+                f"columns = {self.columns} is more than scene {scene.name!r} has ({scene.rows} x "
+                f"{scene.columns} squares): allowed 2 to {scene.columns}"
+            )
+
     def frame_height(self, scene) -> int:
         """``height``, or the height at which the framed squares fill the view as they fill
         its width: the view (:data:`FILL_X` of the width, :data:`FILL_Y` of the view's height)
@@ -426,6 +439,11 @@ def write_movie(
 
     Returns:
         ``{"out", "frames", "fps", "width", "height", "render_s", "still"}``.
+
+    Raises:
+        ValueError: ``traj`` is not of ``scene`` (:func:`check_belongs`), ``settings`` asks
+            for more columns than it has (:meth:`MovieSettings.check_scene`), or ``path`` is
+            neither .mp4 nor .gif.
     """
     import time
 
@@ -435,6 +453,7 @@ def write_movie(
     from evs.mjcf_gen.files import atomic_path
 
     check_belongs(traj, scene)
+    settings.check_scene(scene)
     path = Path(path)
     if path.suffix.lower() not in (".mp4", ".gif"):
         raise ValueError(f"--out {str(path)!r}: allowed a name ending in .mp4 or .gif")

@@ -571,6 +571,62 @@ def test_e_movie_scene_option_with_a_scene_source(tmp_path, capsys):
     assert not out.exists()
 
 
+@pytest.mark.skipif(GL_BACKEND is None, reason="no headless OpenGL (EGL or OSMesa)")
+def test_e_movie_columns_beyond_the_sample_are_refused(tmp_path, capsys, monkeypatch):
+    """--columns 100 of a 40-column sample is refused, naming its size, before the simulation
+    (before: silently framed as 40); the API's write_movie refuses it too."""
+
+    def refuse(*a, **k):
+        raise AssertionError("simulated before refusing")
+
+    monkeypatch.setattr(runs, "simulate", refuse)
+    out = tmp_path / "m.mp4"
+    rc, _, err = _evs(capsys, "movie", "sample_6x40", "--columns", "100", "--out", str(out))
+    assert rc == 2 and _one_error_line(err, "movie") == (
+        "evs movie: error: columns = 100 is more than scene 'sample_6x40' has (6 x 40 squares): "
+        "allowed 2 to 40"
+    )
+    assert not out.exists()
+    from evs.analysis import movie
+
+    scene = load_scene("chain_40")
+    traj = Trajectory(
+        t=np.array([0.0, 1e-3]),
+        u=np.zeros((2, 2, 40)),
+        v=np.zeros((2, 2, 40)),
+        theta=np.zeros((2, 2, 40)),
+    )
+    with pytest.raises(ValueError, match=r"columns = 41 is more than scene 'chain_40' has"):
+        movie.write_movie(traj, scene, out, movie.MovieSettings(columns=41))
+    assert not out.exists()
+
+
+@pytest.mark.skipif(GL_BACKEND is None, reason="no headless OpenGL (EGL or OSMesa)")
+def test_e_movie_scene_option_takes_a_shipped_scene_name(tmp_path, capsys):
+    """`evs movie TRAJ.npz --scene chain_40`: a shipped scene's name, as every verb takes
+    (before: "chain_40: no such scene file")."""
+    traj_path = tmp_path / "c.npz"
+    runs.simulate(load_scene("chain_40"), model="chain").save(traj_path)
+    out = tmp_path / "m.gif"
+    fast = ["--speed", "0.02", "--fps", "10", "--width", "160", "--quiet"]  # a few small frames
+    rc, _, err = _evs(
+        capsys, "movie", str(traj_path), "--scene", "chain_40", *fast, "--out", str(out)
+    )
+    assert rc == 0, err
+    assert out.stat().st_size > 0
+    rc, _, err = _evs(
+        capsys,
+        "movie",
+        str(traj_path),
+        "--scene",
+        "sample_6x40",
+        *fast,
+        "--out",
+        str(tmp_path / "n.gif"),
+    )
+    assert rc == 2 and "trajectory has 2 x 40 squares but scene 'sample_6x40'" in err
+
+
 # ---- F. messages -----------------------------------------------------------------------------
 @pytest.mark.parametrize(
     ("old", "new", "message"),
