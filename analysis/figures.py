@@ -902,12 +902,33 @@ def figure_figS9(out_dir: Path, *, pdf: bool = False) -> Path:
 
 
 # ---- sweeps ---------------------------------------------------------------------------------
+# A results.csv's text columns (evs.analysis.sweep: FIXED_COLUMNS, TAIL_COLUMNS): never an
+# axis, even where read_results reads them as numbers (a message column all empty is NaN).
+SWEEP_TEXT_COLUMNS = ("key", "status", "message")
+
+
 def plot_sweep(table: dict[str, np.ndarray], x: str, y: str, z: str, *, log_z: bool = False):
     """A sweep's metric ``z`` over two varied keys ``x`` and ``y``: a colour map if the runs
-    form a full grid, else coloured markers. Runs that did not finish ok are crossed out."""
+    form a full grid, else coloured markers. Runs that did not finish ok are crossed out.
+
+    Raises:
+        ValueError: ``x``, ``y`` or ``z`` is not a column of ``table``, or not a numeric one
+            (``status``, ``message``, ``key``); the message names the numeric columns.
+    """
     for name in (x, y, z):
         if name not in table:
             raise ValueError(f"column {name!r} is not in the results: allowed {', '.join(table)}")
+    numeric = [
+        k
+        for k, col in table.items()
+        if k not in SWEEP_TEXT_COLUMNS and np.issubdtype(np.asarray(col).dtype, np.number)
+    ]
+    for axis, name in (("x", x), ("y", y), ("z", z)):
+        if name not in numeric:
+            raise ValueError(
+                f"{axis} = {name!r}: the column is not numeric (it holds e.g. "
+                f"{str(table[name][0])!r}): allowed {', '.join(numeric)}"
+            )
     ok = table["status"] == "ok"
     X, Y, Z = (np.asarray(table[n], float) for n in (x, y, z))
     fig, ax = plt.subplots(figsize=(6.4, 4.8), constrained_layout=True)

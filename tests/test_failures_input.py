@@ -627,6 +627,24 @@ def test_e_movie_scene_option_takes_a_shipped_scene_name(tmp_path, capsys):
     assert rc == 2 and "trajectory has 2 x 40 squares but scene 'sample_6x40'" in err
 
 
+@pytest.mark.parametrize("axis", ["--x", "--z"])
+def test_e_plot_of_a_column_that_is_not_numeric(tmp_path, capsys, axis):
+    """`evs plot --z status` names the column and the numeric columns there are, exit 2
+    (before: "could not convert string to float: np.str_('ok')", a traceback)."""
+    results = ROOT / "benchmarks" / "results" / "sweep_impacts_lattice.csv"
+    out = tmp_path / "p.png"
+    xyz = {"--x": "drive.u_max_mm", "--y": "drive.v_max_mm_s", "--z": "arrival_ms_20"}
+    xyz[axis] = "status"
+    argv = [a for kv in xyz.items() for a in kv]
+    rc, _, err = _evs(capsys, "plot", str(results), *argv, "--out", str(out))
+    assert rc == 2 and _one_error_line(err, "plot") == (
+        f"evs plot: error: {axis[2:]} = 'status': the column is not numeric (it holds e.g. "
+        "'ok'): allowed index, drive.u_max_mm, drive.v_max_mm_s, arrival_ms_20, arrival_ms_10, "
+        "lateral_max_mm, wall_s"
+    )
+    assert not out.exists()
+
+
 # ---- F. messages -----------------------------------------------------------------------------
 @pytest.mark.parametrize(
     ("old", "new", "message"),
