@@ -49,7 +49,7 @@ from evs.mjcf_gen.scene import (
 )
 from evs.models import chain, engine, lattice_ode
 from evs.models.drives import Scaled
-from evs.models.scene_drive import drive_of
+from evs.models.scene_drive import drive_of, drive_reach
 from evs.models.trajectory import MODEL_META_KEYS, Trajectory, versions
 
 SCENES_DIR = Path(__file__).resolve().parent / "scenes"
@@ -64,6 +64,7 @@ META_KEYS = (
     "scene",
     "settings",
     "limits",  # evs.mjcf_gen.scene.physical_limits of the records
+    "drive_reach",  # evs.models.scene_drive.drive_reach: the drive's peak against the record
 )
 
 
@@ -482,6 +483,9 @@ def simulate(
     elif kwargs:
         raise TypeError("give either settings or keyword settings, not both")
     check(scene, settings)
+    reach = drive_reach(scene)
+    if reach is not None and reach.barely_started:  # said before the run, which may be long
+        _warn(scene, settings, f"{reach.describe()} (meta['drive_reach'])")
     traj = MODELS[settings.model].run(scene, settings, progress)
     raw = traj.meta
     meta = {k: raw.get(k) for k in META_KEYS}
@@ -493,6 +497,7 @@ def simulate(
         "scene": scene.as_dict(),
         "settings": settings.as_dict(),
         "limits": limits,
+        "drive_reach": None if reach is None else reach.as_dict(),
     }
     meta |= {k: v for k, v in raw.items() if k not in meta}  # model-specific extras
     traj.meta = meta
@@ -501,13 +506,17 @@ def simulate(
     return traj
 
 
+def _warn(scene: Scene, settings: Settings, what: str) -> None:
+    """One warning line on stderr about a run: ``warning: <scene> (<model> model): <what>``."""
+    print(f"warning: {scene.name} ({settings.model} model): {what}", file=sys.stderr, flush=True)
+
+
 def _warn_limits(scene: Scene, settings: Settings, limits: dict[str, Any]) -> None:
     """One line on stderr for a run past the contact or strain limit (``meta["limits"]``)."""
     nocontact = "the model has no contact, so" if not scene.physics.contact else "so"
-    print(
-        f"warning: {scene.name} ({settings.model} model): {describe_limits(limits)} (first at "
-        f"t = {limits['t_exceeded'] * 1e3:.4g} ms); {nocontact} the records from then on are "
-        "not physical (meta['limits'])",
-        file=sys.stderr,
-        flush=True,
+    _warn(
+        scene,
+        settings,
+        f"{describe_limits(limits)} (first at t = {limits['t_exceeded'] * 1e3:.4g} ms); "
+        f"{nocontact} the records from then on are not physical (meta['limits'])",
     )

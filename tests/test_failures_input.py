@@ -288,6 +288,72 @@ def test_b_limits_are_the_geometry_of_the_squares():
     assert eps[0, [2, 3, 4, 6]] == pytest.approx(0.0)  # the others
 
 
+@pytest.mark.parametrize(
+    ("scene", "model"),
+    [("sample_6x40", "engine"), ("sample_6x40", "lattice"), ("chain_40", "chain")],
+)
+def test_b_a_drive_that_peaks_past_the_record_warns_once(tmp_path, capsys, scene, model):
+    """The issue's 410 mm impact: t0 = 3 tau = 527 ms in a 20 ms record, so the driven column
+    moves 1.27 mm. It runs (exit 0) and says so in one line with the peak time and the record's
+    length (before: silent); meta["drive_reach"] records it."""
+    out = tmp_path / "late.npz"
+    argv = ["run", scene, "--model", model, "--set", "drive.u_max_mm=410", "--out", str(out)]
+    rc, _, err = _evs(capsys, *argv, "--quiet")
+    assert rc == 0
+    assert err == (
+        f"warning: {scene} ({model} model): the impact drive peaks at t = 527.4 ms, past the "
+        "record's end at 20 ms: within the record the driven column reaches 0.31% of its "
+        "largest displacement (410 mm) (meta['drive_reach'])\n"
+    )
+    reach = Trajectory.load(out).meta["drive_reach"]
+    assert reach["peak_s"] == pytest.approx(3 * 0.410 / (2 * 1.166))
+    assert reach["reached"] * 410 == pytest.approx(1.272, abs=1e-3)  # mm, the issue's 1.27
+    rc, _, err = _evs(capsys, "run", scene, "--model", model, "--out", str(out), "--quiet")
+    assert rc == 0 and err == ""  # the scene's own 4.10 mm drive peaks at 5.27 ms: silent
+    assert Trajectory.load(out).meta["drive_reach"]["reached"] > 0.999
+
+
+def test_b_barely_started_is_half_the_largest_displacement(tmp_path):
+    """ "Barely started": within the record the driven column reaches less than
+    DRIVE_REACH_MIN = 50% of its largest displacement. For the impact that is exactly a peak
+    (t0) past the last record; the soliton, sech and table drives are held to the same rule."""
+    from evs.models.scene_drive import DRIVE_REACH_MIN, drive_reach
+
+    assert DRIVE_REACH_MIN == 0.5
+    t0 = 3 * 4.10 / (2 * 1166.0)  # s, the sample's impact
+    before = drive_reach(load_scene("sample_6x40", {"run.duration_ms": 5.0}))  # last record 5 ms
+    after = drive_reach(load_scene("sample_6x40", {"run.duration_ms": 5.4}))  # 5.333 ms
+    assert before.peak_s == after.peak_s == pytest.approx(t0)
+    assert before.record_s < before.peak_s < after.record_s
+    assert before.barely_started and not after.barely_started
+    assert before.reached == pytest.approx((1 + math.tanh((5.0 - t0 * 1e3) / (t0 * 1e3 / 3))) / 2)
+    soliton = load_scene("soliton_chain")
+    full = drive_reach(soliton)
+    assert full.kind == "soliton" and full.record_s > full.peak_s and not full.barely_started
+    short = drive_reach(load_scene("soliton_chain", {"run.duration_ms": 15.0}))
+    assert short.peak_s == full.peak_s > short.record_s and short.barely_started
+    assert short.u_max_m == full.u_max_m and 0 < short.reached < 0.5
+    sech = {
+        "lattice": {"rows": 2, "columns": 5},
+        "physics": {"lateral": "chain", "dofs": ["x", "rz"]},
+        "drive": {"kind": "sech", "B": 20.0, "T_peak": 400.0},
+        "run": {"duration_ms": 5.0},
+    }
+    late = drive_reach(Scene.from_dict(sech, name="sech"))
+    assert late.barely_started and late.peak_s > late.record_s
+    sech["drive"]["T_peak"] = 40.0
+    assert not drive_reach(Scene.from_dict(sech, name="sech")).barely_started
+    t = np.linspace(0.0, 40e-3, 41)
+    np.savetxt(tmp_path / "u1.csv", np.c_[t, 1e-3 * (t / t[-1]) ** 2], delimiter=",")
+    table = {"drive": {"kind": "table", "file": "u1.csv"}, "run": {"duration_ms": 20.0}}
+    raw = {**sech, **table}
+    src = str(tmp_path / "t.toml")
+    r = drive_reach(Scene.from_dict(raw, name="table", source=src))
+    assert r.peak_s == pytest.approx(40e-3) and r.reached == pytest.approx(0.25, rel=1e-3)
+    assert r.barely_started
+    assert drive_reach(Scene.from_dict({**sech, "drive": {"kind": "none"}}, name="n")) is None
+
+
 # ---- C. divergence at a stable timestep ------------------------------------------------------
 def test_c_divergence_at_the_auto_timestep_names_the_drive_not_the_timestep(tmp_path, capsys):
     """A drive of 1 m at 1000 m/s diverges at the auto timestep: the message gives the time,
