@@ -187,8 +187,8 @@ def _add_force(p: argparse.ArgumentParser, what: str) -> None:
     p.add_argument(
         "--force",
         action="store_true",
-        help=f"{what} a scene estimated above the build-time or memory limits "
-        "(evs.mjcf_gen.build: BUILD_LIMIT_S, MEMORY_LIMIT_FRACTION)",
+        help=f"{what} a scene estimated above the time, memory or output limits "
+        "(evs.mjcf_gen.build: BUILD_LIMIT_S, MEMORY_LIMIT_FRACTION, OUTPUT_LIMIT_BYTES)",
     )
 
 

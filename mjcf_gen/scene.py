@@ -395,6 +395,10 @@ def hinge_strain(a: float, u: np.ndarray, v: np.ndarray) -> np.ndarray:
     return np.concatenate([h, w], axis=-1) / a - 1.0
 
 
+# Records :func:`physical_limits` takes at a time.
+LIMITS_CHUNK = 64
+
+
 def physical_limits(
     scene: Scene, t: np.ndarray, u: np.ndarray, v: np.ndarray, theta: np.ndarray
 ) -> dict[str, Any]:
@@ -415,7 +419,7 @@ def physical_limits(
     a = scene.params.a
     ext = {"theta": [math.inf, -math.inf], "strain": [math.inf, -math.inf]}
     first = {"contact": None, "strain": None}
-    step = 64  # records at a time: the strains of a large lattice are not all held at once
+    step = LIMITS_CHUNK  # records at a time: a large lattice's strains are not all held at once
     for k in range(0, len(t), step):
         chunk = slice(k, k + step)
         for name, x in (

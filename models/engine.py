@@ -131,14 +131,22 @@ def clear_cache() -> None:
     _CACHE.omega.clear()
 
 
-def structure(scene: Scene) -> tuple[Structure, bool]:
-    """The compiled structure of ``scene`` and whether it came from the cache."""
+def is_compiled(scene: Scene) -> bool:
+    """Whether this thread holds the compiled structure of ``scene`` (a run builds nothing)."""
+    return structure_key(scene) in _CACHE.structures
+
+
+def structure(scene: Scene, *, say: bool = True) -> tuple[Structure, bool]:
+    """The compiled structure of ``scene`` and whether it came from the cache; a build
+    estimated over ``PROGRESS_ABOVE_S`` says so first (``say``; evs.models.runs.simulate
+    announces the whole run instead)."""
     key = structure_key(scene)
     cache = _CACHE.structures
     if key in cache:
         cache.move_to_end(key)
         return cache[key], True
-    announce(build_cost(scene))
+    if say:
+        announce(build_cost(scene))
     st = Structure.compile(scene)
     cache[key] = st
     while len(cache) > CACHE_SIZE:
@@ -184,11 +192,13 @@ class Engine:
         return self.structure.free
 
     @classmethod
-    def load(cls, scene: Scene, *, timestep: float | str | None = None) -> Engine:
+    def load(
+        cls, scene: Scene, *, timestep: float | str | None = None, announce: bool = True
+    ) -> Engine:
         """The scene on its (cached) compiled structure, with the timestep set: ``timestep``
         if given (seconds or "T_rec/N", on the record grid: :func:`grid_timestep`; or "auto"),
         else the scene's ("auto" resolved from the cached omega_max)."""
-        st, reused = structure(scene)
+        st, reused = structure(scene, say=announce)
         set_fields(st.model, scene, st.fields)
         skey = _stability_key(scene)
         if skey not in _CACHE.omega:
@@ -290,6 +300,7 @@ def simulate(
     integrator: str | None = None,
     check_timestep: bool = True,
     progress: bool | None = None,
+    announce: bool = True,
 ) -> Trajectory:
     """Run the scene in MuJoCo and record its fields at its record rate.
 
@@ -302,6 +313,7 @@ def simulate(
         check_timestep: refuse a timestep above the stability limit before running (a
             :class:`UnstableTimestepError`); if False, run and let divergence detection stop it.
         progress: show a progress bar (default: when stderr is a terminal).
+        announce: say so on stderr before a build estimated over ``PROGRESS_ABOVE_S``.
 
     Returns:
         Trajectory with ``meta`` holding the integrator, timestep (as used), timestep_given,
@@ -322,7 +334,7 @@ def simulate(
         what = "timestep" if timestep is not None else "run.timestep"
         timestep = grid_timestep(given, 1.0 / scene.run.record_rate_hz, what=what)[0]
     wall0 = time.perf_counter()
-    eng = Engine.load(scene, timestep=timestep)
+    eng = Engine.load(scene, timestep=timestep, announce=announce)
     dt = eng.timestep
     if check_timestep and not auto:
         limit = eng.stable_timestep()

@@ -12,7 +12,8 @@ This module owns:
   hinges, :func:`evs.mjcf_gen.scene.physical_limits`; a run past them says so on stderr);
 - what a scene and settings may ask before anything runs (:func:`check`): effects and
   boundaries the model does not describe, a timestep that does not divide the record period,
-  and a run estimated above the build-time and memory limits (:func:`cost`; ``force`` runs it);
+  and a run estimated above the time, memory and output limits (:func:`cost`, from the laws
+  in each model's row; ``force`` runs it);
 - finding the shipped scenes by name (:func:`load_scene`, :func:`shipped_scenes`).
 
 The record grid is ``scene.run.record_times()``, the same for every model.
@@ -37,9 +38,17 @@ from typing import Any
 
 import numpy as np
 
-from evs.mjcf_gen.build import NO_TRANSVERSE_STIFFNESS, Cost, build_cost, check_cost
+from evs.mjcf_gen.build import (
+    NO_TRANSVERSE_STIFFNESS,
+    Cost,
+    announce,
+    auto_timestep,
+    build_cost,
+    check_cost,
+)
 from evs.mjcf_gen.scene import (
     INTEGRATORS,
+    LIMITS_CHUNK,
     Scene,
     SceneError,
     describe_limits,
@@ -47,6 +56,7 @@ from evs.mjcf_gen.scene import (
     parse_timestep,
     physical_limits,
 )
+from evs.mjcf_gen.stability import LIMIT as STABILITY_LIMIT
 from evs.models import chain, engine, lattice_ode
 from evs.models.drives import Scaled
 from evs.models.scene_drive import drive_of, drive_reach
@@ -126,7 +136,7 @@ class Settings:
         variant: chain only, ``energy`` or ``printed`` (default ``energy``).
         rhs: lattice only, ``numba`` (compiled, default) or ``numpy`` (the reference).
         check_timestep: engine: refuse a timestep above the stability limit.
-        force: run a scene estimated above the build-time or memory limits (:func:`cost`).
+        force: run a scene estimated above the time, memory or output limits (:func:`cost`).
             It changes no result, so :meth:`as_dict` (the run's key) leaves it out.
 
     Raises:
@@ -214,6 +224,35 @@ class Settings:
 
 
 @dataclass(frozen=True)
+class CostLaws:
+    """A model's time laws, each ``(a, b)``: ``a + b n`` seconds (a cost per call and one per
+    square), n the squares (the chain's evaluations: its columns), fitted to
+    ``benchmarks/results/model_cost.json`` (``benchmarks/model_cost.py``: medians on this
+    2-core machine, each law the line through the smallest and the largest size measured;
+    ``tests/test_failures_input.py`` fits them again from that file).
+
+    Attributes:
+        step: per step of a fixed-step method (by name), or per right-hand side evaluation of
+            a ``solve_ivp`` method (``"evaluation"``).
+        record: per record, what follows the stepping (the records' conversion, the limits).
+        evaluations_per_T: ``solve_ivp`` method -> evaluations per unit of normalised time
+            ``t / sqrt(m/k)``, measured at the model's default tolerances with the shipped
+            scene's drive (a looser rtol does not make fewer: DOP853 at 1e-7 took 3.5 times
+            as many, its step then held by stability, not accuracy); a method not listed (the
+            implicit ones, whose dense Jacobian is not measured) has no time estimate.
+    """
+
+    step: Mapping[str, tuple[float, float]]
+    record: tuple[float, float]
+    evaluations_per_T: Mapping[str, float] = dataclasses.field(default_factory=dict)
+
+    @staticmethod
+    def seconds(law: tuple[float, float], n: int) -> float:
+        """``a + b n`` of ``law = (a, b)``."""
+        return law[0] + law[1] * n
+
+
+@dataclass(frozen=True)
 class Model:
     """One row of the table of models."""
 
@@ -235,6 +274,9 @@ class Model:
     # the methods that need a timestep (fixed step, no default)
     method_options: Mapping[str, tuple[str, ...]] = dataclasses.field(default_factory=dict)
     needs_timestep: tuple[str, ...] = ()
+    # the run's estimated time, memory and output (:func:`cost`), from the model's laws
+    estimate: Callable[[Scene, Settings], Cost] | None = None
+    laws: CostLaws | None = None
 
 
 def _run_engine(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
@@ -244,6 +286,7 @@ def _run_engine(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
         integrator=s.method,
         check_timestep=s.check_timestep,
         progress=progress,
+        announce=progress is False,  # else simulate announced the whole run, build included
     )
 
 
@@ -294,6 +337,146 @@ def _run_chain(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
     return Trajectory(t=t_eval, u=u, v=np.zeros_like(u), theta=theta, meta=meta, energy=energy)
 
 
+def _records(scene: Scene) -> int:
+    """The number of records (``len(scene.run.record_times())``, without making them)."""
+    return math.floor(scene.run.duration * scene.run.record_rate_hz + 1e-9) + 1
+
+
+# What a Trajectory file holds besides its arrays (its meta, as JSON, and the NPZ's headers):
+# the shipped scenes' files carry 2 to 4 KiB of it.
+META_BYTES = 16 * 2**10
+# physical_limits (every model's records, after the run) works on LIMITS_CHUNK records at a
+# time, with about LIMITS_VALUES temporary values a square and record (the traced peaks of
+# benchmarks/model_cost.py, less the records and states, are 2 to 3).
+LIMITS_VALUES = 4
+# The basis every run's estimate names
+COST_BASIS = (
+    "laws fitted to measured builds and runs, evs.mjcf_gen.build and evs.models.runs.MODELS"
+)
+
+
+def _output_bytes(scene: Scene, nrec: int) -> float:
+    n = scene.rows * scene.columns
+    energy = "energy" in scene.run.fields
+    return 8.0 * nrec * (3 * n + 1 + energy) + META_BYTES
+
+
+def _run_cost(
+    scene: Scene,
+    model: str,
+    seconds: float | None,
+    stepping: float,
+    nbytes: float,
+    records_nbytes: float,
+    *,
+    build: Cost | None = None,
+) -> Cost:
+    """The Cost of a run: the records' time added, the output, and the build's if any."""
+    n, nrec = scene.rows * scene.columns, _records(scene)
+    rec = nrec * CostLaws.seconds(MODELS[model].laws.record, n)
+    seconds = None if seconds is None else seconds + rec
+    nbytes += 8.0 * LIMITS_VALUES * n * min(nrec, LIMITS_CHUNK)
+    what = f"running {scene.rows}x{scene.columns} {model} model"
+    if build is not None:
+        what = f"{build.what} and running it"
+        seconds = None if seconds is None else seconds + build.seconds
+        nbytes += build.nbytes
+    return Cost(
+        what,
+        seconds,
+        nbytes,
+        COST_BASIS,
+        records=nrec,
+        squares=n,
+        records_nbytes=records_nbytes,
+        output_bytes=_output_bytes(scene, nrec),
+        stepping_s=stepping + rec,
+    )
+
+
+def _engine_timestep(scene: Scene, settings: Settings, integrator: str) -> float:
+    """The timestep the engine will take, s; for "auto", from the estimate
+    ``omega_max ~ l sqrt(8 k w / (J f))`` (w the largest hinge weight, f the lightest
+    square's mass factor: 14577 rad/s for the sample, whose measured omega_max is 13094)."""
+    given = settings.timestep if settings.timestep is not None else scene.run.timestep
+    period = 1.0 / scene.run.record_rate_hz
+    if given != "auto":
+        return grid_timestep(given, period)[0]
+    p = scene.params
+    weight = 2.0 if scene.physics.lateral in ("chain", "mirror") else 1.0
+    lightest = float(scene.mass_factors().min()) if scene.defects else 1.0
+    omega = p.l * math.sqrt(8.0 * p.k * weight / (p.J * lightest))
+    return auto_timestep(STABILITY_LIMIT[integrator] / omega, scene.run.record_rate_hz)
+
+
+def _cost_engine(scene: Scene, settings: Settings) -> Cost:
+    n, nrec = scene.rows * scene.columns, _records(scene)
+    integ = settings.method or scene.run.integrator
+    steps = round(scene.run.duration / _engine_timestep(scene, settings, integ))
+    stepping = steps * CostLaws.seconds(MODELS["engine"].laws.step[integ], n)
+    records = 8.0 * nrec * (3 * n + 1 + ("energy" in scene.run.fields))
+    build = None if engine.is_compiled(scene) else build_cost(scene)
+    return _run_cost(scene, "engine", stepping, stepping, records, records, build=build)
+
+
+def _cost_lattice(scene: Scene, settings: Settings) -> Cost:
+    n, nrec = scene.rows * scene.columns, _records(scene)
+    laws = MODELS["lattice"].laws
+    state = 2 * len(scene.physics.dofs) * n  # values, at most
+    records = 8.0 * nrec * (3 * n + 1 + ("energy" in scene.run.fields) + state)
+    method = settings.method or "DOP853"
+    if method == "RK4":
+        sub = grid_timestep(settings.timestep, 1.0 / scene.run.record_rate_hz)[1]
+        steps = (nrec - 1) * sub
+        drive = 8.0 * 3 * (2 * steps + 1)  # the stage times, the driven u and theta
+        stepping = steps * CostLaws.seconds(laws.step["RK4"], n)
+        return _run_cost(scene, "lattice", stepping, stepping, records + drive, records + drive)
+    records += 8.0 * nrec * state  # solve_ivp's list of states, then its array
+    work = 8.0 * 16 * state
+    if method in ("LSODA", "Radau", "BDF"):
+        work += 32.0 * state**2
+    T = scene.run.duration / scene.params.time_scale
+    stepping = None
+    if method in laws.evaluations_per_T:
+        evals = laws.evaluations_per_T[method] * T
+        stepping = evals * CostLaws.seconds(laws.step["evaluation"], n)
+    return _run_cost(scene, "lattice", stepping, stepping or 0.0, records + work, records)
+
+
+def _cost_chain(scene: Scene, settings: Settings) -> Cost:
+    n, nrec = scene.rows * scene.columns, _records(scene)
+    laws = MODELS["chain"].laws
+    records = 8.0 * (8 * scene.columns + 3 * n) * nrec
+    method = settings.method or "DOP853"
+    T = scene.run.duration / scene.params.time_scale
+    stepping = None
+    if method in laws.evaluations_per_T:
+        evals = laws.evaluations_per_T[method] * T
+        stepping = evals * CostLaws.seconds(laws.step["evaluation"], scene.columns)
+    return _run_cost(scene, "chain", stepping, stepping or 0.0, records, records)
+
+
+# The laws of each model's row (CostLaws: seconds = a + b n, (a, b)), fitted to
+# benchmarks/results/model_cost.json (benchmarks/model_cost.py: medians of 5 on this 2-core
+# machine, one BLAS thread; each law the line through the smallest and the largest size
+# measured: 240 and 3840 squares for the engine, 240 and 400000 (the issue's 200x2000 lattice)
+# for the lattice, 40 and 200000 columns for the chain). Measured, e.g.: the engine's RK4 0.69
+# and 8.9 ms a step at 240 and 3840 squares; the lattice's compiled RK4 0.022 and 66 ms a step,
+# a DOP853 evaluation 0.031 and 35 ms at 240 and 400000 squares (0.18 ms at 3840), with 91
+# evaluations per unit T for the sample's drive.
+ENGINE_RK4 = (0.000138, 2.29e-06)  # per step
+ENGINE_MUJOCO_RK4 = (2.8e-05, 2.3e-06)
+ENGINE_EULER = (5.99e-05, 5.36e-07)
+ENGINE_IMPLICITFAST = (3.39e-05, 5.71e-07)
+ENGINE_RECORD = (0.0, 5.01e-08)  # per record
+LATTICE_RK4 = (0.0, 1.66e-07)  # per step of the compiled RK4
+LATTICE_EVALUATION = (1.44e-05, 8.84e-08)  # per right-hand side evaluation of a solve_ivp method
+LATTICE_RECORD = (1.3e-05, 1.15e-07)
+LATTICE_EVALUATIONS_PER_T = {"DOP853": 90.7, "RK45": 317.0, "RK23": 3490.0}
+CHAIN_EVALUATION = (9.2e-05, 1.33e-07)  # n: the chain's columns
+CHAIN_RECORD = (2.82e-06, 2.7e-08)  # n: the squares
+CHAIN_EVALUATIONS_PER_T = {"DOP853": 56.5}
+
 MODELS: dict[str, Model] = {
     m.name: m
     for m in (
@@ -305,6 +488,16 @@ MODELS: dict[str, Model] = {
             "MuJoCo: the scene's MJCF with the prescribed drive",
             "evs.models.engine",
             effects=frozenset({"damping", "contact"}),
+            estimate=_cost_engine,
+            laws=CostLaws(
+                step={
+                    "RK4": ENGINE_RK4,
+                    "mujoco-RK4": ENGINE_MUJOCO_RK4,
+                    "Euler": ENGINE_EULER,
+                    "implicitfast": ENGINE_IMPLICITFAST,
+                },
+                record=ENGINE_RECORD,
+            ),
         ),
         Model(
             "lattice",
@@ -320,6 +513,12 @@ MODELS: dict[str, Model] = {
                 "atol": lattice_ode.METHODS,
             },
             needs_timestep=lattice_ode.FIXED_STEP,
+            estimate=_cost_lattice,
+            laws=CostLaws(
+                step={"RK4": LATTICE_RK4, "evaluation": LATTICE_EVALUATION},
+                record=LATTICE_RECORD,
+                evaluations_per_T=LATTICE_EVALUATIONS_PER_T,
+            ),
         ),
         Model(
             "chain",
@@ -329,40 +528,41 @@ MODELS: dict[str, Model] = {
             "the chain model (S8), energy or printed variant",
             "evs.models.chain",
             lambda scene: scene.params.a,
+            estimate=_cost_chain,
+            laws=CostLaws(
+                step={"evaluation": CHAIN_EVALUATION},
+                record=CHAIN_RECORD,
+                evaluations_per_T=CHAIN_EVALUATIONS_PER_T,
+            ),
         ),
     )
 }
 
 
-def _records(scene: Scene) -> int:
-    """The number of records (``len(scene.run.record_times())``, without making them)."""
-    return math.floor(scene.run.duration * scene.run.record_rate_hz + 1e-9) + 1
-
-
 def cost(scene: Scene, settings: Settings) -> Cost:
-    """What the run is estimated to take before it steps: the engine's build, compile and
-    stability analysis (time and resident memory, :func:`evs.mjcf_gen.build.build_cost`) plus
-    its records; the lattice and chain build nothing that costs time (not estimated), their
-    memory is the records and the solver's state at each record, 8 bytes a value:
+    """What the run is estimated to take before it starts (the model's row of
+    :data:`MODELS`: its ``estimate`` from its ``laws``): seconds, resident bytes, and its
+    records (count, memory) and Trajectory file (8 bytes a value: t, u, v, theta and energy
+    if recorded, and :data:`META_BYTES`). Time: the engine's build (:func:`
+    evs.mjcf_gen.build.build_cost`, unless this thread has compiled the structure), the
+    stepping (steps, or right-hand side evaluations, times the law per step) and the records;
+    numba's compile or cache load (0.2 s to 4 s, once per process) is left out. Memory, 8
+    bytes a value:
 
-    - engine: u, v, theta: 3 values per square and record;
-    - lattice: those 3, and the state (x, y, rz and their rates: at most 6) at each record;
+    - engine: the build's (measured) and the records;
+    - lattice: the records, the solver's state (x, y, rz and their rates: at most 6 values a
+      square) at each record twice (solve_ivp's list and its array; the RK4's records), the
+      RK4's drive at every stage time (3 arrays), a solve_ivp method's stages (16 states),
+      and an implicit method's dense Jacobian and its factors (32 bytes an entry);
     - chain: U, theta, V, omega of the row twice (solution and state), and u, v, theta of every
-      square.
+      square;
+    - every model: the limits' working set (:data:`LIMITS_VALUES` values a square and record,
+      :data:`LIMITS_CHUNK` records at a time).
     """
-    n, nrec = scene.rows * scene.columns, _records(scene)
-    size = f"{scene.rows}x{scene.columns}"
-    if settings.model == "engine":
-        build = build_cost(scene)
-        return Cost(build.what, build.seconds, build.nbytes + 8 * 3 * n * nrec, build.basis)
-    basis = f"{nrec} records and the solver's state at each, evs.models.runs.cost"
-    if settings.model == "lattice":
-        return Cost(f"running {size} lattice model", None, 8 * 9 * n * nrec, basis)
-    nbytes = 8 * (8 * scene.columns + 3 * n) * nrec
-    return Cost(f"running {size} chain model", None, nbytes, basis)
+    return MODELS[settings.model].estimate(scene, settings)
 
 
-def check(scene: Scene, settings: Settings) -> None:
+def check(scene: Scene, settings: Settings) -> Cost:
     """Raise ValueError, before anything runs, if ``scene`` calls for what the model does not
     simulate (damping, contact) or describe (the chain: a laterally tied pair of rows, lateral
     = "chain", free right end, no defects; the engine: no transverse hinge stiffness, no
@@ -370,6 +570,9 @@ def check(scene: Scene, settings: Settings) -> None:
     (engine: the given or the scene's; lattice RK4), or if the run is estimated above the
     limits (:func:`cost`, :func:`evs.mjcf_gen.build.check_cost`) and not ``settings.force``.
     A scene the model does not run is refused naming the models that do run it, if any.
+
+    Returns:
+        The run's estimate (:func:`cost`).
 
     Raises:
         ValueError: as above (:class:`evs.mjcf_gen.build.TooLargeError` for the estimate).
@@ -386,7 +589,9 @@ def check(scene: Scene, settings: Settings) -> None:
         given, what = scene.run.timestep, "run.timestep"
     if given is not None and given != "auto":
         grid_timestep(given, 1.0 / scene.run.record_rate_hz, what=what)
-    check_cost(cost(scene, settings), force=settings.force)
+    estimate = cost(scene, settings)
+    check_cost(estimate, force=settings.force)
+    return estimate
 
 
 def _refusal(scene: Scene, model: str) -> tuple[str, str] | None:
@@ -459,7 +664,10 @@ def simulate(
             file's path (loaded with :func:`load_scene`, no overrides).
         settings: the model and its settings; or give them as keywords
             (``simulate(scene, model="chain", variant="printed")``), not both.
-        progress: show a progress bar (engine; None: when stderr is a terminal).
+        progress: show a progress bar (engine; None: when stderr is a terminal); unless
+            False, a run estimated over ``PROGRESS_ABOVE_S`` (:func:`cost`) first says so in
+            one line on stderr (False, the default, as in sweeps and figures, which show their
+            own progress: only the engine's build says so).
 
     Returns:
         A Trajectory whose ``meta`` has every key of :data:`META_KEYS`.
@@ -482,7 +690,9 @@ def simulate(
         settings = Settings(**kwargs)
     elif kwargs:
         raise TypeError("give either settings or keyword settings, not both")
-    check(scene, settings)
+    estimate = check(scene, settings)
+    if progress is not False:  # one line, if over PROGRESS_ABOVE_S (the engine's build included)
+        announce(estimate)
     reach = drive_reach(scene)
     if reach is not None and reach.barely_started:  # said before the run, which may be long
         _warn(scene, settings, f"{reach.describe()} (meta['drive_reach'])")

@@ -25,7 +25,8 @@ from evs.models.trajectory import Trajectory
 
 ROOT = Path(__file__).resolve().parents[1]
 EVS = [sys.executable, "-m", "evs.analysis.cli"]
-SMALL = {"lattice.rows": 2, "lattice.columns": 6, "run.duration_ms": 2.0}
+# 6 ms: the sample's impact (t0 = 5.27 ms) has risen past half within the record (no warning)
+SMALL = {"lattice.rows": 2, "lattice.columns": 6, "run.duration_ms": 6.0}
 
 
 def _small(**over):

@@ -84,7 +84,7 @@ def test_a_large_scene_is_refused_before_building(tmp_path, capsys, no_build):
     rc, _, err = _evs(capsys, "run", "sample_6x40", *HUGE, "--out", str(out))
     line = _one_error_line(err, "run")
     assert rc == 2
-    assert "building 200x2000 engine model: estimated " in line
+    assert "building 200x2000 engine model and running it: estimated " in line
     assert "over the limit of 120 s and " in line and "of this machine's" in line
     assert "use a smaller lattice, or --force" in line
     assert not out.exists()
@@ -100,7 +100,7 @@ def test_a_large_scene_in_a_sweep_is_refused_before_anything_runs(tmp_path, caps
     rc, _, err = _evs(capsys, "sweep", str(spec), "--out", str(out))
     line = _one_error_line(err, "sweep")
     assert rc == 2
-    assert f"{spec}: run 0: building 60x300 engine model: estimated " in line
+    assert f"{spec}: run 0: building 60x300 engine model and running it: estimated " in line
     assert "over the limit of 120 s (laws fitted to measured builds" in line and "--force" in line
     assert not out.exists()
 
@@ -164,22 +164,130 @@ def test_a_force_skips_only_the_refusal(tmp_path, capsys, monkeypatch, no_build)
 
 
 def test_a_memory_limit_and_the_lattice_estimate(monkeypatch):
-    """The memory limit is a fraction of this machine's memory; the lattice builds nothing
-    that costs time, and its estimate is the records (no time is claimed)."""
+    """The memory limit is a fraction of this machine's memory; the lattice's memory is its
+    records and solver states, most of it here, so the message names the records."""
     scene = load_scene(
         "sample_6x40",
         {"lattice.rows": 200, "lattice.columns": 2000, "run.record_rate_hz": 30000.0},
     )
     cost = runs.cost(scene, Settings(model="lattice"))
-    assert cost.seconds is None
-    assert cost.nbytes == 8 * 9 * 200 * 2000 * len(scene.run.record_times())
+    n, nrec = 200 * 2000, len(scene.run.record_times())
+    # records: u, v, theta and t; states: 6 values a square, twice; DOP853's 16 stages; the
+    # limits' 64-record chunks of 4 values a square
+    assert cost.nbytes == 8 * (nrec * (3 * n + 1 + 2 * 6 * n) + 16 * 6 * n + 4 * n * 64)
+    assert cost.records == nrec == 601 and cost.output_bytes == 8 * nrec * (3 * n + 1) + 2**14
     monkeypatch.setattr(build, "physical_memory", lambda: 8.0 * 2**30)
     with pytest.raises(TooLargeError) as exc:
         runs.check(scene, Settings(model="lattice"))
     msg = str(exc.value)
-    assert msg.startswith("running 200x2000 lattice model: estimated 16 GiB, over the limit")
-    assert "4 GiB (50% of this machine's 8 GiB)" in msg and "601 records" in msg
+    assert msg.startswith(
+        f"running 200x2000 lattice model: estimated {cost.estimate(' and ')}, over the limit "
+        "of 120 s and 4 GiB"
+    )
+    assert cost.estimate(" and ").endswith(", 28 GiB and 5.4 GiB output (601 records)")
+    assert "4 GiB (50% of this machine's 8 GiB) and 2 GiB of output" in msg
+    assert "the records are too many (601 records of 400000 squares, 5.4 GiB output)" in msg
     check_cost(Cost("x", None, 3.9 * 2**30), force=False)  # under the limit: passes
+
+
+@pytest.fixture
+def no_run(monkeypatch):
+    """The lattice and chain models fail the test if they start: a refusal must come first."""
+
+    def refuse(*a, **k):
+        raise AssertionError("ran a model before refusing it")
+
+    monkeypatch.setattr(runs.lattice_ode, "LatticeODE", refuse)
+    monkeypatch.setattr(runs.chain, "Chain", refuse)
+
+
+@pytest.mark.parametrize(
+    ("scene", "argv", "what"),
+    [
+        ("sample_6x40", ["--model", "lattice"], "running 200x2000 lattice model"),
+        (
+            "sample_6x40",
+            ["--model", "lattice", "--method", "RK4", "--timestep", "T_rec/64"],
+            "running 200x2000 lattice model",
+        ),
+        ("chain_40", ["--model", "chain"], "running 2x400000 chain model"),
+    ],
+)
+def test_a_every_model_is_refused_over_the_time_limit(
+    tmp_path, capsys, no_build, no_run, scene, argv, what
+):
+    """The issue's lattice run of 200 x 2000 squares (181 s of silence, then a 586 MB file) is
+    refused with its estimate, as the engine's build is; so is a chain of 400000 columns
+    (before: both ran, unguarded)."""
+    size = HUGE if scene == "sample_6x40" else ["--set", "lattice.columns=400000"]
+    out = tmp_path / "big.npz"
+    rc, _, err = _evs(capsys, "run", scene, *argv, *size, "--out", str(out))
+    line = _one_error_line(err, "run")
+    assert rc == 2 and f"{what}: estimated " in line
+    assert " output (61 records), over the limit of 120 s" in line
+    assert "(laws fitted to measured builds and runs, evs.mjcf_gen.build and " in line
+    assert line.endswith(
+        ": use a shorter run.duration_ms or a smaller lattice, or --force (force=True) to run "
+        "it anyway"
+    )
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("over", "records"),
+    [("run.record_rate_hz=1e9", 20000001), ("run.duration_ms=2e7", 60000001)],
+)
+@pytest.mark.parametrize("model", ["engine", "lattice", "chain"])
+def test_a_too_many_records_are_named(tmp_path, capsys, no_build, no_run, model, over, records):
+    """Records too many for memory and output: the message names them (count, squares,
+    output) and what makes fewer, not "use a smaller lattice" (before: it said that, or the
+    lattice and chain ran)."""
+    scene = "chain_40" if model == "chain" else "sample_6x40"
+    squares = 80 if model == "chain" else 240
+    argv = ["run", scene, "--model", model, "--set", over, "--out", str(tmp_path / "r.npz")]
+    rc, _, err = _evs(capsys, *argv)
+    line = _one_error_line(err, "run")
+    assert rc == 2
+    assert f" output ({records} records), over the limit of " in line
+    assert f": the records are too many ({records} records of {squares} squares, " in line
+    assert line.endswith(
+        "output): record fewer, with a lower run.record_rate_hz or a shorter run.duration_ms, "
+        "or --force (force=True) to run it anyway"
+    )
+    assert "smaller lattice" not in line
+
+
+def test_a_a_run_over_two_seconds_says_so_in_one_line(capsys, monkeypatch, no_run):
+    """A run estimated over PROGRESS_ABOVE_S prints its estimate, one line, before it starts,
+    when it shows progress (`evs run`: progress=None; before: the lattice and chain were
+    silent); the engine's line is the whole run's, its build included, and its own build line
+    is not repeated. Without progress (sweeps, figures) only the engine's build says so."""
+    monkeypatch.setattr(engine.Structure, "compile", classmethod(lambda *a: 1 / 0))
+    engine.clear_cache()
+    for scene, settings in (
+        (load_scene("sample_6x40", {"lattice.rows": 40, "lattice.columns": 200}), Settings()),
+        (
+            load_scene("sample_6x40", {"lattice.rows": 24, "lattice.columns": 160}),
+            Settings(model="lattice", method="RK4", timestep="T_rec/64"),
+        ),
+        (load_scene("chain_40", {"lattice.columns": 20000}), Settings(model="chain")),
+    ):
+        est = runs.cost(scene, settings)
+        assert build.PROGRESS_ABOVE_S < est.seconds < build.BUILD_LIMIT_S
+        capsys.readouterr()
+        with pytest.raises((ZeroDivisionError, AssertionError)):  # stopped where it starts
+            runs.simulate(scene, settings=settings, progress=None)
+        assert capsys.readouterr().err == f"{est}\n"
+        with pytest.raises((ZeroDivisionError, AssertionError)):
+            runs.simulate(scene, settings=settings, progress=False)
+        alone = build_cost(scene)  # the engine's build, as before
+        assert capsys.readouterr().err == (f"{alone}\n" if settings.model == "engine" else "")
+        assert str(est).startswith(f"{est.what}: estimated ") and " output (61 records)" in str(est)
+    assert est.what == "running 2x20000 chain model"
+    for settings in (Settings(), Settings(model="lattice"), Settings(model="chain")):
+        small = runs.cost(load_scene("chain_40"), settings)  # 0.1 to 0.5 s: silent
+        build.announce(small)
+        assert small.seconds < build.PROGRESS_ABOVE_S and capsys.readouterr().err == ""
 
 
 def test_a_build_laws_are_the_measured_ones():
@@ -204,6 +312,90 @@ def test_a_build_laws_are_the_measured_ones():
     assert build_cost(load_scene("sample_6x40", {"lattice.rows": 40})).seconds < 120
     sample = load_scene("sample_6x40", {"lattice.rows": 60, "lattice.columns": 300})
     assert build_cost(sample).seconds > build.BUILD_LIMIT_S
+
+
+def _two_point_law(n, y) -> tuple[float, float]:
+    """(a, b) of y = a + b n through the points of the smallest and the largest n (a >= 0,
+    else through 0), as benchmarks/model_cost.py fits."""
+    n, y = np.asarray(n, float), np.asarray(y, float)
+    lo, hi = int(np.argmin(n)), int(np.argmax(n))
+    b = (y[hi] - y[lo]) / (n[hi] - n[lo])
+    a = y[lo] - b * n[lo]
+    return (a, b) if a >= 0 else (0.0, y[hi] / n[hi])
+
+
+def _measured_scene(r: dict):
+    run = {"run.duration_ms": r["duration_s"] * 1e3}
+    if r["records"] == 601:
+        run["run.record_rate_hz"] = 30000.0
+    if r["model"] == "chain":
+        return load_scene("chain_40", {"lattice.columns": r["columns"], **run})
+    size = {"lattice.rows": r["rows"], "lattice.columns": r["columns"]}
+    return load_scene("sample_6x40", size | run)
+
+
+def test_a_run_laws_are_the_measured_ones():
+    """Every model's laws (evs.models.runs.MODELS), fitted again from
+    benchmarks/results/model_cost.json: the same coefficients (to their 3 printed digits); each
+    measured point within a factor of 2 of its law (measured: 0.55 to 1.92; the lattice's laws
+    run over at the sizes between 240 and 400000 squares, whose per-square cost the largest
+    sets); each file's size at most the estimate and within META_BYTES of it; the memory
+    estimate of the lattice's and chain's runs 0.9 to 1.6 times numpy's traced peak
+    (measured: 0.97 to 1.34)."""
+    doc = json.loads((ROOT / "benchmarks" / "results" / "model_cost.json").read_text())
+    measured = doc["runs"]
+    laws = {m: runs.MODELS[m].laws for m in runs.MODELS}
+    checked = []
+
+    def check(law, points, per):
+        n = [p["columns"] if p["model"] == "chain" else p["squares"] for p in points]
+        y = [p["wall_s"] / p[per] for p in points]
+        a, b = _two_point_law(n, y)
+        assert law == pytest.approx((a, b), rel=5e-3, abs=1e-12)
+        for ni, yi in zip(n, y, strict=True):
+            assert 0.5 <= runs.CostLaws.seconds(law, ni) / yi <= 2.0, (law, ni)
+        checked.append(len(points))
+
+    def sel(model, method, rtol=None):  # the runs at 3 kHz (20 ms, and the large ones' 1 ms)
+        return [
+            r
+            for r in measured
+            if r["model"] == model
+            and r["method"] == method
+            and r["records"] != 601
+            and rtol in (None, r["rtol"])
+        ]
+
+    for integ, law in laws["engine"].step.items():
+        check(law, sel("engine", integ), "steps")
+    check(laws["lattice"].step["RK4"], sel("lattice", "RK4"), "steps")
+    check(laws["lattice"].step["evaluation"], sel("lattice", "DOP853", 1e-10), "nfev")
+    check(laws["chain"].step["evaluation"], sel("chain", "DOP853"), "nfev")
+    for model, law in laws.items():
+        fine = [
+            r
+            for r in measured
+            if r["model"] == model and (r["records"] == 601 or r["squares"] == 400000)
+        ]
+        n, y = [r["squares"] for r in fine], [r["record_s"] for r in fine]
+        assert law.record == pytest.approx(_two_point_law(n, y), rel=5e-3, abs=1e-12)
+    for method, per_T in laws["lattice"].evaluations_per_T.items():
+        counts = [r["nfev"] / r["T"] for r in sel("lattice", method, 1e-10) if r["records"] == 61]
+        assert per_T == pytest.approx(float(np.median(counts)), rel=5e-3)
+    counts = [r["nfev"] / r["T"] for r in sel("chain", "DOP853") if r["records"] == 61]
+    assert laws["chain"].evaluations_per_T["DOP853"] == pytest.approx(np.median(counts), rel=5e-3)
+    assert len(checked) == 7 and min(checked) >= 4  # every law, four sizes or more each
+    for r in measured:
+        scene = _measured_scene(r)
+        method = {"method": r["method"]} if r["model"] != "chain" else {}
+        if r["model"] == "lattice" and r["method"] == "RK4":
+            method["timestep"] = f"T_rec/{r['steps'] // (r['records'] - 1)}"
+        if r["rtol"] not in (None, 1e-10):
+            method["rtol"] = r["rtol"]
+        est = runs.cost(scene, Settings(model=r["model"], **method))
+        assert r["file_bytes"] <= est.output_bytes <= r["file_bytes"] + runs.META_BYTES
+        if "peak_traced_bytes" in r:
+            assert 0.9 <= est.nbytes / r["peak_traced_bytes"] <= 1.6, r
 
 
 def test_a_long_build_says_so_before_it_starts(capsys, monkeypatch):
