@@ -176,8 +176,8 @@ def _add_model_options(p: argparse.ArgumentParser) -> None:
         help="engine, or lattice with --method RK4: seconds, T_rec/N (the record period over a "
         "whole number N, e.g. T_rec/8) or auto (engine: half the stability limit)",
     )
-    p.add_argument("--rtol", type=float, help="solve_ivp relative tolerance (lattice, chain)")
-    p.add_argument("--atol", type=float, help="solve_ivp absolute tolerance (lattice, chain)")
+    p.add_argument("--rtol", type=float, help="solve_ivp rtol (lattice but RK4, chain)")
+    p.add_argument("--atol", type=float, help="solve_ivp atol (lattice but RK4, chain)")
     p.add_argument("--variant", choices=list(VARIANTS), help="chain model only (default energy)")
     p.add_argument("--rhs", choices=["numba", "numpy"], help="lattice right-hand side")
     _add_force(p, "run")
