@@ -7,9 +7,11 @@ This module owns:
 - :class:`Settings`, the model and its solver settings, validated against that table;
 - the common ``meta`` schema of every Trajectory (:data:`META_KEYS`): model, method, variant,
   timestep or rtol/atol, steps or nfev (each model writes these with
-  :func:`evs.models.trajectory.model_meta`), build_s, wall_s, versions, scene, settings, and
+  :func:`evs.models.trajectory.model_meta`), build_s, wall_s, versions, scene, settings,
   limits (how far the run went against the contact and strain limits of rigid squares on
-  hinges, :func:`evs.mjcf_gen.scene.physical_limits`; a run past them says so on stderr);
+  hinges, :func:`evs.mjcf_gen.scene.physical_limits`; a run past them says so on stderr) and
+  drive_reach (the drive's peak against the record's end,
+  :func:`evs.models.scene_drive.drive_reach`; a drive that has barely started says so);
 - what a scene and settings may ask before anything runs (:func:`check`): effects and
   boundaries the model does not describe, a timestep that does not divide the record period,
   and a run estimated above the time, memory and output limits (:func:`cost`, from the laws
