@@ -44,7 +44,8 @@ def _models_help() -> str:
     lines = ["models (--model; default engine), their methods (--method) and options:"]
     for m in MODELS.values():
         lines.append(f"  {m.name}: {m.summary}")
-        lines.append(f"    methods: {', '.join(m.methods)}")
+        default = m.default_method or "the scene's run.integrator"
+        lines.append(f"    methods: {', '.join(m.methods)} (default: {default})")
         lines.append(f"    options: {', '.join(sorted(m.options))}")
     return "\n".join(lines)
 
@@ -181,14 +182,35 @@ def _settings(args: argparse.Namespace):
     return Settings(**{k: v for k, v in given.items() if v is not None}, force=args.force)
 
 
+def _timestep(text: str) -> float | str:
+    """``--timestep``: seconds, ``T_rec/N`` or ``auto`` (``evs.mjcf_gen.scene.parse_timestep``)."""
+    from evs.mjcf_gen.scene import TIMESTEP_GRAMMAR, parse_timestep
+
+    try:
+        value: float | str = float(text)
+    except ValueError:
+        value = text
+    try:
+        return parse_timestep(value)
+    except (TypeError, ValueError):
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not a timestep: allowed {TIMESTEP_GRAMMAR}"
+        ) from None
+
+
 def _add_model_options(p: argparse.ArgumentParser) -> None:
     # models.runs (and MuJoCo) is imported only when a verb runs: `evs movie` and `evs
     # reproduce` pick the GL back-end first. Settings names the allowed models.
-    p.add_argument("--model", default="engine", help="engine, lattice or chain")
-    p.add_argument("--method", help="engine integrator, or solve_ivp method / RK4 (lattice)")
-    p.add_argument("--timestep", type=float, help="s: engine, or lattice with --method RK4")
-    p.add_argument("--rtol", type=float, help="solve_ivp relative tolerance (lattice, chain)")
-    p.add_argument("--atol", type=float, help="solve_ivp absolute tolerance (lattice, chain)")
+    p.add_argument("--model", default="engine", help="engine (default), lattice or chain")
+    p.add_argument("--method", help="the model's method (listed below with its default)")
+    p.add_argument(
+        "--timestep",
+        type=_timestep,
+        help="engine, or lattice with --method RK4: seconds, T_rec/N (the record period over a "
+        "whole number N, e.g. T_rec/8) or auto (engine: half the stability limit)",
+    )
+    p.add_argument("--rtol", type=float, help="solve_ivp rtol (lattice but RK4, chain)")
+    p.add_argument("--atol", type=float, help="solve_ivp atol (lattice but RK4, chain)")
     p.add_argument("--variant", choices=list(VARIANTS), help="chain model only (default energy)")
     p.add_argument("--rhs", choices=["numba", "numpy"], help="lattice right-hand side")
     _add_force(p, "run")
@@ -198,8 +220,8 @@ def _add_force(p: argparse.ArgumentParser, what: str) -> None:
     p.add_argument(
         "--force",
         action="store_true",
-        help=f"{what} a scene estimated above the build-time or memory limits "
-        "(evs.mjcf_gen.build: BUILD_LIMIT_S, MEMORY_LIMIT_FRACTION)",
+        help=f"{what} a scene estimated above the time, memory or output limits "
+        "(evs.mjcf_gen.build: BUILD_LIMIT_S, MEMORY_LIMIT_FRACTION, OUTPUT_LIMIT_BYTES)",
     )
 
 
@@ -269,7 +291,6 @@ def cmd_movie(args: argparse.Namespace) -> None:
         check_writable_file(args.still, (".png",), "--still")
     movie.select_gl()
     from evs.analysis.origin import scene_of
-    from evs.mjcf_gen.scene import Scene
     from evs.models.trajectory import Trajectory
 
     if args.still_at_ms is not None and not args.still:
@@ -280,16 +301,18 @@ def cmd_movie(args: argparse.Namespace) -> None:
             f"--scene {args.scene}: applies to a trajectory .npz source only (the scene "
             f"{args.source!r} is the one simulated)"
         )
+    from evs.models import runs
+
     traj = None
     if source.suffix == ".npz":
         traj = Trajectory.load(source)
-        scene = Scene.load(args.scene) if args.scene else scene_of(traj)
+        # a scene file or a shipped scene's name, as every verb takes
+        scene = runs.load_scene(args.scene) if args.scene else scene_of(traj)
         end_s = float(traj.t[-1])
     else:
-        from evs.models import runs
-
         scene = runs.load_scene(source)
         end_s = float(scene.run.record_times()[-1])
+    settings.check_scene(scene)  # before a simulation
     still_at = None if args.still_at_ms is None else args.still_at_ms * 1e-3
     if still_at is not None and not 0.0 <= still_at <= end_s + 1e-12:
         raise ValueError(
@@ -517,7 +540,11 @@ def build_parser() -> argparse.ArgumentParser:
         "source", help="scene .toml or shipped name (run by the engine), or a trajectory .npz"
     )
     p.add_argument("--out", required=True, help="output .mp4 (or .gif)")
-    p.add_argument("--scene", help="with a .npz: the scene it belongs to (default: its metadata)")
+    p.add_argument(
+        "--scene",
+        help="with a .npz: the scene it belongs to, a file or a shipped scene's name "
+        "(default: its metadata)",
+    )
     p.add_argument("--fps", type=float, default=30.0)
     p.add_argument("--width", type=int, default=960, help="px")
     p.add_argument("--height", type=int, help="px (default: the framed sample's aspect ratio)")

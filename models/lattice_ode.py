@@ -35,7 +35,7 @@ Integrators: the ``solve_ivp`` methods (:data:`METHODS`) with either right-hand 
 in numba. Before the loop the drive is evaluated, vectorised, at every stage time ``t_n``,
 ``t_n + h/2``, ``t_n + h`` (the forces need only the driven column's position; its velocity
 enters the energy, computed afterwards from the records). The timestep must divide the record
-period (:func:`evs.mjcf_gen.scene.record_substeps`), and the state is recorded at the scene's
+period (:func:`evs.mjcf_gen.scene.grid_timestep`), and the state is recorded at the scene's
 record times. It must also be stable: at most ``2 sqrt 2 / omega_max``, omega_max the lattice's
 own largest linear frequency (:meth:`LatticeODE.max_frequency`: the engine's coloured stiffness
 of this lattice's forces, k_s included), else it is refused before stepping
@@ -57,7 +57,7 @@ import scipy.sparse as sp
 from scipy.integrate import solve_ivp
 
 from evs.mjcf_gen import stability
-from evs.mjcf_gen.scene import Scene, record_substeps
+from evs.mjcf_gen.scene import Scene, grid_timestep
 from evs.models.divergence import (
     divergence,
     energy_bound,
@@ -591,7 +591,7 @@ class LatticeODE:
         t_eval: np.ndarray | None = None,
         y0: np.ndarray | None = None,
         rhs: str = "numba",
-        timestep: float | None = None,
+        timestep: float | str | None = None,
         check_timestep: bool = True,
     ) -> Trajectory:
         """Integrate the scene and record at the scene's rate.
@@ -605,9 +605,10 @@ class LatticeODE:
                 methods only: RK4 records at the scene's record times.
             y0: initial free state (default at rest).
             rhs: ``"numba"`` (compiled) or ``"numpy"`` (the reference); RK4 is compiled only.
-            timestep: s, RK4's step (required there, not allowed otherwise); it must divide
+            timestep: RK4's step (required there, not allowed otherwise): seconds that divide
                 the record period to ``evs.mjcf_gen.scene.DIVIDES_RTOL`` (the step used is exactly
-                ``period / round(period / timestep)``).
+                ``period / round(period / timestep)``; ``meta["timestep_given"]`` keeps the
+                number given), or ``"T_rec/N"`` (:func:`evs.mjcf_gen.scene.grid_timestep`).
             check_timestep: RK4: refuse a timestep above the stability limit
                 (:meth:`stable_timestep`) before running; if False, run, and a state that
                 diverges (as the engine counts it) stops it with a DivergenceError.
@@ -648,8 +649,8 @@ class LatticeODE:
                 raise ValueError("method 'RK4' needs a timestep (s)")
             if t_eval is not None:
                 raise ValueError("method 'RK4' records at the scene's record times: no t_eval")
-            sub = record_substeps(float(timestep), period)
-            h, steps = period / sub, nrec * sub
+            h, sub = grid_timestep(timestep, period)  # T_rec/sub: snapped, or T_rec/N
+            steps = nrec * sub
             omega = self.max_frequency()
             if check_timestep and is_above(h, self.stable_timestep("RK4")):
                 raise unstable_timestep(
@@ -678,7 +679,13 @@ class LatticeODE:
                     auto=False,
                     records=(part.t, part.u, part.v, part.theta),
                 )
-            solver = {"timestep": h, "steps": steps, "nfev": 4 * steps, "omega_max": omega}
+            solver = {
+                "timestep": h,
+                "steps": steps,
+                "nfev": 4 * steps,
+                "omega_max": omega,
+                "timestep_given": timestep,
+            }
         else:
             if timestep is not None:
                 raise ValueError(f"timestep is for method 'RK4', not {method!r}")

@@ -119,7 +119,7 @@ def test_help_lists_the_choices_and_defaults():
     text = _help("run")
     for m in MODELS.values():
         assert f"{m.name}: {m.summary}" in text
-        assert f"methods: {', '.join(m.methods)}" in text
+        assert f"methods: {', '.join(m.methods)} (default: " in text
     assert "chain model only (default energy)" in text
     for verb in ("soliton", "existence", "dispersion"):
         assert "(default: printed, the paper's)" in _help(verb)

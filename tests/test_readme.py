@@ -121,3 +121,22 @@ def test_readme_movie_frame_size_is_the_default():
     s = MovieSettings()
     for w, h in found:
         assert (int(w), int(h)) == (s.width, s.frame_height(load_scene("sample_6x40")))
+
+
+def test_failure_table_names_tests_that_exist():
+    """Every `file.py::test_name` in the README's table of failure classes is a test there."""
+    import ast
+    import re
+
+    text = README.read_text(encoding="utf-8")
+    table = text[text.index("**Bad input and failures.**") : text.index("## Python API")]
+    rows = [r for r in table.splitlines() if r.startswith("| ") and "::" in r]
+    assert len(rows) >= 15
+    tests_dir = README.parent / "tests"
+    for row in rows:
+        cells = row.split(" | ")
+        assert re.fullmatch(r"[0-9]+(, [0-9]+)?|[0-9]+; [0-9]+|—", cells[2]), row  # an exit code
+        for file, name in re.findall(r"`(test_\w+\.py)::(test_\w+)`", cells[3]):
+            tree = ast.parse((tests_dir / file).read_text(encoding="utf-8"))
+            names = {n.name for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
+            assert name in names, f"README failure table: {file}::{name} does not exist"
