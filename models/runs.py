@@ -298,7 +298,10 @@ def _run_lattice(scene: Scene, s: Settings, progress: bool | None) -> Trajectory
     t0 = time.perf_counter()
     ode = lattice_ode.LatticeODE(scene)
     build_s = time.perf_counter() - t0
-    kw: dict[str, Any] = {"method": s.method or "DOP853", "rhs": s.rhs or "numba"}
+    kw: dict[str, Any] = {
+        "method": s.method or MODELS["lattice"].default_method,
+        "rhs": s.rhs or "numba",
+    }
     if s.method == "RK4":  # records on the scene's grid itself
         kw["timestep"] = s.timestep
         kw["check_timestep"] = s.check_timestep
@@ -327,7 +330,7 @@ def _run_chain(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
         float(T[-1]),
         drive=drive,
         T_eval=T,
-        method=s.method or "DOP853",
+        method=s.method or MODELS["chain"].default_method,
         rtol=s.rtol if s.rtol is not None else 1e-10,
         atol=s.atol if s.atol is not None else 1e-12,
     )
@@ -429,7 +432,7 @@ def _cost_lattice(scene: Scene, settings: Settings) -> Cost:
     laws = MODELS["lattice"].laws
     state = 2 * len(scene.physics.dofs) * n  # values, at most
     records = 8.0 * nrec * (3 * n + 1 + ("energy" in scene.run.fields) + state)
-    method = settings.method or "DOP853"
+    method = settings.method or MODELS["lattice"].default_method
     if method == "RK4":
         sub = grid_timestep(settings.timestep, 1.0 / scene.run.record_rate_hz)[1]
         steps = (nrec - 1) * sub
@@ -452,7 +455,7 @@ def _cost_chain(scene: Scene, settings: Settings) -> Cost:
     n, nrec = scene.rows * scene.columns, _records(scene)
     laws = MODELS["chain"].laws
     records = 8.0 * (8 * scene.columns + 3 * n) * nrec
-    method = settings.method or "DOP853"
+    method = settings.method or MODELS["chain"].default_method
     T = scene.run.duration / scene.params.time_scale
     stepping = None
     if method in laws.evaluations_per_T:
@@ -533,6 +536,7 @@ MODELS: dict[str, Model] = {
             "the chain model (S8), energy or printed variant",
             "evs.models.chain",
             lambda scene: scene.params.a,
+            default_method="DOP853",
             estimate=_cost_chain,
             laws=CostLaws(
                 step={"evaluation": CHAIN_EVALUATION},
