@@ -537,9 +537,9 @@ def _named_paths(md: Path, text: str | None = None) -> list[str]:
       (``Δθ/l²``, ``(k/2)``) and URLs (``tcp://HOST:PORT``) are not paths, and neither is a
       bare file name (``report.md``, ``results.csv``, ``F.npz``): those are named relative to
       a folder the text gives, while a repository path is always written from the root.
-    - Not repository paths: outputs under ``out/`` (what ``evs reproduce`` writes), and
+    - Not repository paths: outputs under ``out/`` (what ``evs reproduce`` writes),
       placeholders, whose first part is written in capitals (``DIR/results.csv``,
-      ``OUT/cache``).
+      ``OUT/cache``), and timesteps written as a fraction of the record period (``T_rec/8``).
     - ``<scene>`` and ``*`` are wildcards: at least one file must match.
     """
     if text is None:
@@ -552,6 +552,8 @@ def _named_paths(md: Path, text: str | None = None) -> list[str]:
             if not ("/" in piece and re.search("[A-Za-z]", piece) and PATH.fullmatch(piece)):
                 continue
             if piece.startswith(("out/", "./out/")) or re.match(r"[A-Z][A-Z0-9_]*(/|$)", piece):
+                continue
+            if re.fullmatch(r"T_rec/[0-9A-Za-z]+", piece):  # a timestep: the record period / N
                 continue
             paths.append(piece)
     for target in re.findall(r"\]\(([^)\s]+)\)", text):
