@@ -1,5 +1,6 @@
-"""The documents agree with the code: docs/physics.md's numbers, docs/scenes.md's key table, and
-every repository path that README.md and docs/ name."""
+"""The documents agree with the code: docs/physics.md's numbers, docs/scenes.md's key table,
+every repository path that README.md and docs/ name; the README is short, and each generated
+block is in one document once."""
 
 from __future__ import annotations
 
@@ -25,11 +26,13 @@ from evs.models import dispersion
 from evs.models.continuum import soliton
 from evs.models.drives import Impact, start_from_rest
 
+from . import docs_blocks
+
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 PHYSICS_MD = ROOT / "docs" / "physics.md"
 SCENES_MD = ROOT / "docs" / "scenes.md"
-DOCUMENTS = (README, PHYSICS_MD, SCENES_MD)
+DOCUMENTS = (README, *sorted((ROOT / "docs").glob("*.md")))  # CHANGELOG.md names old paths
 
 
 # ---- E7 ------------------------------------------------------------------------------------
@@ -611,3 +614,41 @@ def test_documents_cite_only_files_of_the_project():
     readme = README.read_text(encoding="utf-8")
     for own in ("analysis/paper_values.toml", "docs/physics.md", "docs/scenes.md"):
         assert own in readme
+
+
+# ---- the README is short; each generated block is in one place -----------------------------
+README_LINES = 250  # issue 17: "at most about 250 lines"; the rest is in docs/
+
+
+def test_readme_is_short_and_links_every_page():
+    lines = README.read_text(encoding="utf-8").splitlines()
+    assert len(lines) <= README_LINES, f"README.md has {len(lines)} lines: move text to docs/"
+    text = "\n".join(lines)
+    for page in sorted((ROOT / "docs").glob("*.md")):
+        assert f"](docs/{page.name})" in text, f"README.md does not link docs/{page.name}"
+
+
+def test_every_generated_block_is_in_one_document_once():
+    found = docs_blocks.names()
+    assert len(found) >= 9  # values, pairings, inertia, crosscheck, e6, lateral, maps, ...
+    assert len(set(found)) == len(found), sorted(n for n in found if found.count(n) > 1)
+    for name in found:
+        docs_blocks.find(name)  # begin and end once each, in order, in one document
+
+
+def test_a_block_is_found_in_any_document_and_only_once(tmp_path):
+    a, b = tmp_path / "a.md", tmp_path / "b.md"
+    a.write_text("x\n<!-- t:begin -->\n| 1 |\n<!-- t:end -->\n", encoding="utf-8")
+    b.write_text("nothing here\n", encoding="utf-8")
+    assert docs_blocks.find("t", [b, a]) == (a, "| 1 |\n")
+    with pytest.raises(AssertionError, match="exactly one document"):
+        docs_blocks.find("missing", [a, b])
+    b.write_text(a.read_text(encoding="utf-8"), encoding="utf-8")
+    with pytest.raises(AssertionError, match="exactly one document"):
+        docs_blocks.find("t", [a, b])
+    a.write_text(2 * b.read_text(encoding="utf-8"), encoding="utf-8")
+    with pytest.raises(AssertionError, match="2x begin"):
+        docs_blocks.find("t", [a])
+    a.write_text("<!-- t:end -->\n<!-- t:begin -->\n", encoding="utf-8")
+    with pytest.raises(AssertionError, match="ends before it begins"):
+        docs_blocks.find("t", [a])

@@ -1,5 +1,5 @@
 """Fig. 4 / S6: records that cover each impact, the input ratio V^max / V_(S27)(U^max), and
-the studies at scale (README, "The paper's figures" and "Fig. 4 at scale").
+the studies at scale (results.md, "The paper's figures" and "Fig. 4 at scale").
 
 Measured values in the comments come from the command named there (this 2-core machine);
 tolerances are 10-30x the measured deviation.
@@ -18,8 +18,9 @@ from evs.mjcf_gen.params import preset
 from evs.models import continuum
 from evs.models.runs import load_scene, simulate
 
+from .docs_blocks import block
+
 ROOT = Path(__file__).resolve().parents[1]
-README = ROOT / "README.md"
 RESULTS = ROOT / "benchmarks" / "results" / "fig4"
 SPECS = ROOT / "analysis" / "sweeps"
 SLOWEST, FASTEST = (5.0, 500.0), (2.0, 1300.0)  # of FIG4_IMPACTS: largest and smallest tau
@@ -95,8 +96,8 @@ def test_records_grow_with_tau_and_the_last_square():
     assert fig4.record_for(*FASTEST, 20, min_columns=40).columns == 74  # more than 40
     assert fig4.record_for(8.0, 8000.0, 5, min_columns=40).columns == 40
     c_slow, c_fast = fig4.pulse_speeds(preset().normalized(), preset())
-    assert (c_slow, c_fast) == pytest.approx((0.740, 0.865), abs=1e-3)  # README, Fig. 4
-    # README, Fig. 4: the records' columns and durations (ms), smallest and largest
+    assert (c_slow, c_fast) == pytest.approx((0.740, 0.865), abs=1e-3)  # results.md, Fig. 4
+    # results.md, Fig. 4: the records' columns and durations (ms), smallest and largest
     for model, want in (("chain", (54, 81, 17.2, 46.8)), ("engine", (58, 85, 20.1, 49.7))):
         cols, ms = zip(*fig4.fig4_records(model).values(), strict=True)
         assert (min(cols), max(cols), min(ms), max(ms)) == want
@@ -156,14 +157,14 @@ def test_square_1_carries_the_drives_ratio(chain_runs):
 
 
 def test_paper_impacts_start_above_the_curve(chain_runs):
-    """README: the paper's impacts start 1.96x and 2.53x above (S27)."""
+    """results.md: the paper's impacts start 1.96x and 2.53x above (S27)."""
     r = [fig4.input_ratio(*chain_runs[imp][0])[0] for imp in fig4.PAPER_IMPACTS]
     # measured 1.964 and 2.534 (chain, 30 kHz records); the drive's own 1.9643, 2.5344
     assert r == pytest.approx([1.964, 2.534], abs=0.01)
 
 
 def test_engine_ratio_falls_near_the_driven_end():
-    """README: in the free 6-row sample (engine) the paper's (4.10, 1166) falls from 2.53 to
+    """results.md: in the free 6-row sample (engine) the paper's (4.10, 1166) falls from 2.53 to
     1.65 by square 10, the chain's stays at 2.53."""
     U, V = _maxima("engine", fig4.PAPER_IMPACTS[1])
     assert (U / 0.41).min() > 1 - 2e-3  # measured 1.0000 (and up to 1.048: the sample overshoots)
@@ -174,7 +175,7 @@ def test_engine_ratio_falls_near_the_driven_end():
 
 
 def test_chain_ratio_keeps_its_start_over_20_squares(chain_markers):
-    """README: in the chain every impact's ratio at square 20 is within 4% of its square-1
+    """results.md: in the chain every impact's ratio at square 20 is within 4% of its square-1
     value; the grid's ratios at square 1 run from 0.74 to 11.7 (median 2.51)."""
     r = {imp: fig4.input_ratio(U, V) for imp, (U, V) in chain_markers.items()}
     change = np.array([x[-1] / x[0] - 1 for x in r.values()])
@@ -197,7 +198,7 @@ def test_ratio_table_formats(chain_markers):
     assert "(4.1, 1166), paper" in text and "2.534" in text
 
 
-# ---- at scale: specs, committed results, README ------------------------------------------
+# ---- at scale: specs, committed results, results.md ------------------------------------------
 @pytest.mark.parametrize("name", list(fig4.SCALE))
 def test_scale_specs_are_current(name):
     """analysis/sweeps/NAME.toml is `python benchmarks/fig4_scale.py --write-specs`."""
@@ -217,7 +218,7 @@ def test_scale_studies_are_the_issues_sizes():
     assert s["metrics"][0]["squares"][-1] == 150 and load_scene(s["base"]).rows == 6
     assert load_scene(s["base"]).physics.lateral == "free"
 
-    # README, Fig. 4 at scale: columns and durations (ms), smallest and largest
+    # results.md, Fig. 4 at scale: columns and durations (ms), smallest and largest
     def sizes(spec):
         cols = [r["lattice.columns"] for r in spec["runs"]]
         ms = [r["run.duration_ms"] for r in spec["runs"]]
@@ -229,7 +230,7 @@ def test_scale_studies_are_the_issues_sizes():
 
 
 def test_scale_settings_are_accurate_enough():
-    """README: rtol 1e-6 (map, chain) puts V^max within 1e-5 of rtol 1e-10; 10 kHz records
+    """results.md: rtol 1e-6 (map, chain) puts V^max within 1e-5 of rtol 1e-10; 10 kHz records
     (chain, sample) put it up to 0.9% low against 30 kHz, on the steepest input."""
     out = {}
     for key, rtol, rate in (("ref", 1e-10, 3e4), ("rtol", 1e-6, 3e4), ("rate", 1e-10, 1e4)):
@@ -288,13 +289,11 @@ def test_committed_long_chain_is_what_the_code_computes(studies):
 
 
 def test_readme_fig4_ratio_table_is_current(studies):
-    text = README.read_text(encoding="utf-8")
-    begin, end = "<!-- fig4_ratio:begin -->\n", "<!-- fig4_ratio:end -->"
-    block = text[text.index(begin) + len(begin) : text.index(end)]
-    assert block == fig4.scale_markdown(studies), "run python benchmarks/fig4_scale.py"
+    table = block("fig4_ratio")
+    assert table == fig4.scale_markdown(studies), "run python benchmarks/fig4_scale.py"
 
 
-# ---- the claims of README "Fig. 4 at scale" ------------------------------------------------
+# ---- the claims of results.md "Fig. 4 at scale" ------------------------------------------------
 def test_every_scale_record_covers_its_pulse(studies):
     """Each record holds the plateau at every tracked square (U^max >= u_max, less the tanh's
     tail): measured smallest U^max / u_max 0.99977 (map), 1.0000 (chain), 1.0000 (sample)."""
@@ -316,7 +315,7 @@ def test_map_crossing_line_is_the_drives_and_does_not_move(studies):
 
 
 def test_map_ratio_barely_changes_over_40_squares(studies):
-    """README: over 40 chain squares the ratio changes by at most 11% (the steepest inputs,
+    """results.md: over 40 chain squares the ratio changes by at most 11% (the steepest inputs,
     downwards), median 0; the share within 10% of 1 stays 7%."""
     m = fig4.map_summary(studies["fig4_ratio_map"])
     q = m.change(40) + 1
@@ -331,7 +330,7 @@ def _distances(studies, name):
 
 
 def test_long_chain_approaches_s27_slowly(studies):
-    """README: along 800 chain squares the above-curve pulses fall towards (S27) without
+    """results.md: along 800 chain squares the above-curve pulses fall towards (S27) without
     reaching 10% of it; the one that starts on it stays there; the one below stays below."""
     d = _distances(studies, "fig4_ratio_chain")
     above = [imp for imp in d if d[imp].at(1) > 1.1]
@@ -352,7 +351,7 @@ def test_long_chain_approaches_s27_slowly(studies):
 
 
 def test_sample_ratio_falls_for_every_impact(studies):
-    """README: in the free 6-row sample the ratio falls for all three impacts, the two of the
+    """results.md: in the free 6-row sample the ratio falls for all three impacts, the two of the
     paper's to within 10% of 1 by square 125-150, the one that starts on (S27) below it."""
     d = _distances(studies, "fig4_ratio_sample")
     for imp in fig4.PAPER_IMPACTS:

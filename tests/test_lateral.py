@@ -1,17 +1,16 @@
 """E6, the explanation: the periodic lateral boundary (lattice ODE and engine), the hinge law
-with a transverse stiffness k_s (lattice ODE), and every claim of README "E6" that
+with a transverse stiffness k_s (lattice ODE), and every claim of results.md "E6" that
 analysis/lateral.py's studies make.
 
 Bounds on agreements between implementations are 10-30x the values measured with each test's
 own expression (printed once: ``.venv/bin/python -m pytest tests/test_lateral.py::<test>``);
-the claims' thresholds are the README's words, with the measured values in the comments
+the claims' thresholds are results.md's words, with the measured values in the comments
 (``python -m evs.analysis.lateral`` prints them all)."""
 
 from __future__ import annotations
 
 import itertools
 import re
-from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -40,7 +39,8 @@ from evs.models import lattice_ode
 from evs.models.lattice_ode import LatticeODE
 from evs.models.runs import load_scene, simulate
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+from .docs_blocks import block
+
 PERIOD = 1.0 / 3000.0
 
 # engine (passive + actuator forces) against the lattice ODE's forces at random states,
@@ -314,7 +314,7 @@ def test_transverse_timestep_is_converged():
     assert relative(a.u, b.u) <= RK4_CONVERGED
 
 
-# ---- the studies and the README's claims -----------------------------------------------------
+# ---- the studies and results.md's claims -----------------------------------------------------
 @pytest.fixture(scope="module")
 def res() -> lateral.LateralResult:
     return lateral.study()
@@ -324,9 +324,7 @@ STRONG, WEAK = lateral.IMPACTS
 
 
 def test_readme_lateral_table_is_current(res):
-    text = README.read_text(encoding="utf-8")
-    begin, end = "<!-- lateral:begin -->\n", "<!-- lateral:end -->"
-    assert text[text.index(begin) + len(begin) : text.index(end)] == res.markdown()
+    assert block("lateral") == res.markdown()
 
 
 def test_study_reproduces_the_e6_table(res):

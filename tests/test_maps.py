@@ -1,9 +1,9 @@
 """Fig. 3(b)-(d) and S5 from the discrete model (analysis/maps.py): the grid, the cache, the
-method, and every claim of the README's "Fig. 3(b)-(d) and S5 from the discrete model".
+method, and every claim of results.md's "Fig. 3(b)-(d) and S5 from the discrete model".
 
-The full maps take ~30 min (README); the tests recompute a few of their points, and read the
+The full maps take ~30 min (results.md); the tests recompute a few of their points, and read the
 committed results (benchmarks/results/maps/*.csv, written by
-``python -m evs.analysis.maps --export benchmarks/results/maps``) for the README's tables.
+``python -m evs.analysis.maps --export benchmarks/results/maps``) for results.md's tables.
 """
 
 from __future__ import annotations
@@ -19,9 +19,10 @@ from evs.analysis import cache, maps
 from evs.analysis.experiments import contour_data
 from evs.analysis.profiles import PulseFit
 
+from .docs_blocks import block
+
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results" / "maps"
-README = ROOT / "README.md"
 
 
 def committed() -> dict[str, maps.Map]:
@@ -213,7 +214,7 @@ def test_nothing_reaches_the_free_end(results):
     assert min(float(d.min()) for d in drifted) >= maps.DRIFT_SQUARES  # interpolated, not scaled
 
 
-# ---- the committed results are this code's, and the README shows them ----------------------
+# ---- the committed results are this code's, and the results.md shows them ----------------------
 SPOT = {  # one simulated point (A, y) of each committed map, recomputed by the test
     "chain-printed-K-20": (0.1076, 0.1263),
     "chain-printed-theta0-20": (0.2445, 0.5053),
@@ -251,16 +252,13 @@ def test_committed_results_are_this_codes(results, name):
 
 
 def test_readme_tables_are_current(results):
-    text = README.read_text(encoding="utf-8")
-    begin, end = "<!-- maps:begin -->\n", "<!-- maps:end -->"
-    assert begin in text and end in text
-    table = text.split(begin)[1].split(end)[0].strip()
+    table = block("maps").strip()
     assert table == maps.markdown(results), (
-        "README maps tables are stale: paste `python -m evs.analysis.maps` (after computing)"
+        "the maps tables are stale: paste `python -m evs.analysis.maps` (after computing)"
     )
 
 
-# ---- the README's claims, on a few recomputed points --------------------------------------
+# ---- results.md's claims, on a few recomputed points --------------------------------------
 @pytest.mark.parametrize("variant", maps.VARIANTS)
 def test_paper_point_c_holds_to_1pct_up_to_A_033(variant):
     """c of the discrete chain is within 1% of (10) at every A up to 0.33 (measured largest
@@ -312,7 +310,7 @@ def test_paper_point_amplitude_leaves_1pct_near_A_0012():
 
 
 def test_maps_claims(results):
-    """The README's statements about the 2-D maps and the cut, from the committed results
+    """The results.md's statements about the 2-D maps and the cut, from the committed results
     (which test_committed_results_are_this_codes ties to the code)."""
     chain = {k: m for k, m in results.items() if k.startswith("chain-") and "sample" not in k}
     for m in chain.values():

@@ -1,21 +1,21 @@
-"""The README's value table is the one `evs reproduce` computes now."""
+"""The generated tables of the README and docs/ are the ones the code computes now (wherever
+they are: :mod:`tests.docs_blocks`), and the README's examples run."""
 
 from __future__ import annotations
-
-from pathlib import Path
 
 import pytest
 
 from evs.analysis.compare import markdown, paper_rows
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+from .docs_blocks import ROOT, block, documents
+
+README = ROOT / "README.md"
+CLI_MD = ROOT / "docs" / "cli.md"
 
 
 def test_readme_value_table_is_current():
-    text = README.read_text(encoding="utf-8")
-    begin, end = "<!-- values:begin -->\n", "<!-- values:end -->"
-    table = text[text.index(begin) + len(begin) : text.index(end)]
-    assert table == markdown(paper_rows()), "README table is stale: paste `markdown(paper_rows())`"
+    table = block("values")
+    assert table == markdown(paper_rows()), "the table is stale: paste `markdown(paper_rows())`"
 
 
 def test_report_changes_when_a_parameter_changes(monkeypatch):
@@ -29,24 +29,18 @@ def test_report_changes_when_a_parameter_changes(monkeypatch):
     assert before != after
 
 
-def _block(name: str) -> str:
-    text = README.read_text(encoding="utf-8")
-    begin, end = f"<!-- {name}:begin -->\n", f"<!-- {name}:end -->"
-    return text[text.index(begin) + len(begin) : text.index(end)]
-
-
 @pytest.mark.slow
 def test_readme_crosscheck_table_is_current():
     from evs.analysis import crosscheck
 
-    assert _block("crosscheck") == crosscheck.markdown(crosscheck.crosschecks())
+    assert block("crosscheck") == crosscheck.markdown(crosscheck.crosschecks())
 
 
 @pytest.mark.slow
 def test_readme_e6_table_is_current():
     from evs.analysis import experiments
 
-    assert _block("e6") == experiments.e6().markdown()
+    assert block("e6") == experiments.e6().markdown()
 
 
 @pytest.mark.slow
@@ -99,44 +93,45 @@ def test_report_explains_every_miss_but_the_real_ones():
 def test_readme_pairings_table_is_current():
     from evs.analysis import experiments
 
-    assert _block("pairings") == experiments.pairings_markdown(experiments.pairings())
+    assert block("pairings") == experiments.pairings_markdown(experiments.pairings())
 
 
 def test_readme_inertia_table_is_current():
     from evs.analysis import experiments
 
-    assert _block("inertia") == experiments.inertia_presets().markdown()
+    assert block("inertia") == experiments.inertia_presets().markdown()
 
 
 def test_readme_movie_frame_size_is_the_default():
-    """The README's default frame size of the 6x40 sample is what `evs movie` renders (it once
-    said 960x276 when the frames were 960x300)."""
+    """The documents' default frame size of the 6x40 sample is what `evs movie` renders (it
+    once said 960x276 when the frames were 960x300)."""
     import re
 
     from evs.analysis.movie import MovieSettings
     from evs.models.runs import load_scene
 
-    found = re.findall(r"(\d+)×(\d+) for the 6×40 sample", README.read_text(encoding="utf-8"))
-    assert found, "README no longer states the 6x40 sample's default frame size"
+    text = "".join(p.read_text(encoding="utf-8") for p in documents())
+    found = re.findall(r"(\d+)×(\d+) for the 6×40 sample", text)
+    assert found, "the documents no longer state the 6x40 sample's default frame size"
     s = MovieSettings()
     for w, h in found:
         assert (int(w), int(h)) == (s.width, s.frame_height(load_scene("sample_6x40")))
 
 
 def test_failure_table_names_tests_that_exist():
-    """Every `file.py::test_name` in the README's table of failure classes is a test there."""
+    """Every `file.py::test_name` in docs/cli.md's table of failure classes is a test there."""
     import ast
     import re
 
-    text = README.read_text(encoding="utf-8")
-    table = text[text.index("**Bad input and failures.**") : text.index("## Python API")]
+    text = CLI_MD.read_text(encoding="utf-8")
+    table = text[text.index("## Bad input and failures") :].split("\n## ")[0]
     rows = [r for r in table.splitlines() if r.startswith("| ") and "::" in r]
     assert len(rows) >= 15
-    tests_dir = README.parent / "tests"
+    tests_dir = ROOT / "tests"
     for row in rows:
         cells = row.split(" | ")
         assert re.fullmatch(r"[0-9]+(, [0-9]+)?|[0-9]+; [0-9]+|—", cells[2]), row  # an exit code
         for file, name in re.findall(r"`(test_\w+\.py)::(test_\w+)`", cells[3]):
             tree = ast.parse((tests_dir / file).read_text(encoding="utf-8"))
             names = {n.name for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
-            assert name in names, f"README failure table: {file}::{name} does not exist"
+            assert name in names, f"docs/cli.md failure table: {file}::{name} does not exist"

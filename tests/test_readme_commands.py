@@ -6,7 +6,7 @@
   runs its spec on a 2 x 2 corner of its grid, a run records 2 ms. Before this test, the
   README's `evs plot ... --z arrival_ms_40` named a column the shipped spec does not make.
 - Each inline `evs VERB ...` span names only options that VERB has.
-- The README's excerpt of a shipped spec is that spec's text.
+- docs/sweeps.md's excerpt of a shipped spec is that spec's text.
 """
 
 from __future__ import annotations
@@ -102,8 +102,8 @@ def test_inline_commands_name_only_options_their_verb_has():
     assert checked > 20
 
 
-def test_readme_spec_excerpt_is_the_shipped_spec():
-    text = (ROOT / "README.md").read_text(encoding="utf-8")
+def test_sweeps_md_spec_excerpt_is_the_shipped_spec():
+    text = (ROOT / "docs" / "sweeps.md").read_text(encoding="utf-8")
     block = re.search(r"`impacts_engine` is .*?```toml\n(.*?)```", text, re.S).group(1)
     spec = sweep.spec_path("impacts_engine").read_text(encoding="utf-8")
     for line in block.splitlines():
