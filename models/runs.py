@@ -684,9 +684,11 @@ def simulate(
     Raises:
         TypeError: ``scene`` is not a Scene, name or path; settings given twice.
         ValueError: a setting the model does not accept, a scene the model does not describe,
-            a timestep that is unstable or does not divide the record period, or a run
-            estimated above the limits (:func:`check`).
-        RuntimeError: the run diverged or the solver failed.
+            a timestep that does not divide the record period (:func:`check`); its subclasses
+            ``SceneError`` (a name or path that :func:`load_scene` refuses),
+            ``UnstableTimestepError`` (a timestep above the stability limit) and
+            ``TooLargeError`` (a run estimated above the limits, without ``force``).
+        RuntimeError: the solver failed; ``DivergenceError``, the run diverged.
     """
     if isinstance(scene, str | Path):
         scene = load_scene(scene)

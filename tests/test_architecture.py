@@ -1,4 +1,4 @@
-"""The layering of README "Architecture", read from the source with ``ast``.
+"""The layering of README "A map of the code", read from the source with ``ast``.
 
 Dependencies flow one way, ``analysis -> models -> mjcf_gen`` (installed as ``evs.analysis``,
 ``evs.models``, ``evs.mjcf_gen``); no package imports one above it
