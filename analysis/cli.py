@@ -207,7 +207,7 @@ def _add_model_options(p: argparse.ArgumentParser) -> None:
         "--timestep",
         type=_timestep,
         help="engine, or lattice with --method RK4: seconds, T_rec/N (the record period over a "
-        "whole number N, e.g. T_rec/8) or auto (engine: half the stability limit)",
+        "whole number N, e.g. T_rec/8) or auto (engine only: half its stability limit)",
     )
     p.add_argument("--rtol", type=float, help="solve_ivp rtol (lattice but RK4, chain)")
     p.add_argument("--atol", type=float, help="solve_ivp atol (lattice but RK4, chain)")
@@ -378,6 +378,11 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     from evs.analysis import sweep
 
     sweep.check_workers(args.workers, "--workers")
+    if args.scheduler is not None and args.workers is not None:
+        raise ValueError(
+            f"--workers {args.workers} does not apply with --scheduler: the scheduler's workers "
+            "run the sweep; allowed one of them"
+        )
     spec = sweep.load_spec(args.spec, force=args.force)
     check_writable_dir(args.out, "--out")
     quiet = args.quiet or args.json
@@ -573,7 +578,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_bench)
 
     p = sub.add_parser("sweep", help="run a sweep spec: one results.csv row per run")
-    p.add_argument("spec", help="sweep spec TOML")
+    p.add_argument("spec", help="sweep spec TOML, or a shipped spec's name (e.g. impacts_lattice)")
     p.add_argument("--out", required=True, help="output directory (resumed if it has results)")
     p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
     p.add_argument("--scheduler", help="dask.distributed scheduler address, e.g. tcp://host:8786")

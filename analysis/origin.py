@@ -49,8 +49,13 @@ def check_belongs(traj: Trajectory, scene: Scene) -> None:
     meta = traj.meta.get("scene")
     stored = meta.get("hash") if isinstance(meta, dict) else None
     if stored is not None and stored != scene.content_hash():
+        same = (
+            " (the same scene with other keys: overrides such as --set differ)"
+            if meta.get("name") == scene.name
+            else ""
+        )
         raise ValueError(
             f"trajectory was recorded from scene hash {stored} ({meta.get('name')!r}), not "
-            f"{scene.content_hash()} ({scene.name!r}): allowed a trajectory of this scene, or "
-            "no scene (the trajectory's own)"
+            f"{scene.content_hash()} ({scene.name!r}){same}: allowed a trajectory of this "
+            "scene, or no scene (the trajectory's own)"
         )

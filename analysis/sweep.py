@@ -510,14 +510,18 @@ def read_results(
 ) -> dict[str, np.ndarray]:
     """``results.csv`` as columns: numbers as float arrays, status/message/key as strings (and a
     scene-key column as strings unless all of it is numbers). Every row is checked first
-    (:func:`check_rows`); ``statuses`` are the allowed statuses (a map's differ).
+    (:func:`check_rows`); ``statuses`` are the allowed statuses (a map's differ). A torn last
+    line (a row being written) is left out, and the file is not changed.
 
     Raises:
         ResultsError: a damaged row: the file, the line and the column, then ``hint``.
     """
     path = Path(path)
     with open(path, newline="", encoding="utf-8", errors="replace") as fh:  # (bad bytes: a
-        records = _records(fh.read())  # damaged row, named below)
+        text = fh.read()  # damaged row, named below)
+    # a torn last line is the row a running (or killed) sweep is writing: not read, and the
+    # file is left as it is (the sweep's rerun cuts it)
+    records = _records(text[: text.rfind("\n") + 1] if not text.endswith("\n") else text)
     _raise_first(path, check_rows(records, statuses), hint)
     if len(records) < 2:
         return {}

@@ -47,8 +47,9 @@ def test_a_scene_that_is_not_the_trajectorys_is_refused(stiff, name):
     assert "\n" not in msg
     assert msg == (
         f"metric {name}: trajectory was recorded from scene hash {scene.content_hash()} "
-        f"('sample_6x40'), not {base.content_hash()} ('sample_6x40'): allowed a trajectory of "
-        "this scene, or no scene (the trajectory's own)"
+        f"('sample_6x40'), not {base.content_hash()} ('sample_6x40') (the same scene with "
+        "other keys: overrides such as --set differ): allowed a trajectory of this scene, or "
+        "no scene (the trajectory's own)"
     )
     with pytest.raises(TypeError) as exc:
         metrics.METRICS[name].fn(traj, "sample_6x40", **CALLS[name])

@@ -153,6 +153,11 @@ def test_resume_skips_done_runs_and_mends_a_torn_line(tmp_path):
     part.mkdir()
     lines = (tmp_path / "full" / "results.csv").read_text().splitlines(keepends=True)
     (part / "results.csv").write_text("".join(lines[:3]) + lines[3][:25])  # 2 runs + a torn one
+    torn = (part / "results.csv").read_bytes()
+    # a reader (evs plot of a running sweep) skips the row being written and changes nothing
+    # (before: "line 4, column 'status': missing", exit 2)
+    assert list(sweep.read_results(part / "results.csv")["index"]) == [0, 1]
+    assert (part / "results.csv").read_bytes() == torn
     res = sweep.run_sweep(spec, part, workers=2)
     assert res.done == full.total - 2 and res.ok == full.total
     assert _rows(part / "results.csv") == _rows(tmp_path / "full" / "results.csv")
@@ -503,3 +508,14 @@ def test_shipped_specs_load_by_name():
     assert [r.key for r in by_name.runs] == [r.key for r in by_path.runs]
     with pytest.raises(sweep.SweepError, match=r"'impacts_nope': no such sweep spec .* allowed "):
         sweep.load_spec("impacts_nope")
+
+
+def test_workers_with_a_scheduler_is_an_option_that_does_nothing(tmp_path, capsys):
+    """The scheduler's workers run the sweep: --workers beside --scheduler did nothing, silently."""
+    from evs.analysis import cli
+
+    argv = ["sweep", str(_spec(tmp_path)), "--out", str(tmp_path / "o"), "--workers", "2"]
+    rc = cli.main([*argv, "--scheduler", "tcp://127.0.0.1:1"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "--workers 2 does not apply with --scheduler" in err
+    assert err.count("\n") == 1 and not (tmp_path / "o").exists()
