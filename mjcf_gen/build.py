@@ -44,6 +44,7 @@ at rest. :func:`to_xml` therefore rewrites every number this module sets at full
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import math
@@ -51,6 +52,7 @@ import os
 import sys
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
+from typing import Any, ClassVar
 
 import mujoco
 import numpy as np
@@ -123,6 +125,18 @@ NO_TRANSVERSE_STIFFNESS = (
 )
 
 
+def check_buildable(scene: Scene) -> None:
+    """Refuse a scene that has no MuJoCo model: the hinge law with a transverse stiffness
+    (``physics.k_s_over_k``). It is in no :func:`structure_key`, so the engine checks it before
+    it looks for a compiled structure too (a cached one would run the isotropic law).
+
+    Raises:
+        ValueError: ``physics.k_s_over_k`` is set (:data:`NO_TRANSVERSE_STIFFNESS`).
+    """
+    if scene.physics.k_s_over_k is not None:
+        raise ValueError(f"scene {scene.name!r}: {NO_TRANSVERSE_STIFFNESS}")
+
+
 def body_name(i: int, j: int) -> str:
     return f"square_{i}_{j}"
 
@@ -178,9 +192,11 @@ def build_spec(scene: Scene, *, timestep: float | None = None) -> tuple[mujoco.M
         scene: validated scene.
         timestep: s; default the scene's, or a placeholder if it is "auto" (see
             :func:`resolve_timestep`).
+
+    Raises:
+        ValueError: a scene the engine cannot build (:func:`check_buildable`).
     """
-    if scene.physics.k_s_over_k is not None:
-        raise ValueError(f"scene {scene.name!r}: {NO_TRANSVERSE_STIFFNESS}")
+    check_buildable(scene)
     exact = _Exact()
     spec = mujoco.MjSpec()
     spec.modelname = scene.name
@@ -709,39 +725,83 @@ class FieldMap:
         )
 
 
+@dataclass(frozen=True)
+class FieldValues:
+    """Every value of a scene that :func:`set_fields` writes into a compiled model, and nothing
+    else: set_fields reads the scene only through these. Plain numbers (exact floats), so that
+    two scenes compare and hash by them (``evs.models.engine._stability_key``).
+
+    ``OPTIONS`` names the fields that are MuJoCo options, not model arrays: they do not change
+    the model's stiffness or masses (its stability limit)."""
+
+    m: float  # kg
+    J: float  # kg m^2
+    mass_factors: tuple[float, ...]  # (rows * cols,) row by row, defects included
+    k: float  # N/m
+    k_theta: float  # N m/rad
+    damping: float  # N m s/rad
+    energy: bool  # the energy flag (energy recorded)
+    integrator: str
+
+    OPTIONS: ClassVar[tuple[str, ...]] = ("energy", "integrator")
+
+    @classmethod
+    def of(cls, scene: Scene) -> FieldValues:
+        p = scene.params
+        return cls(
+            m=float(p.m),
+            J=float(p.J),
+            mass_factors=tuple(float(x) for x in scene.mass_factors().ravel()),
+            k=float(p.k),
+            k_theta=float(p.k_theta),
+            damping=float(scene.physics.damping),
+            energy="energy" in scene.run.fields,
+            integrator=scene.run.integrator,
+        )
+
+    def model_values(self) -> dict[str, Any]:
+        """The fields that are model arrays (not ``OPTIONS``), by name."""
+        return {
+            f.name: getattr(self, f.name)
+            for f in dataclasses.fields(self)
+            if f.name not in self.OPTIONS
+        }
+
+
 def set_fields(model: mujoco.MjModel, scene: Scene, fields: FieldMap) -> bool:
     """Write the values of ``scene`` that MuJoCo keeps as model fields into ``model``, compiled
     from a scene with the same :func:`structure_key`: masses and inertias (defects included),
-    tendon stiffness (k, k_theta), hinge damping, the integrator and the energy flag. The
-    timestep is the caller's (it may depend on the stability limit of these values).
+    tendon stiffness (k, k_theta), hinge damping, the integrator and the energy flag, all read
+    from :class:`FieldValues` ``.of(scene)``. The timestep is the caller's (it may depend on the
+    stability limit of these values).
 
     Returns:
         Whether masses changed; then ``mujoco.mj_setConst`` has updated the constants derived
         from them (``dof_M0``, subtree masses, inverse weights)."""
-    p = scene.params
-    f = scene.mass_factors()
-    mass = p.m * f
-    inertia = np.stack([p.J / 2 * f, p.J / 2 * f, p.J * f], axis=-1)  # thin plate, as built
+    v = FieldValues.of(scene)
     b = fields.body
+    f = np.array(v.mass_factors).reshape(b.shape)
+    mass = v.m * f
+    inertia = np.stack([v.J / 2 * f, v.J / 2 * f, v.J * f], axis=-1)  # thin plate, as built
     w = fields.weight
-    model.tendon_stiffness[fields.spring] = p.k * w
+    model.tendon_stiffness[fields.spring] = v.k * w
     model.actuator_biasprm[fields.wrap, 0] = (
-        fields.wrap_sign * (p.k * w[fields.wrap_hinge]) * fields.wrap_length
+        fields.wrap_sign * (v.k * w[fields.wrap_hinge]) * fields.wrap_length
     )
     has_t = fields.torsion >= 0
-    model.tendon_stiffness[fields.torsion[has_t]] = p.k_theta * w[has_t]
-    model.tendon_damping[fields.torsion[has_t]] = scene.physics.damping * w[has_t]
+    model.tendon_stiffness[fields.torsion[has_t]] = v.k_theta * w[has_t]
+    model.tendon_damping[fields.torsion[has_t]] = v.damping * w[has_t]
     dis = int(mujoco.mjtDisableBit.mjDSBL_DAMPER)
     en = int(mujoco.mjtEnableBit.mjENBL_ENERGY)
-    if scene.physics.damping == 0.0:
+    if v.damping == 0.0:
         model.opt.disableflags |= dis
     else:
         model.opt.disableflags &= ~dis
-    if "energy" in scene.run.fields:
+    if v.energy:
         model.opt.enableflags |= en
     else:
         model.opt.enableflags &= ~en
-    model.opt.integrator = INTEGRATOR_ENUM[scene.run.integrator]
+    model.opt.integrator = INTEGRATOR_ENUM[v.integrator]
     changed = not (
         np.array_equal(model.body_mass[b], mass) and np.array_equal(model.body_inertia[b], inertia)
     )

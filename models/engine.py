@@ -49,10 +49,12 @@ import numpy as np
 
 from evs.mjcf_gen.build import (
     FieldMap,
+    FieldValues,
     announce,
     auto_timestep,
     build_cost,
     build_spec,
+    check_buildable,
     joint_addresses,
     set_fields,
     structure_key,
@@ -138,7 +140,13 @@ def is_compiled(scene: Scene) -> bool:
 def structure(scene: Scene, *, say: bool = True) -> tuple[Structure, bool]:
     """The compiled structure of ``scene`` and whether it came from the cache; a build
     estimated over ``PROGRESS_ABOVE_S`` says so first (``say``; evs.models.runs.simulate
-    announces the whole run instead)."""
+    announces the whole run instead).
+
+    Raises:
+        ValueError: a scene the engine cannot build (:func:`check_buildable`), refused even
+            when a structure of its key is cached.
+    """
+    check_buildable(scene)
     key = structure_key(scene)
     cache = _CACHE.structures
     if key in cache:
@@ -154,12 +162,11 @@ def structure(scene: Scene, *, say: bool = True) -> tuple[Structure, bool]:
 
 
 def _stability_key(scene: Scene) -> str:
+    """The key of omega_max: the structure and every model value that set_fields writes
+    (:meth:`FieldValues.model_values`, so a value added there is in the key)."""
     # exact floats (repr), not evs.mjcf_gen.digest's rounding: the key never leaves the process
     # (the omega_max cache) and a reused limit must be the scene's own, bit for bit
-    p = scene.params
-    text = json.dumps(
-        [structure_key(scene), p.k, p.k_theta, p.m, p.J, scene.defects], default=float
-    )
+    text = json.dumps([structure_key(scene), FieldValues.of(scene).model_values()])
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
