@@ -42,18 +42,15 @@ versions and :data:`VERSION`. No plotting here (:mod:`evs.analysis.figures`).
 
 from __future__ import annotations
 
-import concurrent.futures as cf
 import contextlib
 import csv
 import dataclasses
 import io
 import json
 import math
-import multiprocessing
-import os
 import sys
 import time
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -65,7 +62,7 @@ from evs.analysis.discrete_soliton import LEAD_WIDTHS
 from evs.analysis.experiments import CONTOUR_RANGES
 from evs.analysis.paper import TRACKED_ROW
 from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
-from evs.analysis.sweep import die_with_parent, local_workers, read_results, rows_done, spaced
+from evs.analysis.sweep import append_rows, backend_for, read_results, rows_done, spaced
 from evs.mjcf_gen.digest import canonical, digest
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.params import Normalized, normalized_preset
@@ -421,10 +418,6 @@ def _point_key(spec: MapSpec, A: float, y: float) -> str:
     return digest([spec.kind, spec.variant, spec.axis, A, y])
 
 
-def _format(value: Any) -> str:
-    return repr(float(value)) if isinstance(value, float | np.floating) else str(value)
-
-
 REPAIR_HINT = (
     "rerun with --repair (python -m evs.analysis.maps; Python: repair=True) to drop the "
     "damaged rows and compute them again"
@@ -438,18 +431,6 @@ def _done_keys(path: Path, repair: bool = False) -> set[str]:
     if rows and rows[0] != list(COLUMNS):
         raise ValueError(f"{path}: not a map's results (its columns differ): remove the file")
     return {r[1] for r in rows[1:]}
-
-
-def _results(tasks: list, workers: int) -> Iterator[dict[str, Any]]:
-    workers = local_workers(workers, len(tasks))
-    if workers == 1:
-        yield from map(_point_task, tasks)
-        return
-    ctx = multiprocessing.get_context("fork" if os.name == "posix" else "spawn")
-    with cf.ProcessPoolExecutor(
-        max_workers=workers, mp_context=ctx, initializer=die_with_parent, initargs=(os.getpid(),)
-    ) as pool:
-        yield from pool.map(_point_task, tasks)  # in order: rows stay in run order
 
 
 def compute(
@@ -474,28 +455,15 @@ def compute(
     done = _done_keys(path, repair)
     todo = [(i, a, y) for i, a, y in spec.points() if _point_key(spec, a, y) not in done]
     bar = _bar(len(spec.points()), len(spec.points()) - len(todo), spec.name, progress)
-    new = not path.exists() or path.stat().st_size == 0
-    with open(path, "a", newline="", encoding="utf-8") as fh:
-        if new:
-            _write_row(fh, list(COLUMNS))
-        tasks = [(spec, a, y) for _, a, y in todo]
-        for (i, a, y), row in zip(todo, _results(tasks, workers), strict=True):
-            cells = {"index": i, "key": _point_key(spec, a, y), **row}
-            _write_row(fh, [_format(cells.get(c, "")) for c in COLUMNS])
-            if bar is not None:
-                bar.update(1)
-    if bar is not None:
-        bar.close()
+    tasks = [({"index": i, "key": _point_key(spec, a, y)}, (spec, a, y)) for i, a, y in todo]
+    try:
+        append_rows(path, COLUMNS, backend_for(workers, len(todo)), _point_task, tasks, bar=bar)
+    finally:
+        if bar is not None:
+            bar.close()
     m = load(spec, directory)
     assert m is not None
     return m
-
-
-def _write_row(fh, cells: list[str]) -> None:
-    buf = io.StringIO()
-    csv.writer(buf, lineterminator="\n").writerow(cells)
-    fh.write(buf.getvalue())  # one write per row: a kill leaves whole rows (or a torn last one)
-    fh.flush()
 
 
 def _bar(total: int, initial: int, name: str, show: bool | None):

@@ -54,7 +54,7 @@ import signal
 import sys
 import time
 import tomllib
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -750,8 +750,9 @@ def cpu_count() -> int:
 
 
 def _format(value: Any) -> str:
-    if isinstance(value, float):
-        return repr(value)
+    """A results.csv cell: floats (NumPy's too) exactly (``repr``), lists and dicts as JSON."""
+    if isinstance(value, float | np.floating):
+        return repr(float(value))
     if isinstance(value, list | dict):
         return json.dumps(value)
     return str(value)
@@ -793,16 +794,17 @@ def run_sweep(
     runs_dir = out / "runs"
     if spec.save_trajectories:
         runs_dir.mkdir(exist_ok=True)
-    if scheduler is not None:
-        backend: Any = _Dask(scheduler)
-    elif (n := local_workers(workers, len(todo))) == 1:
-        backend = _Serial()
-    else:
-        backend = _Local(n)
+    backend = backend_for(workers, len(todo), scheduler)
     _write_json(out, spec, backend, None)
     counts = {"ok": 0, "diverged": 0, "error": 0}
     t0 = time.perf_counter()
     bar = _bar(len(spec.runs), len(spec.runs) - len(todo), progress)
+
+    def count(row: dict[str, Any]) -> None:
+        counts[row["status"]] += 1
+        if bar is not None:
+            bar.set_postfix(failed=counts["diverged"] + counts["error"], refresh=False)
+
     old = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
 
     def stop(signum, _frame):
@@ -810,20 +812,14 @@ def run_sweep(
 
     for s in old:
         signal.signal(s, stop)
+    tasks = []
+    for run in todo:
+        traj = str(runs_dir / f"{run.key}.npz") if spec.save_trajectories else None
+        cells = {"index": run.index, "key": run.key, **run.values}
+        tasks.append((cells, (run, spec.settings, spec.metrics, traj)))
     try:
-        new_file = not csv_path.exists() or csv_path.stat().st_size == 0
-        with open(csv_path, "a", newline="", encoding="utf-8") as fh:
-            if new_file:
-                _write_row(fh, spec.columns)
-            for run, row in _ordered(backend, spec, todo, runs_dir):
-                counts[row["status"]] += 1
-                cells = {"index": run.index, "key": run.key, **run.values, **row}
-                _write_row(fh, [_format(cells.get(c, "")) for c in spec.columns])
-                if bar is not None:
-                    bar.update(1)
-                    bar.set_postfix(failed=counts["diverged"] + counts["error"], refresh=False)
+        append_rows(csv_path, spec.columns, backend, run_one, tasks, bar=bar, on_row=count)
     except BaseException:
-        backend.close(cancel=True)
         _remove_partial(runs_dir)
         raise
     finally:
@@ -831,7 +827,6 @@ def run_sweep(
             signal.signal(s, h)
         if bar is not None:
             bar.close()
-    backend.close()
     _in_run_order(csv_path)
     wall = time.perf_counter() - t0
     table = read_results(csv_path)
@@ -910,9 +905,60 @@ def _output_dir(out: str | Path) -> Path:
         raise SweepError(f"--out: {exc}") from None
 
 
-def _ordered(backend, spec: Spec, todo: list[Run], runs_dir: Path) -> Iterator[tuple[Run, dict]]:
-    """Results of ``todo`` in run order, with at most a few runs per worker in flight (memory
-    stays flat however long the sweep)."""
+def backend_for(workers: int | None, runs: int, scheduler: str | None = None) -> Any:
+    """Where rows run: a ``dask.distributed`` scheduler if given, else local worker processes
+    (:func:`local_workers`; one runs them in this process).
+
+    Raises:
+        SweepError: the scheduler cannot be reached.
+        TypeError, ValueError: ``workers`` not an int >= 1.
+    """
+    if scheduler is not None:
+        return _Dask(scheduler)
+    n = local_workers(workers, runs)
+    return _Serial() if n == 1 else _Local(n)
+
+
+def append_rows(
+    path: Path,
+    columns: Sequence[str],
+    backend: Any,
+    fn: Callable[[Any], dict[str, Any]],
+    todo: Sequence[tuple[dict[str, Any], Any]],
+    *,
+    bar: Any = None,
+    on_row: Callable[[dict[str, Any]], None] | None = None,
+) -> None:
+    """The resumable row runner of the sweeps and the maps: run ``fn(arg)`` on ``backend`` for
+    each ``(cells, arg)`` of ``todo`` and append each row to the results file at ``path`` in
+    ``todo``'s order, as soon as it and those before it are done: ``cells`` (the row's own:
+    index, key, ...) with ``fn``'s result, in ``columns`` (a missing one empty), one write
+    per row. The header comes first if the file is new or empty. ``on_row`` sees each
+    result, ``bar`` (:func:`evs.models.progress.bar`) counts them; on any exception the
+    backend's workers are stopped before it propagates, else the backend is closed."""
+    try:
+        new_file = not path.exists() or path.stat().st_size == 0
+        with open(path, "a", newline="", encoding="utf-8") as fh:
+            if new_file:
+                _write_row(fh, list(columns))
+            for (cells, _), row in zip(todo, _ordered(backend, fn, todo), strict=True):
+                if on_row is not None:
+                    on_row(row)
+                both = cells | row
+                _write_row(fh, [_format(both.get(c, "")) for c in columns])
+                if bar is not None:
+                    bar.update(1)
+    except BaseException:
+        backend.close(cancel=True)
+        raise
+    backend.close()
+
+
+def _ordered(
+    backend, fn: Callable[[Any], dict[str, Any]], todo: Sequence[tuple[dict[str, Any], Any]]
+) -> Iterator[dict[str, Any]]:
+    """Results of ``fn`` on ``todo``'s arguments in order, with at most a few in flight per
+    worker (memory stays flat however long the sweep)."""
     window = 4 * backend.workers
     pending: dict[Any, int] = {}
     ready: dict[int, dict] = {}
@@ -925,14 +971,13 @@ def _ordered(backend, spec: Spec, todo: list[Run], runs_dir: Path) -> Iterator[t
             if item is None:
                 exhausted = True
                 break
-            pos, run = item
-            path = str(runs_dir / f"{run.key}.npz") if spec.save_trajectories else None
-            pending[backend.submit(run_one, (run, spec.settings, spec.metrics, path))] = pos
+            pos, (_, arg) = item
+            pending[backend.submit(fn, arg)] = pos
         if nxt not in ready:
             for f in backend.wait(set(pending)):
                 ready[pending.pop(f)] = f.result()
         while nxt in ready:
-            yield todo[nxt], ready.pop(nxt)
+            yield ready.pop(nxt)
             nxt += 1
 
 

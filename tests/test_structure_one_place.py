@@ -1,6 +1,10 @@
-"""One place per rule: the impact's start, the models' meta keys, each model's hinge law."""
+"""One place per rule: the impact's start, the models' meta keys, each model's hinge law, the
+results' row runner."""
 
 from __future__ import annotations
+
+import ast
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,6 +16,8 @@ from evs.models.drives import Impact, start_from_rest
 from evs.models.runs import META_KEYS, load_scene
 from evs.models.scene_drive import drive_of
 from evs.models.trajectory import MODEL_META_KEYS, model_meta
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.mark.parametrize("name", ["sample_6x40", "chain_40", "quasistatic_mirror"])
@@ -72,3 +78,31 @@ def test_chain_printed_law_is_the_energy_law_plus_its_term():
     extra[1:] += f * S[1:]
     np.testing.assert_allclose(FU_p - FU_e, extra, rtol=1e-12, atol=1e-15)
     assert energy._energy_hinges(U, th, potential=True) == energy.potential(U, th)
+
+
+def _functions(path: Path) -> dict[str, ast.FunctionDef]:
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    return {n.name: n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
+
+
+def _calls(fn: ast.FunctionDef) -> set[str]:
+    names = set()
+    for n in ast.walk(fn):
+        if isinstance(n, ast.Call):
+            f = n.func
+            names.add(f.id if isinstance(f, ast.Name) else getattr(f, "attr", ""))
+    return names
+
+
+def test_one_resumable_row_runner_for_the_sweeps_and_the_maps():
+    """sweep.append_rows is the only row runner: the sweeps and the maps call it, and no other
+    analysis module keeps its own row writer or ordered result loop."""
+    analysis = ROOT / "analysis"
+    sweep = _functions(analysis / "sweep.py")
+    maps = _functions(analysis / "maps.py")
+    assert "append_rows" in _calls(sweep["run_sweep"])
+    assert "append_rows" in _calls(maps["compute"])
+    private = {"_write_row", "_csv_line", "_ordered", "_results"}
+    for path in sorted(analysis.rglob("*.py")):
+        if path.name != "sweep.py":
+            assert not private & set(_functions(path)), f"{path.name} keeps its own row runner"

@@ -503,3 +503,43 @@ def test_shipped_specs_load_by_name():
     assert [r.key for r in by_name.runs] == [r.key for r in by_path.runs]
     with pytest.raises(sweep.SweepError, match=r"'impacts_nope': no such sweep spec .* allowed "):
         sweep.load_spec("impacts_nope")
+
+
+def _square(x: float) -> dict:
+    return {"y": x * x, "status": "ok"}
+
+
+class _Boom(Exception):
+    pass
+
+
+def _fails_at_two(x: float) -> dict:
+    if x == 2.0:
+        raise _Boom
+    return {"y": x, "status": "ok"}
+
+
+def test_append_rows_is_resumable_in_order_and_closes_its_backend(tmp_path):
+    """The one row runner (sweeps and maps): the header once, each row in todo's order with its
+    own cells, appended on a second call; an exception stops the backend's workers."""
+    path = tmp_path / "results.csv"
+    cols = ["index", "key", "x", "y", "status"]
+    todo = [({"index": i, "key": f"k{i}", "x": x}, x) for i, x in enumerate([1.5, 0.5])]
+    sweep.append_rows(path, cols, sweep._Serial(), _square, todo)
+    sweep.append_rows(path, cols, sweep._Serial(), _square, [({"index": 2, "key": "k2"}, 3.0)])
+    assert path.read_text() == (
+        "index,key,x,y,status\n0,k0,1.5,2.25,ok\n1,k1,0.5,0.25,ok\n2,k2,,9.0,ok\n"
+    )
+
+    closed = []
+
+    class Backend(sweep._Serial):
+        def close(self, *, cancel: bool = False) -> None:
+            closed.append(cancel)
+
+    other = tmp_path / "other.csv"
+    todo = [({"index": i}, x) for i, x in enumerate([1.0, 2.0, 3.0])]
+    with pytest.raises(_Boom):
+        sweep.append_rows(other, ["index", "y"], Backend(), _fails_at_two, todo)
+    assert other.read_text().startswith("index,y\n")
+    assert closed == [True]
