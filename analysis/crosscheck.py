@@ -19,6 +19,7 @@ from evs.analysis import discrete_soliton
 from evs.analysis.metrics import relative
 from evs.mjcf_gen.params import normalized_preset
 from evs.models import dispersion
+from evs.models.progress import bar as progress_bar
 from evs.models.runs import load_scene, simulate
 from evs.models.trajectory import Trajectory
 
@@ -144,15 +145,15 @@ def tolerance(command: str) -> float:
 def crosschecks(progress: bool | None = False) -> list[Check]:
     """Run every cross-check of :data:`CHECKS` (about 10 s on 2 cores); ``progress``: a bar
     per row (None: when stderr is a terminal)."""
-    import sys
-
-    from tqdm import tqdm
-
-    show = sys.stderr.isatty() if progress is None else progress
-    rows = tqdm(CHECKS, desc="cross-checks", unit="check", leave=False, disable=not show)
+    bar = progress_bar(len(CHECKS), "cross-checks", "check", progress, leave=False)
     try:
-        return [Check(c.pair, c.quantity, c.measure(), c.tolerance, c.command) for c in rows]
+        out = []
+        for c in CHECKS:
+            out.append(Check(c.pair, c.quantity, c.measure(), c.tolerance, c.command))
+            bar.update(1)
+        return out
     finally:
+        bar.close()
         _run.cache_clear()
 
 

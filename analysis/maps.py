@@ -68,6 +68,7 @@ from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.params import Normalized, normalized_preset
 from evs.models import continuum, dispersion
 from evs.models.chain import Chain
+from evs.models.progress import bar as progress_bar
 from evs.models.runs import load_scene, simulate
 
 VERSION = 1  # bump when the method changes: every cached map is then recomputed
@@ -454,26 +455,16 @@ def compute(
     atomic_write_text(d / "map.json", json.dumps(spec.as_dict(), indent=2) + "\n")
     done = _done_keys(path, repair)
     todo = [(i, a, y) for i, a, y in spec.points() if _point_key(spec, a, y) not in done]
-    bar = _bar(len(spec.points()), len(spec.points()) - len(todo), spec.name, progress)
+    n = len(spec.points())
+    bar = progress_bar(n, spec.name, "point", progress, initial=n - len(todo))
     tasks = [({"index": i, "key": _point_key(spec, a, y)}, (spec, a, y)) for i, a, y in todo]
     try:
         append_rows(path, COLUMNS, backend_for(workers, len(todo)), _point_task, tasks, bar=bar)
     finally:
-        if bar is not None:
-            bar.close()
+        bar.close()
     m = load(spec, directory)
     assert m is not None
     return m
-
-
-def _bar(total: int, initial: int, name: str, show: bool | None):
-    if show is None:
-        show = sys.stderr.isatty()
-    if not show:
-        return None
-    from tqdm import tqdm
-
-    return tqdm(total=total, initial=initial, desc=name, unit="point")
 
 
 def load(spec: MapSpec, directory: str | Path | None = None) -> Map | None:

@@ -424,9 +424,9 @@ def write_movie(
     import time
 
     import imageio.v2 as imageio
-    from tqdm import tqdm
 
     from evs.mjcf_gen.files import atomic_path
+    from evs.models.progress import bar as progress_bar
 
     check_belongs(traj, scene)
     settings.check_scene(scene)
@@ -453,8 +453,7 @@ def write_movie(
                 macro_block_size=2,
                 pixelformat="yuv420p",
             )
-        show = sys.stderr.isatty() if progress is None else progress
-        bar = tqdm(total=len(ft), desc=path.name, unit="frame", leave=False, disable=not show)
+        bar = progress_bar(len(ft), path.name, "frame", progress, leave=False)
         with writer as w, bar:
             for f in frames(traj, scene, settings):
                 bar.update()

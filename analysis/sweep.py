@@ -66,6 +66,7 @@ from evs.mjcf_gen.digest import canonical, digest
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.scene import Scene, SceneError
 from evs.models.engine import DivergenceError
+from evs.models.progress import bar as progress_bar
 from evs.models.runs import Settings, load_scene, scene_path, simulate
 from evs.models.runs import check as check_model
 from evs.models.trajectory import versions
@@ -798,12 +799,11 @@ def run_sweep(
     _write_json(out, spec, backend, None)
     counts = {"ok": 0, "diverged": 0, "error": 0}
     t0 = time.perf_counter()
-    bar = _bar(len(spec.runs), len(spec.runs) - len(todo), progress)
+    bar = progress_bar(len(spec.runs), "sweep", "run", progress, initial=len(spec.runs) - len(todo))
 
     def count(row: dict[str, Any]) -> None:
         counts[row["status"]] += 1
-        if bar is not None:
-            bar.set_postfix(failed=counts["diverged"] + counts["error"], refresh=False)
+        bar.set_postfix(failed=counts["diverged"] + counts["error"], refresh=False)
 
     old = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
 
@@ -825,8 +825,7 @@ def run_sweep(
     finally:
         for s, h in old.items():
             signal.signal(s, h)
-        if bar is not None:
-            bar.close()
+        bar.close()
     _in_run_order(csv_path)
     wall = time.perf_counter() - t0
     table = read_results(csv_path)
@@ -1022,13 +1021,3 @@ def _write_json(out: Path, spec: Spec, backend, finished) -> None:
             "runs_per_s": result.runs_per_s,
         }
     atomic_write_text(out / "sweep.json", json.dumps(info, indent=2, default=str) + "\n")
-
-
-def _bar(total: int, initial: int, show: bool | None):
-    if show is None:
-        show = sys.stderr.isatty()
-    if not show:
-        return None
-    from tqdm import tqdm
-
-    return tqdm(total=total, initial=initial, desc="sweep", unit="run")

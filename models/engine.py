@@ -38,7 +38,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import sys
 import threading
 import time
 from collections import OrderedDict
@@ -74,6 +73,7 @@ from evs.models.divergence import (
     unstable_timestep,
 )
 from evs.models.drives import Drive
+from evs.models.progress import bar as progress_bar
 from evs.models.scene_drive import drive_of
 from evs.models.trajectory import Trajectory, model_meta
 
@@ -366,7 +366,7 @@ def simulate(
     mujoco.mj_resetData(model, d)
     eng.set_drive(0.0)
     build_s = time.perf_counter() - wall0
-    bar = _progress(nsteps, scene.name, progress)
+    bar = progress_bar(nsteps, scene.name, "step", progress, leave=False)
     step_wall = time.perf_counter()
     k = 0
     for n in range(nsteps + 1):
@@ -399,11 +399,9 @@ def simulate(
             eng.rk4_step(t, dt)
         else:
             eng.mujoco_step(t)
-        if bar is not None:
-            bar.update(1)
+        bar.update(1)
     step_s = time.perf_counter() - step_wall
-    if bar is not None:
-        bar.close()
+    bar.close()
     meta = model_meta(
         "engine",
         integ,
@@ -430,13 +428,3 @@ def _diverged(eng: Engine, e_bound: float) -> str | None:
     if eng.kinetic_energy() > e_bound:
         return f"kinetic energy {eng.kinetic_energy():.3g} J exceeds the bound {e_bound:.3g} J"
     return None
-
-
-def _progress(total: int, name: str, show: bool | None):
-    if show is None:
-        show = sys.stderr.isatty()
-    if not show:
-        return None
-    from tqdm import tqdm
-
-    return tqdm(total=total, desc=name, unit="step", leave=False)
