@@ -28,8 +28,8 @@ from evs.models.trajectory import Trajectory, versions
 REFERENCE_AGREEMENT = 1e-10
 TARGETS = (1e-2, 1e-4, 1e-6)
 SCENES = ("sample_6x40", "soliton_chain")
-PERIOD = {"sample_6x40": 1 / 3000.0, "soliton_chain": 1 / 3000.0}  # record period, s
-# timestep = record period / n
+RECORD_RATE_HZ = 3000.0  # the camera's rate: every scene is benchmarked recorded at it
+# timestep = record period / n (the record period read from the benchmarked scene)
 STEPS = {
     "engine RK4": (2, 4, 8, 16, 32),
     "engine mujoco-RK4": (2, 4, 8, 16, 32),
@@ -62,13 +62,13 @@ def error(traj: Trajectory, ref: Trajectory) -> float:
 def bench_scene(scene_name: str):
     """The scene as benchmarked: recorded at 3000 Hz (the camera's rate) so that timesteps up
     to the record period can be compared at the same times."""
-    return load_scene(scene_name, {"run.record_rate_hz": 1.0 / PERIOD[scene_name]})
+    return load_scene(scene_name, {"run.record_rate_hz": RECORD_RATE_HZ})
 
 
 def references(scene_name: str) -> tuple[Trajectory, Trajectory, float]:
     """Two references from different models/integrators and their disagreement."""
     scene = bench_scene(scene_name)
-    period = PERIOD[scene_name]
+    period = 1.0 / scene.run.record_rate_hz
     if scene_name == "sample_6x40":
         # atol far below the 4e-13 m the error target allows, but not at the rounding of the
         # fast rotation rates (1e-16 there stalls the step-size control: 1.7M evaluations)
@@ -112,7 +112,7 @@ def study(
         raise ValueError(f"repeats = {repeats} is out of range: allowed >= 1")
     say = progress or (lambda _m: None)
     scene = bench_scene(scene_name)
-    period = PERIOD[scene_name]
+    period = 1.0 / scene.run.record_rate_hz
     t0 = time.perf_counter()
     ref, ref2, agree = references(scene_name)
     say(f"references agree to {agree:.2e} ({time.perf_counter() - t0:.1f} s)")

@@ -23,8 +23,9 @@ from evs.models.progress import bar as progress_bar
 from evs.models.runs import load_scene, simulate
 from evs.models.trajectory import Trajectory
 
-RECORD_PERIOD = 1 / 3000.0  # s, of the shipped scenes
-ENGINE_DT = RECORD_PERIOD / 32  # 10.4 us: RK4 error ~ (h omega_max)^4, ~1e-9 of the pulse
+# the scene's record period over 32 (10.4 us at 3 kHz): RK4 error ~ (h omega_max)^4, ~1e-9 of
+# the pulse
+ENGINE_TIMESTEP = "T_rec/32"
 TIGHT = {"rtol": 1e-11, "atol": 1e-15}  # the lattice ODE reference (DOP853)
 TIGHT_CHAIN = {"rtol": 1e-11, "atol": 1e-13}  # the chain reference (DOP853, normalised units)
 
@@ -36,12 +37,12 @@ def _run(name: str, duration_ms: float | None, model: str, **settings) -> Trajec
 
 
 def _engine_vs_lattice() -> float:
-    eng = _run("sample_6x40", 10.0, "engine", timestep=ENGINE_DT)
+    eng = _run("sample_6x40", 10.0, "engine", timestep=ENGINE_TIMESTEP)
     return relative(eng.u, _run("sample_6x40", 10.0, "lattice", **TIGHT).u)
 
 
 def _engine_vs_chain(variant: str) -> float:
-    eng = _run("chain_40", None, "engine", timestep=ENGINE_DT)
+    eng = _run("chain_40", None, "engine", timestep=ENGINE_TIMESTEP)
     return relative(eng.u, _run("chain_40", None, "chain", variant=variant, **TIGHT_CHAIN).u)
 
 

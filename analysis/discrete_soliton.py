@@ -16,7 +16,7 @@ import numpy as np
 
 from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
 from evs.mjcf_gen.params import Normalized
-from evs.models.chain import Chain, ChainSolution
+from evs.models.chain import ATOL, RTOL, Chain, ChainSolution
 from evs.models.continuum import Soliton, soliton
 
 # The drive starts at rest: its peak is this many widths (in time, W/c) after T = 0, where the
@@ -74,8 +74,8 @@ def run(
     soliton_variant: str | None = None,
     times: Sequence[float] = (10.0, 20.0, 30.0),
     n: int = 160,
-    rtol: float = 1e-10,
-    atol: float = 1e-12,
+    rtol: float = RTOL,
+    atol: float = ATOL,
 ) -> DiscreteSoliton:
     """Drive an ``n``-square chain of ``variant`` with the continuum soliton (9)-(11) of
     amplitude A of ``soliton_variant`` (default: the chain's own).

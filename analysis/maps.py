@@ -67,13 +67,14 @@ from evs.mjcf_gen.digest import canonical, digest
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.params import Normalized, normalized_preset
 from evs.models import continuum, dispersion
+from evs.models.chain import VARIANTS as CHAIN_VARIANTS
 from evs.models.chain import Chain
 from evs.models.progress import bar as progress_bar
 from evs.models.runs import load_scene, simulate
 
 VERSION = 1  # bump when the method changes: every cached map is then recomputed
 AXES = ("K", "theta0", "alpha")
-VARIANTS = ("printed", "energy")
+VARIANTS = CHAIN_VARIANTS[::-1]  # the chain's variants, printed first (the paper's maps)
 A_RANGE = (0.005, 0.33)  # the amplitudes of experiments.contour_data
 N_GRID = 20  # points per axis of the chain maps
 SAMPLE_GRID = 6  # points per axis of the sample's (A, K) map

@@ -64,7 +64,18 @@ RIGHT = ("free", "fixed")
 DRIVES = ("impact", "soliton", "sech", "table", "none")
 INTEGRATORS = ("RK4", "Euler", "implicitfast", "mujoco-RK4")
 FIELDS = ("u", "v", "theta", "energy")
-VARIANTS = ("energy", "printed")
+VARIANTS = ("energy", "printed")  # the chain's and the continuum's: E2, E3 (docs/physics.md)
+
+
+def check_variant(variant: str, allowed: tuple[str, ...] = VARIANTS) -> str:
+    """Return ``variant`` or raise ValueError naming the allowed ones.
+
+    Raises:
+        ValueError: ``variant`` is not one of ``allowed``.
+    """
+    if variant not in allowed:
+        raise ValueError(f"unknown variant {variant!r}: allowed {', '.join(allowed)}")
+    return variant
 
 
 class SceneError(ValueError):

@@ -37,6 +37,7 @@ variant reuses); the ``printed`` variant's own term is :meth:`Chain._printed_hin
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -45,21 +46,19 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from evs.mjcf_gen.params import Normalized
-from evs.models.drives import Drive
-from evs.models.trajectory import model_meta
+from evs.mjcf_gen.scene import VARIANTS, Scene, check_variant
+from evs.models.drives import Drive, Scaled
+from evs.models.scene_drive import drive_of
+from evs.models.trajectory import Trajectory, model_meta
 
-VARIANTS = ("energy", "printed")
+# VARIANTS and check_variant (the scene's) are re-exported: evs.models.chain.VARIANTS
+# solve_ivp's defaults for the chain (its state is normalised: U in a, theta in rad)
+DEFAULT_METHOD = "DOP853"
+RTOL, ATOL = 1e-10, 1e-12
 # Coefficient of the non-conservative k_theta term in the U equation, per variant (E2, E3):
 # the energy variant has none, printed and eq1 are Chain._printed_hinges with this sign.
 _NONCONSERVATIVE = {"energy": 0.0, "printed": 1.0, "eq1": -1.0}
 METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
-
-
-def check_variant(variant: str, allowed: tuple[str, ...] = VARIANTS) -> str:
-    """Return ``variant`` or raise ValueError naming the allowed ones."""
-    if variant not in allowed:
-        raise ValueError(f"unknown variant {variant!r}: allowed {', '.join(allowed)}")
-    return variant
 
 
 @dataclass(frozen=True)
@@ -243,9 +242,9 @@ class Chain:
         V0: np.ndarray | None = None,
         omega0: np.ndarray | None = None,
         T_eval: np.ndarray | None = None,
-        method: str = "DOP853",
-        rtol: float = 1e-10,
-        atol: float = 1e-12,
+        method: str = DEFAULT_METHOD,
+        rtol: float = RTOL,
+        atol: float = ATOL,
         max_step: float = np.inf,
     ) -> ChainSolution:
         """Integrate (S8) from T = 0 to ``T_end`` with ``scipy.integrate.solve_ivp``.
@@ -341,3 +340,43 @@ def _scatter(out: np.ndarray, idx: np.ndarray, values: np.ndarray) -> None:
     """``out[..., idx] += values``. Each of ``left`` and ``right`` holds every square at most
     once, so plain fancy indexing accumulates correctly (and is much faster than ``np.add.at``)."""
     out[..., idx] += values
+
+
+def run_scene(
+    scene: Scene,
+    *,
+    variant: str | None = None,
+    method: str | None = None,
+    rtol: float | None = None,
+    atol: float | None = None,
+) -> Trajectory:
+    """The chain model (S8) for a scene (``evs.models.runs``' adapter): one row of
+    ``scene.columns`` squares with the scene's drive, in the scene's own derived
+    ``params.normalized()``. Every row of the Trajectory is the chain's row, as (S2) ties them;
+    ``v`` is 0 (no y motion). None takes the default (``energy``, :data:`DEFAULT_METHOD`,
+    :data:`RTOL`, :data:`ATOL`)."""
+    t0 = time.perf_counter()
+    p = scene.params
+    t_eval = scene.run.record_times()
+    ch = Chain(n=scene.columns, norm=p.normalized(), variant=variant or "energy")
+    drive = Scaled(drive_of(scene), length=p.a, time=p.time_scale)
+    T = t_eval / p.time_scale
+    build_s = time.perf_counter() - t0
+    wall = time.perf_counter()
+    sol = ch.simulate(
+        float(T[-1]),
+        drive=drive,
+        T_eval=T,
+        method=method or DEFAULT_METHOD,
+        rtol=rtol if rtol is not None else RTOL,
+        atol=atol if atol is not None else ATOL,
+    )
+    wall = time.perf_counter() - wall
+    rows = scene.rows
+    u = np.repeat(sol.U[:, None, :] * p.a, rows, axis=1)
+    theta = np.repeat(sol.theta[:, None, :], rows, axis=1)
+    energy = None
+    if "energy" in scene.run.fields and sol.energy is not None:
+        energy = sol.energy * p.k * p.a**2 * rows  # per row (k a^2 units) times rows
+    meta = sol.meta | {"build_s": build_s, "wall_s": wall}
+    return Trajectory(t=t_eval, u=u, v=np.zeros_like(u), theta=theta, meta=meta, energy=energy)

@@ -31,7 +31,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from evs.mjcf_gen.params import Normalized
-from evs.models.chain import check_variant
+from evs.mjcf_gen.scene import check_variant
 from evs.models.drives import SolitonMatched
 
 ArrayLike = float | np.ndarray

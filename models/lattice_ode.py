@@ -70,6 +70,9 @@ from evs.models.scene_drive import from_spec
 from evs.models.trajectory import Trajectory, model_meta, versions
 
 METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
+# solve_ivp's defaults for the lattice (SI state: 1e-14 m is far below the ~1e-3 m pulse)
+DEFAULT_METHOD = "DOP853"
+RTOL, ATOL = 1e-10, 1e-14
 FIXED_STEP = ("RK4",)
 RHS = ("numba", "numpy")
 
@@ -585,9 +588,9 @@ class LatticeODE:
     def simulate(
         self,
         *,
-        method: str = "DOP853",
-        rtol: float = 1e-10,
-        atol: float = 1e-14,
+        method: str = DEFAULT_METHOD,
+        rtol: float = RTOL,
+        atol: float = ATOL,
         t_eval: np.ndarray | None = None,
         y0: np.ndarray | None = None,
         rhs: str = "numba",

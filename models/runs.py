@@ -61,8 +61,7 @@ from evs.mjcf_gen.scene import (
 from evs.mjcf_gen.stability import LIMIT
 from evs.models import chain, engine, lattice_ode
 from evs.models.divergence import is_above, stability_limit, timestep_cause
-from evs.models.drives import Scaled
-from evs.models.scene_drive import drive_of, drive_reach
+from evs.models.scene_drive import drive_reach
 from evs.models.trajectory import MODEL_META_KEYS, Trajectory, versions
 
 SCENES_DIR = Path(__file__).resolve().parent / "scenes"
@@ -205,10 +204,11 @@ class Settings:
                 f"the {self.model} model's method {method!r} needs a timestep: allowed seconds "
                 "or T_rec/N, e.g. 'T_rec/8'"
             )
-        if self.timestep == "auto" and self.model != "engine":
+        if self.timestep == "auto" and not info.auto_timestep:
+            users = ", ".join(m for m, i in MODELS.items() if i.auto_timestep)
             raise ValueError(
                 f"timestep = 'auto' does not apply to the {self.model} model: it is the "
-                "engine's (half its stability limit, rounded down to divide the record period): "
+                f"{users}'s (half its stability limit, rounded down to divide the record period): "
                 "allowed seconds or T_rec/N"
             )
 
@@ -266,6 +266,14 @@ class Model:
     run: Callable[[Scene, Settings, bool | None], Trajectory]
     summary: str
     module: str  # the module that implements it (its source is in the cache's code fingerprint)
+    # the run's estimated time, memory and output (:func:`cost`), from the model's laws
+    estimate: Callable[[Scene, Settings], Cost]
+    laws: CostLaws
+    # why the model does not run a scene beyond the effects it lacks (None: it does run it):
+    # the reason, as it follows the scene's name, and another way out ("" if none)
+    refusal: Callable[[Scene], tuple[str, str] | None]
+    # the model's own checks of scene and settings before it runs (the timestep's grid)
+    check: Callable[[Scene, Settings], None]
     # the unit of length of the model's state (atol is in it): SI for engine and lattice, a for
     # the chain
     length_unit: Callable[[Scene], float] = lambda scene: 1.0
@@ -278,9 +286,8 @@ class Model:
     # the methods that need a timestep (fixed step, no default)
     method_options: Mapping[str, tuple[str, ...]] = dataclasses.field(default_factory=dict)
     needs_timestep: tuple[str, ...] = ()
-    # the run's estimated time, memory and output (:func:`cost`), from the model's laws
-    estimate: Callable[[Scene, Settings], Cost] | None = None
-    laws: CostLaws | None = None
+    # whether timestep = "auto" (from the model's stability limit) applies
+    auto_timestep: bool = False
 
 
 def _run_engine(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
@@ -299,15 +306,15 @@ def _run_lattice(scene: Scene, s: Settings, progress: bool | None) -> Trajectory
     ode = lattice_ode.LatticeODE(scene)
     build_s = time.perf_counter() - t0
     kw: dict[str, Any] = {
-        "method": s.method or MODELS["lattice"].default_method,
+        "method": s.method or lattice_ode.DEFAULT_METHOD,
         "rhs": s.rhs or "numba",
     }
     if s.method == "RK4":  # records on the scene's grid itself
         kw["timestep"] = s.timestep
         kw["check_timestep"] = s.check_timestep
     else:
-        kw["rtol"] = s.rtol if s.rtol is not None else 1e-10
-        kw["atol"] = s.atol if s.atol is not None else 1e-14
+        kw["rtol"] = s.rtol if s.rtol is not None else lattice_ode.RTOL
+        kw["atol"] = s.atol if s.atol is not None else lattice_ode.ATOL
         kw["t_eval"] = scene.run.record_times()
     traj = ode.simulate(**kw)
     traj.meta["build_s"] = build_s + float(traj.meta.get("compile_s", 0.0))
@@ -315,34 +322,7 @@ def _run_lattice(scene: Scene, s: Settings, progress: bool | None) -> Trajectory
 
 
 def _run_chain(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
-    """The chain model (S8) for a scene: one row of ``scene.columns`` squares with the scene's
-    drive, in the scene's own derived ``params.normalized()``. Every row of the Trajectory is the
-    chain's row, as (S2) ties them; ``v`` is 0 (no y motion)."""
-    t0 = time.perf_counter()
-    p = scene.params
-    t_eval = scene.run.record_times()
-    ch = chain.Chain(n=scene.columns, norm=p.normalized(), variant=s.variant or "energy")
-    drive = Scaled(drive_of(scene), length=p.a, time=p.time_scale)
-    T = t_eval / p.time_scale
-    build_s = time.perf_counter() - t0
-    wall = time.perf_counter()
-    sol = ch.simulate(
-        float(T[-1]),
-        drive=drive,
-        T_eval=T,
-        method=s.method or MODELS["chain"].default_method,
-        rtol=s.rtol if s.rtol is not None else 1e-10,
-        atol=s.atol if s.atol is not None else 1e-12,
-    )
-    wall = time.perf_counter() - wall
-    rows = scene.rows
-    u = np.repeat(sol.U[:, None, :] * p.a, rows, axis=1)
-    theta = np.repeat(sol.theta[:, None, :], rows, axis=1)
-    energy = None
-    if "energy" in scene.run.fields and sol.energy is not None:
-        energy = sol.energy * p.k * p.a**2 * rows  # per row (k a^2 units) times rows
-    meta = sol.meta | {"build_s": build_s, "wall_s": wall}
-    return Trajectory(t=t_eval, u=u, v=np.zeros_like(u), theta=theta, meta=meta, energy=energy)
+    return chain.run_scene(scene, variant=s.variant, method=s.method, rtol=s.rtol, atol=s.atol)
 
 
 def _records(scene: Scene) -> int:
@@ -433,7 +413,7 @@ def _cost_lattice(scene: Scene, settings: Settings) -> Cost:
     state = 2 * len(scene.physics.dofs) * n  # values, at most
     records = 8.0 * nrec * (3 * n + 1 + ("energy" in scene.run.fields) + state)
     method = settings.method or MODELS["lattice"].default_method
-    if method == "RK4":
+    if method in lattice_ode.FIXED_STEP:
         sub = grid_timestep(settings.timestep, 1.0 / scene.run.record_rate_hz)[1]
         steps = (nrec - 1) * sub
         drive = 8.0 * 3 * (2 * steps + 1)  # the stage times, the driven u and theta
@@ -464,113 +444,6 @@ def _cost_chain(scene: Scene, settings: Settings) -> Cost:
     return _run_cost(scene, "chain", stepping, stepping or 0.0, records, records)
 
 
-# The laws of each model's row (CostLaws: seconds = a + b n, (a, b)), fitted to
-# benchmarks/results/model_cost.json (benchmarks/model_cost.py: medians of 5 on this 2-core
-# machine, one BLAS thread; each law the line through the smallest and the largest size
-# measured: 240 and 3840 squares for the engine, 240 and 400000 (the issue's 200x2000 lattice)
-# for the lattice, 40 and 200000 columns for the chain). Measured, e.g.: the engine's RK4 0.69
-# and 8.9 ms a step at 240 and 3840 squares; the lattice's compiled RK4 0.022 and 66 ms a step,
-# a DOP853 evaluation 0.031 and 35 ms at 240 and 400000 squares (0.18 ms at 3840), with 91
-# evaluations per unit T for the sample's drive.
-ENGINE_RK4 = (0.000138, 2.29e-06)  # per step
-ENGINE_MUJOCO_RK4 = (2.8e-05, 2.3e-06)
-ENGINE_EULER = (5.99e-05, 5.36e-07)
-ENGINE_IMPLICITFAST = (3.39e-05, 5.71e-07)
-ENGINE_RECORD = (0.0, 5.01e-08)  # per record
-LATTICE_RK4 = (0.0, 1.66e-07)  # per step of the compiled RK4
-LATTICE_EVALUATION = (1.44e-05, 8.84e-08)  # per right-hand side evaluation of a solve_ivp method
-LATTICE_RECORD = (1.3e-05, 1.15e-07)
-LATTICE_EVALUATIONS_PER_T = {"DOP853": 90.7, "RK45": 317.0, "RK23": 3490.0}
-CHAIN_EVALUATION = (9.2e-05, 1.33e-07)  # n: the chain's columns
-CHAIN_RECORD = (2.82e-06, 2.7e-08)  # n: the squares
-CHAIN_EVALUATIONS_PER_T = {"DOP853": 56.5}
-
-MODELS: dict[str, Model] = {
-    m.name: m
-    for m in (
-        Model(
-            "engine",
-            INTEGRATORS,
-            frozenset({"method", "timestep"}),
-            _run_engine,
-            "MuJoCo: the scene's MJCF with the prescribed drive",
-            "evs.models.engine",
-            effects=frozenset({"damping", "contact"}),
-            estimate=_cost_engine,
-            laws=CostLaws(
-                step={
-                    "RK4": ENGINE_RK4,
-                    "mujoco-RK4": ENGINE_MUJOCO_RK4,
-                    "Euler": ENGINE_EULER,
-                    "implicitfast": ENGINE_IMPLICITFAST,
-                },
-                record=ENGINE_RECORD,
-            ),
-        ),
-        Model(
-            "lattice",
-            (*lattice_ode.METHODS, "RK4"),
-            frozenset({"method", "timestep", "rtol", "atol", "rhs"}),
-            _run_lattice,
-            "the same vertex-spring lattice in numpy/numba (the engine's reference)",
-            "evs.models.lattice_ode",
-            default_method="DOP853",
-            method_options={
-                "timestep": lattice_ode.FIXED_STEP,
-                "rtol": lattice_ode.METHODS,
-                "atol": lattice_ode.METHODS,
-            },
-            needs_timestep=lattice_ode.FIXED_STEP,
-            estimate=_cost_lattice,
-            laws=CostLaws(
-                step={"RK4": LATTICE_RK4, "evaluation": LATTICE_EVALUATION},
-                record=LATTICE_RECORD,
-                evaluations_per_T=LATTICE_EVALUATIONS_PER_T,
-            ),
-        ),
-        Model(
-            "chain",
-            chain.METHODS,
-            frozenset({"method", "rtol", "atol", "variant"}),
-            _run_chain,
-            "the chain model (S8), energy or printed variant",
-            "evs.models.chain",
-            lambda scene: scene.params.a,
-            default_method="DOP853",
-            estimate=_cost_chain,
-            laws=CostLaws(
-                step={"evaluation": CHAIN_EVALUATION},
-                record=CHAIN_RECORD,
-                evaluations_per_T=CHAIN_EVALUATIONS_PER_T,
-            ),
-        ),
-    )
-}
-
-
-def cost(scene: Scene, settings: Settings) -> Cost:
-    """What the run is estimated to take before it starts (the model's row of
-    :data:`MODELS`: its ``estimate`` from its ``laws``): seconds, resident bytes, and its
-    records (count, memory) and Trajectory file (8 bytes a value: t, u, v, theta and energy
-    if recorded, and :data:`META_BYTES`). Time: the engine's build (:func:`
-    evs.mjcf_gen.build.build_cost`, unless this thread has compiled the structure), the
-    stepping (steps, or right-hand side evaluations, times the law per step) and the records;
-    numba's compile or cache load (0.2 s to 4 s, once per process) is left out. Memory, 8
-    bytes a value:
-
-    - engine: the build's (measured) and the records;
-    - lattice: the records, the solver's state (x, y, rz and their rates: at most 6 values a
-      square) at each record twice (solve_ivp's list and its array; the RK4's records), the
-      RK4's drive at every stage time (3 arrays), a solve_ivp method's stages (16 states),
-      and an implicit method's dense Jacobian and its factors (32 bytes an entry);
-    - chain: U, theta, V, omega of the row twice (solution and state), and u, v, theta of every
-      square;
-    - every model: the limits' working set (:data:`LIMITS_VALUES` values a square and record,
-      :data:`LIMITS_CHUNK` records at a time).
-    """
-    return MODELS[settings.model].estimate(scene, settings)
-
-
 def check(scene: Scene, settings: Settings) -> Cost:
     """Raise ValueError, before anything runs, if ``scene`` calls for what the model does not
     simulate (damping, contact) or describe (the chain: a laterally tied pair of rows, lateral
@@ -592,12 +465,7 @@ def check(scene: Scene, settings: Settings) -> Cost:
         users = [m for m in MODELS if m != settings.model and _refusal(scene, m) is None]
         allowed = f"allowed with {', '.join(users)}" if users else "no other model runs it either"
         raise ValueError(f"scene {scene.name!r}{why}: {allowed}{otherwise}")
-    given = settings.timestep
-    what = "timestep"
-    if given is None and settings.model == "engine" and scene.run.timestep != "auto":
-        given, what = scene.run.timestep, "run.timestep"
-    if given is not None and given != "auto":
-        grid_timestep(given, 1.0 / scene.run.record_rate_hz, what=what)
+    MODELS[settings.model].check(scene, settings)
     estimate = cost(scene, settings)
     check_cost(estimate, force=settings.force)
     return estimate
@@ -611,11 +479,23 @@ def _refusal(scene: Scene, model: str) -> tuple[str, str] | None:
     used = {"damping": scene.physics.damping > 0, "contact": scene.physics.contact}
     for effect in sorted(e for e, on in used.items() if on and e not in info.effects):
         return f" has {effect}, which the {model} model does not simulate", ""
-    if model == "chain":
-        return _chain_refusal(scene)
-    if model == "engine":
-        return _engine_refusal(scene)
-    return None
+    return info.refusal(scene)
+
+
+def _check_timestep(scene: Scene, settings: Settings, what: str = "timestep") -> None:
+    """A given timestep must divide the record period (:func:`grid_timestep`)."""
+    given = settings.timestep
+    if given is not None and given != "auto":
+        grid_timestep(given, 1.0 / scene.run.record_rate_hz, what=what)
+
+
+def _check_engine(scene: Scene, settings: Settings) -> None:
+    """The engine's timestep, given or else the scene's, must divide the record period."""
+    if settings.timestep is None and scene.run.timestep != "auto":
+        settings = dataclasses.replace(settings, timestep=scene.run.timestep)
+        _check_timestep(scene, settings, "run.timestep")
+    else:
+        _check_timestep(scene, settings)
 
 
 def _engine_refusal(scene: Scene) -> tuple[str, str] | None:
@@ -657,6 +537,120 @@ def _chain_refusal(scene: Scene) -> tuple[str, str] | None:
             "springs are isotropic (the lattice model on this scene is the chain with k_s)"
         )
     return None if why is None else (f" {why}", "")
+
+
+# The laws of each model's row (CostLaws: seconds = a + b n, (a, b)), fitted to
+# benchmarks/results/model_cost.json (benchmarks/model_cost.py: medians of 5 on this 2-core
+# machine, one BLAS thread; each law the line through the smallest and the largest size
+# measured: 240 and 3840 squares for the engine, 240 and 400000 (the issue's 200x2000 lattice)
+# for the lattice, 40 and 200000 columns for the chain). Measured, e.g.: the engine's RK4 0.69
+# and 8.9 ms a step at 240 and 3840 squares; the lattice's compiled RK4 0.022 and 66 ms a step,
+# a DOP853 evaluation 0.031 and 35 ms at 240 and 400000 squares (0.18 ms at 3840), with 91
+# evaluations per unit T for the sample's drive.
+ENGINE_RK4 = (0.000138, 2.29e-06)  # per step
+ENGINE_MUJOCO_RK4 = (2.8e-05, 2.3e-06)
+ENGINE_EULER = (5.99e-05, 5.36e-07)
+ENGINE_IMPLICITFAST = (3.39e-05, 5.71e-07)
+ENGINE_RECORD = (0.0, 5.01e-08)  # per record
+LATTICE_RK4 = (0.0, 1.66e-07)  # per step of the compiled RK4
+LATTICE_EVALUATION = (1.44e-05, 8.84e-08)  # per right-hand side evaluation of a solve_ivp method
+LATTICE_RECORD = (1.3e-05, 1.15e-07)
+LATTICE_EVALUATIONS_PER_T = {"DOP853": 90.7, "RK45": 317.0, "RK23": 3490.0}
+CHAIN_EVALUATION = (9.2e-05, 1.33e-07)  # n: the chain's columns
+CHAIN_RECORD = (2.82e-06, 2.7e-08)  # n: the squares
+CHAIN_EVALUATIONS_PER_T = {"DOP853": 56.5}
+
+MODELS: dict[str, Model] = {
+    m.name: m
+    for m in (
+        Model(
+            "engine",
+            INTEGRATORS,
+            frozenset({"method", "timestep"}),
+            _run_engine,
+            "MuJoCo: the scene's MJCF with the prescribed drive",
+            "evs.models.engine",
+            effects=frozenset({"damping", "contact"}),
+            auto_timestep=True,
+            refusal=_engine_refusal,
+            check=_check_engine,
+            estimate=_cost_engine,
+            laws=CostLaws(
+                step={
+                    "RK4": ENGINE_RK4,
+                    "mujoco-RK4": ENGINE_MUJOCO_RK4,
+                    "Euler": ENGINE_EULER,
+                    "implicitfast": ENGINE_IMPLICITFAST,
+                },
+                record=ENGINE_RECORD,
+            ),
+        ),
+        Model(
+            "lattice",
+            (*lattice_ode.METHODS, *lattice_ode.FIXED_STEP),
+            frozenset({"method", "timestep", "rtol", "atol", "rhs"}),
+            _run_lattice,
+            "the same vertex-spring lattice in numpy/numba (the engine's reference)",
+            "evs.models.lattice_ode",
+            default_method=lattice_ode.DEFAULT_METHOD,
+            method_options={
+                "timestep": lattice_ode.FIXED_STEP,
+                "rtol": lattice_ode.METHODS,
+                "atol": lattice_ode.METHODS,
+            },
+            needs_timestep=lattice_ode.FIXED_STEP,
+            refusal=lambda scene: None,  # every scene (k_s_over_k, periodic, energy included)
+            check=_check_timestep,
+            estimate=_cost_lattice,
+            laws=CostLaws(
+                step={"RK4": LATTICE_RK4, "evaluation": LATTICE_EVALUATION},
+                record=LATTICE_RECORD,
+                evaluations_per_T=LATTICE_EVALUATIONS_PER_T,
+            ),
+        ),
+        Model(
+            "chain",
+            chain.METHODS,
+            frozenset({"method", "rtol", "atol", "variant"}),
+            _run_chain,
+            "the chain model (S8), energy or printed variant",
+            "evs.models.chain",
+            length_unit=lambda scene: scene.params.a,
+            default_method=chain.DEFAULT_METHOD,
+            refusal=_chain_refusal,
+            check=_check_timestep,
+            estimate=_cost_chain,
+            laws=CostLaws(
+                step={"evaluation": CHAIN_EVALUATION},
+                record=CHAIN_RECORD,
+                evaluations_per_T=CHAIN_EVALUATIONS_PER_T,
+            ),
+        ),
+    )
+}
+
+
+def cost(scene: Scene, settings: Settings) -> Cost:
+    """What the run is estimated to take before it starts (the model's row of
+    :data:`MODELS`: its ``estimate`` from its ``laws``): seconds, resident bytes, and its
+    records (count, memory) and Trajectory file (8 bytes a value: t, u, v, theta and energy
+    if recorded, and :data:`META_BYTES`). Time: the engine's build (:func:`
+    evs.mjcf_gen.build.build_cost`, unless this thread has compiled the structure), the
+    stepping (steps, or right-hand side evaluations, times the law per step) and the records;
+    numba's compile or cache load (0.2 s to 4 s, once per process) is left out. Memory, 8
+    bytes a value:
+
+    - engine: the build's (measured) and the records;
+    - lattice: the records, the solver's state (x, y, rz and their rates: at most 6 values a
+      square) at each record twice (solve_ivp's list and its array; the RK4's records), the
+      RK4's drive at every stage time (3 arrays), a solve_ivp method's stages (16 states),
+      and an implicit method's dense Jacobian and its factors (32 bytes an entry);
+    - chain: U, theta, V, omega of the row twice (solution and state), and u, v, theta of every
+      square;
+    - every model: the limits' working set (:data:`LIMITS_VALUES` values a square and record,
+      :data:`LIMITS_CHUNK` records at a time).
+    """
+    return MODELS[settings.model].estimate(scene, settings)
 
 
 def simulate(
@@ -711,7 +705,7 @@ def simulate(
     limits = physical_limits(scene, traj.t, traj.u, traj.v, traj.theta)
     meta |= {
         "model": settings.model,
-        "variant": raw.get("variant") if settings.model == "chain" else None,
+        "variant": raw.get("variant") if "variant" in MODELS[settings.model].options else None,
         "versions": versions(),
         "scene": scene.as_dict(),
         "settings": settings.as_dict(),

@@ -170,15 +170,19 @@ def _imports(path: Path) -> set[str]:
 
 
 def test_drives_and_chain_import_nothing_that_imports_them_back():
-    """drives depends on nothing else in models/, and chain only on drives and trajectory: the
-    old circle chain -> drives -> continuum -> chain is gone (tests/test_architecture.py checks
-    that no circle remains anywhere)."""
+    """drives depends on nothing else in models/, and chain only on drives, trajectory and
+    scene_drive (its scene adapter, run_scene): the old circle chain -> drives -> continuum ->
+    chain is gone, and continuum takes check_variant from the scene, not from chain
+    (tests/test_architecture.py checks that no circle remains anywhere)."""
     models = ROOT / "models"
     assert not {m for m in _imports(models / "drives.py") if m.startswith("evs.models")}
     assert {m for m in _imports(models / "chain.py") if m.startswith("evs.models")} == {
         "evs.models.drives",
+        "evs.models.scene_drive",  # drive_of, for run_scene
         "evs.models.trajectory",  # model_meta; trajectory imports nothing from models/
     }
+    for user in ("continuum.py", "scene_drive.py", "drives.py"):
+        assert "evs.models.chain" not in _imports(models / user), user
     assert not {m for m in _imports(models / "trajectory.py") if m.startswith("evs.models")}
     # no module outside runs.py branches on the model's name
     for path in [*ROOT.glob("analysis/*.py"), *ROOT.glob("benchmarks/*.py")]:
@@ -197,3 +201,65 @@ def test_engine_rk4_and_compiled_lattice_rk4_are_one_integrator():
     for name in ("u", "v", "theta"):
         a, b = getattr(eng, name), getattr(lat, name)
         assert np.abs(a - b).max() / np.abs(b).max() < 7e-11, name
+
+
+def _compares_a_model_name(node: ast.AST) -> bool:
+    if not isinstance(node, ast.Compare):
+        return False
+    sides = [node.left, *node.comparators]
+    named = any(
+        (isinstance(x, ast.Attribute) and x.attr == "model")
+        or (isinstance(x, ast.Name) and x.id == "model")
+        for x in sides
+    )
+    literal = any(isinstance(x, ast.Constant) and x.value in runs.MODELS for x in sides)
+    return named and literal
+
+
+def test_runs_has_no_branch_on_a_model_name():
+    """What differs between models is in their MODELS row (refusal, check, estimate, laws,
+    auto_timestep, options): runs.py never compares a model to a name."""
+    tree = ast.parse((ROOT / "models" / "runs.py").read_text(encoding="utf-8"))
+    bad = [n.lineno for n in ast.walk(tree) if _compares_a_model_name(n)]
+    assert not bad, f"models/runs.py compares a model to a name on lines {bad}"
+
+
+def test_a_model_row_must_give_its_cost_refusal_and_check():
+    """No silent fall-through: a new row that leaves out its estimate, laws, refusal or check
+    is a TypeError, not another model's behaviour."""
+    row = runs.MODELS["lattice"]
+    minimal = dict(
+        name="new",
+        methods=("RK45",),
+        options=frozenset({"method"}),
+        run=row.run,
+        summary="",
+        module="evs.models.lattice_ode",
+    )
+    full = minimal | dict(
+        estimate=row.estimate, laws=row.laws, refusal=row.refusal, check=row.check
+    )
+    runs.Model(**full)
+    for left_out in ("estimate", "laws", "refusal", "check"):
+        with pytest.raises(TypeError, match=left_out):
+            runs.Model(**{k: v for k, v in full.items() if k != left_out})
+
+
+def test_default_tolerances_are_written_once():
+    """The adapters' defaults are the models' own (the solvers' signatures and the meta)."""
+    import inspect
+
+    from evs.models import chain, lattice_ode
+
+    sig = inspect.signature(lattice_ode.LatticeODE.simulate).parameters
+    assert (sig["rtol"].default, sig["atol"].default) == (lattice_ode.RTOL, lattice_ode.ATOL)
+    assert (
+        sig["method"].default == lattice_ode.DEFAULT_METHOD == runs.MODELS["lattice"].default_method
+    )
+    sig = inspect.signature(chain.Chain.simulate).parameters
+    assert (sig["rtol"].default, sig["atol"].default) == (chain.RTOL, chain.ATOL)
+    assert sig["method"].default == chain.DEFAULT_METHOD == runs.MODELS["chain"].default_method
+    lat = simulate(_short(), model="lattice")
+    assert (lat.meta["rtol"], lat.meta["atol"]) == (lattice_ode.RTOL, lattice_ode.ATOL)
+    ch = simulate(_short("chain_40"), model="chain")
+    assert (ch.meta["rtol"], ch.meta["atol"]) == (chain.RTOL, chain.ATOL)

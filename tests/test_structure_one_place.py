@@ -106,3 +106,32 @@ def test_one_resumable_row_runner_for_the_sweeps_and_the_maps():
     for path in sorted(analysis.rglob("*.py")):
         if path.name != "sweep.py":
             assert not private & set(_functions(path)), f"{path.name} keeps its own row runner"
+
+
+def _sources(*packages: str) -> list[tuple[Path, ast.AST]]:
+    return [
+        (p, ast.parse(p.read_text(encoding="utf-8")))
+        for package in packages
+        for p in sorted((ROOT / package).rglob("*.py"))
+    ]
+
+
+def test_one_variants_tuple_and_no_record_period_by_hand():
+    """The chain's variants are spelled once (mjcf_gen/scene.py, VARIANTS; the others derive
+    it), and no module writes the record period 1/3000 s by hand (it is the scene's)."""
+    spelled, by_hand = [], []
+    for path, tree in _sources("mjcf_gen", "models", "analysis"):
+        for n in ast.walk(tree):
+            if isinstance(n, ast.Assign) and isinstance(n.value, ast.Tuple):
+                values = {e.value for e in n.value.elts if isinstance(e, ast.Constant)}
+                if {"energy", "printed"} <= values:
+                    spelled.append(path.name)
+            if (
+                isinstance(n, ast.BinOp)
+                and isinstance(n.op, ast.Div)
+                and isinstance(n.right, ast.Constant)
+                and n.right.value == 3000
+            ):
+                by_hand.append(f"{path.name}:{n.lineno}")
+    assert spelled == ["scene.py"]
+    assert not by_hand
