@@ -56,7 +56,7 @@ import numpy as np
 
 from evs.mjcf_gen.digest import digest
 from evs.mjcf_gen.lattice import Hinges, Lattice
-from evs.mjcf_gen.params import PRESETS, Params, preset
+from evs.mjcf_gen.params import PRESETS, VARIANTS, Params, preset
 
 DOFS = (("x", "y", "rz"), ("x", "rz"))
 LATERAL = ("free", "chain", "mirror", "periodic")
@@ -64,18 +64,6 @@ RIGHT = ("free", "fixed")
 DRIVES = ("impact", "soliton", "sech", "table", "none")
 INTEGRATORS = ("RK4", "Euler", "implicitfast", "mujoco-RK4")
 FIELDS = ("u", "v", "theta", "energy")
-VARIANTS = ("energy", "printed")  # the chain's and the continuum's: E2, E3 (docs/physics.md)
-
-
-def check_variant(variant: str, allowed: tuple[str, ...] = VARIANTS) -> str:
-    """Return ``variant`` or raise ValueError naming the allowed ones.
-
-    Raises:
-        ValueError: ``variant`` is not one of ``allowed``.
-    """
-    if variant not in allowed:
-        raise ValueError(f"unknown variant {variant!r}: allowed {', '.join(allowed)}")
-    return variant
 
 
 class SceneError(ValueError):

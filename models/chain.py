@@ -45,13 +45,11 @@ from typing import Any
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from evs.mjcf_gen.params import Normalized
-from evs.mjcf_gen.scene import VARIANTS, Scene, check_variant
+from evs.mjcf_gen.params import VARIANTS, Normalized, check_variant
 from evs.models.drives import Drive, Scaled
-from evs.models.scene_drive import drive_of
 from evs.models.trajectory import Trajectory, model_meta
 
-# VARIANTS and check_variant (the scene's) are re-exported: evs.models.chain.VARIANTS
+# VARIANTS and check_variant (evs.mjcf_gen.params) are re-exported: evs.models.chain.VARIANTS
 # solve_ivp's defaults for the chain (its state is normalised: U in a, theta in rad)
 DEFAULT_METHOD = "DOP853"
 RTOL, ATOL = 1e-10, 1e-12
@@ -343,7 +341,8 @@ def _scatter(out: np.ndarray, idx: np.ndarray, values: np.ndarray) -> None:
 
 
 def run_scene(
-    scene: Scene,
+    scene: Any,
+    drive: Drive,
     *,
     variant: str | None = None,
     method: str | None = None,
@@ -351,15 +350,20 @@ def run_scene(
     atol: float | None = None,
 ) -> Trajectory:
     """The chain model (S8) for a scene (``evs.models.runs``' adapter): one row of
-    ``scene.columns`` squares with the scene's drive, in the scene's own derived
+    ``scene.columns`` squares driven by ``drive`` (the scene's, in SI:
+    ``evs.models.scene_drive.drive_of(scene)``), in the scene's own derived
     ``params.normalized()``. Every row of the Trajectory is the chain's row, as (S2) ties them;
     ``v`` is 0 (no y motion). None takes the default (``energy``, :data:`DEFAULT_METHOD`,
-    :data:`RTOL`, :data:`ATOL`)."""
+    :data:`RTOL`, :data:`ATOL`).
+
+    ``scene`` is a validated ``evs.mjcf_gen.scene.Scene``; this module does not import the
+    scene reader, so that the chain's code fingerprint (the chain maps' cache,
+    ``evs.analysis.maps.CHAIN_CODE``) leaves it out."""
     t0 = time.perf_counter()
     p = scene.params
     t_eval = scene.run.record_times()
     ch = Chain(n=scene.columns, norm=p.normalized(), variant=variant or "energy")
-    drive = Scaled(drive_of(scene), length=p.a, time=p.time_scale)
+    drive = Scaled(drive, length=p.a, time=p.time_scale)
     T = t_eval / p.time_scale
     build_s = time.perf_counter() - t0
     wall = time.perf_counter()

@@ -30,8 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from evs.mjcf_gen.params import Normalized
-from evs.mjcf_gen.scene import check_variant
+from evs.mjcf_gen.params import Normalized, check_variant
 from evs.models.drives import SolitonMatched
 
 ArrayLike = float | np.ndarray

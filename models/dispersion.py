@@ -25,8 +25,7 @@ import numpy as np
 from scipy.linalg import eigh
 from scipy.optimize import minimize_scalar
 
-from evs.mjcf_gen.params import Normalized, Params
-from evs.mjcf_gen.scene import check_variant
+from evs.mjcf_gen.params import Normalized, Params, check_variant
 from evs.models.chain import Chain
 from evs.models.continuum import coupling
 

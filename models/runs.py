@@ -61,7 +61,7 @@ from evs.mjcf_gen.scene import (
 from evs.mjcf_gen.stability import LIMIT
 from evs.models import chain, engine, lattice_ode
 from evs.models.divergence import is_above, stability_limit, timestep_cause
-from evs.models.scene_drive import drive_reach
+from evs.models.scene_drive import drive_of, drive_reach
 from evs.models.trajectory import MODEL_META_KEYS, Trajectory, versions
 
 SCENES_DIR = Path(__file__).resolve().parent / "scenes"
@@ -322,7 +322,9 @@ def _run_lattice(scene: Scene, s: Settings, progress: bool | None) -> Trajectory
 
 
 def _run_chain(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
-    return chain.run_scene(scene, variant=s.variant, method=s.method, rtol=s.rtol, atol=s.atol)
+    return chain.run_scene(
+        scene, drive_of(scene), variant=s.variant, method=s.method, rtol=s.rtol, atol=s.atol
+    )
 
 
 def _records(scene: Scene) -> int:

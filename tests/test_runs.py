@@ -170,17 +170,17 @@ def _imports(path: Path) -> set[str]:
 
 
 def test_drives_and_chain_import_nothing_that_imports_them_back():
-    """drives depends on nothing else in models/, and chain only on drives, trajectory and
-    scene_drive (its scene adapter, run_scene): the old circle chain -> drives -> continuum ->
-    chain is gone, and continuum takes check_variant from the scene, not from chain
-    (tests/test_architecture.py checks that no circle remains anywhere)."""
+    """drives depends on nothing else in models/, and chain only on drives and trajectory (its
+    scene adapter, run_scene, is given the scene's drive): the old circle chain -> drives ->
+    continuum -> chain is gone, and continuum and dispersion take check_variant from
+    mjcf_gen/params.py (tests/test_architecture.py checks that no circle remains anywhere)."""
     models = ROOT / "models"
     assert not {m for m in _imports(models / "drives.py") if m.startswith("evs.models")}
     assert {m for m in _imports(models / "chain.py") if m.startswith("evs.models")} == {
         "evs.models.drives",
-        "evs.models.scene_drive",  # drive_of, for run_scene
         "evs.models.trajectory",  # model_meta; trajectory imports nothing from models/
     }
+    assert "evs.mjcf_gen.scene" not in _imports(models / "chain.py")  # the chain maps' digest
     for user in ("continuum.py", "scene_drive.py", "drives.py"):
         assert "evs.models.chain" not in _imports(models / user), user
     assert not {m for m in _imports(models / "trajectory.py") if m.startswith("evs.models")}

@@ -117,7 +117,7 @@ def _sources(*packages: str) -> list[tuple[Path, ast.AST]]:
 
 
 def test_one_variants_tuple_and_no_record_period_by_hand():
-    """The chain's variants are spelled once (mjcf_gen/scene.py, VARIANTS; the others derive
+    """The chain's variants are spelled once (mjcf_gen/params.py, VARIANTS; the others derive
     it), and no module writes the record period 1/3000 s by hand (it is the scene's)."""
     spelled, by_hand = [], []
     for path, tree in _sources("mjcf_gen", "models", "analysis"):
@@ -133,5 +133,5 @@ def test_one_variants_tuple_and_no_record_period_by_hand():
                 and n.right.value == 3000
             ):
                 by_hand.append(f"{path.name}:{n.lineno}")
-    assert spelled == ["scene.py"]
+    assert spelled == ["params.py"]
     assert not by_hand
