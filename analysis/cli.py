@@ -221,7 +221,7 @@ def _add_force(p: argparse.ArgumentParser, what: str) -> None:
         "--force",
         action="store_true",
         help=f"{what} a scene estimated above the time, memory or output limits "
-        "(evs.mjcf_gen.build: BUILD_LIMIT_S, MEMORY_LIMIT_FRACTION, OUTPUT_LIMIT_BYTES)",
+        "(evs.mjcf_gen.cost: BUILD_LIMIT_S, MEMORY_LIMIT_FRACTION, OUTPUT_LIMIT_BYTES)",
     )
 
 
@@ -318,7 +318,7 @@ def cmd_movie(args: argparse.Namespace) -> None:
         raise ValueError(
             f"--still-at-ms {args.still_at_ms:g}: allowed 0 to {end_s * 1e3:g} ms (the record)"
         )
-    from evs.mjcf_gen.build import announce, build_cost, check_cost
+    from evs.mjcf_gen.cost import announce, build_cost, check_cost
 
     render = build_cost(
         scene.with_overrides({"physics.visual": True}), what="render model", stability=False

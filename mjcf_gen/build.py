@@ -48,8 +48,6 @@ import dataclasses
 import hashlib
 import json
 import math
-import os
-import sys
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
@@ -79,41 +77,6 @@ INTEGRATOR_ENUM = {
 # The timestep "auto" picks: this fraction of the stability limit, rounded down to divide the
 # record period.
 AUTO_MARGIN = 0.5
-
-# What building a scene's model costs, as laws in the number of squares n = rows x columns,
-# fitted to benchmarks/results/stability.json (benchmarks/stability.py: the 6-row sample resized,
-# dofs x, y, rz, no geoms; 2 cores, MuJoCo 4.0.1); tests/test_failures_input.py fits them again
-# from that file. Measured at n = 1000, 2000, 8000, 18000 (10x100 ... 60x300):
-#   build_spec + compile: 0.352, 1.53, 33.7, 154 s -> 1.50e-7 s n^2.126 (least squares in
-#     log-log, each within 12%; MjSpec's compile grows ~n^2: 100x1000 did not finish in 300 s)
-#   the stability analysis (sparse max_frequency): 0.046, 0.099, 0.528, 1.79 s
-#     -> 7.34e-6 s n^1.257
-#   peak resident memory of the build, all five sizes (n = 240 too): 174, 211, 262, 466, 885 MiB
-#     -> 169 MiB + 0.0394 MiB n (least squares, each within 6%)
-# MuJoCo also reserves an arena that grows ~48 nv^2 bytes (1.7 GB at 20x100) but touches little
-# of it; at 60x300 it could not be allocated (the benchmark's compile failed, and passed with a
-# 512 MiB arena): the estimate is resident memory.
-BUILD_S_LAW = (1.50e-7, 2.126)  # (s, exponent)
-STABILITY_S_LAW = (7.34e-6, 1.257)  # (s, exponent)
-BUILD_MIB_LAW = (169.0, 0.0394)  # (MiB, MiB per square)
-# Geoms make the build slower (the measured scenes have none): with visual geoms 1.30x and 1.35x,
-# with contact boxes 0.93x and 1.25x, at 10x100 and 20x100 (faster of 2 builds each).
-GEOM_FACTOR = 1.35
-# Refused unless forced: an estimated build (with its stability analysis) or run (every
-# model's, evs.models.runs.cost: the engine's build, the stepping and the records) above
-# BUILD_LIMIT_S, memory above MEMORY_LIMIT_FRACTION of this machine's, or a Trajectory file
-# above OUTPUT_LIMIT_BYTES. 120 s: 60x300 (154 s measured) is refused, 40x200 (34 s) is not; a
-# 200x2000 lattice would take ~34 h. Half the memory leaves the other half to the run and to
-# the rest of the machine. 2 GiB of output: Trajectory.save assembles the file in memory and
-# Trajectory.load (evs movie, evs plot, the cache) reads all of it; it is 6000 times the
-# sample's 20 ms record (351 KiB).
-BUILD_LIMIT_S = 120.0
-MEMORY_LIMIT_FRACTION = 0.5
-OUTPUT_LIMIT_BYTES = 2.0 * 2**30
-# A build or run estimated above this says so on stderr before it starts (it is otherwise
-# silent).
-PROGRESS_ABOVE_S = 2.0
-
 
 # Why the engine has no transverse hinge stiffness (the module docstring): evs.models.runs.check
 # and build_spec refuse a scene with physics.k_s_over_k for the engine with this reason.
@@ -443,138 +406,6 @@ def _add_collision(body, name: str, angle: float, p, exact: _Exact) -> None:
         solref=list(CONTACT_SOLREF),
         rgba=[0.5, 0.5, 0.5, 0.3],
     )
-
-
-# ---- cost --------------------------------------------------------------------------------------
-class TooLargeError(ValueError):
-    """A run whose estimated cost is above the limits (:func:`check_cost`); ``--force`` runs it."""
-
-
-@dataclass(frozen=True)
-class Cost:
-    """What a build or a run is estimated to take: ``what`` (``building 60x300 engine
-    model``), seconds and resident bytes, and what the estimate rests on (``basis``). A run's
-    estimate (``evs.models.runs.cost``) also has its records: how many (``records``, of
-    ``squares`` squares each), the memory they take (``records_nbytes``, part of ``nbytes``),
-    the size of the Trajectory file that holds them (``output_bytes``), and the part of
-    ``seconds`` that grows with the record's length (``stepping_s``)."""
-
-    what: str
-    seconds: float | None  # None: not estimated
-    nbytes: float
-    basis: str = "laws fitted to measured builds, evs.mjcf_gen.build"
-    records: int | None = None  # None: a build, no records
-    squares: int = 0
-    records_nbytes: float = 0.0
-    output_bytes: float | None = None
-    stepping_s: float = 0.0
-
-    def estimate(self, last: str = ", ") -> str:
-        """``14 s, 1.2 GiB`` (the memory alone where the time is not estimated), and a run's
-        output, ``14 s, 1.2 GiB, 586 MiB output (61 records)``; ``last`` joins the last two."""
-        parts = [] if self.seconds is None else [format_seconds(self.seconds)]
-        parts.append(format_bytes(self.nbytes))
-        if self.output_bytes is not None:
-            parts.append(f"{format_bytes(self.output_bytes)} output ({self.records} records)")
-        return last.join([", ".join(parts[:-1]), parts[-1]]) if len(parts) > 1 else parts[0]
-
-    def __str__(self) -> str:
-        return f"{self.what}: estimated {self.estimate()}"
-
-
-def format_seconds(s: float) -> str:
-    if s < 120:
-        return f"{s:.2g} s" if s < 10 else f"{s:.0f} s"
-    if s < 7200:
-        return f"{s / 60:.1f} min"
-    return f"{s / 3600:.0f} h"
-
-
-def format_bytes(b: float) -> str:
-    """``1.2 GiB``, ``320 MiB``: two digits below 10 of the unit, whole units above."""
-    value, unit = float(b), "B"
-    for power, name in ((40, "TiB"), (30, "GiB"), (20, "MiB"), (10, "KiB")):
-        if b >= 2**power:
-            value, unit = b / 2**power, name
-            break
-    return f"{value:.2g} {unit}" if value < 10 else f"{value:.0f} {unit}"
-
-
-def build_cost(scene: Scene, *, what: str = "engine model", stability: bool = True) -> Cost:
-    """The estimated time and resident memory of building and compiling ``scene``'s MuJoCo
-    model (and, with ``stability``, of its stability analysis), from the laws fitted to the
-    measured builds (``BUILD_S_LAW``, ``STABILITY_S_LAW``, ``BUILD_MIB_LAW``; ``GEOM_FACTOR``
-    with visual geoms or contact boxes)."""
-    n = scene.rows * scene.columns
-    c, e = BUILD_S_LAW
-    seconds = c * n**e
-    if scene.physics.visual or scene.physics.contact:
-        seconds *= GEOM_FACTOR
-    if stability:
-        c, e = STABILITY_S_LAW
-        seconds += c * n**e
-    mib = BUILD_MIB_LAW[0] + BUILD_MIB_LAW[1] * n
-    return Cost(f"building {scene.rows}x{scene.columns} {what}", seconds, mib * 2**20)
-
-
-def physical_memory() -> float | None:
-    """This machine's physical memory, bytes (None where the OS does not say)."""
-    try:
-        return float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
-    except (AttributeError, ValueError, OSError):
-        return None
-
-
-def check_cost(cost: Cost, *, force: bool = False) -> None:
-    """Raise :class:`TooLargeError` (one line: the estimate, the limits, what to make smaller
-    and ``--force``) if ``cost`` is above ``BUILD_LIMIT_S``, ``MEMORY_LIMIT_FRACTION`` of the
-    physical memory or ``OUTPUT_LIMIT_BYTES``, unless ``force``. What to make smaller: the
-    records (their count and output named) when the output is over its limit or the records
-    are most of the memory over its limit; the record's length or the lattice when the
-    stepping is most of the time over its limit; else the lattice.
-
-    Raises:
-        TooLargeError: (a ValueError) as above.
-    """
-    if force:
-        return
-    over, why = [], set()
-    if cost.seconds is not None and cost.seconds > BUILD_LIMIT_S:
-        over.append(f"{BUILD_LIMIT_S:g} s")
-        why.add("stepping" if cost.stepping_s > cost.seconds / 2 else "lattice")
-    total = physical_memory()
-    if total is not None and cost.nbytes > MEMORY_LIMIT_FRACTION * total:
-        over.append(
-            f"{format_bytes(MEMORY_LIMIT_FRACTION * total)} ({MEMORY_LIMIT_FRACTION:.0%} of "
-            f"this machine's {format_bytes(total)})"
-        )
-        why.add("records" if cost.records_nbytes > cost.nbytes / 2 else "lattice")
-    if cost.output_bytes is not None and cost.output_bytes > OUTPUT_LIMIT_BYTES:
-        over.append(f"{format_bytes(OUTPUT_LIMIT_BYTES)} of output")
-        why.add("records")
-    if not over:
-        return
-    if "records" in why:
-        advice = (
-            f"the records are too many ({cost.records} records of {cost.squares} squares, "
-            f"{format_bytes(cost.output_bytes or 0.0)} output): record fewer, with a lower "
-            "run.record_rate_hz or a shorter run.duration_ms"
-        )
-    elif why == {"stepping"}:
-        advice = "use a shorter run.duration_ms or a smaller lattice"
-    else:
-        advice = "use a smaller lattice"
-    raise TooLargeError(
-        f"{cost.what}: estimated {cost.estimate(' and ')}, over the limit of "
-        f"{' and '.join(over)} ({cost.basis}): {advice}, or --force (force=True) to run it "
-        "anyway"
-    )
-
-
-def announce(cost: Cost) -> None:
-    """One line on stderr before a build or run estimated above ``PROGRESS_ABOVE_S``."""
-    if cost.seconds is not None and cost.seconds > PROGRESS_ABOVE_S:
-        print(cost, file=sys.stderr, flush=True)
 
 
 def auto_timestep(limit: float, record_rate_hz: float) -> float:

@@ -4,7 +4,7 @@ run that diverges anyway, with its likely cause.
 
 The cause is the timestep when it is above the limit ``LIMIT[method] / omega_max``
 (:mod:`evs.mjcf_gen.stability`), and only then; at a stable timestep it is the state against the
-limits of rigid squares on hinges (:func:`evs.mjcf_gen.scene.physical_limits`): the drive. A
+limits of rigid squares on hinges (:func:`evs.mjcf_gen.limits.physical_limits`): the drive. A
 timestep these messages suggest divides the record period (:func:`evs.mjcf_gen.build.auto_timestep`,
 half the limit rounded down to ``period / n``) and is written in full (``repr``), so that it can
 be typed back in.
@@ -15,7 +15,8 @@ from __future__ import annotations
 import math
 
 from evs.mjcf_gen.build import auto_timestep
-from evs.mjcf_gen.scene import Scene, describe_limits, physical_limits
+from evs.mjcf_gen.limits import describe_limits, physical_limits
+from evs.mjcf_gen.scene import Scene
 from evs.mjcf_gen.stability import LIMIT
 
 # A timestep counts as above the limit past this relative margin (a limit computed twice agrees

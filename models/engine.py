@@ -26,12 +26,12 @@ naming the time and the timestep, and the likely cause (:func:`evs.models.diverg
 a timestep above the stability limit (then the limit, and a stable timestep that divides the
 record period), or, at a stable timestep ("auto" or one at or below the limit),
 the state by then against the limits of rigid squares on hinges
-(:func:`evs.mjcf_gen.scene.physical_limits`: past the contact limit, squares would touch).
+(:func:`evs.mjcf_gen.limits.physical_limits`: past the contact limit, squares would touch).
 
 An explicit timestep must divide the record period (:func:`evs.mjcf_gen.scene.grid_timestep`:
 seconds within ``DIVIDES_RTOL`` of T_rec/n, run as T_rec/n, or "T_rec/N"), else the records
 would be off the grid: it is refused before anything is built. A build
-estimated above ``evs.mjcf_gen.build.PROGRESS_ABOVE_S`` says so on stderr first.
+estimated above ``evs.mjcf_gen.cost.PROGRESS_ABOVE_S`` says so on stderr first.
 """
 
 from __future__ import annotations
@@ -49,15 +49,14 @@ import numpy as np
 from evs.mjcf_gen.build import (
     FieldMap,
     FieldValues,
-    announce,
     auto_timestep,
-    build_cost,
     build_spec,
     check_buildable,
     joint_addresses,
     set_fields,
     structure_key,
 )
+from evs.mjcf_gen.cost import announce, build_cost
 from evs.mjcf_gen.scene import (
     Scene,
     grid_timestep,

@@ -9,7 +9,7 @@ This module owns:
   timestep or rtol/atol, steps or nfev (each model writes these with
   :func:`evs.models.trajectory.model_meta`), build_s, wall_s, versions, scene, settings,
   limits (how far the run went against the contact and strain limits of rigid squares on
-  hinges, :func:`evs.mjcf_gen.scene.physical_limits`; a run past them says so on stderr) and
+  hinges, :func:`evs.mjcf_gen.limits.physical_limits`; a run past them says so on stderr) and
   drive_reach (the drive's peak against the record's end,
   :func:`evs.models.scene_drive.drive_reach`; a drive that has barely started says so);
 - what a scene and settings may ask before anything runs (:func:`check`): effects and
@@ -40,24 +40,10 @@ from typing import Any
 
 import numpy as np
 
-from evs.mjcf_gen.build import (
-    NO_TRANSVERSE_STIFFNESS,
-    Cost,
-    announce,
-    auto_timestep,
-    build_cost,
-    check_cost,
-)
-from evs.mjcf_gen.scene import (
-    INTEGRATORS,
-    LIMITS_CHUNK,
-    Scene,
-    SceneError,
-    describe_limits,
-    grid_timestep,
-    parse_timestep,
-    physical_limits,
-)
+from evs.mjcf_gen.build import NO_TRANSVERSE_STIFFNESS, auto_timestep
+from evs.mjcf_gen.cost import Cost, announce, build_cost, check_cost
+from evs.mjcf_gen.limits import LIMITS_CHUNK, describe_limits, physical_limits
+from evs.mjcf_gen.scene import INTEGRATORS, Scene, SceneError, grid_timestep, parse_timestep
 from evs.mjcf_gen.stability import LIMIT
 from evs.models import chain, engine, lattice_ode
 from evs.models.divergence import is_above, stability_limit, timestep_cause
@@ -75,7 +61,7 @@ META_KEYS = (
     "versions",
     "scene",
     "settings",
-    "limits",  # evs.mjcf_gen.scene.physical_limits of the records
+    "limits",  # evs.mjcf_gen.limits.physical_limits of the records
     "drive_reach",  # evs.models.scene_drive.drive_reach: the drive's peak against the record
 )
 
@@ -340,9 +326,7 @@ META_BYTES = 16 * 2**10
 # benchmarks/model_cost.py, less the records and states, are 2 to 3).
 LIMITS_VALUES = 4
 # The basis every run's estimate names
-COST_BASIS = (
-    "laws fitted to measured builds and runs, evs.mjcf_gen.build and evs.models.runs.MODELS"
-)
+COST_BASIS = "laws fitted to measured builds and runs, evs.mjcf_gen.cost and evs.models.runs.MODELS"
 
 
 def _output_bytes(scene: Scene, nrec: int) -> float:
@@ -452,14 +436,14 @@ def check(scene: Scene, settings: Settings) -> Cost:
     = "chain", free right end, no defects; the engine: no transverse hinge stiffness, no
     energy of a periodic lattice), if the timestep does not divide the record period
     (engine: the given or the scene's; lattice RK4), or if the run is estimated above the
-    limits (:func:`cost`, :func:`evs.mjcf_gen.build.check_cost`) and not ``settings.force``.
+    limits (:func:`cost`, :func:`evs.mjcf_gen.cost.check_cost`) and not ``settings.force``.
     A scene the model does not run is refused naming the models that do run it, if any.
 
     Returns:
         The run's estimate (:func:`cost`).
 
     Raises:
-        ValueError: as above (:class:`evs.mjcf_gen.build.TooLargeError` for the estimate).
+        ValueError: as above (:class:`evs.mjcf_gen.cost.TooLargeError` for the estimate).
     """
     refused = _refusal(scene, settings.model)
     if refused is not None:
@@ -637,7 +621,7 @@ def cost(scene: Scene, settings: Settings) -> Cost:
     :data:`MODELS`: its ``estimate`` from its ``laws``): seconds, resident bytes, and its
     records (count, memory) and Trajectory file (8 bytes a value: t, u, v, theta and energy
     if recorded, and :data:`META_BYTES`). Time: the engine's build (:func:`
-    evs.mjcf_gen.build.build_cost`, unless this thread has compiled the structure), the
+    evs.mjcf_gen.cost.build_cost`, unless this thread has compiled the structure), the
     stepping (steps, or right-hand side evaluations, times the law per step) and the records;
     numba's compile or cache load (0.2 s to 4 s, once per process) is left out. Memory, 8
     bytes a value:

@@ -19,15 +19,10 @@ import pytest
 
 from evs.analysis import cli, sweep
 from evs.mjcf_gen import build
-from evs.mjcf_gen.build import Cost, TooLargeError, build_cost, check_cost
-from evs.mjcf_gen.scene import (
-    STRAIN_LIMIT,
-    Scene,
-    SceneError,
-    contact_limits,
-    hinge_strain,
-    record_substeps,
-)
+from evs.mjcf_gen import cost as cost_model
+from evs.mjcf_gen.cost import Cost, TooLargeError, build_cost, check_cost
+from evs.mjcf_gen.limits import STRAIN_LIMIT, contact_limits, hinge_strain
+from evs.mjcf_gen.scene import Scene, SceneError, record_substeps
 from evs.models import engine, runs
 from evs.models.engine import Engine
 from evs.models.runs import Settings, load_scene
@@ -177,7 +172,7 @@ def test_a_memory_limit_and_the_lattice_estimate(monkeypatch):
     # limits' 64-record chunks of 4 values a square
     assert cost.nbytes == 8 * (nrec * (3 * n + 1 + 2 * 6 * n) + 16 * 6 * n + 4 * n * 64)
     assert cost.records == nrec == 601 and cost.output_bytes == 8 * nrec * (3 * n + 1) + 2**14
-    monkeypatch.setattr(build, "physical_memory", lambda: 8.0 * 2**30)
+    monkeypatch.setattr(cost_model, "physical_memory", lambda: 8.0 * 2**30)
     with pytest.raises(TooLargeError) as exc:
         runs.check(scene, Settings(model="lattice"))
     msg = str(exc.value)
@@ -226,7 +221,7 @@ def test_a_every_model_is_refused_over_the_time_limit(
     line = _one_error_line(err, "run")
     assert rc == 2 and f"{what}: estimated " in line
     assert " output (61 records), over the limit of 120 s" in line
-    assert "(laws fitted to measured builds and runs, evs.mjcf_gen.build and " in line
+    assert "(laws fitted to measured builds and runs, evs.mjcf_gen.cost and " in line
     assert line.endswith(
         ": use a shorter run.duration_ms or a smaller lattice, or --force (force=True) to run "
         "it anyway"
@@ -274,7 +269,7 @@ def test_a_a_run_over_two_seconds_says_so_in_one_line(capsys, monkeypatch, no_ru
         (load_scene("chain_40", {"lattice.columns": 20000}), Settings(model="chain")),
     ):
         est = runs.cost(scene, settings)
-        assert build.PROGRESS_ABOVE_S < est.seconds < build.BUILD_LIMIT_S
+        assert cost_model.PROGRESS_ABOVE_S < est.seconds < cost_model.BUILD_LIMIT_S
         capsys.readouterr()
         with pytest.raises((ZeroDivisionError, AssertionError)):  # stopped where it starts
             runs.simulate(scene, settings=settings, progress=None)
@@ -287,8 +282,8 @@ def test_a_a_run_over_two_seconds_says_so_in_one_line(capsys, monkeypatch, no_ru
     assert est.what == "running 2x20000 chain model"
     for settings in (Settings(), Settings(model="lattice"), Settings(model="chain")):
         small = runs.cost(load_scene("chain_40"), settings)  # 0.1 to 0.5 s: silent
-        build.announce(small)
-        assert small.seconds < build.PROGRESS_ABOVE_S and capsys.readouterr().err == ""
+        cost_model.announce(small)
+        assert small.seconds < cost_model.PROGRESS_ABOVE_S and capsys.readouterr().err == ""
 
 
 def test_a_build_laws_are_the_measured_ones():
@@ -302,17 +297,17 @@ def test_a_build_laws_are_the_measured_ones():
     st = np.array([e["sparse"]["sparse_s"] for e in built])
     mib = np.array([e["build"]["peak_rss_mib"] for e in built])
     big = n >= 1000
-    for law, y in ((build.BUILD_S_LAW, t), (build.STABILITY_S_LAW, st)):
+    for law, y in ((cost_model.BUILD_S_LAW, t), (cost_model.STABILITY_S_LAW, st)):
         e, logc = np.polyfit(np.log(n[big]), np.log(y[big]), 1)
         assert law[1] == pytest.approx(e, abs=1e-3)
         assert law[0] == pytest.approx(math.exp(logc), rel=5e-3)
         assert np.all(np.abs(law[0] * n[big] ** law[1] / y[big] - 1) <= 0.15)
     slope, base = np.polyfit(n, mib, 1)
-    assert build.BUILD_MIB_LAW == pytest.approx((base, slope), rel=5e-3)
+    assert cost_model.BUILD_MIB_LAW == pytest.approx((base, slope), rel=5e-3)
     # what the limit means: 40x200 is under it, 60x300 (154 s measured) over
     assert build_cost(load_scene("sample_6x40", {"lattice.rows": 40})).seconds < 120
     sample = load_scene("sample_6x40", {"lattice.rows": 60, "lattice.columns": 300})
-    assert build_cost(sample).seconds > build.BUILD_LIMIT_S
+    assert build_cost(sample).seconds > cost_model.BUILD_LIMIT_S
 
 
 def _two_point_law(n, y) -> tuple[float, float]:
@@ -404,7 +399,7 @@ def test_a_long_build_says_so_before_it_starts(capsys, monkeypatch):
     engine calls it just before compiling (the compile is stopped here)."""
     scene = load_scene("sample_6x40", {"lattice.rows": 40, "lattice.columns": 200})
     est = build_cost(scene)
-    assert est.seconds > build.PROGRESS_ABOVE_S
+    assert est.seconds > cost_model.PROGRESS_ABOVE_S
 
     def stop(*a, **k):
         raise RuntimeError("stopped before the build")
@@ -417,7 +412,7 @@ def test_a_long_build_says_so_before_it_starts(capsys, monkeypatch):
     err = capsys.readouterr().err
     assert err == f"building 40x200 engine model: estimated {est.estimate()}\n"
     assert err.startswith("building 40x200 engine model: estimated ") and " MiB\n" in err
-    build.announce(build_cost(load_scene("sample_6x40")))  # 0.02 s: silent
+    cost_model.announce(build_cost(load_scene("sample_6x40")))  # 0.02 s: silent
     assert capsys.readouterr().err == ""
 
 

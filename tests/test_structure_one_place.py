@@ -135,3 +135,39 @@ def test_one_variants_tuple_and_no_record_period_by_hand():
                 by_hand.append(f"{path.name}:{n.lineno}")
     assert spelled == ["params.py"]
     assert not by_hand
+
+
+def _defined(path: Path) -> set[str]:
+    """Top-level names ``path`` defines (functions, classes, assignments)."""
+    out = set()
+    for n in ast.parse(path.read_text(encoding="utf-8")).body:
+        if isinstance(n, ast.FunctionDef | ast.ClassDef):
+            out.add(n.name)
+        elif isinstance(n, ast.Assign):
+            out.update(t.id for t in n.targets if isinstance(t, ast.Name))
+    return out
+
+
+@pytest.mark.parametrize(
+    ("home", "former", "names"),
+    [
+        (
+            "cost.py",
+            "build.py",
+            {"TooLargeError", "Cost", "build_cost", "check_cost", "physical_memory", "announce"}
+            | {"format_seconds", "format_bytes", "BUILD_LIMIT_S", "PROGRESS_ABOVE_S"},
+        ),
+        (
+            "limits.py",
+            "scene.py",
+            {"contact_limits", "hinge_strain", "physical_limits", "describe_limits"}
+            | {"STRAIN_LIMIT", "LIMITS_CHUNK"},
+        ),
+    ],
+)
+def test_mjcf_gen_by_job(home, former, names):
+    """The build-cost model is in mjcf_gen/cost.py, the trajectory limits in mjcf_gen/limits.py,
+    each defined once (not in build.py or scene.py)."""
+    pkg = ROOT / "mjcf_gen"
+    assert names <= _defined(pkg / home)
+    assert not names & _defined(pkg / former)
