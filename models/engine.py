@@ -26,19 +26,18 @@ naming the time and the timestep, and the likely cause (:func:`evs.models.diverg
 a timestep above the stability limit (then the limit, and a stable timestep that divides the
 record period), or, at a stable timestep ("auto" or one at or below the limit),
 the state by then against the limits of rigid squares on hinges
-(:func:`evs.mjcf_gen.scene.physical_limits`: past the contact limit, squares would touch).
+(:func:`evs.mjcf_gen.limits.physical_limits`: past the contact limit, squares would touch).
 
 An explicit timestep must divide the record period (:func:`evs.mjcf_gen.scene.grid_timestep`:
 seconds within ``DIVIDES_RTOL`` of T_rec/n, run as T_rec/n, or "T_rec/N"), else the records
 would be off the grid: it is refused before anything is built. A build
-estimated above ``evs.mjcf_gen.build.PROGRESS_ABOVE_S`` says so on stderr first.
+estimated above ``evs.mjcf_gen.cost.PROGRESS_ABOVE_S`` says so on stderr first.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
-import sys
 import threading
 import time
 from collections import OrderedDict
@@ -49,14 +48,15 @@ import numpy as np
 
 from evs.mjcf_gen.build import (
     FieldMap,
-    announce,
+    FieldValues,
     auto_timestep,
-    build_cost,
     build_spec,
+    check_buildable,
     joint_addresses,
     set_fields,
     structure_key,
 )
+from evs.mjcf_gen.cost import announce, build_cost
 from evs.mjcf_gen.scene import (
     Scene,
     grid_timestep,
@@ -72,6 +72,7 @@ from evs.models.divergence import (
     unstable_timestep,
 )
 from evs.models.drives import Drive
+from evs.models.progress import bar as progress_bar
 from evs.models.scene_drive import drive_of
 from evs.models.trajectory import Trajectory, model_meta
 
@@ -138,7 +139,13 @@ def is_compiled(scene: Scene) -> bool:
 def structure(scene: Scene, *, say: bool = True) -> tuple[Structure, bool]:
     """The compiled structure of ``scene`` and whether it came from the cache; a build
     estimated over ``PROGRESS_ABOVE_S`` says so first (``say``; evs.models.runs.simulate
-    announces the whole run instead)."""
+    announces the whole run instead).
+
+    Raises:
+        ValueError: a scene the engine cannot build (:func:`check_buildable`), refused even
+            when a structure of its key is cached.
+    """
+    check_buildable(scene)
     key = structure_key(scene)
     cache = _CACHE.structures
     if key in cache:
@@ -154,12 +161,11 @@ def structure(scene: Scene, *, say: bool = True) -> tuple[Structure, bool]:
 
 
 def _stability_key(scene: Scene) -> str:
+    """The key of omega_max: the structure and every model value that set_fields writes
+    (:meth:`FieldValues.model_values`, so a value added there is in the key)."""
     # exact floats (repr), not evs.mjcf_gen.digest's rounding: the key never leaves the process
     # (the omega_max cache) and a reused limit must be the scene's own, bit for bit
-    p = scene.params
-    text = json.dumps(
-        [structure_key(scene), p.k, p.k_theta, p.m, p.J, scene.defects], default=float
-    )
+    text = json.dumps([structure_key(scene), FieldValues.of(scene).model_values()])
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
@@ -359,7 +365,7 @@ def simulate(
     mujoco.mj_resetData(model, d)
     eng.set_drive(0.0)
     build_s = time.perf_counter() - wall0
-    bar = _progress(nsteps, scene.name, progress)
+    bar = progress_bar(nsteps, scene.name, "step", progress, leave=False)
     step_wall = time.perf_counter()
     k = 0
     for n in range(nsteps + 1):
@@ -392,11 +398,9 @@ def simulate(
             eng.rk4_step(t, dt)
         else:
             eng.mujoco_step(t)
-        if bar is not None:
-            bar.update(1)
+        bar.update(1)
     step_s = time.perf_counter() - step_wall
-    if bar is not None:
-        bar.close()
+    bar.close()
     meta = model_meta(
         "engine",
         integ,
@@ -423,13 +427,3 @@ def _diverged(eng: Engine, e_bound: float) -> str | None:
     if eng.kinetic_energy() > e_bound:
         return f"kinetic energy {eng.kinetic_energy():.3g} J exceeds the bound {e_bound:.3g} J"
     return None
-
-
-def _progress(total: int, name: str, show: bool | None):
-    if show is None:
-        show = sys.stderr.isatty()
-    if not show:
-        return None
-    from tqdm import tqdm
-
-    return tqdm(total=total, desc=name, unit="step", leave=False)

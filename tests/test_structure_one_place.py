@@ -1,6 +1,10 @@
-"""One place per rule: the impact's start, the models' meta keys, each model's hinge law."""
+"""One place per rule: the impact's start, the models' meta keys, each model's hinge law, the
+results' row runner."""
 
 from __future__ import annotations
+
+import ast
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,6 +16,8 @@ from evs.models.drives import Impact, start_from_rest
 from evs.models.runs import META_KEYS, load_scene
 from evs.models.scene_drive import drive_of
 from evs.models.trajectory import MODEL_META_KEYS, model_meta
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.mark.parametrize("name", ["sample_6x40", "chain_40", "quasistatic_mirror"])
@@ -72,3 +78,96 @@ def test_chain_printed_law_is_the_energy_law_plus_its_term():
     extra[1:] += f * S[1:]
     np.testing.assert_allclose(FU_p - FU_e, extra, rtol=1e-12, atol=1e-15)
     assert energy._energy_hinges(U, th, potential=True) == energy.potential(U, th)
+
+
+def _functions(path: Path) -> dict[str, ast.FunctionDef]:
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    return {n.name: n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
+
+
+def _calls(fn: ast.FunctionDef) -> set[str]:
+    names = set()
+    for n in ast.walk(fn):
+        if isinstance(n, ast.Call):
+            f = n.func
+            names.add(f.id if isinstance(f, ast.Name) else getattr(f, "attr", ""))
+    return names
+
+
+def test_one_resumable_row_runner_for_the_sweeps_and_the_maps():
+    """sweep.append_rows is the only row runner: the sweeps and the maps call it, and no other
+    analysis module keeps its own row writer or ordered result loop."""
+    analysis = ROOT / "analysis"
+    sweep = _functions(analysis / "sweep.py")
+    maps = _functions(analysis / "maps.py")
+    assert "append_rows" in _calls(sweep["run_sweep"])
+    assert "append_rows" in _calls(maps["compute"])
+    private = {"_write_row", "_csv_line", "_ordered", "_results"}
+    for path in sorted(analysis.rglob("*.py")):
+        if path.name != "sweep.py":
+            assert not private & set(_functions(path)), f"{path.name} keeps its own row runner"
+
+
+def _sources(*packages: str) -> list[tuple[Path, ast.AST]]:
+    return [
+        (p, ast.parse(p.read_text(encoding="utf-8")))
+        for package in packages
+        for p in sorted((ROOT / package).rglob("*.py"))
+    ]
+
+
+def test_one_variants_tuple_and_no_record_period_by_hand():
+    """The chain's variants are spelled once (mjcf_gen/params.py, VARIANTS; the others derive
+    it), and no module writes the record period 1/3000 s by hand (it is the scene's)."""
+    spelled, by_hand = [], []
+    for path, tree in _sources("mjcf_gen", "models", "analysis"):
+        for n in ast.walk(tree):
+            if isinstance(n, ast.Assign) and isinstance(n.value, ast.Tuple):
+                values = {e.value for e in n.value.elts if isinstance(e, ast.Constant)}
+                if {"energy", "printed"} <= values:
+                    spelled.append(path.name)
+            if (
+                isinstance(n, ast.BinOp)
+                and isinstance(n.op, ast.Div)
+                and isinstance(n.right, ast.Constant)
+                and n.right.value == 3000
+            ):
+                by_hand.append(f"{path.name}:{n.lineno}")
+    assert spelled == ["params.py"]
+    assert not by_hand
+
+
+def _defined(path: Path) -> set[str]:
+    """Top-level names ``path`` defines (functions, classes, assignments)."""
+    out = set()
+    for n in ast.parse(path.read_text(encoding="utf-8")).body:
+        if isinstance(n, ast.FunctionDef | ast.ClassDef):
+            out.add(n.name)
+        elif isinstance(n, ast.Assign):
+            out.update(t.id for t in n.targets if isinstance(t, ast.Name))
+    return out
+
+
+@pytest.mark.parametrize(
+    ("home", "former", "names"),
+    [
+        (
+            "cost.py",
+            "build.py",
+            {"TooLargeError", "Cost", "build_cost", "check_cost", "physical_memory", "announce"}
+            | {"format_seconds", "format_bytes", "BUILD_LIMIT_S", "PROGRESS_ABOVE_S"},
+        ),
+        (
+            "limits.py",
+            "scene.py",
+            {"contact_limits", "hinge_strain", "physical_limits", "describe_limits"}
+            | {"STRAIN_LIMIT", "LIMITS_CHUNK"},
+        ),
+    ],
+)
+def test_mjcf_gen_by_job(home, former, names):
+    """The build-cost model is in mjcf_gen/cost.py, the trajectory limits in mjcf_gen/limits.py,
+    each defined once (not in build.py or scene.py)."""
+    pkg = ROOT / "mjcf_gen"
+    assert names <= _defined(pkg / home)
+    assert not names & _defined(pkg / former)
