@@ -63,7 +63,7 @@ import numpy as np
 
 from evs.analysis import metrics
 from evs.mjcf_gen.digest import canonical, digest
-from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
+from evs.mjcf_gen.files import atomic_write_text, check_writable_dir, shipped_or_path
 from evs.mjcf_gen.scene import Scene, SceneError
 from evs.models.engine import DivergenceError
 from evs.models.progress import bar as progress_bar
@@ -234,13 +234,9 @@ def spec_path(name_or_path: str | Path) -> Path:
     Raises:
         SweepError: neither a file nor a shipped spec's name (the names are listed).
     """
-    p = Path(name_or_path)
-    if p.is_file():
-        return p
-    if p.suffix in ("", ".toml") and p.parent == Path("."):
-        shipped = SPECS_DIR / f"{p.stem}.toml"
-        if shipped.is_file():
-            return shipped
+    path = shipped_or_path(name_or_path, SPECS_DIR)
+    if path is not None:
+        return path
     names = ", ".join(s.stem for s in shipped_specs())
     raise SweepError(
         f"{str(name_or_path)!r}: no such sweep spec file or shipped spec: allowed {names}"

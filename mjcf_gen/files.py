@@ -96,3 +96,17 @@ def atomic_write(path: str | Path, write: Callable[[IO[bytes]], None]) -> Path:
 def atomic_write_text(path: str | Path, text: str) -> Path:
     """Write ``text`` (UTF-8) to ``path`` atomically."""
     return atomic_write(path, lambda fh: fh.write(text.encode("utf-8")))
+
+
+def shipped_or_path(name_or_path: str | Path, folder: Path) -> Path | None:
+    """A TOML file by path or by the name of one shipped in ``folder``: an existing path as
+    given, else ``folder/<name>.toml`` for a bare name (``sample_6x40``, ``impacts_lattice``),
+    else None (the caller names what is allowed: ``sorted(folder.glob("*.toml"))``)."""
+    p = Path(name_or_path)
+    if p.is_file():
+        return p
+    if p.suffix in ("", ".toml") and p.parent == Path("."):
+        shipped = folder / f"{p.stem}.toml"
+        if shipped.is_file():
+            return shipped
+    return None

@@ -42,6 +42,7 @@ import numpy as np
 
 from evs.mjcf_gen.build import NO_TRANSVERSE_STIFFNESS, auto_timestep
 from evs.mjcf_gen.cost import Cost, announce, build_cost, check_cost
+from evs.mjcf_gen.files import shipped_or_path
 from evs.mjcf_gen.limits import LIMITS_CHUNK, describe_limits, physical_limits
 from evs.mjcf_gen.scene import INTEGRATORS, Scene, SceneError, grid_timestep, parse_timestep
 from evs.mjcf_gen.stability import LIMIT
@@ -74,13 +75,9 @@ def shipped_scenes() -> list[Path]:
 
 def scene_path(name_or_path: str | Path) -> Path:
     """A scene file: an existing path as given, else the shipped scene of that name."""
-    p = Path(name_or_path)
-    if p.is_file():
-        return p
-    if p.suffix in ("", ".toml") and p.parent == Path("."):
-        shipped = SCENES_DIR / f"{p.stem}.toml"
-        if shipped.is_file():
-            return shipped
+    path = shipped_or_path(name_or_path, SCENES_DIR)
+    if path is not None:
+        return path
     names = ", ".join(s.stem for s in shipped_scenes())
     raise SceneError(f"{str(name_or_path)!r}: no such scene file or shipped scene: allowed {names}")
 
