@@ -51,12 +51,12 @@ def is_above(dt: float, limit: float) -> bool:
 
 
 def stable_suggestion(limit: float, record_rate_hz: float) -> str:
-    """A stable timestep that divides the record period, in words: ``'<repr> s (the record
-    period / n)'``, from :func:`evs.mjcf_gen.build.auto_timestep` (half the limit, rounded down
-    to period/n)."""
+    """A stable timestep that divides the record period, in words: ``'<repr> s (T_rec/n)'``,
+    either of which ``--timestep`` takes back, from :func:`evs.mjcf_gen.build.auto_timestep`
+    (half the limit, rounded down to period/n)."""
     period = 1.0 / record_rate_hz
     dt = auto_timestep(limit, record_rate_hz)
-    return f"{dt!r} s (the record period / {round(period / dt)})"
+    return f"{dt!r} s (T_rec/{round(period / dt)})"
 
 
 def unstable_timestep(

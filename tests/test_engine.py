@@ -119,7 +119,7 @@ def test_refusal_suggests_a_timestep_that_divides_the_record_period():
     with pytest.raises(UnstableTimestepError) as exc:
         engine.simulate(scene, timestep=PERIOD)
     msg = str(exc.value)
-    assert msg.endswith("e.g. 8.333333333333333e-05 s (the record period / 4) or 'auto'"), msg
+    assert msg.endswith("e.g. 8.333333333333333e-05 s (T_rec/4) or 'auto'"), msg
     assert record_substeps(8.333333333333333e-05, PERIOD) == 4
 
 

@@ -566,10 +566,9 @@ def test_c_divergence_at_the_auto_timestep_names_the_drive_not_the_timestep(tmp_
 @pytest.mark.parametrize(
     ("argv", "limit", "suggested"),
     [  # the two: theta = 252 rad and 1.4e4 rad, exit 0, before
-        (["--timestep", "3.3333333333333335e-4"], "0.000216", "8.333333333333333e-05 s (the "
-         "record period / 4)"),
+        (["--timestep", "3.3333333333333335e-4"], "0.000216", "8.333333333333333e-05 s (T_rec/4)"),
         (["--timestep", "4.1666666666666665e-05", "--set", "physics.k_s_over_k=100"],
-         "2.171e-05", "1.075268817204301e-05 s (the record period / 31)"),
+         "2.171e-05", "1.075268817204301e-05 s (T_rec/31)"),
     ],
 )  # fmt: skip
 def test_c_lattice_rk4_above_the_stability_limit_is_refused(

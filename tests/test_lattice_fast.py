@@ -207,7 +207,7 @@ def test_rk4_timestep_above_the_stability_limit_is_refused(over, n):
         ode.simulate(method="RK4", timestep=PERIOD / n)
     msg = str(exc.value)
     assert f"is above the RK4 stability limit {limit:.4g} s (2.83/omega_max, omega_max = " in msg
-    got = re.search(r"e\.g\. (\S+) s \(the record period / (\d+)\)$", msg)
+    got = re.search(r"e\.g\. (\S+) s \(T_rec/(\d+)\)$", msg)
     suggested, k = float(got.group(1)), int(got.group(2))
     assert record_substeps(suggested, PERIOD) == k and suggested <= limit
     traj = ode.simulate(method="RK4", timestep=suggested)
@@ -233,7 +233,7 @@ def test_rk4_divergence_above_the_limit_names_the_timestep():
     assert msg.startswith("simulation diverged at t = ") and "exceeds the bound" in msg
     assert msg.endswith(
         "with timestep 0.0003333 s; the timestep 0.0003333 s is above the RK4 stability limit "
-        "0.000216 s: use e.g. 8.333333333333333e-05 s (the record period / 4)"
+        "0.000216 s: use e.g. 8.333333333333333e-05 s (T_rec/4)"
     )
     assert "contact" not in msg and "drive" not in msg
 
