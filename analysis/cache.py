@@ -99,8 +99,14 @@ def code_digest(modules: tuple[str, ...], alone: tuple[str, ...] = ()) -> str:
 def code_fingerprint(model: str) -> str:
     """The code digest of what ``model`` runs: its module (``MODELS[model].module``), the drive
     and trajectory modules and every project module they import, plus ``models/runs.py`` (the
-    front door) itself; a change in another model's code leaves this model's alone."""
-    modules = (MODELS[model].module, "evs.models.scene_drive", "evs.models.trajectory")
+    front door) itself and the limits it writes into every meta (``evs.mjcf_gen.limits``); a
+    change in another model's code leaves this model's alone."""
+    modules = (
+        MODELS[model].module,
+        "evs.models.scene_drive",
+        "evs.models.trajectory",
+        "evs.mjcf_gen.limits",  # runs.simulate's meta["limits"], for every model
+    )
     return code_digest(modules, alone=("evs.models.runs",))
 
 

@@ -267,7 +267,7 @@ def load_spec(
         raw, source, root = spec, source or "<sweep>", Path(".")
     try:
         return _validate(raw, source, root, force)
-    except (SceneError, ValueError) as exc:
+    except (SceneError, ValueError, TypeError) as exc:  # a value of the wrong type is bad input
         msg = str(exc)
         raise SweepError(msg if msg.startswith(source) else f"{source}: {msg}") from None
 
@@ -702,8 +702,9 @@ def _header(path: Path) -> list[str] | None:
 
 
 def _in_run_order(path: Path) -> None:
-    """Rewrite results.csv in run order if it is not (a repaired row was run again last)."""
-    rows = rows_done(path)
+    """Rewrite results.csv in run order (by index) if it is not: a repaired row was run again
+    last. Its rows were checked when read and written (:func:`append_rows`)."""
+    rows = [r for _, r in _records(path.read_text(encoding="utf-8"))]
     body = sorted(rows[1:], key=lambda r: int(r[0]))
     if body != rows[1:]:
         atomic_write_text(path, "".join(_csv_line(r) for r in [rows[0], *body]))
@@ -826,7 +827,6 @@ def run_sweep(
         for s, h in old.items():
             signal.signal(s, h)
         bar.close()
-    _in_run_order(csv_path)
     wall = time.perf_counter() - t0
     table = read_results(csv_path)
     n_ok = int(np.sum(table["status"] == "ok")) if table else 0
@@ -934,7 +934,8 @@ def append_rows(
     index, key, ...) with ``fn``'s result, in ``columns`` (a missing one empty), one write
     per row. The header comes first if the file is new or empty. ``on_row`` sees each
     result, ``bar`` (:func:`evs.models.progress.bar`) counts them; on any exception the
-    backend's workers are stopped before it propagates, else the backend is closed."""
+    backend's workers are stopped before it propagates, else the backend is closed and the
+    file put in run order (``index``: a repaired row, run again, was appended last)."""
     try:
         new_file = not path.exists() or path.stat().st_size == 0
         with open(path, "a", newline="", encoding="utf-8") as fh:
@@ -951,6 +952,7 @@ def append_rows(
         backend.close(cancel=True)
         raise
     backend.close()
+    _in_run_order(path)
 
 
 def _ordered(

@@ -47,6 +47,7 @@ apart from the stepping (``meta["compile_s"]``; ``meta["wall_s"]`` is the steppi
 
 from __future__ import annotations
 
+import json
 import math
 import time
 from collections import namedtuple
@@ -271,6 +272,18 @@ def _compile_time(kernel, call) -> float:
     return t if len(kernel.signatures) > before else 0.0
 
 
+# omega_max of the lattices analysed in this process, by _omega_key (oldest dropped first)
+_OMEGA: dict[str, float] = {}
+OMEGA_CACHE_SIZE = 64
+
+
+def _omega_key(scene: Scene) -> str:
+    """What omega_max depends on: every scene section but the drive and the run, exactly (the
+    key never leaves the process, so it is the floats' repr, not a rounded digest)."""
+    return json.dumps({k: v for k, v in scene.raw.items() if k not in ("drive", "run")},
+                      sort_keys=True, default=str)  # fmt: skip
+
+
 class LatticeODE:
     """The scene's lattice as a first-order ODE in its free dofs."""
 
@@ -481,10 +494,18 @@ class LatticeODE:
     def max_frequency(self) -> float:
         """omega_max, rad/s: the largest linear frequency of the free dofs at rest, from
         :meth:`stiffness` and the diagonal masses (:func:`evs.mjcf_gen.stability.frequency_of`,
-        the engine's analysis). Computed once per instance."""
-        if self._omega_max is None:  # without a free dof (all driven or held): 0
-            w = stability.frequency_of(self.stiffness().K, self.free_mass()) if self.nq else 0.0
-            self._omega_max = w
+        the engine's analysis). Computed once per lattice in a process (:data:`_OMEGA`): a
+        sweep over drives or run settings analyses its lattice once."""
+        if self._omega_max is None:
+            key = _omega_key(self.scene)
+            if key not in _OMEGA:  # without a free dof (all driven or held): 0
+                nq = self.nq
+                _OMEGA[key] = (
+                    stability.frequency_of(self.stiffness().K, self.free_mass()) if nq else 0.0
+                )
+                while len(_OMEGA) > OMEGA_CACHE_SIZE:
+                    _OMEGA.pop(next(iter(_OMEGA)))
+            self._omega_max = _OMEGA[key]
         return self._omega_max
 
     def stable_timestep(self, method: str = "RK4") -> float:

@@ -15,6 +15,7 @@ from evs.mjcf_gen.scene import Scene, record_substeps
 from evs.models import lattice_ode
 from evs.models.engine import DivergenceError, UnstableTimestepError  # (evs.models.divergence)
 from evs.models.lattice_ode import LatticeODE
+from evs.models.runs import load_scene
 
 SCENES = Path(__file__).resolve().parents[1] / "models" / "scenes"
 PERIOD = 1 / 3000.0  # record period of the shipped scenes and of _small, s
@@ -293,3 +294,22 @@ def test_rk4_conserves_energy_of_a_free_lattice():
         drift.append(np.abs(E - E[0]).max() / E[0])
     assert drift[1] <= 1e-4  # 24x the measured 4.2e-6
     assert drift[0] / drift[1] > 16  # at least fourth order
+
+
+def test_omega_max_is_analysed_once_per_lattice(monkeypatch):
+    """A sweep over drives analyses its lattice once (the analysis was 62% of a 6x40 RK4 run);
+    another lattice (k_s) is analysed again, and gets its own omega_max."""
+    from evs.mjcf_gen import stability
+
+    calls = []
+    real = stability.frequency_of
+    monkeypatch.setattr(stability, "frequency_of", lambda *a: calls.append(1) or real(*a))
+    monkeypatch.setattr(lattice_ode, "_OMEGA", {})
+    base = load_scene("sample_6x40")
+    w = LatticeODE(base).max_frequency()
+    for u in (2.0, 3.0):
+        other = base.with_overrides({"drive.u_max_mm": u, "run.duration_ms": 5.0})
+        assert LatticeODE(other).max_frequency() == w
+    assert len(calls) == 1
+    stiff = LatticeODE(base.with_overrides({"physics.k_s_over_k": 4.0})).max_frequency()
+    assert len(calls) == 2 and stiff > w

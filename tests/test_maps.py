@@ -149,6 +149,9 @@ def test_a_damaged_row_is_an_error_and_repair_recomputes_it(tmp_path, monkeypatc
     assert len(calls) == 5
     for name in ("c", "status", "y"):
         np.testing.assert_array_equal(first[name], second[name])
+    # the recomputed row is back in its place (before: appended last, out of order)
+    indices = [line.split(",")[0] for line in csv.read_text().splitlines()[1:]]
+    assert indices == [str(i) for i in range(len(spec.points()))]
 
 
 def test_a_missing_point_is_not_a_map(tmp_path, monkeypatch):

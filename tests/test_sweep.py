@@ -559,3 +559,14 @@ def test_append_rows_is_resumable_in_order_and_closes_its_backend(tmp_path):
         sweep.append_rows(other, ["index", "y"], Backend(), _fails_at_two, todo)
     assert other.read_text().startswith("index,y\n")
     assert closed == [True]
+
+
+def test_a_timestep_of_the_wrong_type_in_a_spec_is_one_line(tmp_path, capsys):
+    """[model] timestep = "1e-4" is a TypeError in Settings; in a spec it is bad input: one
+    line, exit 2 (before: a traceback, exit 1)."""
+    from evs.analysis import cli
+
+    text = SPEC.replace("[model]", '[model]\ntimestep = "1e-4"')
+    rc = cli.main(["sweep", str(_spec(tmp_path, text)), "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and "timestep = '1e-4' (str) is not a timestep" in err
