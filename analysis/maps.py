@@ -43,7 +43,6 @@ versions and :data:`VERSION`. No plotting here (:mod:`evs.analysis.figures`).
 from __future__ import annotations
 
 import contextlib
-import csv
 import dataclasses
 import io
 import json
@@ -62,8 +61,15 @@ from evs.analysis.discrete_soliton import LEAD_WIDTHS
 from evs.analysis.experiments import CONTOUR_RANGES
 from evs.analysis.paper import TRACKED_ROW
 from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
-from evs.analysis.sweep import append_rows, backend_for, read_results, rows_done, spaced
-from evs.mjcf_gen.digest import canonical, digest
+from evs.analysis.sweep import (
+    append_rows,
+    backend_for,
+    read_results,
+    rekey_rows,
+    rows_done,
+    spaced,
+)
+from evs.mjcf_gen.digest import digest
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.params import Normalized, normalized_preset
 from evs.models import continuum, dispersion
@@ -502,53 +508,15 @@ def read_map(spec: MapSpec, path: str | Path) -> Map | None:
 
 
 def rekey(spec: MapSpec, path: str | Path) -> int:
-    """Rewrite the ``key`` column of a map's results.csv under the current key scheme: each row
-    gets the :func:`_point_key` of the point its ``index`` names, after its ``A`` and ``y`` are
-    checked to be that point's (to :func:`evs.mjcf_gen.digest.canonical`'s rounding); every
-    other cell is written back as it was. For results written under an earlier key scheme
-    (``benchmarks/rekey_results.py``); the number of keys that changed is returned.
+    """Rewrite the ``key`` column of a map's results.csv under the current key scheme
+    (:func:`evs.analysis.sweep.rekey_rows`, each row's ``A`` and ``y`` checked against the
+    point its ``index`` names); the number of keys that changed.
 
     Raises:
-        ValueError: the file is missing, is not a map's results, holds a torn or short row, or
-            a row whose index is not a point of ``spec`` or whose A or y is not that point's.
+        SweepError: (a ValueError) see :func:`evs.analysis.sweep.rekey_rows`.
     """
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ValueError(f"{path}: no such results file") from None
-    rows = list(csv.reader(io.StringIO(text)))
-    if not rows or rows[0] != list(COLUMNS):
-        raise ValueError(f"{path}: not a map's results (its columns differ)")
-    points = spec.points()
-    changed = 0
-    for line, row in enumerate(rows[1:], start=2):
-        if len(row) != len(COLUMNS):
-            raise ValueError(f"{path}, line {line}: {len(row)} cells: allowed {len(COLUMNS)}")
-        cells = dict(zip(COLUMNS, row, strict=True))
-        index = int(cells["index"]) if cells["index"].isdigit() else -1
-        if not 0 <= index < len(points):
-            raise ValueError(
-                f"{path}, line {line}: index {cells['index']!r}: allowed 0 to {len(points) - 1}"
-            )
-        _, a, y = points[index]
-        for name, want in (("A", a), ("y", y)):
-            try:
-                got = float(cells[name])
-            except ValueError:
-                got = math.nan
-            if canonical(got) != canonical(want):
-                raise ValueError(
-                    f"{path}, line {line}: {name} = {cells[name]}, but point {index} of "
-                    f"{spec.name} has {want!r}"
-                )
-        key = _point_key(spec, a, y)
-        changed += cells["key"] != key
-        row[COLUMNS.index("key")] = key
-    buf = io.StringIO()
-    csv.writer(buf, lineterminator="\n").writerows(rows)
-    atomic_write_text(path, buf.getvalue())
-    return changed
+    expected = [({"A": a, "y": y}, _point_key(spec, a, y)) for _, a, y in spec.points()]
+    return rekey_rows(path, COLUMNS, expected, "point", f"map {spec.name}")
 
 
 def compute_all(

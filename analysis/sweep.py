@@ -852,45 +852,63 @@ def _cell_value(cell: str) -> Any:
 
 
 def rekey(spec: str | Path | dict[str, Any] | Spec, path: str | Path) -> int:
-    """Rewrite the ``key`` column of a sweep's results.csv under the current key scheme: each
-    row gets the :func:`run_key` of the run its ``index`` names, after its varied values are
-    checked to be that run's (to :func:`evs.mjcf_gen.digest.canonical`'s rounding); every other
-    cell is written back as it was. For results written under an earlier key scheme; the number
-    of keys that changed is returned.
+    """Rewrite the ``key`` column of a sweep's results.csv under the current key scheme
+    (:func:`rekey_rows`, each row checked against the run its ``index`` names); the number of
+    keys that changed.
 
     Raises:
-        SweepError: the file is missing, has other columns than the spec's, holds a torn or
-            short row, or a row whose index is not a run of the spec or whose varied values
-            are not that run's.
+        SweepError: see :func:`rekey_rows`.
     """
     spec = spec if isinstance(spec, Spec) else load_spec(spec)
+    expected = [({k: r.values.get(k, "") for k in spec.varied}, r.key) for r in spec.runs]
+    return rekey_rows(path, spec.columns, expected, "run", spec.source)
+
+
+def rekey_rows(
+    path: str | Path,
+    columns: Sequence[str],
+    expected: Sequence[tuple[dict[str, Any], str]],
+    item: str,
+    source: str,
+) -> int:
+    """Rewrite the ``key`` column of a results file (a sweep's or a map's) written under an
+    earlier key scheme (``benchmarks/rekey_results.py``): row ``index`` gets
+    ``expected[index]``'s key, after its cells are checked to hold ``expected[index]``'s values
+    (to :func:`evs.mjcf_gen.digest.canonical`'s rounding); every other cell is written back as
+    it was. The number of keys that changed is returned.
+
+    Raises:
+        SweepError: the file is missing, has other columns than ``source``'s, holds a short
+            row, or a row whose index is no ``item`` of ``source`` or whose values are not
+            that ``item``'s (the file, the line and the column).
+    """
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise SweepError(f"{path}: no such results file") from None
     rows = list(csv.reader(io.StringIO(text)))
-    if not rows or rows[0] != spec.columns:
-        raise SweepError(f"{path}: its columns are not those of {spec.source}")
-    changed, at = 0, spec.columns.index("key")
+    if not rows or rows[0] != list(columns):
+        raise SweepError(f"{path}: its columns are not those of {source}")
+    changed, at = 0, list(columns).index("key")
     for line, row in enumerate(rows[1:], start=2):
-        if len(row) != len(spec.columns):
-            raise SweepError(f"{path}, line {line}: {len(row)} cells: allowed {len(spec.columns)}")
-        cells = dict(zip(spec.columns, row, strict=True))
+        if len(row) != len(columns):
+            raise SweepError(f"{path}, line {line}: {len(row)} cells: allowed {len(columns)}")
+        cells = dict(zip(columns, row, strict=True))
         index = int(cells["index"]) if cells["index"].isdigit() else -1
-        if not 0 <= index < len(spec.runs):
+        if not 0 <= index < len(expected):
             raise SweepError(
-                f"{path}, line {line}: index {cells['index']!r}: allowed 0 to {len(spec.runs) - 1}"
+                f"{path}, line {line}: index {cells['index']!r}: allowed 0 to {len(expected) - 1}"
             )
-        run = spec.runs[index]
-        for k in spec.varied:
-            want = _format(run.values.get(k, ""))
-            if canonical(_cell_value(cells[k])) != canonical(_cell_value(want)):
+        values, key = expected[index]
+        for k, want in values.items():
+            if canonical(_cell_value(cells[k])) != canonical(want):
                 raise SweepError(
-                    f"{path}, line {line}: {k} = {cells[k]!r}, but run {index} has {want!r}"
+                    f"{path}, line {line}: {k} = {cells[k]!r}, but {item} {index} of {source} "
+                    f"has {want!r}"
                 )
-        changed += row[at] != run.key
-        row[at] = run.key
+        changed += row[at] != key
+        row[at] = key
     buf = io.StringIO()
     csv.writer(buf, lineterminator="\n").writerows(rows)
     atomic_write_text(path, buf.getvalue())

@@ -341,13 +341,18 @@ def test_rekey_refuses_a_row_that_is_not_the_point(tmp_path):
     lines[3] = ",".join(cells)
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     before = path.read_bytes()
-    with pytest.raises(ValueError, match=rf"^{path}, line 4: A = 0.5, but point 2 of cut-energy"):
+    with pytest.raises(
+        ValueError, match=rf"^{path}, line 4: A = '0.5', but point 2 of map cut-energy"
+    ):
         maps.rekey(spec, path)
     assert path.read_bytes() == before
     s_path = tmp_path / "results.csv"
     text = (RESULTS / "fig4" / "fig4_ratio_chain" / "results.csv").read_text(encoding="utf-8")
     s_path.write_text(text.replace(",4.1,1166.0,", ",4.2,1166.0,"), encoding="utf-8")
-    with pytest.raises(sweep.SweepError, match=r"line 3: drive.u_max_mm = '4.2', but run 1 has"):
+    with pytest.raises(
+        sweep.SweepError,
+        match=r"line 3: drive.u_max_mm = '4.2', but run 1 of .*fig4_ratio_chain.toml has",
+    ):
         sweep.rekey(SPECS / "fig4_ratio_chain.toml", s_path)
     with pytest.raises(ValueError, match=r"no such results file"):
         maps.rekey(spec, tmp_path / "none.csv")
