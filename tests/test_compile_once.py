@@ -130,20 +130,23 @@ def test_a_changed_key_recompiles_or_reuses_bit_for_bit(base_name, key, where):
     _assert_not_stale(*_changed(key, base_raw, where))
 
 
+# a new value for every model value of FieldValues (what set_fields writes)
+FIELD_CHANGES = {
+    "lattice.m_g": 2.5,
+    "lattice.J_g_mm2": 20.0,
+    "lattice.k_N_m": 15000.0,
+    "lattice.k_theta_N_m_rad": 0.05,
+    "lattice.defects": [{"row": 1, "column": 3, "mass_factor": 2.0}],
+    "physics.damping_N_m_s_rad": 5e-6,
+}
+
+
 def test_the_stability_key_follows_every_field_value():
     """engine._stability_key is derived from FieldValues (what set_fields writes): a scene
     that changes any model value changes the key, and one that changes none keeps it."""
     raw = _small(_base(_row_kind_default()), {})
     base = Scene.from_dict(raw, name="base")
-    over = {
-        "lattice.m_g": 2.5,
-        "lattice.J_g_mm2": 20.0,
-        "lattice.k_N_m": 15000.0,
-        "lattice.k_theta_N_m_rad": 0.05,
-        "lattice.defects": [{"row": 1, "column": 3, "mass_factor": 2.0}],
-        "physics.damping_N_m_s_rad": 5e-6,
-    }
-    for k, v in over.items():
+    for k, v in FIELD_CHANGES.items():
         changed = base.with_overrides({k: v})
         assert FieldValues.of(changed) != FieldValues.of(base), k
         assert engine._stability_key(changed) != engine._stability_key(base), k
@@ -167,16 +170,7 @@ def test_set_fields_reads_every_field_value():
     from the base, with one value changed, gives the changed scene's own compile."""
     raw = _small(_base(_row_kind_default()), {})
     base = Scene.from_dict(raw, name="base")
-    changed = base.with_overrides(
-        {
-            "lattice.m_g": 2.5,
-            "lattice.J_g_mm2": 20.0,
-            "lattice.k_N_m": 15000.0,
-            "lattice.k_theta_N_m_rad": 0.05,
-            "lattice.defects": [{"row": 1, "column": 3, "mass_factor": 2.0}],
-            "physics.damping_N_m_s_rad": 5e-6,
-        }
-    )
+    changed = base.with_overrides(FIELD_CHANGES)
     assert set(FieldValues.of(base).model_values()) == {
         "m",
         "J",

@@ -181,24 +181,30 @@ def test_failed_runs_are_recorded_and_the_sweep_goes_on(tmp_path):
     assert "simulation diverged at t =" in rows[-1]["message"]
 
 
-def test_sigterm_leaves_consistent_results_and_no_partial_files(tmp_path):
-    many = SPEC.replace("num = 3}", "num = 40}").replace(
-        "[[metrics]]", "[output]\ntrajectories = true\n[[metrics]]", 1
-    )
-    spec = _spec(tmp_path, many)
-    out = tmp_path / "o"
+def _sigterm_after_rows(spec: Path, out: Path, *, workers: int, rows: int):
+    """Start `evs sweep`, SIGTERM it once results.csv holds ``rows`` rows; (process, stderr)."""
     proc = subprocess.Popen(
-        [*EVS, "sweep", str(spec), "--out", str(out), "--workers", "2"],
+        [*EVS, "sweep", str(spec), "--out", str(out), "--workers", str(workers)],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
     )
     csv_path = out / "results.csv"
     deadline = time.time() + 60
-    while time.time() < deadline and (not csv_path.exists() or len(_rows(csv_path)) < 3):
+    while time.time() < deadline and (not csv_path.exists() or len(_rows(csv_path)) < rows):
         time.sleep(0.05)
     proc.send_signal(signal.SIGTERM)
-    _, err = proc.communicate(timeout=30)
+    return proc, proc.communicate(timeout=30)[1]
+
+
+def test_sigterm_leaves_consistent_results_and_no_partial_files(tmp_path):
+    many = SPEC.replace("num = 3}", "num = 40}").replace(
+        "[[metrics]]", "[output]\ntrajectories = true\n[[metrics]]", 1
+    )
+    spec = _spec(tmp_path, many)
+    out = tmp_path / "o"
+    proc, err = _sigterm_after_rows(spec, out, workers=2, rows=3)
+    csv_path = out / "results.csv"
     assert proc.returncode == 143, err
     assert "interrupted by SIGTERM" in err and "Traceback" not in err
     rows = _rows(csv_path)
@@ -224,14 +230,8 @@ def test_sigterm_in_a_one_worker_sweep_stops_it(tmp_path):
     went on)."""
     spec = _spec(tmp_path, SPEC.replace("num = 3}", "num = 40}"))
     out = tmp_path / "o"
-    proc = subprocess.Popen([*EVS, "sweep", str(spec), "--out", str(out), "--workers", "1"],
-                            stderr=subprocess.PIPE, text=True)  # fmt: skip
+    proc, err = _sigterm_after_rows(spec, out, workers=1, rows=1)
     csv_path = out / "results.csv"
-    deadline = time.time() + 60
-    while time.time() < deadline and (not csv_path.exists() or len(_rows(csv_path)) < 1):
-        time.sleep(0.05)
-    proc.send_signal(signal.SIGTERM)
-    _, err = proc.communicate(timeout=30)
     assert proc.returncode == 143, err
     assert err == f"evs sweep: interrupted by SIGTERM; {csv_path} holds the runs done so far " \
         "(rerun to resume)\n"  # fmt: skip
