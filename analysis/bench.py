@@ -258,7 +258,8 @@ def write(result: dict[str, Any], *, results_dir, out_dir) -> tuple[Any, Any]:
     import json
     from pathlib import Path
 
-    from evs.analysis.figures import plot_work_precision, save
+    from evs.analysis.figures.bench import plot_work_precision
+    from evs.analysis.figures.style import save
     from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 
     rd = check_writable_dir(Path(results_dir))

@@ -52,13 +52,25 @@ def _models_help() -> str:
 
 def _figures_help() -> str:
     """The figure names (``evs figure --help``)."""
-    from evs.analysis import figures
+    from evs.analysis.experiments import EXPERIMENTS, with_figures
 
-    cached = ", ".join(figures.FROM_CACHE)
-    return (
-        f"figures: all, {', '.join(figures.FIGURES)}. These compute their maps into "
-        f"OUT/cache/maps first (minutes): {cached}."
-    )
+    lines = ["figures: all, an experiment's name (all its figures), or one figure's name:"]
+    for name, figs in with_figures().items():
+        slow = EXPERIMENTS[name]
+        note = f" (computed into OUT/cache first: ~{slow.minutes:g} min)" if slow.slow else ""
+        lines.append(f"  {name}: {', '.join(figs)}{note}")
+    return "\n".join(lines)
+
+
+def _experiments_help() -> str:
+    """The experiments (``evs experiment --help``)."""
+    from evs.analysis.experiments import EXPERIMENTS
+
+    lines = ["experiments:"]
+    for e in EXPERIMENTS.values():
+        note = f" (~{e.minutes:g} min on 2 cores)" if e.slow else ""
+        lines.append(f"  {e.name}: {e.title}{note}")
+    return "\n".join(lines)
 
 
 def _emit(obj: dict, as_json: bool) -> None:
@@ -263,16 +275,31 @@ def cmd_crosscheck(args: argparse.Namespace) -> None:
 
 
 def cmd_figure(args: argparse.Namespace) -> None:
-    from evs.analysis import cache, figures
+    from evs.analysis import cache
+    from evs.analysis.report import draw_figures
 
     out = check_writable_dir(args.out, "--out")
     cache.use(out / "cache")
-    paths = figures.make(args.name, out, pdf=args.pdf)
+    paths = draw_figures(args.name, out, pdf=args.pdf)
     if args.json:
         print(json.dumps({"figures": [str(p) for p in paths]}))
     else:
         for p in paths:
             print(f"wrote {p}")
+
+
+def cmd_experiment(args: argparse.Namespace) -> None:
+    from evs.analysis import cache
+    from evs.analysis.experiments import get
+
+    experiment = get(args.name)
+    out = check_writable_dir(args.out, "--out")
+    cache.use(out / "cache")
+    result = experiment.compute()
+    if args.json:
+        print(json.dumps({"experiment": args.name, "result": result.to_json()}))
+    else:
+        print(result.markdown() or f"{args.name}: no table (`evs figure {args.name}` draws it)")
 
 
 def cmd_movie(args: argparse.Namespace) -> None:
@@ -421,7 +448,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> None:
-    from evs.analysis import figures, sweep
+    from evs.analysis import sweep
+    from evs.analysis.figures.style import save
+    from evs.analysis.figures.sweep import plot_sweep
 
     src = Path(args.results)
     path = src / "results.csv" if src.is_dir() else src
@@ -430,8 +459,8 @@ def cmd_plot(args: argparse.Namespace) -> None:
     out = check_writable_file(args.out, (".png", ".pdf"))
     hint = "`evs sweep SPEC --out DIR --repair` drops the damaged rows and runs them again"
     table = sweep.read_results(path, hint=hint)
-    fig = figures.plot_sweep(table, args.x, args.y, args.z, log_z=args.log)
-    written = figures.save(fig, out.parent, out.stem, pdf=out.suffix == ".pdf")
+    fig = plot_sweep(table, args.x, args.y, args.z, log_z=args.log)
+    written = save(fig, out.parent, out.stem, pdf=out.suffix == ".pdf")
     if args.json:
         print(json.dumps({"figure": str(written)}))
     elif not args.quiet:
@@ -533,12 +562,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_crosscheck)
 
     p = sub.add_parser("figure", help="draw a figure: NAME or all")
-    p.add_argument("name", help="a figure's name, or all (listed below)")
+    p.add_argument("name", help="all, an experiment's name or a figure's (listed below)")
     p.epilog_of = _figures_help
     p.add_argument("--out", default="out", help="output directory (default: out)")
     p.add_argument("--pdf", action="store_true", help="write PDF instead of PNG")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_figure)
+
+    p = sub.add_parser("experiment", help="run an experiment and print its result's tables")
+    p.add_argument("name", help="an experiment's name (listed below)")
+    p.epilog_of = _experiments_help
+    p.add_argument("--out", default="out", help="its cache goes under OUT/cache (default: out)")
+    p.add_argument("--json", action="store_true", help="the whole result as JSON")
+    p.set_defaults(func=cmd_experiment)
 
     p = sub.add_parser("movie", help="headless movie of a scene (simulated) or a trajectory")
     p.add_argument(

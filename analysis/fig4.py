@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 
 from evs.analysis import cache, sweep
-from evs.analysis.experiments import FINE_HZ  # velocities are differentiated from u
+from evs.analysis.impacts import FINE_HZ  # velocities are differentiated from u
 from evs.analysis.paper import TRACKED_ROW, paper_value
 from evs.mjcf_gen.digest import digest
 from evs.mjcf_gen.params import Normalized, Params, preset

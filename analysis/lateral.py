@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from evs.analysis.experiments import impact_scene
+from evs.analysis.impacts import impact_scene
 from evs.analysis.metrics import relative
 from evs.analysis.paper import TRACKED_ROW
 from evs.mjcf_gen.scene import Scene

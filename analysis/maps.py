@@ -58,7 +58,7 @@ import numpy as np
 
 from evs.analysis import cache
 from evs.analysis.discrete_soliton import LEAD_WIDTHS
-from evs.analysis.experiments import CONTOUR_RANGES
+from evs.analysis.experiments.fig3_continuum import CONTOUR_RANGES
 from evs.analysis.paper import TRACKED_ROW
 from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
 from evs.analysis.sweep import (

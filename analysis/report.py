@@ -1,7 +1,10 @@
-"""``out/report.md``: the paper's values next to ours, with timings and package versions.
+"""``out/report.md`` (``evs reproduce``) and ``evs figure``: the experiments of
+:data:`~evs.analysis.experiments.EXPERIMENTS` computed, their figures drawn, and the movies.
 
-Everything in the report is computed when it is written; nothing is copied from a previous
-run.
+The report has one section per experiment, in the table's order, with its figures, then the
+movies, the wall time per step and the package versions. Everything in it is computed when it
+is written (the slow experiments' results read from the cache, or skipped with the command that
+computes them); nothing is copied from a previous run. This module names no experiment.
 """
 
 from __future__ import annotations
@@ -11,25 +14,16 @@ import shutil
 import tempfile
 import time
 from collections.abc import Callable
+from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
 from typing import Any
 
-from evs.analysis import crosscheck, experiments, fig4, figures, lateral
-from evs.analysis.compare import paper_rows, report_markdown
-from evs.analysis.paper import paper_value
+from evs.analysis import figures
+from evs.analysis.experiments import EXPERIMENTS, Experiment, figure_selection
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.models.runs import load_scene
 from evs.models.trajectory import versions
-
-# Entries of paper_values.toml that are inputs or experimental settings, not model outputs
-UNPRODUCED = {
-    "parameters.theta0, l, m, J, k, k_theta, copper_radius, rows, columns": "inputs (the presets)",
-    "continuum.A_contact": "a definition (pi/4 - theta0), used as the amplitude limit",
-    "experiments.* but damping_effect": "experimental settings (impacts, times, camera rate)",
-    "sech_input.B_values": "inputs of Fig. S7",
-    "quasistatic.shear_modulus": "the FE model's material (ABAQUS); this project has no FE model",
-}
 
 MOVIES = (
     # (scene, output name, still frame time in ms, columns framed, what it shows)
@@ -80,50 +74,75 @@ def write_movies(
 Say = Callable[[str], None]
 
 
+@dataclass
+class Steps:
+    """The report's steps, each timed, and which experiments were computed, read from the
+    cache or skipped (a slow one not in the cache)."""
+
+    say: Say | None = None
+    timings: dict[str, float] = field(default_factory=dict)
+    ran: list[str] = field(default_factory=list)
+    cached: list[str] = field(default_factory=list)
+    skipped: list[Experiment] = field(default_factory=list)
+    start: float = field(default_factory=time.perf_counter)
+
+    def __call__(self, label: str, fn: Callable[[], Any]) -> Any:
+        t = time.perf_counter()
+        out = fn()
+        self.timings[label] = time.perf_counter() - t
+        if self.say is not None:
+            total = time.perf_counter() - self.start
+            self.say(
+                f"[{len(self.timings)}] {label}: {self.timings[label]:.1f} s (total {total:.0f} s)"
+            )
+        return out
+
+    def summary(self) -> list[str]:
+        """One line each: ran, from the cache, skipped (with the command that computes each)."""
+        lines = [f"ran: {', '.join(self.ran) or 'none'}"]
+        lines.append(f"from the cache: {', '.join(self.cached) or 'none'}")
+        if self.skipped:
+            how = "; ".join(f"{e.name}: {e.how}" for e in self.skipped)
+            lines.append(f"skipped (not in the cache): {how}")
+        return lines
+
+
+def experiment_section(
+    experiment: Experiment, step: Steps, out_dir: Path, *, pdf: bool = False
+) -> str | None:
+    """One experiment's report section, its figures drawn into ``out_dir``: computed, or for a
+    slow experiment read from the cache (None, and noted in ``step``, if it is not there)."""
+    name = experiment.name
+    if experiment.slow:
+        result = step(f"{name} (from the cache)", experiment.cached)
+        if result is None:
+            step.skipped.append(experiment)
+            return None
+        step.cached.append(name)
+    else:
+        result = step(name, experiment.compute)
+        step.ran.append(name)
+    paths = step(f"{name}: figures", partial(figures.draw, name, result, out_dir, pdf=pdf))
+    parts = [f"## {experiment.title}", "", result.section().rstrip("\n"), ""]
+    parts += [f"![{p.stem}]({p.name})\n" for p in paths]
+    return "\n".join(parts)
+
+
 def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None = None) -> str:
     """The report as Markdown; its figures and movies are written into ``out_dir``.
 
-    ``say`` gets one line per step (value tables, cross-checks, each movie, each figure) with
-    its wall time."""
-    timings: dict[str, float] = {}
-    start = time.perf_counter()
-
-    def step(label: str, fn: Callable[[], Any]) -> Any:
-        t = time.perf_counter()
-        out = fn()
-        timings[label] = time.perf_counter() - t
-        if say is not None:
-            total = time.perf_counter() - start
-            say(f"[{len(timings)}] {label}: {timings[label]:.1f} s (total {total:.0f} s)")
-        return out
-
-    table = step(
-        "paper values (continuum, chain, dispersion)", lambda: report_markdown(paper_rows())
-    )
-    checks = step(
-        "cross-checks (engine, lattice ODE, chain, continuum, bands)",
-        lambda: crosscheck.markdown(crosscheck.crosschecks(progress=None if say else False)),
-    )
+    One section per experiment of :data:`EXPERIMENTS`, in its order. ``say`` gets one line per
+    step (each experiment, its figures, each movie) with its wall time, and at the end which
+    experiments ran, which came from the cache and which were skipped."""
+    step = Steps(say)
+    sections = [experiment_section(e, step, out_dir) for e in EXPERIMENTS.values()]
     movies = step(
         "movies (impact on the 6x40 sample, soliton in the chain)",
         lambda: write_movies(out_dir, still_dir=still_dir, progress=None if say else False),
     )
-    figs = []
-    for name in figures.FIGURES:
-        if name == "e6" or name in figures.FROM_CACHE:
-            continue  # e6: drawn below from the same runs as its table; FROM_CACHE: next step
-        figs.extend(step(f"figure {name}", partial(figures.make, name, out_dir)))
-    figs.extend(
-        step(  # minutes to compute: drawn only if `evs figure NAME --out OUT` computed them
-            "figures of the discrete maps, Fig. 3(b)-(d)/S5 (from the cache, if computed)",
-            partial(figures.all_from_cache, out_dir),
-        )
-    )
-    e6 = step("figure e6 (and its table)", experiments.e6)
-    damping = step("damping (4.10 mm impact, with and without)", experiments.damping_effect)
-    inertia = step("E7: the geometric inertia preset", experiments.inertia_presets)
-    pairings = step("which chain the paper integrated (4 pairings)", experiments.pairings)
-    figs.append(figures.save(figures.plot_e6(e6), out_dir, "e6_lateral_motion"))
+    if say is not None:
+        for line in step.summary():
+            say(line)
     lines = [
         "# Reproduction report: Deng et al., PRL 118, 204102 (2017)",
         "",
@@ -132,59 +151,9 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
         "chain (f = 1). Parameter rows compare the presets `prl2017-printed` (printed J) and",
         "`prl2017` (J from alpha = 1.70); see docs/results.md, Notes on the paper.",
         "",
-        "## Paper values",
+        *(f"- {line}" for line in step.summary()),
         "",
-        table,
-        "## Cross-checks between models",
-        "",
-        checks,
-        "## E6: lateral motion of the free 6-row sample",
-        "",
-        e6.markdown(),
-        "## E6: what causes it (analysis/lateral.py)",
-        "",
-        "Row 3 (or the row named) against the chain (S8, energy), max |u - u_chain| / "
-        "max |u_chain| before 10 ms; lattice ODE, RK4. Computed once by the step `figure "
-        "lateral` (docs/results.md, E6: what causes it, says what the numbers show).",
-        "",
-        lateral.study().markdown(),
-        "## Damping",
-        "",
-        f"The paper (p. 2): damping reduces the displacement amplitude by less than "
-        f"{paper_value('experiments.damping_effect').value:.0%}. With the hinge damping of "
-        f"`sample_6x40_damped`, c = {damping.c:g} N m s/rad (this project's choice: the paper "
-        "gives no value), the incoming pulse's maxima in row 3 drop by:",
-        "",
-        damping.markdown(),
-        "## Which chain did the paper integrate?",
-        "",
-        "Each chain (S8) driven by each continuum soliton (9)-(11) at A = 0.05, fitted as in "
-        "Fig. 3(a); the paper says it drove its chain with the printed soliton (docs/results.md, "
-        '"Which variant do the paper\'s numerics match?"):',
-        "",
-        experiments.pairings_markdown(pairings),
-        "## E7: a physically possible inertia",
-        "",
-        "`prl2017`'s J (fitted to alpha = 1.70) is above m l^2/3, which no square of the "
-        "sample's make can exceed; `prl2017-geometric` takes m and J from a PDMS square with a "
-        "full-depth copper core (docs/physics.md, E7). What changes:",
-        "",
-        inertia.markdown(),
-        "## Fig. 4: V^max / V_(S27)(U^max) per impact (analysis/fig4.py)",
-        "",
-        step(  # the figure's cached sweeps, and the 6 x 150 sample's (8 s of runs, cached)
-            "Fig. 4 tables: the ratio per impact, and along a 6 x 150 sample", fig4.report_markdown
-        ),
-        "The 400-impact map and the 800-square chain: `python benchmarks/fig4_scale.py` "
-        '(docs/results.md, "Fig. 4 at scale").',
-        "",
-        "## Figures",
-        "",
-        *(f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in figs),
-        "## Paper values no model produces",
-        "",
-        *(f"- `{k}`: {why}" for k, why in UNPRODUCED.items()),
-        "",
+        *(s for s in sections if s is not None),
         "## Movies",
         "",
         *(f"- [{p.name}]({p.name}): {what}" for p, what in movies),
@@ -193,7 +162,7 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
         "",
         "| step | wall time (s) |",
         "|---|---|",
-        *(f"| {k} | {v:.2f} |" for k, v in timings.items()),
+        *(f"| {k} | {v:.2f} |" for k, v in step.timings.items()),
         "",
         "## Package versions",
         "",
@@ -203,6 +172,21 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
         "",
     ]
     return "\n".join(lines)
+
+
+def draw_figures(name: str, out_dir: Path, *, pdf: bool = False) -> list[Path]:
+    """``evs figure NAME``: compute the experiments behind figure ``name`` (``all``, an
+    experiment's name or one figure's, :func:`~evs.analysis.experiments.figure_selection`; a
+    slow experiment is computed into the cache too) and draw them into ``out_dir``.
+
+    Raises:
+        ValueError: ``name`` names no figure (the message lists them).
+    """
+    paths = []
+    for experiment, names in figure_selection(name):
+        result = experiment.compute()
+        paths += figures.draw(experiment.name, result, out_dir, only=names, pdf=pdf)
+    return paths
 
 
 def write_report(out_dir: Path, *, still_dir: Path | None = None, say: Say | None = None) -> Path:

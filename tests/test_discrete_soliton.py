@@ -20,7 +20,7 @@ def runs():
 @pytest.fixture(scope="module")
 def pairings():
     """(chain, soliton) -> the four pairings of experiments.pairings."""
-    from evs.analysis import experiments
+    from evs.analysis.experiments import legacy as experiments
 
     return {(p.chain, p.soliton): p for p in experiments.pairings()}
 

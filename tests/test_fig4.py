@@ -13,7 +13,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from evs.analysis import experiments, fig4, figures, metrics, sweep
+from evs.analysis import fig4, figures, metrics, sweep
+from evs.analysis.experiments import legacy as experiments
 from evs.mjcf_gen.params import preset
 from evs.models import continuum
 from evs.models.runs import load_scene, simulate

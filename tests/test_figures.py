@@ -5,7 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from evs.analysis import discrete_soliton, experiments, figures, profiles
+from evs.analysis import discrete_soliton, profiles
+from evs.analysis.experiments import legacy as experiments
+from evs.analysis.figures import legacy as figures
 from evs.mjcf_gen.params import normalized_preset, preset
 from evs.models.trajectory import Trajectory
 

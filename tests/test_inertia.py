@@ -33,7 +33,7 @@ def test_geometric_preset_is_the_drawn_square():
 
 @pytest.fixture(scope="module")
 def comparison():
-    from evs.analysis import experiments
+    from evs.analysis.experiments import legacy as experiments
 
     return dict(experiments.inertia_presets().rows)
 

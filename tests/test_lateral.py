@@ -17,7 +17,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evs.analysis import experiments, lateral
+from evs.analysis import lateral
+from evs.analysis.experiments import legacy as experiments
 from evs.analysis.metrics import relative
 from evs.mjcf_gen.build import (
     FieldMap,

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from evs.analysis import cache, maps
-from evs.analysis.experiments import contour_data
+from evs.analysis.experiments.legacy import contour_data
 from evs.analysis.profiles import PulseFit
 
 from .docs_blocks import block

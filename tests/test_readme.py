@@ -38,7 +38,7 @@ def test_readme_crosscheck_table_is_current():
 
 @pytest.mark.slow
 def test_readme_e6_table_is_current():
-    from evs.analysis import experiments
+    from evs.analysis.experiments import legacy as experiments
 
     assert block("e6") == experiments.e6().markdown()
 
@@ -91,13 +91,13 @@ def test_report_explains_every_miss_but_the_real_ones():
 
 
 def test_readme_pairings_table_is_current():
-    from evs.analysis import experiments
+    from evs.analysis.experiments import legacy as experiments
 
     assert block("pairings") == experiments.pairings_markdown(experiments.pairings())
 
 
 def test_readme_inertia_table_is_current():
-    from evs.analysis import experiments
+    from evs.analysis.experiments import legacy as experiments
 
     assert block("inertia") == experiments.inertia_presets().markdown()
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evs.analysis import experiments
+from evs.analysis.experiments import legacy as experiments
 from evs.models import engine, statics
 from evs.models.runs import load_scene
 

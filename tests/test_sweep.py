@@ -448,7 +448,7 @@ def test_energy_drift_is_small_for_the_conservative_chain():
 
 def test_plot_of_a_results_table(tmp_path):
     """A full grid is drawn as a colour map, failed runs are crossed out; the CLI writes it."""
-    from evs.analysis import figures
+    from evs.analysis.figures.sweep import plot_sweep
 
     X, Y = np.meshgrid([1.0, 2.0, 3.0], [10.0, 20.0])
     table = {
@@ -457,14 +457,14 @@ def test_plot_of_a_results_table(tmp_path):
         "m": (X * Y).ravel(),
         "status": np.array(["ok"] * 5 + ["diverged"]),
     }
-    fig = figures.plot_sweep(table, "a.x", "b.y", "m")
+    fig = plot_sweep(table, "a.x", "b.y", "m")
     ax = fig.axes[0]
     assert ax.get_xlabel() == "a.x" and ax.get_ylabel() == "b.y"
     grid = ax.collections[0].get_array()
     assert np.ma.count_masked(grid) == 1 and grid.max() == 40.0
     assert "1 runs failed" in ax.get_legend().get_texts()[0].get_text()
     with pytest.raises(ValueError, match="column 'zz' is not in the results"):
-        figures.plot_sweep(table, "a.x", "b.y", "zz")
+        plot_sweep(table, "a.x", "b.y", "zz")
     spec = _spec(tmp_path)
     sweep.run_sweep(spec, tmp_path / "o", workers=1)
     png = tmp_path / "map.png"

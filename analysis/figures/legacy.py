@@ -10,7 +10,6 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
 
 import matplotlib
 
@@ -18,8 +17,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from evs.analysis import discrete_soliton, experiments
-from evs.analysis.experiments import FIG2_IMPACTS, Compression, E6Result, contour_data
+from evs.analysis import discrete_soliton
+from evs.analysis.experiments import legacy as experiments
+from evs.analysis.experiments.legacy import FIG2_IMPACTS, Compression, E6Result, contour_data
 from evs.analysis.paper import TRACKED_ROW, paper_value
 from evs.mjcf_gen.files import atomic_write, check_writable_dir
 from evs.mjcf_gen.params import normalized_preset, preset
@@ -900,83 +900,6 @@ def plot_figS9(data: Compression):
 
 def figure_figS9(out_dir: Path, *, pdf: bool = False) -> Path:
     return save(plot_figS9(experiments.s9_data()), out_dir, "figS9_force_strain", pdf=pdf)
-
-
-# ---- sweeps ---------------------------------------------------------------------------------
-# A results.csv's text columns (evs.analysis.sweep: FIXED_COLUMNS, TAIL_COLUMNS): never an
-# axis, even where read_results reads them as numbers (a message column all empty is NaN).
-SWEEP_TEXT_COLUMNS = ("key", "status", "message")
-
-
-def plot_sweep(table: dict[str, np.ndarray], x: str, y: str, z: str, *, log_z: bool = False):
-    """A sweep's metric ``z`` over two varied keys ``x`` and ``y``: a colour map if the runs
-    form a full grid, else coloured markers. Runs that did not finish ok are crossed out.
-
-    Raises:
-        ValueError: ``x``, ``y`` or ``z`` is not a column of ``table``, or not a numeric one
-            (``status``, ``message``, ``key``); the message names the numeric columns.
-    """
-    for name in (x, y, z):
-        if name not in table:
-            raise ValueError(f"column {name!r} is not in the results: allowed {', '.join(table)}")
-    numeric = [
-        k
-        for k, col in table.items()
-        if k not in SWEEP_TEXT_COLUMNS and np.issubdtype(np.asarray(col).dtype, np.number)
-    ]
-    for axis, name in (("x", x), ("y", y), ("z", z)):
-        if name not in numeric:
-            raise ValueError(
-                f"{axis} = {name!r}: the column is not numeric (it holds e.g. "
-                f"{str(table[name][0])!r}): allowed {', '.join(numeric)}"
-            )
-    ok = table["status"] == "ok"
-    X, Y, Z = (np.asarray(table[n], float) for n in (x, y, z))
-    fig, ax = plt.subplots(figsize=(6.4, 4.8), constrained_layout=True)
-    xs, ys = np.unique(X), np.unique(Y)
-    norm = matplotlib.colors.LogNorm() if log_z else None
-    if len(xs) * len(ys) == len(X) and len(xs) > 1 and len(ys) > 1:
-        grid = np.full((len(ys), len(xs)), np.nan)
-        grid[np.searchsorted(ys, Y), np.searchsorted(xs, X)] = np.where(ok, Z, np.nan)
-        art = ax.pcolormesh(xs, ys, grid, shading="nearest", cmap="viridis", norm=norm)
-    else:
-        art = ax.scatter(X[ok], Y[ok], c=Z[ok], cmap="viridis", norm=norm, s=25)
-    if (~ok).any():
-        ax.plot(X[~ok], Y[~ok], "rx", label=f"{int((~ok).sum())} runs failed")
-        ax.legend(fontsize=8)
-    fig.colorbar(art, ax=ax, label=z)
-    ax.set_xlabel(x)
-    ax.set_ylabel(y)
-    undefined = int((ok & ~np.isfinite(Z)).sum())
-    note = f"; blank: {undefined} runs where it is undefined (NaN)" if undefined else ""
-    ax.set_title(f"{z} over {len(X)} runs{note}", fontsize=10)
-    return fig
-
-
-# ---- the work-precision study (analysis.bench) ------------------------------------------
-def plot_work_precision(result: dict[str, Any]):
-    """Log-log work-precision plot: error against median wall time, one line per method."""
-    fig, ax = plt.subplots(figsize=(8, 6), constrained_layout=True)
-    methods = sorted({p["method"] for p in result["points"]})
-    for k, m in enumerate(methods):
-        pts = sorted((p for p in result["points"] if p["method"] == m), key=lambda p: p["wall_s"])
-        label = m + (f" (order {result['order'][m]:.2f})" if m in result["order"] else "")
-        ax.loglog(
-            [p["wall_s"] for p in pts],
-            [max(p["error"], 1e-16) for p in pts],
-            marker="os^vD<>ph"[k % 9],
-            label=label,
-        )
-    for eps in result["cheapest"]:  # the target errors
-        ax.axhline(float(eps), color="0.8", lw=0.8, zorder=0)
-    ax.set_xlabel("wall time, median of repeats (s)")
-    ax.set_ylabel("error max|u - u_ref| / max|u_ref|")
-    ax.set_title(
-        f"work-precision, {result['scene']} "
-        f"(reference agreement {result['reference']['agreement']:.1e})"
-    )
-    ax.legend(fontsize=8)
-    return fig
 
 
 # ---- E6, the explanation: edges, boundary, transverse stiffness (analysis/lateral.py) --------
