@@ -153,7 +153,7 @@ def cmd_existence(args: argparse.Namespace) -> None:
 
 
 def cmd_dispersion(args: argparse.Namespace) -> None:
-    from evs.analysis.compare import k_from_s34
+    from evs.analysis.paper import k_from_s34
     from evs.models.dispersion import summary
 
     p = preset(args.preset)
@@ -265,13 +265,13 @@ def cmd_run(args: argparse.Namespace) -> None:
 
 
 def cmd_crosscheck(args: argparse.Namespace) -> None:
-    from evs.analysis import crosscheck
+    from evs.analysis.experiments import get
 
-    checks = crosscheck.crosschecks()
+    result = get("crosscheck").compute()  # the same as `evs experiment crosscheck`
     if args.json:
-        print(json.dumps({"checks": [c.__dict__ for c in checks]}))
+        print(json.dumps(result.to_json()))
     else:
-        print(crosscheck.markdown(checks), end="")
+        print(result.markdown(), end="")
 
 
 def cmd_figure(args: argparse.Namespace) -> None:

@@ -16,6 +16,9 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
+from evs.mjcf_gen.params import Params
+from evs.models.dispersion import k_from_group_velocity
+
 PAPER_VALUES = Path(__file__).with_name("paper_values.toml")
 TRACKED_ROW = 2  # 0-based: the paper tracks row 3 of six (p. 2, Fig. 1)
 
@@ -77,3 +80,10 @@ def paper_value(dotted: str) -> PaperValue:
 def all_keys() -> list[str]:
     """Every ``section.key`` in the table."""
     return [f"{s}.{k}" for s, entries in _table().items() for k in entries]
+
+
+def k_from_s34(cg_max: float, params: Params) -> float:
+    """k (N/m) from (S34) at the experiment's measured group velocity (29 m/s) and the
+    lower band's c_g^max (units of a sqrt(k/m)) of one variant; m and l from ``params``."""
+    speed = float(paper_value("dispersion.cg_experiment").value)
+    return k_from_group_velocity(cg_max, speed=speed, m=params.m, l=params.l)

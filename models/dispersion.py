@@ -217,3 +217,8 @@ def _fd_hessian(chain: Chain, h: float) -> np.ndarray:
         return chain.potential(x[..., 0::2], x[..., 1::2])
 
     return (V(pp) - V(pm) - V(-pm) + V(-pp)) / (4.0 * h * h)
+
+
+def k_from_group_velocity(cg_max: float, *, speed: float, m: float, l: float) -> float:
+    """(S34) solved for k: ``k = m (speed / (c_g^max 2 l))^2`` (the SM's 2l normalisation, E5)."""
+    return m * (speed / (cg_max * 2.0 * l)) ** 2

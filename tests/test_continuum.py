@@ -9,7 +9,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from evs.analysis import discrete_soliton
-from evs.analysis.crosscheck import tolerance
+from evs.analysis.experiments.crosscheck import tolerance
 from evs.mjcf_gen.params import Normalized
 from evs.models import continuum
 from evs.models.continuum import soliton
@@ -106,7 +106,9 @@ def test_energy_speed_matches_energy_chain(norm):
     second order in theta (next order A^2 ~ 2.5e-3) and the leading dispersion term only (the
     next is ~ 1/(12 W^2) ~ 2.3e-3), so 1% bounds the expected difference."""
     run = discrete_soliton.run(0.05, norm, "energy")
-    bound = tolerance("test_energy_speed_matches_energy_chain")  # analysis/crosscheck.py
+    bound = tolerance(
+        "test_energy_speed_matches_energy_chain"
+    )  # analysis/experiments/crosscheck.py
     assert_allclose(run.c, run.continuum.c, rtol=bound)
 
 

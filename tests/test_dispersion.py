@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evs.analysis.compare import k_from_group_velocity
-from evs.analysis.crosscheck import tolerance
+from evs.analysis.experiments.crosscheck import tolerance
 from evs.mjcf_gen.params import normalized_preset, preset
 from evs.models import dispersion
+from evs.models.dispersion import k_from_group_velocity
 
 
 def test_cg_max_printed_matches_paper_E5(norm, pv):
@@ -82,7 +82,7 @@ def test_hessian_bands_equal_energy_bands(norm):
     folded = np.sort(np.hstack([ana, dispersion.bands(np.pi - mu, norm, "energy")]), axis=1)
     # Richardson-extrapolated 4-point differences, h = 1e-3: truncation h^4 ~ 1e-12; rounding
     # eps/h^2 ~ 1e-10 in omega^2. Measured max |difference| 4.6e-13 (`evs crosscheck`), the
-    # bound (analysis/crosscheck.py) ~20x that.
+    # bound (analysis/experiments/crosscheck.py) ~20x that.
     bound = tolerance("test_hessian_bands_equal_energy_bands")
     assert_allclose(hb, folded, rtol=0, atol=bound)
 

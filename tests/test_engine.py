@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evs.analysis.crosscheck import tolerance
+from evs.analysis.experiments.crosscheck import tolerance
 from evs.mjcf_gen.scene import Scene, record_substeps
 from evs.models import engine, lattice_ode, runs
 from evs.models.engine import DivergenceError, Engine, UnstableTimestepError

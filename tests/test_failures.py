@@ -299,7 +299,8 @@ def test_immutable_output_file_is_refused(tmp_path, capsys, monkeypatch):
 def test_reproduce_interrupted_midway_leaves_out_as_it_was(tmp_path, monkeypatch):
     """The main job builds into a hidden folder and moves everything in at the end, report.md
     last: interrupted after its movies, ``out/`` holds exactly what it held before."""
-    from evs.analysis import crosscheck, report
+    from evs.analysis import report
+    from evs.analysis.experiments import EXPERIMENTS
 
     out = tmp_path / "out"
     out.mkdir()
@@ -311,7 +312,8 @@ def test_reproduce_interrupted_midway_leaves_out_as_it_was(tmp_path, monkeypatch
         return [(stage / "impact_4p10mm.mp4", "a movie")]
 
     monkeypatch.setattr(report, "write_movies", movies)
-    monkeypatch.setattr(crosscheck, "crosschecks", lambda **kw: [])
+    # one fast experiment with a figure, drawn into the hidden folder before the movies
+    monkeypatch.setattr(report, "EXPERIMENTS", {"figS8": EXPERIMENTS["figS8"]})
     lines = []
 
     def say(line):
@@ -321,7 +323,7 @@ def test_reproduce_interrupted_midway_leaves_out_as_it_was(tmp_path, monkeypatch
 
     with pytest.raises(KeyboardInterrupt):
         report.write_report(out, say=say)
-    assert len(lines) == 3  # paper values, cross-checks, movies
+    assert len(lines) == 3  # figS8, its figure, movies
     assert sorted(p.name for p in out.iterdir()) == ["fig1_impacts.png", "report.md"]
     assert (out / "report.md").read_text() == "old report\n"
     assert (out / "fig1_impacts.png").read_bytes() == b"old figure"

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evs.analysis.crosscheck import tolerance
+from evs.analysis.experiments.crosscheck import tolerance
 from evs.mjcf_gen.scene import Scene
 from evs.models import lattice_ode, runs
 from evs.models.lattice_ode import LatticeODE

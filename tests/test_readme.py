@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from evs.analysis.compare import markdown, paper_rows
+from evs.analysis.experiments.paper_values import markdown, paper_rows
 
 from .docs_blocks import ROOT, block, documents
 
@@ -20,7 +20,7 @@ def test_readme_value_table_is_current():
 
 def test_report_changes_when_a_parameter_changes(monkeypatch):
     """The report is computed: change K in the normalised preset and the table changes."""
-    from evs.analysis import compare as compare
+    from evs.analysis.experiments import paper_values as compare
     from evs.mjcf_gen.params import Normalized
 
     before = markdown(paper_rows())
@@ -31,7 +31,7 @@ def test_report_changes_when_a_parameter_changes(monkeypatch):
 
 @pytest.mark.slow
 def test_readme_crosscheck_table_is_current():
-    from evs.analysis import crosscheck
+    from evs.analysis.experiments import crosscheck
 
     assert block("crosscheck") == crosscheck.markdown(crosscheck.crosschecks())
 
@@ -80,7 +80,7 @@ def test_python_blocks_run(tmp_path, monkeypatch):
 def test_report_explains_every_miss_but_the_real_ones():
     """The report's "expected?" column: every row outside its tolerance has a reason, and none
     is left unexplained (a new miss fails here; so does a reason on a row that passes)."""
-    from evs.analysis.compare import paper_rows, report_rows
+    from evs.analysis.experiments.paper_values import paper_rows, report_rows
 
     rows = report_rows(paper_rows())
     misses = [d for d in rows if not d["pass"]]

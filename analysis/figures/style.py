@@ -1,4 +1,5 @@
-"""What every figure shares: the back-end, how a figure is written, the models' colours."""
+"""What every figure shares: the back-end, how a figure is written, the models' colours, a
+row's profile at a time."""
 
 from __future__ import annotations
 
@@ -8,8 +9,10 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+import numpy as np
 from matplotlib.figure import Figure
 
+from evs.analysis.impacts import RowHistory
 from evs.analysis.paper import TRACKED_ROW
 from evs.mjcf_gen.files import atomic_write, check_writable_dir
 
@@ -28,3 +31,9 @@ def save(fig: Figure, out_dir: Path, name: str, *, pdf: bool = False) -> Path:
     atomic_write(path, lambda fh: fig.savefig(fh, format="pdf" if pdf else "png", dpi=150))
     plt.close(fig)
     return path
+
+
+def profile(run: RowHistory, t_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """A row's profile at the record nearest ``t_s``: squares 1..n and u_j in mm."""
+    k = int(np.argmin(np.abs(run.t - t_s)))
+    return np.arange(1, run.u.shape[1] + 1), run.u[k] * 1e3

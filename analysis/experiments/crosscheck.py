@@ -3,7 +3,8 @@
 Each row of :data:`CHECKS` runs two independent models on the same scene and measures their
 difference (``max |u_a - u_b| / max |u_b|`` for trajectories) against the bound the test suite
 holds; the tests read their bounds from this table (:func:`tolerance`). ``evs crosscheck``
-prints the table; the README carries it. A new check is one more row.
+(or ``evs experiment crosscheck``) prints the table; docs/checks.md carries it. A new check is
+one more row.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from functools import cache, partial
 import numpy as np
 
 from evs.analysis import discrete_soliton
+from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.metrics import relative
 from evs.mjcf_gen.params import normalized_preset
 from evs.models import dispersion
@@ -158,7 +160,7 @@ def crosschecks(progress: bool | None = False) -> list[Check]:
         _run.cache_clear()
 
 
-def markdown(checks: list[Check]) -> str:
+def markdown(checks: list[Check] | tuple[Check, ...]) -> str:
     """The cross-checks as a Markdown table."""
     lines = [
         "| model pair | quantity | difference | tolerance | command |",
@@ -168,3 +170,18 @@ def markdown(checks: list[Check]) -> str:
         tol = "reported" if c.tolerance is None else f"{c.tolerance:.0e}"
         lines.append(f"| {c.pair} | {c.quantity} | {c.difference:.1e} | {tol} | `{c.command}` |")
     return "\n".join(lines) + "\n"
+
+
+@dataclass(frozen=True)
+class Result(_Result):
+    """Every row of :data:`CHECKS`, measured."""
+
+    checks: tuple[Check, ...]
+
+    def markdown(self) -> str:
+        return markdown(self.checks)
+
+
+def compute(progress: bool | None = False) -> Result:
+    """Run every cross-check (:func:`crosschecks`)."""
+    return Result(tuple(crosschecks(progress)))

@@ -1,8 +1,9 @@
-"""Model-against-paper comparisons, as tables.
+"""The paper's values against ours, as tables.
 
 :func:`paper_rows` computes every paper value of ``paper_values.toml`` that the chain,
 continuum and dispersion models produce, for both variants, and :func:`markdown` renders it.
-The README's value table is this output (a test regenerates it and compares).
+The value table of docs/results.md is this output (a test regenerates it and compares); the
+report's (:func:`report_markdown`) has one line per value and column, with the deviation.
 """
 
 from __future__ import annotations
@@ -15,8 +16,9 @@ from types import SimpleNamespace
 from typing import Any
 
 from evs.analysis import discrete_soliton
-from evs.analysis.paper import PaperValue, paper_value
-from evs.mjcf_gen.params import Params, normalized_preset, preset
+from evs.analysis.experiments.result import Result as _Result
+from evs.analysis.paper import PaperValue, k_from_s34, paper_value
+from evs.mjcf_gen.params import normalized_preset, preset
 from evs.models import continuum, dispersion
 from evs.models.chain import VARIANTS
 
@@ -40,11 +42,6 @@ class Row:
         return self.paper.agrees(self.ours[variant])
 
 
-def k_from_group_velocity(cg_max: float, *, speed: float, m: float, l: float) -> float:
-    """(S34) solved for k: ``k = m (speed / (c_g^max 2 l))^2`` (the SM's 2l normalisation, E5)."""
-    return m * (speed / (cg_max * 2.0 * l)) ** 2
-
-
 def _sources(A: float) -> dict[str, Callable[[str], Any]]:
     """What each row reads, per variant: the dimensional preset (column "printed" is
     ``prl2017-printed``, "energy" is ``prl2017``: their J differ, E4), the continuum soliton
@@ -65,13 +62,6 @@ def _sources(A: float) -> dict[str, Callable[[str], Any]]:
         "chain": lambda v: discrete_soliton.run(A, norm, v, soliton_variant="printed"),
         "bands": lambda v: dispersion.summary(norm, dims["energy"], v),
     }
-
-
-def k_from_s34(cg_max: float, params: Params) -> float:
-    """k (N/m) from (S34) at the experiment's measured group velocity (29 m/s) and the
-    lower band's c_g^max (units of a sqrt(k/m)) of one variant; m and l from ``params``."""
-    speed = float(paper_value("dispersion.cg_experiment").value)
-    return k_from_group_velocity(cg_max, speed=speed, m=params.m, l=params.l)
 
 
 def _k_from_s34(bands) -> float:
@@ -259,3 +249,37 @@ def report_markdown(rows: list[Row]) -> str:
             f"`{d['command']}` |"
         )
     return "\n".join(lines) + "\n"
+
+
+# Entries of paper_values.toml that are inputs or experimental settings, not model outputs
+UNPRODUCED = {
+    "parameters.theta0, l, m, J, k, k_theta, copper_radius, rows, columns": "inputs (the presets)",
+    "continuum.A_contact": "a definition (pi/4 - theta0), used as the amplitude limit",
+    "experiments.* but damping_effect": "experimental settings (impacts, times, camera rate)",
+    "sech_input.B_values": "inputs of Fig. S7",
+    "quasistatic.shear_modulus": "the FE model's material (ABAQUS); this project has no FE model",
+}
+
+
+@dataclass(frozen=True)
+class Result(_Result):
+    """Every comparable paper value with ours, per variant (:func:`paper_rows`)."""
+
+    rows: tuple[Row, ...]
+
+    def markdown(self) -> str:
+        return markdown(list(self.rows))
+
+    def section(self) -> str:
+        unproduced = "\n".join(f"- `{k}`: {why}" for k, why in UNPRODUCED.items())
+        return (
+            f"{report_markdown(list(self.rows))}\nPaper values no model produces:\n\n{unproduced}\n"
+        )
+
+    def to_json(self) -> dict[str, Any]:
+        return {"rows": report_rows(list(self.rows))}
+
+
+def compute(A: float = 0.05) -> Result:
+    """The paper's values and ours at soliton amplitude A (:func:`paper_rows`)."""
+    return Result(tuple(paper_rows(A)))
