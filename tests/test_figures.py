@@ -1,23 +1,40 @@
-"""Every figure draws from small data, writes a non-empty image, and carries its axes labels."""
+"""Every figure draws from a small Result, writes a non-empty image, and carries its axes
+labels; the figure names resolve as `evs figure NAME` takes them."""
 
 from __future__ import annotations
+
+import importlib
+import json
 
 import numpy as np
 import pytest
 
-from evs.analysis import discrete_soliton, profiles
-from evs.analysis.experiments import legacy as experiments
-from evs.analysis.figures import legacy as figures
+from evs.analysis import figures, profiles
+from evs.analysis.experiments import (
+    EXPERIMENTS,
+    fig1,
+    fig2,
+    fig3_continuum,
+    fig3a,
+    figS7,
+    figS8,
+    figS9,
+    figure_selection,
+)
+from evs.analysis.figures.style import save
+from evs.analysis.impacts import RowHistory
 from evs.mjcf_gen.params import normalized_preset, preset
-from evs.models.trajectory import Trajectory
 
 
-def _traj(rows: int, cols: int = 24, nt: int = 61) -> Trajectory:
+def _row(cols: int = 24, nt: int = 61) -> RowHistory:
     t = np.linspace(0, 20e-3, nt)
     j = np.arange(cols)
-    u = 4e-3 * 0.5 * (1 + np.tanh((t[:, None] * 2e3 - j[None, :]) / 2.0))
-    u = np.repeat(u[:, None, :], rows, axis=1)
-    return Trajectory(t=t, u=u, v=0.1 * u, theta=0.01 * u / 4e-3)
+    return RowHistory(t, 4e-3 * 0.5 * (1 + np.tanh((t[:, None] * 2e3 - j[None, :]) / 2.0)))
+
+
+def _plot(experiment: str, result, *name: str):
+    """analysis/figures/<experiment>.py's plot."""
+    return importlib.import_module(f"evs.analysis.figures.{experiment}").plot(result, *name)
 
 
 def _labels(fig):
@@ -25,13 +42,14 @@ def _labels(fig):
 
 
 def _written(fig, tmp_path, name):
-    path = figures.save(fig, tmp_path, name)
+    path = save(fig, tmp_path, name)
     assert path.stat().st_size > 10_000
     return path
 
 
 def test_fig1(tmp_path):
-    fig = figures.plot_fig1({(3.11, 524.0): _traj(6), (4.10, 1166.0): _traj(6)})
+    res = fig1.Result({(3.11, 524.0): _row(), (4.10, 1166.0): _row()}, (7.0, 10.0, 13.0, 16.0))
+    fig = _plot("fig1", res)
     labels = _labels(fig)
     assert ("square j (row 3)", "t (ms)") in labels and ("square j (row 3)", "u_j (mm)") in labels
     assert sum(ax.get_legend() is not None for ax in fig.axes) == 2
@@ -39,48 +57,38 @@ def test_fig1(tmp_path):
 
 
 def test_fig2(tmp_path):
-    runs = {k: _traj(6) for k in experiments.FIG2_IMPACTS}
-    chain = {k: _traj(2) for k in experiments.FIG2_IMPACTS}
-    fig = figures.plot_fig2(runs, chain, _traj(6))
+    runs = {k: _row() for k in fig2.IMPACTS}
+    res = fig2.Result(runs, dict(runs), _row(), 9.5, (6.7, 10.0, 13.3))
+    fig = _plot("fig2", res)
     assert _labels(fig) == [("square j (row 3)", "u_j (mm)")] * 2
     assert all(ax.get_legend() is not None for ax in fig.axes)
     _written(fig, tmp_path, "fig2")
 
 
 def test_fig3a(tmp_path):
-    norm = normalized_preset()
-    runs = {v: discrete_soliton.run(0.05, norm, v, n=70) for v in ("printed", "energy")}
-    fig = figures.plot_fig3a(runs)
+    res = fig3a.compute(n=70)
+    fig = _plot("fig3a", res)
     labels = _labels(fig)
     assert ("X (squares)", "U = u / a") in labels and ("", "θ (rad)") in labels
     legend = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert any("c = " in t and "W = " in t for t in legend)
+    # the continuum's curves are in the result: its peak at c T on the fine grid
+    p = res.variants["energy"]
+    k = int(np.argmax(p.theta_continuum[0]))
+    assert abs(p.X_fine[k] - p.c_continuum * p.times[0]) < 2 * (p.X_fine[1] - p.X_fine[0])
+    assert res.markdown().count("\n") == 4  # header, rule, two variants
     _written(fig, tmp_path, "fig3a")
 
 
 def test_contours_mask_no_soliton(tmp_path):
-    _, _, c, W, ok = experiments.contour_data("theta0", n=40)
-    assert (~ok).any() and ok.any() and np.isnan(c[~ok]).all() and np.isnan(W[~ok]).all()
-    panels = [("theta0", "c", "c"), ("K", "W", "W"), ("alpha", "W", "W")]
-    maps = {p[0]: experiments.contour_data(p[0], n=30) for p in panels}
-    fig = figures.plot_contours(panels, maps)
-    assert _labels(fig)[0] == ("A (rad)", "θ0 (deg)")
-    assert any(t.get_text() == "no soliton" for ax in fig.axes for t in ax.texts)
-    _written(fig, tmp_path, "contours")
-
-
-def test_fig4(tmp_path):
-    sq = 6
-    markers = {
-        m: {
-            (u, 500.0): (np.linspace(0.1, 0.3, sq) * u, np.linspace(0.01, 0.05, sq))
-            for u in (2.0, 3.0)
-        }
-        for m in ("chain", "engine")
-    }
-    fig = figures.plot_fig4(markers)  # more of Fig. 4 in tests/test_fig4.py
-    assert _labels(fig)[0] == ("U^max = max(u) / a", "V^max = max(du/dt) / (a sqrt(k/m))")
-    _written(fig, tmp_path, "fig4")
+    m = fig3_continuum.contour_data("theta0", n=40)
+    assert np.isnan(m.c[~m.exists]).all() and np.isfinite(m.c[m.exists]).all()
+    assert (~m.exists).any() and m.exists.any()
+    res = fig3_continuum.compute(n=30)
+    for name in res.figures:
+        fig = _plot("fig3_continuum", res, name)
+        assert len([ax for ax in fig.axes if ax.get_visible()]) >= 2 * len(res.panels[name])
+        _written(fig, tmp_path, name)
 
 
 def test_figS7(tmp_path):
@@ -88,14 +96,16 @@ def test_figS7(tmp_path):
     tr = profiles.PulseTrack(
         t=X, amplitude=0.05 + 0 * X, centre=X, width=6 + 0 * X, c=0.8, t_end=60.0
     )
-    fig = figures.plot_figS7({"a": tr, "b": tr})
+    res = figS7.Result({"a": tr, "b": tr})
+    fig = _plot("figS7", res)
     assert _labels(fig)[0] == ("pulse centre X_c (squares)", "|A'(X_c)| / |A'| at first fit")
-    assert experiments.s7_drift(tr)["amplitude_change"] == 0.0
+    assert figS7.drift(tr)["amplitude_change"] == 0.0
+    assert "| a | 50.0 | +0.0% | +0.0% |" in res.markdown()
     _written(fig, tmp_path, "s7")
 
 
 def test_figS8_and_S9(tmp_path):
-    fig = figures.plot_figS8()
+    fig = _plot("figS8", figS8.compute(normalized_preset(), n=50))
     assert _labels(fig) == [
         ("wavenumber μ (rad per square)", "ω / sqrt(k/m)"),
         ("wavenumber μ (rad per square)", "velocity / (a sqrt(k/m))"),
@@ -105,28 +115,46 @@ def test_figS8_and_S9(tmp_path):
     from evs.models.statics import force_strain
 
     F, eps = force_strain(th, preset())
-    data = experiments.Compression(preset(), th, F, eps, np.ones(20, bool))
-    fig = figures.plot_figS9(data)
+    res = figS9.result(preset(), th, F, eps, np.ones(20, bool))
+    assert res.eps_s37[0] == 0 and res.F_s36[0] == 0  # (S36)-(S37) from the unloaded state
+    fig = _plot("figS9", res)
     assert _labels(fig) == [("strain ε (S37)", "force F (N)")]
     _written(fig, tmp_path, "s9")
 
 
-def test_e6_figure(tmp_path):
-    res = experiments.E6Result(full=_traj(6), noy=_traj(6), chain=_traj(2), table=[])
-    fig = figures.plot_e6(res)
-    assert _labels(fig) == [
-        ("square j (row 3)", "u_j (mm)"),
-        ("t (ms)", "u_j (mm)"),
-        ("square j", "v_j (mm)"),
+def test_figure_names_resolve():
+    """`evs figure NAME` takes all, an experiment or one of its figures; anything else is one
+    line naming both kinds."""
+    assert [(e.name, f) for e, f in figure_selection("fig3_continuum")] == [
+        ("fig3_continuum", ("fig3bcd_contours", "figS5_contours"))
     ]
-    _written(fig, tmp_path, "e6")
+    assert [(e.name, f) for e, f in figure_selection("figS5_contours")] == [
+        ("fig3_continuum", ("figS5_contours",))
+    ]
+    every = figure_selection("all")
+    assert {e.name for e, _ in every} == {n for n, e in EXPERIMENTS.items() if e.figures}
+    with pytest.raises(ValueError, match=r"unknown figure 'fig9': allowed all, an experiment "):
+        figure_selection("fig9")
 
 
-def test_unknown_figure_lists_valid_ones(tmp_path):
-    with pytest.raises(ValueError, match="unknown figure 'fig9': allowed all, fig1, fig2"):
-        figures.make("fig9", tmp_path)
+def test_draw_only_the_figures_asked(tmp_path):
+    res = fig3_continuum.compute(n=20)
+    paths = figures.draw("fig3_continuum", res, tmp_path, only=("figS5_contours",))
+    assert [p.name for p in paths] == ["figS5_contours.png"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["figS5_contours.png"]
+
+
+def test_results_turn_into_json():
+    """A Result's JSON is plain: arrays as lists, NaN as null, tuple keys as text."""
+    res = fig3_continuum.compute(n=8)
+    text = json.dumps(res.to_json(), allow_nan=False)
+    back = json.loads(text)
+    assert back["variant"] == "printed" and len(back["maps"]["K"]["c"]) == 8
+    assert None in back["maps"]["theta0"]["c"][-1]  # NaN where no soliton exists
+    row = fig1.Result({(3.11, 524.0): _row(4, 3)}, (7.0,)).to_json()
+    assert list(row["runs"]) == ["3.11, 524"] and len(row["runs"]["3.11, 524"]["u"]) == 3
 
 
 def test_pdf_flag(tmp_path):
-    path = figures.save(figures.plot_figS8(), tmp_path, "s8", pdf=True)
+    path = save(_plot("figS8", figS8.compute(n=20)), tmp_path, "s8", pdf=True)
     assert path.suffix == ".pdf" and path.read_bytes()[:4] == b"%PDF"
