@@ -402,9 +402,9 @@ def cmd_bench(args: argparse.Namespace) -> None:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from evs.analysis import sweep
+    from evs.analysis import backends, sweep
 
-    sweep.check_workers(args.workers, "--workers")
+    backends.check_workers(args.workers, "--workers")
     if args.scheduler is not None and args.workers is not None:
         raise ValueError(
             f"--workers {args.workers} does not apply with --scheduler: the scheduler's workers "
@@ -448,7 +448,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> None:
-    from evs.analysis import sweep
+    from evs.analysis import results_file
     from evs.analysis.figures.style import save
     from evs.analysis.figures.sweep import plot_sweep
 
@@ -458,7 +458,7 @@ def cmd_plot(args: argparse.Namespace) -> None:
         raise ValueError(f"{args.results!r}: no results.csv there (run `evs sweep` first)")
     out = check_writable_file(args.out, (".png", ".pdf"))
     hint = "`evs sweep SPEC --out DIR --repair` drops the damaged rows and runs them again"
-    table = sweep.read_results(path, hint=hint)
+    table = results_file.read_results(path, hint=hint)
     fig = plot_sweep(table, args.x, args.y, args.z, log_z=args.log)
     written = save(fig, out.parent, out.stem, pdf=out.suffix == ".pdf")
     if args.json:

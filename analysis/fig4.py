@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from evs.analysis import cache, sweep
+from evs.analysis import cache, results_file, sweep
 from evs.analysis.impacts import FINE_HZ  # velocities are differentiated from u
 from evs.analysis.paper import TRACKED_ROW, paper_value
 from evs.mjcf_gen.digest import digest
@@ -525,7 +525,7 @@ def s27_impact_velocity(u_mm, params: Params | None = None) -> np.ndarray:
 
 def load_studies(out: str | Path) -> dict[str, dict[str, np.ndarray]]:
     """The results tables of the studies of :data:`SCALE` under ``out`` (``out/NAME``)."""
-    return {n: sweep.read_results(Path(out) / n / "results.csv") for n in SCALE}
+    return {n: results_file.read_results(Path(out) / n / "results.csv") for n in SCALE}
 
 
 def _fmt(x: float | None, spec: str = ".3f") -> str:

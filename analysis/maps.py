@@ -57,18 +57,13 @@ from typing import Any
 import numpy as np
 
 from evs.analysis import cache
+from evs.analysis.backends import backend_for
 from evs.analysis.discrete_soliton import LEAD_WIDTHS
 from evs.analysis.experiments.fig3_continuum import CONTOUR_RANGES
 from evs.analysis.paper import TRACKED_ROW
 from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
-from evs.analysis.sweep import (
-    append_rows,
-    backend_for,
-    read_results,
-    rekey_rows,
-    rows_done,
-    spaced,
-)
+from evs.analysis.results_file import append_rows, read_results, rekey_rows, rows_done
+from evs.analysis.sweep import spaced
 from evs.mjcf_gen.digest import digest
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.params import Normalized, normalized_preset

@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from evs.analysis import cache, fig4, maps, sweep
+from evs.analysis import cache, fig4, maps, results_file, sweep
 from evs.mjcf_gen.digest import SIGNIFICANT_DIGITS, canonical, digest, round_float
 from evs.models.runs import Settings, load_scene
 
@@ -289,10 +289,10 @@ def test_committed_cut_is_complete_when_geomspace_is_another_cpus(monkeypatch):
 
 @pytest.mark.parametrize(("path", "name"), list(SWEEP_RESULTS.items()))
 def test_committed_sweep_is_complete(path, name):
-    """sweep.read_results: a row per run of the shipped spec, in run order, found by its key
+    """results_file.read_results: a row per run of the shipped spec, in run order, found by its key
     (as a rerun finds it), with the run's varied values and status ok."""
     spec = sweep.load_spec(SPECS / f"{name}.toml")
-    table = sweep.read_results(RESULTS / path)
+    table = results_file.read_results(RESULTS / path)
     assert list(table) == spec.columns
     np.testing.assert_array_equal(table["index"], np.arange(len(spec.runs)))
     assert [str(k) for k in table["key"]] == [r.key for r in spec.runs]

@@ -95,8 +95,8 @@ def _calls(fn: ast.FunctionDef) -> set[str]:
 
 
 def test_one_resumable_row_runner_for_the_sweeps_and_the_maps():
-    """sweep.append_rows is the only row runner: the sweeps and the maps call it, and no other
-    analysis module keeps its own row writer or ordered result loop."""
+    """results_file.append_rows is the only row runner: the sweeps and the maps call it, and no
+    other analysis module keeps its own row writer or ordered result loop."""
     analysis = ROOT / "analysis"
     sweep = _functions(analysis / "sweep.py")
     maps = _functions(analysis / "maps.py")
@@ -104,7 +104,7 @@ def test_one_resumable_row_runner_for_the_sweeps_and_the_maps():
     assert "append_rows" in _calls(maps["compute"])
     private = {"_write_row", "_csv_line", "_ordered", "_results"}
     for path in sorted(analysis.rglob("*.py")):
-        if path.name != "sweep.py":
+        if path != analysis / "results_file.py":
             assert not private & set(_functions(path)), f"{path.name} keeps its own row runner"
 
 

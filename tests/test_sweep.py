@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from evs.analysis import metrics, sweep
+from evs.analysis import backends, metrics, results_file, sweep
 from evs.analysis.metrics import relative
 from evs.models.runs import load_scene, simulate
 from evs.models.trajectory import Trajectory
@@ -156,7 +156,7 @@ def test_resume_skips_done_runs_and_mends_a_torn_line(tmp_path):
     torn = (part / "results.csv").read_bytes()
     # a reader (evs plot of a running sweep) skips the row being written and changes nothing
     # (before: "line 4, column 'status': missing", exit 2)
-    assert list(sweep.read_results(part / "results.csv")["index"]) == [0, 1]
+    assert list(results_file.read_results(part / "results.csv")["index"]) == [0, 1]
     assert (part / "results.csv").read_bytes() == torn
     res = sweep.run_sweep(spec, part, workers=2)
     assert res.done == full.total - 2 and res.ok == full.total
@@ -358,12 +358,12 @@ def test_check_rows_names_the_line_and_the_column():
     }
     for row, why in cases.items():
         text = header + good + '1,0a,3.0,,error,"two\nlines",0.2\n' + row
-        got = sweep.check_rows(sweep._records(text))
+        got = results_file.check_rows(results_file._records(text))
         if why is None:
             assert got == [(5, "column 'key': '0a' is on line 3 already")]  # (itself, again)
         else:
             assert len(got) == 1 and got[0][0] == 5 and got[0][1].startswith(why), got
-    assert sweep.check_rows(sweep._records("index,x,status\n")) == [
+    assert results_file.check_rows(results_file._records("index,x,status\n")) == [
         (1, "the header: not a results header (index, key, ..., status, message, wall_s)")
     ]
 
@@ -379,7 +379,7 @@ def test_worker_count_is_checked_capped_and_warned(tmp_path, monkeypatch, capsys
         with pytest.raises(exc, match=rf"^workers: {bad!r} .*allowed an int >= 1$"):
             sweep.run_sweep(spec, tmp_path / "bad", workers=bad)
     assert not (tmp_path / "bad").exists()
-    monkeypatch.setattr(sweep, "cpu_count", lambda: 2)
+    monkeypatch.setattr(backends, "cpu_count", lambda: 2)
     capsys.readouterr()
     res = sweep.run_sweep(spec, tmp_path / "o", workers=1000, progress=False)
     assert res.ok == 3
@@ -541,22 +541,24 @@ def test_append_rows_is_resumable_in_order_and_closes_its_backend(tmp_path):
     path = tmp_path / "results.csv"
     cols = ["index", "key", "x", "y", "status"]
     todo = [({"index": i, "key": f"k{i}", "x": x}, x) for i, x in enumerate([1.5, 0.5])]
-    sweep.append_rows(path, cols, sweep._Serial(), _square, todo)
-    sweep.append_rows(path, cols, sweep._Serial(), _square, [({"index": 2, "key": "k2"}, 3.0)])
+    results_file.append_rows(path, cols, backends._Serial(), _square, todo)
+    results_file.append_rows(
+        path, cols, backends._Serial(), _square, [({"index": 2, "key": "k2"}, 3.0)]
+    )
     assert path.read_text() == (
         "index,key,x,y,status\n0,k0,1.5,2.25,ok\n1,k1,0.5,0.25,ok\n2,k2,,9.0,ok\n"
     )
 
     closed = []
 
-    class Backend(sweep._Serial):
+    class Backend(backends._Serial):
         def close(self, *, cancel: bool = False) -> None:
             closed.append(cancel)
 
     other = tmp_path / "other.csv"
     todo = [({"index": i}, x) for i, x in enumerate([1.0, 2.0, 3.0])]
     with pytest.raises(_Boom):
-        sweep.append_rows(other, ["index", "y"], Backend(), _fails_at_two, todo)
+        results_file.append_rows(other, ["index", "y"], Backend(), _fails_at_two, todo)
     assert other.read_text().startswith("index,y\n")
     assert closed == [True]
 

@@ -7,8 +7,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-# A results.csv's text columns (evs.analysis.sweep: FIXED_COLUMNS, TAIL_COLUMNS): never an
-# axis, even where read_results reads them as numbers (a message column all empty is NaN).
+# A results.csv's text columns (evs.analysis.results_file: FIXED_COLUMNS, TAIL_COLUMNS): never
+# an axis, even where read_results reads them as numbers (a message column all empty is NaN).
 SWEEP_TEXT_COLUMNS = ("key", "status", "message")
 
 
