@@ -110,12 +110,18 @@ def _help(*argv: str) -> str:
 
 def test_help_lists_the_choices_and_defaults():
     """--help names the figures, the models with their methods, and the variants' defaults."""
-    from evs.analysis import figures
+    from evs.analysis.experiments import EXPERIMENTS, with_figures
     from evs.models.runs import MODELS
 
     text = _help("figure")
-    for name in ["all", *figures.FIGURES]:
-        assert f" {name}," in text or f" {name}." in text, name
+    assert "figures: all, an experiment's name" in text
+    for name, figs in with_figures().items():
+        assert f" {name}: {', '.join(figs)}" in text, name
+        if EXPERIMENTS[name].slow:
+            assert f"{', '.join(figs)} (computed into OUT/cache first: ~" in text, name
+    text = _help("experiment")
+    for e in EXPERIMENTS.values():
+        assert f" {e.name}: {e.title}" in text, e.name
     text = _help("run")
     for m in MODELS.values():
         assert f"{m.name}: {m.summary}" in text
@@ -123,3 +129,21 @@ def test_help_lists_the_choices_and_defaults():
     assert "chain model only (default energy)" in text
     for verb in ("soliton", "existence", "dispersion"):
         assert "(default: printed, the paper's)" in _help(verb)
+
+
+def test_experiment_prints_its_table_or_its_result_as_json(capsys, tmp_path):
+    """`evs experiment NAME` prints the Result's tables; --json the whole Result, plain."""
+    rc, out, _ = _run(capsys, "experiment", "figS7", "--out", str(tmp_path))
+    assert rc == 0 and out.startswith("| drive (chain (S8), energy) |")
+    assert out.count("\n") == 7  # header, rule, three sech inputs, the soliton, a blank line
+    rc, out, _ = _run(capsys, "experiment", "figS8", "--out", str(tmp_path), "--json")
+    obj = json.loads(out)
+    assert rc == 0 and obj["experiment"] == "figS8"
+    assert set(obj["result"]["variants"]) == {"printed", "energy"}
+    assert len(obj["result"]["mu"]) == len(obj["result"]["variants"]["energy"]["omega"])
+
+
+def test_unknown_experiment_is_one_line(capsys, tmp_path):
+    rc, out, err = _run(capsys, "experiment", "fig9", "--out", str(tmp_path))
+    assert rc == 2 and out == "" and err.count("\n") == 1
+    assert "unknown experiment 'fig9': allowed paper_values, crosscheck, fig1" in err
