@@ -37,7 +37,8 @@ Results are kept as one ``results.csv`` per map (a row per point, written as eac
 done, so an interrupted computation resumes where it stopped) under
 ``cache_dir()/maps/<name>-<digest>``, the digest covering the map's grid and settings, the
 source of the modules its points run (:func:`evs.analysis.cache.code_digest`), the package
-versions and :data:`VERSION`. No plotting here (:mod:`evs.analysis.figures`).
+versions and :data:`VERSION`. What the maps show, their tables and figures, are the experiments
+``fig3_discrete``, ``fig3_discrete_cut`` and ``fig3_sample`` (:mod:`evs.analysis.experiments`).
 """
 
 from __future__ import annotations
@@ -58,6 +59,7 @@ import numpy as np
 
 from evs.analysis import cache
 from evs.analysis.discrete_soliton import LEAD_WIDTHS
+from evs.analysis.experiments import get
 from evs.analysis.experiments.fig3_continuum import CONTOUR_RANGES
 from evs.analysis.paper import TRACKED_ROW
 from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
@@ -81,7 +83,7 @@ from evs.models.runs import load_scene, simulate
 VERSION = 1  # bump when the method changes: every cached map is then recomputed
 AXES = ("K", "theta0", "alpha")
 VARIANTS = CHAIN_VARIANTS[::-1]  # the chain's variants, printed first (the paper's maps)
-A_RANGE = (0.005, 0.33)  # the amplitudes of experiments.contour_data
+A_RANGE = (0.005, 0.33)  # the amplitudes of fig3_continuum.contour_data
 N_GRID = 20  # points per axis of the chain maps
 SAMPLE_GRID = 6  # points per axis of the sample's (A, K) map
 SAMPLE_K_RANGE = (0.02, 0.4)  # k_theta > 0 in a scene: the sample's K starts above 0
@@ -139,7 +141,7 @@ COLUMNS = (
 class MapSpec:
     """One map: what is simulated (``kind``: the ``chain`` or the free 6-row ``sample``), its
     variant, the varied parameter and the grid, row-major over ``Y`` (rows) and ``A``
-    (columns) as in :func:`evs.analysis.experiments.contour_data`."""
+    (columns) as in :func:`evs.analysis.experiments.fig3_continuum.contour_data`."""
 
     name: str
     kind: str
@@ -186,7 +188,7 @@ class MapSpec:
 
 def grid(axis: str, n: int = N_GRID) -> tuple[tuple[float, ...], tuple[float, ...]]:
     """The amplitudes and ``axis`` values of an n x n map: the grid of
-    :func:`evs.analysis.experiments.contour_data` at ``n`` points."""
+    :func:`evs.analysis.experiments.fig3_continuum.contour_data` at ``n`` points."""
     return tuple(spaced(*A_RANGE, n)), tuple(spaced(*CONTOUR_RANGES[axis], n))
 
 
@@ -234,7 +236,7 @@ def norm_at(axis: str, y: float) -> Normalized:
 
 def continuum_point(A: float, norm: Normalized, variant: str) -> tuple[float, float, bool]:
     """(c, W, exists) of (9)-(11): exists is (S25), a real W and ``A < pi/4 - theta0``,
-    the mask of :func:`evs.analysis.experiments.contour_data`."""
+    the mask of :func:`evs.analysis.experiments.fig3_continuum.contour_data`."""
     args = (A, norm.theta0, norm.K, norm.alpha, continuum.coupling(variant, norm.K))
     c = float(continuum.speed_of(*args))
     W = float(continuum.width_of(*args))
@@ -504,7 +506,7 @@ def read_map(spec: MapSpec, path: str | Path) -> Map | None:
         for name, col in table.items()
         if name not in ("index", "key")
     }
-    return Map(spec=spec, fields=fields, source=path)
+    return Map(spec=spec, fields=fields, source=str(path))
 
 
 def rekey(spec: MapSpec, path: str | Path) -> int:
@@ -559,11 +561,12 @@ def load_all(
 # ---- a computed map --------------------------------------------------------------------------
 @dataclass
 class Map:
-    """A computed map: every CSV column as an (nY, nA) array (status, message as strings)."""
+    """A computed map: every CSV column as an (nY, nA) array (status, message as strings), and
+    the results.csv it was read from (``source``)."""
 
     spec: MapSpec
     fields: dict[str, np.ndarray] = field(repr=False)
-    source: Path | None = None
+    source: str | None = None
 
     @property
     def A(self) -> np.ndarray:
@@ -631,8 +634,9 @@ class Map:
         return self.exists & ~self.soliton(tol)
 
     def contour_data(self):
-        """(AA, YY, c, W, exists) on the grid, the form of
-        :func:`evs.analysis.experiments.contour_data` (c, W NaN where not fitted)."""
+        """(AA, YY, c, W, exists) on the grid, the fields of the continuum's
+        :class:`~evs.analysis.experiments.fig3_continuum.ContourMap` (c, W NaN where not
+        fitted)."""
         AA, YY = np.meshgrid(self.A, self.Y)
         c = np.where(self.ok, self["c"], np.nan)
         W = np.where(self.ok, self["W"], np.nan)
@@ -644,174 +648,11 @@ class Map:
         return AA, YY, self["c_cont"], self["W_cont"], self.exists
 
 
-# ---- what the numbers show -------------------------------------------------------------------
-def threshold(A: np.ndarray, dev: np.ndarray, exists: np.ndarray, tol: float = TOL) -> float:
-    """Along one row of a map: the amplitude up to which ``|dev| <= tol`` holds, from the
-    smallest simulated A on, where ``|dev|`` first reaches ``tol`` (linear interpolation between
-    grid points). 0 if it fails at the row's first simulated point; the row's largest simulated
-    A if it never fails; NaN if nothing in the row was simulated. A point that was simulated
-    but not fitted counts as failing."""
-    idx = np.flatnonzero(exists)
-    if not len(idx):
-        return math.nan
-    x = np.abs(np.asarray(dev, dtype=float))[idx]
-    a = np.asarray(A, dtype=float)[idx]
-    bad = ~(x <= tol)  # NaN (no fit) fails
-    if not bad.any():
-        return float(a[-1])
-    k = int(np.argmax(bad))
-    if k == 0:
-        return 0.0
-    if not np.isfinite(x[k]):
-        return float(a[k - 1])
-    return float(np.interp(tol, [x[k - 1], x[k]], [a[k - 1], a[k]]))
-
-
-QUANTITIES = {  # what the tables compare: (label, the Map attribute)
-    "c": ("c", "dev_c"),
-    "W": ("W (θ fit)", "dev_W"),
-    "W_U": ("W (U fit)", "dev_W_U"),
-    "amplitude": ("amplitude A'", "dev_amp"),
-    "drift": ("drift over 100 squares", "drift"),
-}
-
-
-def thresholds(m: Map, quantity: str) -> np.ndarray:
-    """:func:`threshold` of every row of ``m`` for ``quantity`` (a key of QUANTITIES)."""
-    dev = getattr(m, QUANTITIES[quantity][1])
-    return np.array([threshold(m.A, dev[i], m.exists[i]) for i in range(len(m.Y))])
-
-
-def count_within(m: Map, quantity: str, tol: float = TOL) -> int:
-    """Points of ``m`` fitted with ``|quantity| <= tol``."""
-    with np.errstate(invalid="ignore"):
-        return int((m.ok & (np.abs(getattr(m, QUANTITIES[quantity][1])) <= tol)).sum())
-
-
-def _y_text(axis: str, y: float) -> str:
-    return f"θ0 = {math.degrees(y):.3g}°" if axis == "theta0" else f"{AXIS_LABEL[axis]} = {y:.3g}"
-
-
-def _range_text(m: Map, quantity: str) -> str:
-    """``lo–hi (at Y = ...)`` of the rows' thresholds: the smallest and largest over the rows
-    with a simulated point, and the rows where it is largest (``none``: every row fails at its
-    first simulated point)."""
-    th = thresholds(m, quantity)
-    keep = np.isfinite(th)
-    lo, hi = float(np.min(th[keep])), float(np.max(th[keep]))
-    if hi == 0.0:
-        return "none"
-    ys = m.Y[keep][th[keep] == hi]
-    where = _y_text(m.spec.axis, float(ys[0]))
-    if len(ys) > 1:
-        last = _y_text(m.spec.axis, float(ys[-1])).split(" = ")[1]
-        where = f"{where}–{last}"
-    if lo == hi:
-        return f"{_num(hi)} in every row"
-    return f"{_num(lo)}–{_num(hi)} (largest at {where})"
-
-
-def _pct(x: float) -> str:
-    return f"{100 * x:+.0f}%" if abs(x) >= 0.1 else f"{100 * x:+.2g}%"
-
-
-def _num(a: float) -> str:
-    return "0" if a == 0.0 else f"{a:.2g}"
-
-
-AXIS_LABEL = {"K": "K", "theta0": "θ0", "alpha": "α"}
-
-
-def cut_row(m: Map) -> list[str]:
-    """The cut's cells: per quantity, the amplitude up to which it holds to 1% (``all`` with
-    its largest deviation if it holds at every amplitude)."""
-    cells = []
-    for _, attr in QUANTITIES.values():
-        dev = np.abs(getattr(m, attr)[0])
-        a = threshold(m.A, dev, m.exists[0])
-        if np.all(dev[m.exists[0]] <= TOL):
-            cells.append(f"all A ≤ {m.A[-1]:.2g} (largest {100 * np.nanmax(dev):.2g}%)")
-        else:
-            cells.append(f"{a:.2g}")
-    return cells
-
-
-def markdown(maps: dict[str, Map]) -> str:
-    """The README's tables: the paper's cut, the 2-D maps (points within 1% and the rows'
-    thresholds), and the free sample against the continuum and the chain."""
-    labels = [label for label, _ in QUANTITIES.values()]
-    lines = [
-        "At (θ0, K, α) = (25°, 0.073, 1.70), A from 0.002 to 0.33: the amplitude up to which "
-        "each quantity is within 1% of the continuum's (the drift: below 1%).",
-        "",
-        "| variant | " + " | ".join(labels) + " |",
-        "|---|" + "---|" * len(labels),
-    ]
-    cuts = [m for m in maps.values() if m.spec.name.startswith("cut-")]
-    for m in cuts:
-        lines.append(f"| {m.spec.variant} | " + " | ".join(cut_row(m)) + " |")
-    if cuts:
-        t = ", ".join(f"{m.spec.variant} {np.sum(m['wall_s']):.0f} s" for m in cuts)
-        lines += ["", f"{len(cuts[0].spec.A)} amplitudes, geometrically spaced; computed in {t}."]
-    lines += [
-        "",
-        "Over each map: the points within 1% (of those where the soliton exists), then the "
-        "range over the map's rows of the amplitude up to which it holds from the row's "
-        "smallest simulated A on (0: not even there), and the first and last row where that "
-        "is largest.",
-        "",
-        "| map | variant | exists | " + " | ".join(labels) + " | fit failed | time (s) |",
-        "|---|---|---|" + "---|" * len(labels) + "---|---|",
-    ]
-    for m in maps.values():
-        if m.spec.name.startswith("cut-") or "sample" in m.spec.name:
-            continue
-        cells = [f"{count_within(m, q)}; {_range_text(m, q)}" for q in QUANTITIES]
-        lines.append(
-            f"| chain (A, {AXIS_LABEL[m.spec.axis]}), {len(m.spec.Y)}×{len(m.spec.A)} | "
-            f"{m.spec.variant} | {int(m.exists.sum())} | " + " | ".join(cells) + f" | "
-            f"{int((m['status'] == 'failed').sum())} | {np.sum(m['wall_s']):.0f} |"
-        )
-    samples = [m for m in maps.values() if m.spec.is_sample]
-    chains = {m.spec.name: m for m in maps.values() if "sample" in m.spec.name}
-    for s in samples:
-        ch = chains.get(s.spec.name.replace("sample-K", "chain-energy-K-sample"))
-        lines += [
-            "",
-            f"The free 6-row sample, (A, K) on a {len(s.spec.Y)}×{len(s.spec.A)} grid, row 3, "
-            "against the continuum (energy) and the energy chain on the same grid: the range "
-            "over the sample's fitted points.",
-            "",
-            "| quantity | smallest | largest |",
-            "|---|---|---|",
-        ]
-        rows = [("c / c_cont − 1", s.dev_c), ("W / W_cont − 1 (θ fit)", s.dev_W)]
-        if ch is not None:
-            both = s.ok & ch.ok
-            rows += [
-                ("c / c_chain − 1", np.where(both, s["c"] / ch["c"] - 1, np.nan)),
-                ("W / W_chain − 1 (θ fit)", np.where(both, s["W"] / ch["W"] - 1, np.nan)),
-            ]
-        rows += [("drift over 100 squares (largest of amplitude, width)", s.drift)]
-        for label, Z in rows:
-            lines.append(f"| {label} | {_pct(np.nanmin(Z))} | {_pct(np.nanmax(Z))} |")
-        n_lim = int((s.ok & (s["limits_exceeded"] > 0)).sum())
-        lines += [
-            "",
-            f"Points simulated: {int(s.exists.sum())}; fitted: {int(s.ok.sum())}; a soliton "
-            f"(drift ≤ 1%): {int(s.soliton().sum())}; past the contact or strain limit: {n_lim}; "
-            f"computed in {np.sum(s['wall_s']):.0f} s"
-            + (f" (the chain on its grid: {np.sum(ch['wall_s']):.0f} s)." if ch else "."),
-        ]
-    total = sum(float(np.sum(m["wall_s"])) for m in maps.values())
-    lines += ["", f"All {len(maps)} maps: {total:.0f} s of computing, one worker."]
-    return "\n".join(lines)
-
-
 # ---- command line ----------------------------------------------------------------------------
 def main(argv: list[str] | None = None) -> int:
     """``python -m evs.analysis.maps``: compute (or resume) every map into the cache and print
-    the README's table; ``--export DIR`` also copies each map's results to ``DIR/<name>.csv``."""
+    docs/results.md's tables of them (``fig3_discrete.markdown``); ``--export DIR`` also copies
+    each map's results to ``DIR/<name>.csv``."""
     import argparse
     import shutil
 
@@ -836,7 +677,9 @@ def main(argv: list[str] | None = None) -> int:
         for m in maps.values():
             assert m.source is not None
             shutil.copyfile(m.source, out / f"{m.spec.name}.csv")
-    print(markdown(maps))
+    # the tables are the experiments' (fig3_discrete's, which imports this module): taken through
+    # the registry, which imports an experiment's module on first use
+    print(get("fig3_discrete").module.markdown(maps))
     return 0
 
 

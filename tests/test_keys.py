@@ -108,7 +108,7 @@ def test_log_grid_is_exact_and_does_not_use_the_cpus_exp_or_log(monkeypatch):
 
 def test_linear_grid_is_numpys_linspace():
     """Linear spacing is np.linspace (products and sums only, rounded the same by every CPU),
-    so the maps' grid stays experiments.contour_data's (tests/test_maps.py)."""
+    so the maps' grid stays fig3_continuum.contour_data's (tests/test_maps.py)."""
     assert sweep.spaced(0.005, 0.33, 20) == [float(x) for x in np.linspace(0.005, 0.33, 20)]
 
 

@@ -1,5 +1,6 @@
-"""Fig. 3(b)-(d) and S5 from the discrete model (analysis/maps.py): the grid, the cache, the
-method, and every claim of results.md's "Fig. 3(b)-(d) and S5 from the discrete model".
+"""Fig. 3(b)-(d) and S5 from the discrete model (analysis/maps.py, and the experiments
+fig3_discrete, fig3_discrete_cut, fig3_sample): the grid, the cache, the method, the figures,
+and every claim of results.md's "Fig. 3(b)-(d) and S5 from the discrete model".
 
 The full maps take ~30 min (results.md); the tests recompute a few of their points, and read the
 committed results (benchmarks/results/maps/*.csv, written by
@@ -16,7 +17,8 @@ import numpy as np
 import pytest
 
 from evs.analysis import cache, maps
-from evs.analysis.experiments.legacy import contour_data
+from evs.analysis.experiments import fig3_discrete
+from evs.analysis.experiments.fig3_continuum import contour_data
 from evs.analysis.profiles import PulseFit
 
 from .docs_blocks import block
@@ -50,8 +52,9 @@ def cut_point(variant: str, k: int) -> tuple[float, dict]:
 @pytest.mark.parametrize("axis", maps.AXES)
 def test_grid_and_continuum_are_contour_datas(axis, variant):
     """The maps' grid, continuum c and W, and existence mask are those of the paper's maps
-    (experiments.contour_data) at the same number of points."""
-    AA, YY, c, W, ok = contour_data(axis, variant, 5)
+    (fig3_continuum.contour_data) at the same number of points."""
+    cm = contour_data(axis, variant, 5)
+    AA, YY, c, W, ok = cm.A, cm.Y, cm.c, cm.W, cm.exists
     A, Y = maps.grid(axis, 5)
     np.testing.assert_array_equal(AA[0], A)
     np.testing.assert_array_equal(YY[:, 0], Y)
@@ -256,7 +259,7 @@ def test_committed_results_are_this_codes(results, name):
 
 def test_readme_tables_are_current(results):
     table = block("maps").strip()
-    assert table == maps.markdown(results), (
+    assert table == fig3_discrete.markdown(results), (
         "the maps tables are stale: paste `python -m evs.analysis.maps` (after computing)"
     )
 
@@ -324,7 +327,7 @@ def test_maps_claims(results):
             # A' only at the smallest
             assert np.all(AA[m.ok & (np.abs(m.dev_amp) <= maps.TOL)] <= m.A[0])
         if m.spec.axis == "alpha":  # c holds to 1% at every point of the (A, alpha) maps
-            assert maps.count_within(m, "c") == int(m.exists.sum())
+            assert fig3_discrete.count_within(m, "c") == int(m.exists.sum())
     # W of the U fit holds to 0.5% along the whole cut
     for v in maps.VARIANTS:
         cut = results[f"cut-{v}-{maps.PAPER_CUT}"]
@@ -334,11 +337,12 @@ def test_maps_claims(results):
     # where a soliton reaches furthest: K = 0.021 (every amplitude), theta0 = 28.9 deg
     for v, a_min in (("printed", 0.25), ("energy", 0.28)):
         K = results[f"chain-{v}-K-20"]
-        assert maps.thresholds(K, "drift")[1] == K.A[-1] and K.Y[1] == pytest.approx(0.0211, 0.01)
+        drift = fig3_discrete.thresholds(K, "drift")
+        assert drift[1] == K.A[-1] and K.Y[1] == pytest.approx(0.0211, 0.01)
         th = results[f"chain-{v}-theta0-20"]
-        i = int(np.nanargmax(maps.thresholds(th, "drift")))
+        i = int(np.nanargmax(fig3_discrete.thresholds(th, "drift")))
         assert math.degrees(th.Y[i]) == pytest.approx(28.9, abs=0.1)
-        assert maps.thresholds(th, "drift")[i] >= a_min - 0.005
+        assert fig3_discrete.thresholds(th, "drift")[i] >= a_min - 0.005
 
 
 def test_free_sample_is_not_the_chains_soliton(results):
@@ -353,49 +357,72 @@ def test_free_sample_is_not_the_chains_soliton(results):
 
 
 # ---- figures and the report ----------------------------------------------------------------
-def _tiny(monkeypatch, tmp_path):
-    from evs.analysis import cache, figures
+MAP_EXPERIMENTS = ("fig3_discrete", "fig3_discrete_cut", "fig3_sample")
 
-    monkeypatch.setattr(maps, "chain_point", _fake_point([]))
-    monkeypatch.setattr(maps, "sample_point", lambda A, K: {c: A for c in maps.RESULT_COLUMNS})
-    tiny = {
-        "fig3_discrete_cut": [
-            dataclasses.replace(maps.cut_spec(v), A=(0.01, 0.1)) for v in maps.VARIANTS
-        ],
-        "fig3_sample": [maps.sample_spec(3), maps.sample_chain_spec(3)],
-    }
 
-    def specs(name):
-        return tiny.get(name) or [
-            maps.chain_spec(ax, v, 4) for v in maps.VARIANTS for ax in maps.AXES
-        ]
+def _tiny(monkeypatch, tmp_path) -> list[float]:
+    """Small maps of fake points for the three experiments, in a cache under ``tmp_path``;
+    the A of every point computed."""
+    from evs.analysis.experiments import fig3_discrete_cut, fig3_sample
 
-    monkeypatch.setattr(figures, "_discrete_specs", specs)
+    calls: list[float] = []
+    monkeypatch.setattr(maps, "chain_point", _fake_point(calls))
+    monkeypatch.setattr(
+        maps, "sample_point", lambda A, K: calls.append(A) or {c: A for c in maps.RESULT_COLUMNS}
+    )
+    cut = [dataclasses.replace(maps.cut_spec(v), A=(0.01, 0.1)) for v in maps.VARIANTS]
+    chain = [maps.chain_spec(ax, v, 4) for v in maps.VARIANTS for ax in maps.AXES]
+    sample = [maps.sample_spec(3), maps.sample_chain_spec(3)]
+    monkeypatch.setattr(fig3_discrete_cut, "specs", lambda: cut)
+    monkeypatch.setattr(fig3_sample, "specs", lambda: sample)
+    monkeypatch.setattr(fig3_discrete, "specs", lambda: chain)
     monkeypatch.setattr(cache, "_chosen", tmp_path / "cache")
     monkeypatch.delenv("EVS_CACHE", raising=False)
-    return figures
+    return calls
 
 
-def test_figures_draw_from_the_cache_only_when_computed(monkeypatch, tmp_path, capsys):
-    figures = _tiny(monkeypatch, tmp_path)
-    assert set(figures.FROM_CACHE) <= set(figures.FIGURES)
-    for name in figures.FROM_CACHE:
-        assert figures.from_cache(name, tmp_path / "a") == []
-    assert figures.all_from_cache(tmp_path / "a") == []
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and all(name in err for name in figures.FROM_CACHE)
-    assert "evs figure fig3_discrete --out OUT" in err
-    for name in figures.FROM_CACHE:
-        path = figures.make(name, tmp_path / "b")[0]  # computes into the cache
-        assert path.stat().st_size > 0
-    (again,) = figures.from_cache(name, tmp_path / "c")  # now it is there
-    assert again.name == path.name
+def test_figures_draw_from_the_cache_only_when_computed(monkeypatch, tmp_path):
+    """Each experiment's cached() is None until its maps are computed, and computes nothing;
+    compute() computes them into the cache, and its figures draw from either."""
+    from evs.analysis import figures
+    from evs.analysis.experiments import EXPERIMENTS
+
+    calls = _tiny(monkeypatch, tmp_path)
+    drawn = [f for n in MAP_EXPERIMENTS for f in EXPERIMENTS[n].figures]
+    assert drawn == [
+        "fig3_discrete",
+        "fig3_discrete_dev_printed",
+        "fig3_discrete_dev_energy",
+        "fig3_discrete_cut",
+        "fig3_sample",
+    ]
+    for name in MAP_EXPERIMENTS:
+        assert EXPERIMENTS[name].cached() is None
+    assert calls == []
+    for name in MAP_EXPERIMENTS:
+        result = EXPERIMENTS[name].compute()  # computes into the cache
+        paths = figures.draw(name, result, tmp_path / "b")
+        assert [p.stem for p in paths] == list(result.figures)
+        assert all(p.stat().st_size > 0 for p in paths)
+    n = len(calls)
+    assert n > 0
+    for name in MAP_EXPERIMENTS:
+        again = EXPERIMENTS[name].cached()  # now it is there
+        assert again is not None
+        assert figures.draw(name, again, tmp_path / "c")[0].name == f"{again.figures[0]}.png"
+    assert len(calls) == n
 
 
-def test_report_takes_these_figures_from_the_cache():
-    """evs reproduce spends no time on the maps: it draws them only from the cache."""
-    import inspect
-
+def test_report_takes_these_figures_from_the_cache(monkeypatch, tmp_path):
+    """evs reproduce spends no time on the maps: these experiments are slow, so the report
+    reads them from the cache only, and names the command that computes what is not there."""
     from evs.analysis import report
+    from evs.analysis.experiments import EXPERIMENTS
 
-    assert "from_cache" in inspect.getsource(report.report_text)
+    calls = _tiny(monkeypatch, tmp_path)
+    step = report.Steps()
+    for name in MAP_EXPERIMENTS:
+        assert EXPERIMENTS[name].slow
+        assert report.experiment_section(EXPERIMENTS[name], step, tmp_path / "out") is None
+    assert calls == [] and [e.name for e in step.skipped] == list(MAP_EXPERIMENTS)
+    assert "`evs experiment fig3_discrete --out OUT`" in step.summary()[-1]
