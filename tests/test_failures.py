@@ -373,8 +373,9 @@ def test_sigterm_during_reproduce_leaves_nothing(tmp_path):
 # `evs reproduce` with every step before Fig. 4's skipped: the step runs as in report_text
 REPRODUCE_FIG4_ONLY = """
 import sys
-from evs.analysis import cli, fig4, report
-report.report_text = lambda out_dir, *, still_dir=None, say=None: fig4.report_markdown()
+from evs.analysis import cli, report
+from evs.analysis.experiments import fig4
+report.report_text = lambda out_dir, *, still_dir=None, say=None: fig4.compute().section()
 sys.exit(cli.main(sys.argv[1:]))
 """
 

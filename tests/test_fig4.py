@@ -7,14 +7,19 @@ tolerances are 10-30x the measured deviation.
 
 from __future__ import annotations
 
+import json
+import shutil
 import tomllib
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from evs.analysis import fig4, figures, metrics, sweep
-from evs.analysis.experiments import legacy as experiments
+import evs.analysis.experiments as experiments
+from evs.analysis import figures, metrics, sweep
+from evs.analysis.experiments import EXPERIMENTS, fig4, fig4_scale
+from evs.analysis.figures import fig4 as fig4_figure
+from evs.analysis.figures.style import save
 from evs.mjcf_gen.params import preset
 from evs.models import continuum
 from evs.models.runs import load_scene, simulate
@@ -64,7 +69,7 @@ def chain_markers(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def studies():
-    return fig4.load_studies(RESULTS)
+    return fig4_scale.load_studies(RESULTS)
 
 
 # ---- the impacts and their records ---------------------------------------------------------
@@ -72,7 +77,9 @@ def test_fig4_lives_in_its_module():
     assert not hasattr(experiments, "fig4_spec") and not hasattr(experiments, "FIG4_IMPACTS")
     assert fig4.PAPER_IMPACTS == ((3.11, 524.0), (4.10, 1166.0))
     assert set(fig4.PAPER_IMPACTS) <= set(fig4.FIG4_IMPACTS) and len(fig4.FIG4_IMPACTS) == 14
-    assert figures.FIGURES["fig4"] is figures.figure_fig4
+    assert EXPERIMENTS["fig4"].module is fig4 and EXPERIMENTS["fig4_scale"].module is fig4_scale
+    assert EXPERIMENTS["fig4"].figures == ("fig4_Umax_Vmax",) and not EXPERIMENTS["fig4"].slow
+    assert EXPERIMENTS["fig4_scale"].figures == ("fig4_ratio_map", "fig4_ratio_distance")
 
 
 def test_the_old_record_missed_the_slow_drives_plateau():
@@ -204,7 +211,7 @@ def test_ratio_table_formats(chain_markers):
 def test_scale_specs_are_current(name):
     """analysis/sweeps/NAME.toml is `python benchmarks/fig4_scale.py --write-specs`."""
     text = (SPECS / f"{name}.toml").read_text(encoding="utf-8")
-    assert text == fig4.spec_toml(fig4.scale_spec(name), name)
+    assert text == fig4_scale.spec_toml(fig4.scale_spec(name), name)
     assert tomllib.loads(text) == fig4.scale_spec(name)
     sweep.load_spec(SPECS / f"{name}.toml")  # it validates
 
@@ -291,7 +298,7 @@ def test_committed_long_chain_is_what_the_code_computes(studies):
 
 def test_readme_fig4_ratio_table_is_current(studies):
     table = block("fig4_ratio")
-    assert table == fig4.scale_markdown(studies), "run python benchmarks/fig4_scale.py"
+    assert table == fig4_scale.scale_markdown(studies), "run python benchmarks/fig4_scale.py"
 
 
 # ---- the claims of results.md "Fig. 4 at scale" ------------------------------------------------
@@ -304,7 +311,7 @@ def test_every_scale_record_covers_its_pulse(studies):
 
 
 def test_map_crossing_line_is_the_drives_and_does_not_move(studies):
-    m = fig4.map_summary(studies["fig4_ratio_map"])
+    m = fig4_scale.map_summary(studies["fig4_ratio_map"])
     line = fig4.s27_impact_velocity(m.u)
     # square 1: measured max |v* / V_(S27)(u_max) - 1| = 4.4e-5 (the 30 kHz records' du/dt)
     np.testing.assert_allclose(m.crossing[1], line, rtol=1e-3)
@@ -318,7 +325,7 @@ def test_map_crossing_line_is_the_drives_and_does_not_move(studies):
 def test_map_ratio_barely_changes_over_40_squares(studies):
     """results.md: over 40 chain squares the ratio changes by at most 11% (the steepest inputs,
     downwards), median 0; the share within 10% of 1 stays 7%."""
-    m = fig4.map_summary(studies["fig4_ratio_map"])
+    m = fig4_scale.map_summary(studies["fig4_ratio_map"])
     q = m.change(40) + 1
     # measured min 0.890, median 1.0000, max 1.004
     assert 0.85 < q.min() < 0.93 and q.max() < 1.02 and abs(np.median(q) - 1) < 2e-3
@@ -363,8 +370,9 @@ def test_sample_ratio_falls_for_every_impact(studies):
     assert all(np.all(np.diff(x.ratio) < 0.06) for x in d.values())  # falls (measured < 0.05)
 
 
-# ---- the figures ---------------------------------------------------------------------------
-def test_plot_fig4_zooms_to_the_markers_with_an_inset(tmp_path):
+# ---- the experiments' results and the figures --------------------------------------------
+def _fake_result():
+    """A fig4 Result from made-up markers at every impact of Fig. 4 (no sweep run)."""
     sq = 6
     markers = {
         m: {
@@ -373,14 +381,98 @@ def test_plot_fig4_zooms_to_the_markers_with_an_inset(tmp_path):
         }
         for m in fig4.FIG4_MODELS
     }
-    fig = figures.plot_fig4(markers)
+    return fig4.result(markers)
+
+
+def test_plot_fig4_zooms_to_the_markers_with_an_inset(tmp_path):
+    fig = fig4_figure.plot(_fake_result())
     ax, inset, bx = fig.axes[0], fig.axes[0].child_axes[0], fig.axes[1]
     assert ax.get_xlim()[1] < 0.6 and inset.get_xlim()[1] > 2.0  # zoomed; the whole curve
     assert bx.get_ylabel().startswith("V^max / V_(S27)(U^max)")
-    assert figures.save(fig, tmp_path, "fig4").stat().st_size > 10_000
+    assert save(fig, tmp_path, "fig4").stat().st_size > 10_000
+
+
+def test_fig4_labels(tmp_path):
+    """The axes of panel (a) (was tests/test_figures.py::test_fig4, on two impacts)."""
+    sq = 6
+    markers = {
+        m: {
+            (u, 500.0): (np.linspace(0.1, 0.3, sq) * u, np.linspace(0.01, 0.05, sq))
+            for u in (2.0, 3.0)
+        }
+        for m in ("chain", "engine")
+    }
+    fig = fig4_figure.plot(fig4.result(markers))
+    ax = fig.axes[0]
+    assert (ax.get_xlabel(), ax.get_ylabel()) == (
+        "U^max = max(u) / a",
+        "V^max = max(du/dt) / (a sqrt(k/m))",
+    )
+    assert save(fig, tmp_path, "fig4").stat().st_size > 10_000
+
+
+def test_fig4_result_holds_what_the_figure_draws():
+    """The ratios are input_ratio of the markers, the (S27) curves are both variants'; the
+    result is JSON."""
+    res = _fake_result()
+    for m, mk in res.markers.items():
+        for imp, (U, V) in mk.items():
+            np.testing.assert_array_equal(res.ratios[m][imp], fig4.input_ratio(U, V))
+    _, U, V = continuum.s27_curve(preset().normalized(), "printed")
+    np.testing.assert_array_equal(res.s27["printed"][0], U)
+    np.testing.assert_array_equal(res.s27["printed"][1], V)
+    assert set(res.s27) == {"energy", "printed"} and res.squares == (1, 2, 5, 10, 15, 20)
+    assert res.c_slow == pytest.approx({"chain": 0.740, "free": 0.55}, abs=1e-3)
+    text = json.dumps(res.to_json())
+    assert '"3.11, 524"' in text
+
+
+def test_fig4_section_is_the_reports_text(chain_markers, studies):
+    """The report's Fig. 4 text: what the records are, the per-impact table, the sample's
+    table, and where the studies at scale are."""
+    sample = fig4.SCALE["fig4_ratio_sample"]
+    dist = fig4.distance_summary(studies[sample.name], sample.squares)
+    res = fig4.result({"chain": chain_markers}, dist)
+    section = res.section()
+    assert res.markdown() in section
+    assert section.startswith("V^max / V_(S27)(U^max) (energy variant's curve) at squares 1, ")
+    assert "pulse at least 0.740 (chain) and 0.550 (free sample) a sqrt(k/m)" in section
+    assert fig4.ratio_markdown(list(res.rows)) in section
+    assert fig4.distance_markdown(dist, (1, 20, 40, 100, 150)) in section
+    assert "`fig4_ratio_sample`, lattice RK4" in section and "`fig4_scale`" in section
+    assert section.endswith('"Fig. 4 at scale").\n')
 
 
 def test_scale_figures_draw(tmp_path, studies):
-    paths = figures.figure_fig4_scale(tmp_path, studies)
+    paths = figures.draw("fig4_scale", fig4_scale.from_studies(studies), tmp_path)
     assert [p.name for p in paths] == ["fig4_ratio_map.png", "fig4_ratio_distance.png"]
     assert all(p.stat().st_size > 10_000 for p in paths)
+
+
+def test_scale_result_is_read_from_the_cache_only_when_complete(tmp_path, monkeypatch, studies):
+    """cached() runs nothing: None until all three studies are complete under the cache, then
+    the studies' result (the committed results copied where compute() would write them)."""
+    monkeypatch.setenv("EVS_CACHE", str(tmp_path))
+    assert fig4_scale.cached() is None
+    folders = {n: fig4.sweep_dir(fig4.scale_spec(n), n) for n in fig4.SCALE}
+    for n in ("fig4_ratio_map", "fig4_ratio_chain"):
+        folders[n].mkdir(parents=True)
+        shutil.copy(RESULTS / n / "results.csv", folders[n])
+    assert fig4_scale.cached() is None  # the sample is missing
+    rows = (RESULTS / "fig4_ratio_sample" / "results.csv").read_text().splitlines(True)
+    folders["fig4_ratio_sample"].mkdir(parents=True)
+    (folders["fig4_ratio_sample"] / "results.csv").write_text("".join(rows[:-1]))
+    assert fig4_scale.cached() is None  # one run missing
+    shutil.copy(RESULTS / "fig4_ratio_sample" / "results.csv", folders["fig4_ratio_sample"])
+    res = fig4_scale.cached()
+    assert res is not None and res.markdown() == fig4_scale.scale_markdown(studies)
+    assert res.section().endswith(res.markdown())
+    line = fig4.s27_impact_velocity(res.line_u)
+    np.testing.assert_array_equal(res.line_v, line)
+    assert res.wall_s == pytest.approx(
+        {"fig4_ratio_map": 367.7, "fig4_ratio_chain": 47.8, "fig4_ratio_sample": 8.3}, abs=0.1
+    )
+    # minutes of the registry: the committed runs' wall_s, one worker
+    assert EXPERIMENTS["fig4_scale"].minutes == pytest.approx(
+        sum(res.wall_s.values()) / 60, abs=0.05
+    )

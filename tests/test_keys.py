@@ -21,7 +21,8 @@ from typing import Any
 import numpy as np
 import pytest
 
-from evs.analysis import cache, fig4, maps, sweep
+from evs.analysis import cache, maps, sweep
+from evs.analysis.experiments import fig4
 from evs.mjcf_gen.digest import SIGNIFICANT_DIGITS, canonical, digest, round_float
 from evs.models.runs import Settings, load_scene
 
@@ -214,7 +215,7 @@ def test_fig4_sweep_folder_does_not_change_by_one_ulp(model):
     spec = fig4.fig4_spec(model)
     for towards in (UP, DOWN):
         assert nudged(spec, towards) != spec
-        assert fig4._sweep_dir(nudged(spec, towards), "x") == fig4._sweep_dir(spec, "x")
+        assert fig4.sweep_dir(nudged(spec, towards), "x") == fig4.sweep_dir(spec, "x")
 
 
 def test_a_cached_run_is_found_with_settings_one_ulp_off(tmp_path, monkeypatch, capsys):

@@ -1,18 +1,23 @@
-"""Fig. 4 / S6: the incoming pulse's (U^max, V^max) against the (S27) curve, without plotting.
+"""Fig. 4 / S6: the incoming pulse's (U^max, V^max) against the (S27) curve, and the input
+ratio V^max / V_(S27)(U^max) per impact, without plotting (the figure is
+:mod:`evs.analysis.figures.fig4`).
 
 - The impacts (:data:`FIG4_IMPACTS`: a 4 x 3 grid of ours and the paper's two printed impacts),
   the models (:data:`FIG4_MODELS`) and how long each impact's record must be
   (:func:`record_for`: sample columns and duration derived from t0, tau, the pulse speeds and
   the last tracked square, so that the drive and the pulse's passage past every tracked square
   are recorded before any reflection can arrive).
-- The sweeps behind the figure (:func:`fig4_spec`, :func:`fig4_markers`) and a check that each
-  record covers its pulse (:func:`coverage`: U^max / u_max at every tracked square).
+- The sweeps behind the figure (:func:`fig4_spec`, :func:`fig4_markers`, kept under the cache
+  directory by :func:`run_cached`) and a check that each record covers its pulse
+  (:func:`coverage`: U^max / u_max at every tracked square).
 - The input ratio V^max / V_(S27)(U^max): the marker's V over the (S27) curve's V at the same
   U (:func:`s27_velocity`, :func:`input_ratio`, :func:`ratio_rows`, :func:`ratio_markdown`).
-- At scale, beyond the paper (:data:`SCALE`, :func:`scale_spec`, :func:`spec_toml`): a map of
-  the ratio at squares 1, 20 and 40 over a 20 x 20 grid of impacts (chain), the ratio along an
-  800-square chain and along a 6 x 150 free-edged sample (lattice RK4) for a few impacts, and
-  their summaries (:func:`map_summary`, :func:`distance_summary`, :func:`scale_markdown`).
+- The studies at scale (:data:`SCALE`, :func:`scale_spec`): what they run is defined here, as
+  the ratio along a row (:func:`distance_summary`, :func:`distance_markdown`), because this
+  experiment's report shows the 6 x 150 sample's; the experiment that runs all three, and
+  the 400-impact map's summary, is :mod:`evs.analysis.experiments.fig4_scale`.
+- :func:`compute`: the :class:`Result` of the figure's two sweeps (chain model and engine)
+  and of the 6 x 150 sample.
 
 The (S27) curve the ratio refers to is the ``energy`` variant's (docs/physics.md, E3): the
 conservative chain that the chain model, the lattice and the engine realise.
@@ -21,7 +26,6 @@ conservative chain that the chain model, the lattice and the engine realise.
 from __future__ import annotations
 
 import functools
-import json
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -31,6 +35,7 @@ from typing import Any
 import numpy as np
 
 from evs.analysis import cache, sweep
+from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.impacts import FINE_HZ  # velocities are differentiated from u
 from evs.analysis.paper import TRACKED_ROW, paper_value
 from evs.mjcf_gen.digest import digest
@@ -174,8 +179,9 @@ def fig4_spec(model: str, impacts=FIG4_IMPACTS) -> dict:
     }
 
 
-def _sweep_dir(spec: dict, name: str) -> Path:
-    """A cache folder named by the spec and the code that runs it (new code: a new sweep)."""
+def sweep_dir(spec: dict, name: str) -> Path:
+    """A sweep's folder under the cache directory, named by the spec and the code that runs it
+    (new code: a new sweep)."""
     code = cache.code_fingerprint(spec["model"]["model"])
     return cache.cache_dir() / "sweeps" / f"{name}-{digest([spec, code], length=12)}"
 
@@ -183,7 +189,7 @@ def _sweep_dir(spec: dict, name: str) -> Path:
 def run_cached(spec: dict, name: str, *, workers: int | None = None) -> dict[str, np.ndarray]:
     """Run (or load) a sweep under the cache directory; its results table. The cache's own
     file: a damaged row is dropped (one line on stderr) and run again."""
-    res = sweep.run_sweep(spec, _sweep_dir(spec, name), workers=workers, repair=True)
+    res = sweep.run_sweep(spec, sweep_dir(spec, name), workers=workers, repair=True)
     if res.failed:
         raise RuntimeError(f"{name} sweep: {res.failed} runs failed (see {res.out}/results.csv)")
     return res.table
@@ -328,6 +334,10 @@ class ScaleStudy:
 MAP_U_MM = tuple(float(x) for x in np.round(np.linspace(2.0, 5.0, 20), 6))
 MAP_V_MM_S = tuple(float(x) for x in np.round(sweep.spaced(100.0, 1600.0, 20, "log"), 3))
 
+# The descriptions still name evs.analysis.fig4.record_for (now in this module): a description
+# is part of the spec, so of its cache folder's name (sweep_dir) and of the spec in the
+# committed benchmarks/results/fig4/NAME/sweep.json; rewording it means a new cache folder
+# (the runs again) and those files out of date.
 SCALE = {
     s.name: s
     for s in (
@@ -388,42 +398,6 @@ def scale_spec(name: str) -> dict[str, Any]:
     }
 
 
-def _toml_value(v: Any) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int | float):
-        return repr(v)
-    if isinstance(v, str):
-        return json.dumps(v)
-    if isinstance(v, list | tuple):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
-    if isinstance(v, dict):
-        return "{ " + ", ".join(f"{json.dumps(k)} = {_toml_value(x)}" for k, x in v.items()) + " }"
-    raise TypeError(f"no TOML for {v!r}")
-
-
-def spec_toml(spec: dict[str, Any], name: str) -> str:
-    """A sweep spec as TOML (``tomllib.loads`` of it gives ``spec`` back)."""
-    lines = [
-        f"# {name}: written by `python benchmarks/fig4_scale.py --write-specs` from",
-        "# evs.analysis.fig4.scale_spec; tests/test_fig4.py checks that it is current.",
-        f"description = {_toml_value(spec['description'])}",
-        f"base = {_toml_value(spec['base'])}",
-        "runs = [",
-        *(f"  {_toml_value(r)}," for r in spec["runs"]),
-        "]",
-        "",
-        "[model]",
-        *(f"{k} = {_toml_value(v)}" for k, v in spec["model"].items()),
-        "",
-        "[set]",
-        *(f"{json.dumps(k)} = {_toml_value(v)}" for k, v in spec["set"].items()),
-    ]
-    for m in spec["metrics"]:
-        lines += ["", "[[metrics]]", *(f"{k} = {_toml_value(v)}" for k, v in m.items())]
-    return "\n".join(lines) + "\n"
-
-
 def ratios_of(table: dict[str, np.ndarray], squares: Sequence[int]) -> dict:
     """impact -> the ratio at ``squares`` from a study's results table."""
     return {imp: input_ratio(U, V) for imp, (U, V) in markers_of(table, squares).items()}
@@ -463,58 +437,6 @@ def distance_summary(table: dict[str, np.ndarray], squares: Sequence[int]) -> li
     return [Distance(imp, sq, r, within(r, sq)) for imp, r in ratios_of(table, sq).items()]
 
 
-@dataclass(frozen=True)
-class MapSummary:
-    """The ratio map: grids (v x u) of the ratio at each square, and where it crosses 1."""
-
-    u: np.ndarray  # mm
-    v: np.ndarray  # mm/s
-    squares: tuple[int, ...]
-    ratio: dict[int, np.ndarray]  # square -> (len(v), len(u))
-    crossing: dict[int, np.ndarray]  # square -> v_max (mm/s) where the ratio is 1, per u
-
-    def change(self, square: int) -> np.ndarray:
-        """ratio at ``square`` / ratio at square 1 - 1, per impact."""
-        return self.ratio[square] / self.ratio[self.squares[0]] - 1.0
-
-    def crossing_law(self, square: int) -> tuple[float, float]:
-        """``(C, p)`` of the least-squares fit v = C u^p (mm/s, mm) of the crossing line."""
-        v = self.crossing[square]
-        ok = np.isfinite(v)
-        p, logC = np.polyfit(np.log(self.u[ok]), np.log(v[ok]), 1)
-        return float(np.exp(logC)), float(p)
-
-    def closer(self, square: int) -> float:
-        """The fraction of impacts whose ratio is closer to 1 at ``square`` than at square 1."""
-        r0, r = self.ratio[self.squares[0]], self.ratio[square]
-        return float(np.mean(np.abs(np.log(r)) < np.abs(np.log(r0))))
-
-
-def _crossing(v: np.ndarray, r: np.ndarray) -> float:
-    """v where r (increasing with v) crosses 1, interpolating log r against log v."""
-    lr = np.log(r)
-    k = np.flatnonzero((lr[:-1] < 0) & (lr[1:] >= 0))
-    if len(k) == 0:
-        return math.nan
-    i = int(k[0])
-    f = -lr[i] / (lr[i + 1] - lr[i])
-    return float(np.exp(np.log(v[i]) + f * (np.log(v[i + 1]) - np.log(v[i]))))
-
-
-def map_summary(table: dict[str, np.ndarray], squares: Sequence[int] = (1, 20, 40)) -> MapSummary:
-    """The ratio map of the ``fig4_ratio_map`` study's results table."""
-    ratios = ratios_of(table, squares)
-    u = np.unique(table["drive.u_max_mm"])
-    v = np.unique(table["drive.v_max_mm_s"])
-    grids = {s: np.full((len(v), len(u)), np.nan) for s in squares}
-    for (uu, vv), r in ratios.items():
-        i, j = int(np.searchsorted(v, vv)), int(np.searchsorted(u, uu))
-        for n, s in enumerate(squares):
-            grids[s][i, j] = r[n]
-    cross = {s: np.array([_crossing(v, g[:, j]) for j in range(len(u))]) for s, g in grids.items()}
-    return MapSummary(u, v, tuple(squares), grids, cross)
-
-
 def s27_impact_velocity(u_mm, params: Params | None = None) -> np.ndarray:
     """The v_max (mm/s) of the impact whose (u_max, v_max) lies on (S27): V_(S27)(u_max/a)
     in mm/s (square 1 carries the drive's own maxima)."""
@@ -523,12 +445,8 @@ def s27_impact_velocity(u_mm, params: Params | None = None) -> np.ndarray:
     return V * p.a / p.time_scale * 1e3
 
 
-def load_studies(out: str | Path) -> dict[str, dict[str, np.ndarray]]:
-    """The results tables of the studies of :data:`SCALE` under ``out`` (``out/NAME``)."""
-    return {n: sweep.read_results(Path(out) / n / "results.csv") for n in SCALE}
-
-
-def _fmt(x: float | None, spec: str = ".3f") -> str:
+def cell(x: float | None, spec: str = ".3f") -> str:
+    """A table cell: ``x`` formatted, or a dash where it is None or not finite."""
     return "—" if x is None or not np.isfinite(x) else format(x, spec)
 
 
@@ -541,83 +459,109 @@ def distance_markdown(rows: list[Distance], columns: Sequence[int]) -> str:
     head += ["within 10% of 1 from square", f"ratio at {last} / at 1", f"at {last} / at {half}"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for d in rows:
-        cells = [f"({d.impact[0]:g}, {d.impact[1]:g})", *(_fmt(d.at(c)) for c in columns)]
-        cells += [_fmt(d.within_10, "d"), _fmt(d.at(last) / d.at(1)), _fmt(d.at(last) / d.at(half))]
+        cells = [f"({d.impact[0]:g}, {d.impact[1]:g})", *(cell(d.at(c)) for c in columns)]
+        cells += [cell(d.within_10, "d"), cell(d.at(last) / d.at(1)), cell(d.at(last) / d.at(half))]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
-def map_markdown(m: MapSummary, u_marks: Sequence[float] = (2.0, 3.1, 4.0, 5.0)) -> str:
-    """Per square of the map: the ratio's range, the share of impacts within 10% of 1, how much
-    the ratio has changed since square 1, and v_max where the ratio is 1 at a few u_max."""
-    cols = [int(np.argmin(np.abs(m.u - u))) for u in u_marks]
-    head = ["square", "ratio: min, median, max", "within 10% of 1"]
-    head += ["ratio / ratio at square 1: min, median, max"]
-    head += [f"ratio 1 at u_max = {m.u[c]:.2f} mm: v_max (mm/s)" for c in cols]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for s in m.squares:
-        r, q = m.ratio[s], m.change(s) + 1.0
-        cells = [str(s), f"{np.nanmin(r):.3f}, {np.nanmedian(r):.3f}, {np.nanmax(r):.3f}"]
-        cells.append(f"{np.mean(np.abs(r - 1) <= 0.1):.1%}")
-        cells.append(f"{np.nanmin(q):.3f}, {np.nanmedian(q):.4f}, {np.nanmax(q):.3f}")
-        cells += [_fmt(m.crossing[s][c], ".1f") for c in cols]
-        lines.append("| " + " | ".join(cells) + " |")
-    C, p = m.crossing_law(m.squares[0])
-    lines += [
-        "",
-        f"Ratio 1 at square 1 (the drive itself on (S27)): v_max = {C:.1f} mm/s x "
-        f"(u_max / mm)^{p:.2f} (least squares over the {len(m.u)} u_max of the grid).",
-    ]
-    return "\n".join(lines) + "\n"
+# ---- the experiment ----------------------------------------------------------------------
+Markers = dict[tuple[float, float], tuple[np.ndarray, np.ndarray]]  # impact -> (U, V)
+LATERAL = ("chain", "free")  # the physics.lateral of FIG4_MODELS' scenes
 
 
-def scale_markdown(studies: dict[str, dict[str, np.ndarray]]) -> str:
-    """The README's "Fig. 4 at scale" tables, from the three studies' results tables."""
-    m = map_summary(studies["fig4_ratio_map"], SCALE["fig4_ratio_map"].squares)
-    chain = distance_summary(studies["fig4_ratio_chain"], SCALE["fig4_ratio_chain"].squares)
-    sample = distance_summary(studies["fig4_ratio_sample"], SCALE["fig4_ratio_sample"].squares)
-    n = len(studies["fig4_ratio_map"]["index"])
-    return "\n".join(
-        [
-            f"Map, chain model (energy), {n} impacts (`fig4_ratio_map`):",
-            "",
-            map_markdown(m),
-            f"Along an {chain[0].squares[-1]}-square chain (`fig4_ratio_chain`):",
-            "",
-            distance_markdown(chain, (1, 20, 40, 100, 150, 400, 800)),
-            f"Along row 3 of a free-edged 6-row sample, squares 1-{sample[0].squares[-1]} "
-            "(`fig4_ratio_sample`, lattice RK4):",
-            "",
-            distance_markdown(sample, (1, 20, 40, 100, 150)),
-        ]
+@dataclass(frozen=True)
+class Result(_Result):
+    """Fig. 4 / S6: the markers of each model, their ratio, the (S27) curves, the tables.
+
+    Attributes:
+        squares: the paper's squares (:func:`fig4_squares`).
+        paper_impacts: the paper's two impacts (:data:`PAPER_IMPACTS`).
+        markers: model -> impact -> (U^max, V^max) at ``squares`` (:func:`fig4_markers`).
+        ratios: model -> impact -> V^max / V_(S27)(U^max) at ``squares`` (:func:`input_ratio`).
+        s27: variant (energy, printed) -> (U^max, V^max) along the whole (S27) curve.
+        rows: the per-impact table (:func:`ratio_rows`).
+        sample: the ratio along row 3 of the 6 x 150 sample, per impact (``sample_name``).
+        c_slow: lateral (chain, free) -> the records' bound on the pulse's speed
+            (:func:`pulse_speeds`, a sqrt(k/m)).
+    """
+
+    figures = ("fig4_Umax_Vmax",)
+
+    squares: tuple[int, ...]
+    paper_impacts: tuple[tuple[float, float], ...]
+    markers: dict[str, Markers]
+    ratios: dict[str, dict[tuple[float, float], np.ndarray]]
+    s27: dict[str, tuple[np.ndarray, np.ndarray]]
+    rows: tuple[RatioRow, ...]
+    sample: tuple[Distance, ...]
+    sample_name: str
+    c_slow: dict[str, float]
+
+    def markdown(self) -> str:
+        """The ratio per impact, and along the 6 x 150 sample."""
+        return "\n".join(
+            [
+                ratio_markdown(list(self.rows)),
+                f"Along row 3 of a free-edged 6-row sample (`{self.sample_name}`, lattice RK4):",
+                "",
+                distance_markdown(list(self.sample), (1, 20, 40, 100, 150)),
+            ]
+        )
+
+    def section(self) -> str:
+        """The tables, what they hold, and where the studies at scale are."""
+        return "\n".join(
+            [
+                "V^max / V_(S27)(U^max) (energy variant's curve) at squares 1, 10 and 20, per "
+                "impact of Fig. 4. Each record covers its drive and its pulse's passage past "
+                "square 20 before any reflection: columns and duration from "
+                "`evs.analysis.experiments.fig4.record_for` (t0 = 3 tau, plateau at t0 + 4 tau, "
+                f"pulse at least {self.c_slow['chain']:.3f} (chain) and "
+                f"{self.c_slow['free']:.3f} (free sample) a sqrt(k/m)); the last column is "
+                "U^max / u_max, 1 where the record holds the whole plateau.",
+                "",
+                self.markdown(),
+                "The 400-impact map and the 800-square chain are the experiment `fig4_scale` "
+                "(`evs experiment fig4_scale --out OUT`, or `python benchmarks/fig4_scale.py`; "
+                'docs/results.md, "Fig. 4 at scale").',
+                "",
+            ]
+        )
+
+
+def result(
+    markers: dict[str, Markers],
+    sample: Sequence[Distance] = (),
+    *,
+    sample_name: str = "fig4_ratio_sample",
+    norm: Normalized | None = None,
+) -> Result:
+    """The :class:`Result` of ``markers`` (model -> :func:`fig4_markers`; models of
+    :data:`FIG4_MODELS`) and the sample's :func:`distance_summary`: the ratios (the input
+    ratio of each marker), the (S27) curves of both variants and the per-impact table."""
+    norm = norm or preset().normalized()
+    ratios = {
+        m: {imp: input_ratio(U, V, norm) for imp, (U, V) in mk.items()} for m, mk in markers.items()
+    }
+    return Result(
+        squares=tuple(fig4_squares()),
+        paper_impacts=PAPER_IMPACTS,
+        markers=markers,
+        ratios=ratios,
+        s27={v: continuum.s27_curve(norm, v)[1:] for v in ("energy", "printed")},
+        rows=tuple(ratio_rows(markers)),
+        sample=tuple(sample),
+        sample_name=sample_name,
+        c_slow={lat: pulse_speeds(preset().normalized(), preset(), lat)[0] for lat in LATERAL},
     )
 
 
-def report_markdown(*, workers: int | None = None) -> str:
-    """The report's Fig. 4 section: the ratio per impact of the figure's runs (both models;
-    the same cached sweeps as ``evs figure fig4``) and along the 6 x 150 sample (8 s of runs,
-    cached). The 400-impact map and the 800-square chain are ``python
-    benchmarks/fig4_scale.py`` (README, "Fig. 4 at scale")."""
+def compute(*, workers: int | None = None) -> Result:
+    """The figure's two sweeps (chain model and engine, 14 impacts each) and the 6 x 150
+    sample's (8 s of runs), each run or loaded under the cache directory (:func:`run_cached`;
+    all cores unless ``workers``)."""
     markers = {m: fig4_markers(m, workers=workers) for m in FIG4_MODELS}
-    rows = ratio_rows(markers)
     sample = SCALE["fig4_ratio_sample"]
     table = run_cached(scale_spec(sample.name), sample.name, workers=workers)
-    dist = distance_summary(table, sample.squares)
-    c_slow = {
-        lat: pulse_speeds(preset().normalized(), preset(), lat)[0] for lat in ("chain", "free")
-    }
-    return "\n".join(
-        [
-            "V^max / V_(S27)(U^max) (energy variant's curve) at squares 1, 10 and 20, per impact "
-            "of Fig. 4. Each record covers its drive and its pulse's passage past square 20 "
-            "before any reflection: columns and duration from `evs.analysis.fig4.record_for` "
-            f"(t0 = 3 tau, plateau at t0 + 4 tau, pulse at least {c_slow['chain']:.3f} "
-            f"(chain) and {c_slow['free']:.3f} (free sample) a sqrt(k/m)); the last column is "
-            "U^max / u_max, 1 where the record holds the whole plateau.",
-            "",
-            ratio_markdown(rows),
-            f"Along row 3 of a free-edged 6-row sample (`{sample.name}`, lattice RK4):",
-            "",
-            distance_markdown(dist, (1, 20, 40, 100, 150)),
-        ]
-    )
+    return result(markers, distance_summary(table, sample.squares), sample_name=sample.name)
