@@ -430,7 +430,7 @@ REPAIR_HINT = (
 
 
 def _done_keys(path: Path, repair: bool = False) -> set[str]:
-    """Keys already in results.csv (:func:`evs.analysis.sweep.rows_done`: every row checked;
+    """Keys already in results.csv (:func:`evs.analysis.results_file.rows_done`: every row checked;
     a damaged one is an error, or dropped with ``repair``)."""
     rows = rows_done(path, statuses=STATUSES, repair=repair, hint=REPAIR_HINT)
     if rows and rows[0] != list(COLUMNS):
@@ -506,11 +506,11 @@ def read_map(spec: MapSpec, path: str | Path) -> Map | None:
 
 def rekey(spec: MapSpec, path: str | Path) -> int:
     """Rewrite the ``key`` column of a map's results.csv under the current key scheme
-    (:func:`evs.analysis.sweep.rekey_rows`, each row's ``A`` and ``y`` checked against the
+    (:func:`evs.analysis.results_file.rekey_rows`, each row's ``A`` and ``y`` checked against the
     point its ``index`` names); the number of keys that changed.
 
     Raises:
-        SweepError: (a ValueError) see :func:`evs.analysis.sweep.rekey_rows`.
+        SweepError: (a ValueError) see :func:`evs.analysis.results_file.rekey_rows`.
     """
     expected = [({"A": a, "y": y}, _point_key(spec, a, y)) for _, a, y in spec.points()]
     return rekey_rows(path, COLUMNS, expected, "point", f"map {spec.name}")
