@@ -50,7 +50,7 @@ def _sources(A: float) -> dict[str, Callable[[str], Any]]:
     ``prl2017-printed``, "energy" is ``prl2017``: their J differ, E4), the continuum soliton
     (9)-(11) at amplitude A, the existence limits (S25), the discrete chain driven by the
     printed soliton (as the paper says it drove its chain; every pairing is in
-    :func:`evs.analysis.experiments.pairings`), and the bands (S33), all on the paper's
+    :mod:`evs.analysis.experiments.pairings`), and the bands (S33), all on the paper's
     normalised ``(25 deg, 0.073, 1.70)``."""
     norm = normalized_preset("prl2017")
     dims = {"printed": preset("prl2017-printed"), "energy": preset("prl2017")}

@@ -19,10 +19,10 @@ def runs():
 
 @pytest.fixture(scope="module")
 def pairings():
-    """(chain, soliton) -> the four pairings of experiments.pairings."""
-    from evs.analysis.experiments import legacy as experiments
+    """(chain, soliton) -> the four pairings of evs.analysis.experiments.pairings."""
+    from evs.analysis.experiments import pairings
 
-    return {(p.chain, p.soliton): p for p in experiments.pairings()}
+    return {(p.chain, p.soliton): p for p in pairings.compute().rows}
 
 
 def test_printed_soliton_matches_the_paper_on_either_chain(pairings, pv):

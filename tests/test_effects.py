@@ -77,8 +77,8 @@ def test_report_damping_effect_on_the_displacement_amplitude(pv):
     """The report's damping table: the paper's claim is about the displacement amplitude.
     Measured U^max drops 0.4%, 0.7%, 0.9% at squares 5, 10, 20 (`evs reproduce`, "Damping"):
     damping grows with distance and stays below the paper's 10%."""
-    from evs.analysis.experiments import legacy as experiments
+    from evs.analysis.experiments import damping
 
-    d = experiments.damping_effect()
+    d = damping.compute()
     assert np.all(np.diff(d.U_drop) > 0) and d.U_drop[0] > 0
     assert np.all(d.U_drop < pv("experiments.damping_effect").value)

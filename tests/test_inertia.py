@@ -33,9 +33,9 @@ def test_geometric_preset_is_the_drawn_square():
 
 @pytest.fixture(scope="module")
 def comparison():
-    from evs.analysis.experiments import legacy as experiments
+    from evs.analysis.experiments import e7_inertia
 
-    return dict(experiments.inertia_presets().rows)
+    return dict(e7_inertia.compute().rows)
 
 
 def test_what_the_geometric_inertia_changes(comparison):

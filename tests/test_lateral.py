@@ -1,11 +1,11 @@
 """E6, the explanation: the periodic lateral boundary (lattice ODE and engine), the hinge law
-with a transverse stiffness k_s (lattice ODE), and every claim of results.md "E6" that
-analysis/lateral.py's studies make.
+with a transverse stiffness k_s (lattice ODE), every claim of results.md "E6" that the studies
+of analysis/experiments/e6.py make, and its two figures.
 
 Bounds on agreements between implementations are 10-30x the values measured with each test's
 own expression (printed once: ``.venv/bin/python -m pytest tests/test_lateral.py::<test>``);
 the claims' thresholds are results.md's words, with the measured values in the comments
-(``python -m evs.analysis.lateral`` prints them all)."""
+(``evs experiment e6`` prints them all)."""
 
 from __future__ import annotations
 
@@ -17,8 +17,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evs.analysis import lateral
-from evs.analysis.experiments import legacy as experiments
+from evs.analysis.experiments import EXPERIMENTS, e6
 from evs.analysis.metrics import relative
 from evs.mjcf_gen.build import (
     FieldMap,
@@ -186,8 +185,8 @@ def test_periodic_lattice_keeps_its_two_row_period():
     (rows 2 apart alike), whatever its number of rows: an independent check of the wrap, whose
     squares are hinged across it and not by symmetry."""
     two, six = (
-        lateral.lattice_run(
-            lateral.scene(
+        e6.lattice_run(
+            e6.scene(
                 "sample_6x40", (4.10, 1166.0), **{"physics.lateral": "periodic", "lattice.rows": n}
             )
         )
@@ -270,9 +269,9 @@ def test_k_s_equal_to_k_is_todays_law_exactly():
     """k_s = k runs the anisotropic law and gives today's isotropic model bit for bit, with y
     free and with the periodic boundary."""
     for over in ({}, {"physics.lateral": "periodic"}):
-        iso = lateral.lattice_run(lateral.scene("sample_6x40", (4.10, 1166.0), **over))
+        iso = e6.lattice_run(e6.scene("sample_6x40", (4.10, 1166.0), **over))
         over_ks = over | {"physics.k_s_over_k": 1.0}
-        ani = lateral.lattice_run(lateral.scene("sample_6x40", (4.10, 1166.0), **over_ks))
+        ani = e6.lattice_run(e6.scene("sample_6x40", (4.10, 1166.0), **over_ks))
         assert np.array_equal(iso.u, ani.u) and np.array_equal(iso.v, ani.v)
         assert np.array_equal(iso.theta, ani.theta)
     ode = LatticeODE(_small({"physics.k_s_over_k": 1.0}))
@@ -306,36 +305,41 @@ def test_engine_and_chain_refuse_the_transverse_stiffness():
 
 
 def test_transverse_timestep_is_converged():
-    """k_s = 100 k at lateral.substeps (80 a record period) against twice as many steps."""
-    sc = lateral.scene("sample_6x40", (4.10, 1166.0), **{"physics.k_s_over_k": 100.0})
-    n = lateral.substeps(100.0)
+    """k_s = 100 k at e6.substeps (80 a record period) against twice as many steps."""
+    sc = e6.scene("sample_6x40", (4.10, 1166.0), **{"physics.k_s_over_k": 100.0})
+    n = e6.substeps(100.0)
     assert n == 80
-    a = lateral.lattice_run(sc)
+    a = e6.lattice_run(sc)
     b = simulate(sc, model="lattice", method="RK4", timestep=PERIOD / (2 * n))
     assert relative(a.u, b.u) <= RK4_CONVERGED
 
 
 # ---- the studies and results.md's claims -----------------------------------------------------
 @pytest.fixture(scope="module")
-def res() -> lateral.LateralResult:
-    return lateral.study()
+def res() -> e6.Cause:
+    return e6.study()
 
 
-STRONG, WEAK = lateral.IMPACTS
+@pytest.fixture(scope="module")
+def motion() -> e6.Motion:
+    return e6.motion()
+
+
+STRONG, WEAK = e6.IMPACTS
 
 
 def test_readme_lateral_table_is_current(res):
     assert block("lateral") == res.markdown()
 
 
-def test_study_reproduces_the_e6_table(res):
+def test_study_reproduces_the_e6_table(res, motion):
     """The lattice RK4 at T_rec/8 gives E6's engine numbers (row 3, before 10 ms): y free
     0.261, y held 0.036 against the chain."""
-    e6 = {name: early for name, early, _ in experiments.e6().table}
+    table = {name: early for name, early, _ in motion.table}
     free = res.bound("free edges, y free", STRONG).diff
     held = res.bound("free edges, y held", STRONG).diff
-    assert abs(free - e6["(x, y, rz) vs chain (energy)"]) < 1e-4
-    assert abs(held - e6["(x, rz) vs chain (energy)"]) < 1e-4
+    assert abs(free - table["(x, y, rz) vs chain (energy)"]) < 1e-4
+    assert abs(held - table["(x, rz) vs chain (energy)"]) < 1e-4
 
 
 def test_a_the_middle_row_approaches_the_chain_and_row_3_does_not(res):
@@ -343,11 +347,11 @@ def test_a_the_middle_row_approaches_the_chain_and_row_3_does_not(res):
     at N = 2, 0.008 at N = 32; periodic 0.009), while row 3, two rows from the free edge,
     levels off (0.184, 0.180, 0.181, 0.181 for N = 12 ... 32; weak impact 0.041)."""
     for imp, floor in ((STRONG, 0.18), (WEAK, 0.041)):
-        mids = [res.row(imp, n).middle for n in lateral.ROWS]
+        mids = [res.row(imp, n).middle for n in e6.ROWS]
         assert all(a > b for a, b in itertools.pairwise(mids))
         assert res.row(imp, 32).middle < 0.01
         assert abs(res.row(imp, 32).middle - res.bound("periodic", imp).diff) < 0.002
-        row3 = [res.row(imp, n).row3 for n in lateral.ROWS if n >= 12]
+        row3 = [res.row(imp, n).row3 for n in e6.ROWS if n >= 12]
         assert max(row3) - min(row3) < 0.005
         assert abs(row3[-1] - floor) < 0.002
 
@@ -384,10 +388,10 @@ def test_c_no_transverse_stiffness_brings_the_strong_impact_within_5_percent(res
     (0.049, 0.048, 0.047), where the chain with that k_s is itself 4.4% to 8.6% from (S8); the
     largest |v| hardly changes above k_s = k (1.288 mm, 1.277 mm at 100 k)."""
     strong = res.transverse_at(STRONG)
-    assert min(p.free for p in strong) > 0.2 > lateral.TARGET
-    assert res.closest_transverse(STRONG).ratio == max(lateral.RATIOS)
-    weak_in = [p.ratio for p in res.transverse_at(WEAK) if p.free < lateral.TARGET]
-    assert weak_in == [r for r in lateral.RATIOS if r >= 10.0]
+    assert min(p.free for p in strong) > 0.2 > e6.TARGET
+    assert res.closest_transverse(STRONG).ratio == max(e6.RATIOS)
+    weak_in = [p.ratio for p in res.transverse_at(WEAK) if p.free < e6.TARGET]
+    assert weak_in == [r for r in e6.RATIOS if r >= 10.0]
     for p in res.transverse_at(WEAK):
         if p.ratio >= 10.0:
             assert p.chain_ks > 0.04
@@ -401,7 +405,7 @@ def test_d_at_one_percent_the_differences_stay(res):
     """(d) At 1% of the amplitude each difference keeps 80% to 100% of its size (free 6 rows,
     4.10 mm: 0.215 against 0.261; row 3 of 32 rows 0.154 against 0.181; periodic 0.009 and
     0.009): the effect is linear in the amplitude, not a nonlinear one."""
-    lo = min(lateral.SCALES)
+    lo = min(e6.SCALES)
     pairs = [
         (res.bound("free edges, y free", i, lo).diff, res.bound("free edges, y free", i).diff)
         for i in (STRONG, WEAK)
@@ -417,9 +421,54 @@ def test_d_at_one_percent_the_differences_stay(res):
 
 def test_lateral_figure(res, tmp_path):
     from evs.analysis import figures
+    from evs.analysis.figures import e6 as drawing
 
-    fig = figures.plot_lateral(res)
+    result = e6.Result(motion=_motion(), cause=res)
+    fig = drawing.plot(result, "e6_lateral_edges")
     assert len(fig.axes) == 3
-    path = figures.save(fig, tmp_path, "e6_lateral_edges")
+    path = figures.style.save(fig, tmp_path, "e6_lateral_edges")
     assert path.stat().st_size > 10_000
-    assert figures.FIGURES["lateral"] is figures.figure_lateral
+    assert [p.name for p in figures.draw("e6", result, tmp_path)] == [
+        "e6_lateral_motion.png",
+        "e6_lateral_edges.png",
+    ]
+    assert EXPERIMENTS["e6"].figures == ("e6_lateral_motion", "e6_lateral_edges")
+
+
+# ---- E6's comparison: its table and its figure ------------------------------------------------
+def _motion(rows: int = 6, cols: int = 24, nt: int = 61) -> e6.Motion:
+    """A small synthetic E6 comparison: a tanh front along the row, every run alike."""
+    t = np.linspace(0, 20e-3, nt)
+    j = np.arange(cols)
+    u = 4e-3 * 0.5 * (1 + np.tanh((t[:, None] * 2e3 - j[None, :]) / 2.0))
+    v = 0.1 * np.repeat(u[:, None, :], rows, axis=1)
+    return e6.Motion(
+        impact=e6.IMPACT, t=dict.fromkeys(e6.RUNS, t), u=dict.fromkeys(e6.RUNS, u), v=v, table=[]
+    )
+
+
+def test_e6_figure(res, tmp_path):
+    from evs.analysis import figures
+    from evs.analysis.figures import e6 as drawing
+
+    fig = drawing.plot(e6.Result(motion=_motion(), cause=res), "e6_lateral_motion")
+    assert [(ax.get_xlabel(), ax.get_ylabel()) for ax in fig.axes if ax.get_visible()] == [
+        ("square j (row 3)", "u_j (mm)"),
+        ("t (ms)", "u_j (mm)"),
+        ("square j", "v_j (mm)"),
+    ]
+    path = figures.style.save(fig, tmp_path, "e6")
+    assert path.stat().st_size > 10_000
+
+
+def test_e6_result_holds_arrays_and_its_tables(res, motion):
+    """The Result holds row 3's u(t) of the three runs, not their trajectories; its markdown
+    is docs/results.md's two blocks, E6's table first."""
+    m = motion
+    assert set(m.u) == set(m.t) == set(e6.RUNS)
+    assert all(isinstance(x, np.ndarray) for x in (*m.u.values(), *m.t.values(), m.v))
+    assert m.u["full"].shape == m.u["chain"].shape == (len(m.t["full"]), 40)
+    assert m.v.shape == (len(m.t["full"]), 6, 40)
+    result = e6.Result(m, res)
+    assert result.markdown() == block("e6") + "\n" + block("lateral")
+    assert result.section().startswith(block("e6"))

@@ -38,9 +38,9 @@ def test_readme_crosscheck_table_is_current():
 
 @pytest.mark.slow
 def test_readme_e6_table_is_current():
-    from evs.analysis.experiments import legacy as experiments
+    from evs.analysis.experiments import e6
 
-    assert block("e6") == experiments.e6().markdown()
+    assert block("e6") == e6.motion().markdown()
 
 
 @pytest.mark.slow
@@ -91,15 +91,15 @@ def test_report_explains_every_miss_but_the_real_ones():
 
 
 def test_readme_pairings_table_is_current():
-    from evs.analysis.experiments import legacy as experiments
+    from evs.analysis.experiments import pairings
 
-    assert block("pairings") == experiments.pairings_markdown(experiments.pairings())
+    assert block("pairings") == pairings.compute().markdown()
 
 
 def test_readme_inertia_table_is_current():
-    from evs.analysis.experiments import legacy as experiments
+    from evs.analysis.experiments import e7_inertia
 
-    assert block("inertia") == experiments.inertia_presets().markdown()
+    assert block("inertia") == e7_inertia.compute().markdown()
 
 
 def test_readme_movie_frame_size_is_the_default():

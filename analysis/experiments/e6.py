@@ -1,9 +1,13 @@
-"""E6, the explanation: what makes row 3 of the free 6-row sample differ from the chain.
+"""E6: the free 6-row sample's lateral motion, and what makes its row 3 differ from the chain.
 
-Row 3's u_j(t) in the free 6 x 40 sample with dofs (x, y, rz) differs from the chain model's by
-26% of the pulse before 10 ms, with y held by 3.6% (:func:`evs.analysis.experiments.e6`). Four
-studies, each against the same chain (S8, energy variant, the isotropic vertex spring), each
-difference being E6's ``max_{t <= 10 ms, j} |u - u_chain| / max |u_chain|`` over one row:
+The comparison (:func:`motion`): row 3's u_j(t) in the free 6 x 40 sample with dofs (x, y, rz)
+against dofs (x, rz) and against the chain model (S8, energy variant), the engine at a
+sixteenth of the record period. With y free it differs from the chain by 26% of the pulse
+before 10 ms, with y held by 3.6%.
+
+The explanation (:func:`study`): four studies, each against the same chain (S8, energy variant,
+the isotropic vertex spring), each difference being E6's
+``max_{t <= 10 ms, j} |u - u_chain| / max |u_chain|`` over one row:
 
 - (a) :func:`rows_study`: free-edged samples of N = 2 ... 32 rows, row 3 and the middle row
   (1-based N/2; rows N/2 and N/2 + 1 are mirror images), and every row of the tallest;
@@ -17,11 +21,12 @@ difference being E6's ``max_{t <= 10 ms, j} |u - u_chain| / max |u_chain|`` over
 - (d) each of them again at 1% of the impact's amplitude (u_max and v_max scaled by 0.01,
   the same time profile): :func:`study` runs both.
 
-Every run is the lattice ODE's compiled RK4 at ``period / n`` (period = 1/record_rate_hz):
-n = 8, and ``8 ceil(sqrt(k_s/k))`` for k_s > k, whose hinges are stiffer (the highest
-frequency grows as sqrt(k_s)). :func:`study` computes all of it once per process (about 15 s
-on 2 cores); :meth:`LateralResult.markdown` is the README's table and the report's section,
-``python -m evs.analysis.lateral`` prints it, ``evs figure lateral`` draws it.
+Every run of the studies is the lattice ODE's compiled RK4 at ``period / n``
+(period = 1/record_rate_hz): n = 8, and ``8 ceil(sqrt(k_s/k))`` for k_s > k, whose hinges are
+stiffer (the highest frequency grows as sqrt(k_s)). :func:`study` computes all of it once per
+process (about 8 s on 2 cores). :func:`compute` gives both, the :class:`Result` that
+``evs experiment e6`` prints (:meth:`Motion.markdown` and :meth:`Cause.markdown`, the tables
+of docs/results.md) and ``evs figure e6`` draws.
 """
 
 from __future__ import annotations
@@ -33,14 +38,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.impacts import impact_scene
 from evs.analysis.metrics import relative
 from evs.analysis.paper import TRACKED_ROW
 from evs.mjcf_gen.scene import Scene
-from evs.models.runs import simulate
+from evs.models.runs import load_scene, simulate
 from evs.models.trajectory import Trajectory
 
 IMPACTS = ((4.10, 1166.0), (3.11, 524.0))  # (u_max mm, v_max mm/s), the printed ones
+IMPACT = IMPACTS[0]  # E6's comparison (:func:`motion`)
 ROWS = (2, 4, 6, 8, 12, 16, 24, 32)
 # k_s / k: 0, 1 and log-spaced from 0.01 to 100
 RATIOS = (0.0, 0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0)
@@ -51,6 +58,64 @@ SUBSTEPS = 8  # RK4 steps per record period (k_s <= k)
 PROFILE_ROWS = 12  # rows of the tallest sample shown in the per-row table
 
 
+# ---- E6: the comparison --------------------------------------------------------------------
+RUNS = ("full", "noy", "chain")  # dofs (x, y, rz), dofs (x, rz), the chain model (S8, energy)
+
+
+@dataclass(frozen=True)
+class Motion:
+    """E6's three runs for one impact: per run (:data:`RUNS`) its record times ``t[run]``
+    (nt,) in s and row 3's ``u[run]`` (nt, columns) in m (the chain's row 0), the full
+    run's lateral displacement ``v`` (nt, rows, columns) in m, and the table: per pair of runs
+    (name, difference before 10 ms, difference over the whole run)."""
+
+    impact: tuple[float, float]
+    t: dict[str, np.ndarray]
+    u: dict[str, np.ndarray]
+    v: np.ndarray
+    table: list[tuple[str, float, float]]
+
+    def markdown(self) -> str:
+        """The table (docs/results.md's ``e6`` block)."""
+        lines = [
+            "| row 3, u_j(t) | max diff / max u, t <= 10 ms | over 20 ms |",
+            "|---|---|---|",
+            *(f"| {n} | {a:.3f} | {b:.3f} |" for n, a, b in self.table),
+        ]
+        return "\n".join(lines) + "\n"
+
+
+def motion(impact: tuple[float, float] = IMPACT) -> Motion:
+    """The E6 comparison for the impact ``(u_mm, v_mm_s)``, each model starting from rest:
+    E6's difference ``max |u_a - u_b| / max |u_b|`` of row 3 between each pair of runs
+    (:func:`evs.analysis.metrics.relative`), before 10 ms and over the run.
+
+    The engine runs at a sixteenth of the record period (RK4 error ~1e-8 of the pulse, far
+    below the differences compared)."""
+    period = 1.0 / load_scene("sample_6x40").run.record_rate_hz
+    full = simulate(impact_scene("sample_6x40", *impact), timestep=period / 16)
+    noy = simulate(impact_scene("sample_6x40_noy", *impact), timestep=period / 16)
+    ch = simulate(impact_scene("chain_40", *impact), model="chain", variant="energy")
+    r = TRACKED_ROW
+    early = full.t <= EARLY_S + 1e-12
+    table = []
+    for name, a, b in (
+        ("(x, y, rz) vs (x, rz)", full.u[:, r], noy.u[:, r]),
+        ("(x, rz) vs chain (energy)", noy.u[:, r], ch.u[:, 0]),
+        ("(x, y, rz) vs chain (energy)", full.u[:, r], ch.u[:, 0]),
+    ):
+        table.append((name, relative(a[early], b[early]), relative(a, b)))
+    runs = {"full": (full, r), "noy": (noy, r), "chain": (ch, 0)}
+    return Motion(
+        impact=tuple(impact),
+        t={k: tr.t for k, (tr, _) in runs.items()},
+        u={k: tr.u[:, row].copy() for k, (tr, row) in runs.items()},
+        v=full.v,
+        table=table,
+    )
+
+
+# ---- the explanation: the runs -------------------------------------------------------------
 def substeps(k_s_over_k: float | None) -> int:
     """RK4 steps per record period: :data:`SUBSTEPS`, times ``ceil(sqrt(k_s/k))`` for k_s > k
     (h omega_max stays at the isotropic lattice's 0.55)."""
@@ -208,7 +273,7 @@ def transverse_study(ratios=RATIOS, impacts=IMPACTS, scale: float = 1.0) -> list
 
 # ---- all four ------------------------------------------------------------------------------
 @dataclass(frozen=True)
-class LateralResult:
+class Cause:
     """(a)-(c) at each of :data:`SCALES` ((d) is the second scale), and the wall time."""
 
     rows: list[RowsPoint]
@@ -239,7 +304,7 @@ class LateralResult:
 
     # ---- tables -----------------------------------------------------------------------------
     def markdown(self) -> str:
-        """The three tables (the README's, between its ``lateral`` markers, and the report's)."""
+        """The tables of (a)-(c) (docs/results.md's ``lateral`` block)."""
         imps = sorted({p.impact for p in self.rows}, key=IMPACTS.index)
         lo = min(SCALES)
 
@@ -298,9 +363,9 @@ class LateralResult:
 
 
 @functools.cache
-def study(scales: tuple[float, ...] = SCALES) -> LateralResult:
+def study(scales: tuple[float, ...] = SCALES) -> Cause:
     """(a), (b) and (c) at each of ``scales`` ((d): the impacts at 1% of their amplitude),
-    computed once per process (the report's step and ``evs figure lateral`` share it)."""
+    computed once per process."""
     t = time.perf_counter()
     rows, profile, bound, trans = [], {}, [], []
     for s in scales:
@@ -309,16 +374,34 @@ def study(scales: tuple[float, ...] = SCALES) -> LateralResult:
         profile |= {(imp, s): v for imp, v in prof.items()}
         bound += boundary_study(scale=s)
         trans += transverse_study(scale=s)
-    return LateralResult(rows, profile, bound, trans, wall_s=time.perf_counter() - t)
+    return Cause(rows, profile, bound, trans, wall_s=time.perf_counter() - t)
 
 
-def main() -> int:
-    """``python -m evs.analysis.lateral``: print the tables and the wall time."""
-    res = study()
-    print(res.markdown())
-    print(f"computed in {res.wall_s:.1f} s")
-    return 0
+# ---- the result ----------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Result(_Result):
+    """E6's comparison (``motion``, the figure ``e6_lateral_motion``) and its explanation
+    (``cause``, the figure ``e6_lateral_edges``)."""
+
+    figures = ("e6_lateral_motion", "e6_lateral_edges")
+
+    motion: Motion
+    cause: Cause
+
+    def markdown(self) -> str:
+        """E6's table, a blank line, and the tables of (a)-(c)."""
+        return self.motion.markdown() + "\n" + self.cause.markdown()
+
+    def section(self) -> str:
+        return (
+            self.motion.markdown() + "\n### What causes it\n\n"
+            "Row 3 (or the row named) against the chain (S8, energy), max |u - u_chain| / "
+            "max |u_chain| before 10 ms; lattice ODE, RK4 (docs/results.md, E6: what causes "
+            "it, says what the numbers show).\n\n" + self.cause.markdown()
+        )
 
 
-if __name__ == "__main__":  # pragma: no cover
-    raise SystemExit(main())
+def compute() -> Result:
+    """E6's comparison for the (4.10 mm, 1166 mm/s) impact (:func:`motion`) and the studies of
+    its cause (:func:`study`)."""
+    return Result(motion(), study())
