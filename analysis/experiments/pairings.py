@@ -14,7 +14,6 @@ from evs.analysis.paper import paper_value
 from evs.mjcf_gen.params import normalized_preset
 
 A = 0.05  # the soliton's amplitude, Fig. 3(a)'s
-VARIANTS = ("printed", "energy")
 
 
 @dataclass(frozen=True)
@@ -36,8 +35,8 @@ def pairings(A: float = A) -> list[Pairing]:
     printed (9) and (11))."""
     norm = normalized_preset("prl2017")
     out = []
-    for chain in VARIANTS:
-        for sol in VARIANTS:
+    for chain in ("printed", "energy"):
+        for sol in ("printed", "energy"):
             r = discrete_soliton.run(A, norm, chain, soliton_variant=sol)
             out.append(Pairing(chain, sol, r.c, r.W, r.c_U, r.W_U))
     return out
