@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evs.analysis.experiments import legacy as experiments
+from evs.analysis.experiments import figS7, figS9
 from evs.models import engine, statics
 from evs.models.runs import load_scene
 
@@ -30,8 +30,8 @@ def test_quasistatic_engine_follows_S36_S37():
     bounds the quasi-static (inertial) error, measured 0.9% in F and 0.35% in eps."""
     scene = load_scene("quasistatic_mirror")
     traj = engine.simulate(scene)
-    theta, F, eps = experiments.measured(traj, scene)
-    ok = experiments.homogeneous_window(traj)
+    theta, F, eps = figS9.measured(traj, scene)
+    ok = figS9.homogeneous_window(traj)
     assert ok.sum() > 50 and theta[ok].max() > 0.1
     Fa, ea = statics.force_strain(theta[ok], scene.params)
     assert_allclose(F[ok], Fa, rtol=1e-2, atol=0.06)
@@ -42,7 +42,7 @@ def test_quasistatic_engine_follows_S36_S37():
 def test_sech_inputs_form_no_soliton(B):
     """Fig. S7: the sech input's pulse keeps changing amplitude and width over ~100 squares,
     while the soliton-matched drive's stays within 0.5%."""
-    d = experiments.s7_drift(experiments.sech_response(B))
-    ref = experiments.s7_drift(experiments.soliton_response())
+    d = figS7.drift(figS7.sech_response(B))
+    ref = figS7.drift(figS7.soliton_response())
     assert abs(ref["amplitude_change"]) < 5e-3 and abs(ref["width_change"]) < 5e-3
     assert abs(d["amplitude_change"]) > 0.05 or abs(d["width_change"]) > 0.05
