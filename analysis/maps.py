@@ -48,7 +48,6 @@ import dataclasses
 import io
 import json
 import math
-import sys
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
@@ -60,8 +59,7 @@ import numpy as np
 from evs.analysis import cache
 from evs.analysis.backends import backend_for
 from evs.analysis.discrete_soliton import LEAD_WIDTHS
-from evs.analysis.experiments import get
-from evs.analysis.experiments.fig3_continuum import CONTOUR_RANGES
+from evs.analysis.experiments.fig3_continuum import CONTOUR_RANGES, ContourMap
 from evs.analysis.paper import TRACKED_ROW
 from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_centres
 from evs.analysis.results_file import append_rows, read_results, rekey_rows, rows_done
@@ -424,8 +422,8 @@ def _point_key(spec: MapSpec, A: float, y: float) -> str:
 
 
 REPAIR_HINT = (
-    "rerun with --repair (python -m evs.analysis.maps; Python: repair=True) to drop the "
-    "damaged rows and compute them again"
+    "rerun with --repair (python -m evs.analysis.experiments.fig3_discrete; Python: "
+    "repair=True) to drop the damaged rows and compute them again"
 )
 
 
@@ -612,11 +610,6 @@ class Map:
             self.ok, np.maximum(np.abs(self["drift_A"]), np.abs(self["drift_W"])), np.nan
         )
 
-    def within(self, tol: float = TOL) -> np.ndarray:
-        """Fitted, with c and W both within ``tol`` of the continuum's."""
-        with np.errstate(invalid="ignore"):
-            return self.ok & (np.abs(self.dev_c) <= tol) & (np.abs(self.dev_W) <= tol)
-
     def soliton(self, tol: float = TOL) -> np.ndarray:
         """Fitted, within the rigid squares' contact and strain limits (the sample), and
         amplitude and width drift by at most ``tol`` over 100 squares."""
@@ -628,55 +621,10 @@ class Map:
         """Simulated (the continuum soliton exists) but not a soliton: drift > tol or no fit."""
         return self.exists & ~self.soliton(tol)
 
-    def contour_data(self):
-        """(AA, YY, c, W, exists) on the grid, the fields of the continuum's
-        :class:`~evs.analysis.experiments.fig3_continuum.ContourMap` (c, W NaN where not
-        fitted)."""
+    def contour_data(self) -> ContourMap:
+        """The fitted c and W on the grid as a continuum
+        :class:`~evs.analysis.experiments.fig3_continuum.ContourMap` (NaN where not fitted)."""
         AA, YY = np.meshgrid(self.A, self.Y)
         c = np.where(self.ok, self["c"], np.nan)
         W = np.where(self.ok, self["W"], np.nan)
-        return AA, YY, c, W, self.exists
-
-    def continuum_data(self):
-        """The continuum's (AA, YY, c, W, exists) on the same grid."""
-        AA, YY = np.meshgrid(self.A, self.Y)
-        return AA, YY, self["c_cont"], self["W_cont"], self.exists
-
-
-# ---- command line ----------------------------------------------------------------------------
-def main(argv: list[str] | None = None) -> int:
-    """``python -m evs.analysis.maps``: compute (or resume) every map into the cache and print
-    docs/results.md's tables of them (``fig3_discrete.markdown``); ``--export DIR`` also copies
-    each map's results to ``DIR/<name>.csv``."""
-    import argparse
-    import shutil
-
-    ap = argparse.ArgumentParser(prog="python -m evs.analysis.maps", description=main.__doc__)
-    ap.add_argument("--cache", help="the maps' directory (default: cache_dir()/maps)")
-    ap.add_argument("--workers", type=int, default=1, help="worker processes (default 1)")
-    ap.add_argument("--export", help="copy each map's results.csv to DIR/<name>.csv")
-    ap.add_argument(
-        "--repair",
-        action="store_true",
-        help="drop the damaged rows of a map's results.csv (one line says which), recompute them",
-    )
-    args = ap.parse_args(argv)
-    say = lambda line: print(line, file=sys.stderr)  # noqa: E731
-    try:
-        maps = compute_all(directory=args.cache, workers=args.workers, say=say, repair=args.repair)
-    except ValueError as exc:  # a damaged results.csv, a bad --workers: one line, exit 2
-        print(f"{ap.prog}: error: {exc}", file=sys.stderr)
-        return 2
-    if args.export:
-        out = check_writable_dir(args.export)
-        for m in maps.values():
-            assert m.source is not None
-            shutil.copyfile(m.source, out / f"{m.spec.name}.csv")
-    # the tables are the experiments' (fig3_discrete's, which imports this module): taken through
-    # the registry, which imports an experiment's module on first use
-    print(get("fig3_discrete").module.markdown(maps))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+        return ContourMap(self.spec.axis, AA, YY, c, W, self.exists)

@@ -4,7 +4,8 @@ and every claim of results.md's "Fig. 3(b)-(d) and S5 from the discrete model".
 
 The full maps take ~30 min (results.md); the tests recompute a few of their points, and read the
 committed results (benchmarks/results/maps/*.csv, written by
-``python -m evs.analysis.maps --export benchmarks/results/maps``) for results.md's tables.
+``python -m evs.analysis.experiments.fig3_discrete --export benchmarks/results/maps``) for
+results.md's tables.
 """
 
 from __future__ import annotations
@@ -142,7 +143,7 @@ def test_a_damaged_row_is_an_error_and_repair_recomputes_it(tmp_path, monkeypatc
         assert str(info.value).startswith(f"{csv}: line 5, {why}")
         assert "--repair" in str(info.value) and "\n" not in str(info.value)
     assert csv.read_text() == damaged and len(calls) == 4
-    assert maps.main(["--cache", str(tmp_path), "--workers", "0"]) == 2
+    assert fig3_discrete.main(["--cache", str(tmp_path), "--workers", "0"]) == 2
     assert capsys.readouterr().err.endswith("workers: 0 is out of range: allowed an int >= 1\n")
     second = maps.compute(spec, tmp_path, repair=True)
     err = capsys.readouterr().err
@@ -260,7 +261,8 @@ def test_committed_results_are_this_codes(results, name):
 def test_readme_tables_are_current(results):
     table = block("maps").strip()
     assert table == fig3_discrete.markdown(results), (
-        "the maps tables are stale: paste `python -m evs.analysis.maps` (after computing)"
+        "the maps tables are stale: paste `python -m evs.analysis.experiments.fig3_discrete` "
+        "(after computing)"
     )
 
 

@@ -46,8 +46,8 @@ def test_readme_e6_table_is_current():
 @pytest.mark.slow
 def test_reproduce_writes_everything(tmp_path, monkeypatch):
     """`evs reproduce` end to end: the report, every figure, both movies (about 1 minute)."""
-    from evs.analysis import figures
     from evs.analysis.cli import main
+    from evs.analysis.experiments import EXPERIMENTS
 
     monkeypatch.setenv("EVS_CACHE", str(tmp_path / "cache"))
     assert main(["reproduce", "--out", str(tmp_path / "out"), "--quiet"]) == 0
@@ -57,8 +57,13 @@ def test_reproduce_writes_everything(tmp_path, monkeypatch):
         "| quantity | paper | ours | variant/model | deviation | tolerance | pass? | expected? "
         "| command |" in report
     )
-    # the discrete maps (figures.FROM_CACHE) take minutes: drawn only when already computed
-    assert len(list(out.glob("*.png"))) == len(figures.FIGURES) - len(figures.FROM_CACHE)
+    # the slow experiments (the discrete maps, Fig. 4 at scale) are drawn only from the cache
+    fast = [f for e in EXPERIMENTS.values() if not e.slow for f in e.figures]
+    assert sorted(p.stem for p in out.glob("*.png")) == sorted(fast)
+    for e in EXPERIMENTS.values():
+        assert f"## {e.title}" in report or e.slow, e.name
+    skipped = [e.how for e in EXPERIMENTS.values() if e.slow]
+    assert "skipped (not in the cache): " in report and all(h in report for h in skipped)
     assert (out / "impact_4p10mm.mp4").stat().st_size > 10_000
     assert (out / "soliton_chain.mp4").stat().st_size > 10_000
 

@@ -6,12 +6,14 @@ which each quantity holds.
 
 :func:`markdown` is docs/results.md's ``maps`` block: the tables of this experiment, of
 ``fig3_discrete_cut`` and of ``fig3_sample``, from every map of
-:func:`evs.analysis.maps.all_specs` (``python -m evs.analysis.maps`` prints it).
+:func:`evs.analysis.maps.all_specs` (``python -m evs.analysis.experiments.fig3_discrete``
+prints it).
 """
 
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,6 +23,7 @@ from evs.analysis.experiments import fig3_discrete_cut, fig3_sample
 from evs.analysis.experiments.fig3_discrete_cut import QUANTITIES, threshold
 from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.maps import TOL, Map, MapSpec
+from evs.mjcf_gen.files import check_writable_dir
 
 AXIS_LABEL = {"K": "K", "theta0": "θ0", "alpha": "α"}
 
@@ -137,3 +140,45 @@ def cached() -> Result | None:
     """The six maps if all are in the cache, else None (nothing computed)."""
     loaded = maps.load_all(specs())
     return None if loaded is None else result(loaded)
+
+
+# ---- command line ----------------------------------------------------------------------------
+def main(argv: list[str] | None = None) -> int:
+    """``python -m evs.analysis.experiments.fig3_discrete``: compute (or resume) every map
+    (:func:`evs.analysis.maps.all_specs`) into the cache and print docs/results.md's tables of
+    them (:func:`markdown`); ``--export DIR`` also copies each map's results to
+    ``DIR/<name>.csv``."""
+    import argparse
+    import shutil
+
+    ap = argparse.ArgumentParser(
+        prog="python -m evs.analysis.experiments.fig3_discrete", description=main.__doc__
+    )
+    ap.add_argument("--cache", help="the maps' directory (default: cache_dir()/maps)")
+    ap.add_argument("--workers", type=int, default=1, help="worker processes (default 1)")
+    ap.add_argument("--export", help="copy each map's results.csv to DIR/<name>.csv")
+    ap.add_argument(
+        "--repair",
+        action="store_true",
+        help="drop the damaged rows of a map's results.csv (one line says which), recompute them",
+    )
+    args = ap.parse_args(argv)
+    say = lambda line: print(line, file=sys.stderr)  # noqa: E731
+    try:
+        done = maps.compute_all(
+            directory=args.cache, workers=args.workers, say=say, repair=args.repair
+        )
+    except ValueError as exc:  # a damaged results.csv, a bad --workers: one line, exit 2
+        print(f"{ap.prog}: error: {exc}", file=sys.stderr)
+        return 2
+    if args.export:
+        out = check_writable_dir(args.export)
+        for m in done.values():
+            assert m.source is not None
+            shutil.copyfile(m.source, out / f"{m.spec.name}.csv")
+    print(markdown(done))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

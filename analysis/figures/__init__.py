@@ -27,6 +27,8 @@ def draw(
 ) -> list[Path]:
     """Draw the figures of ``result`` (those in ``only``, if given) from the module
     ``evs.analysis.figures.<experiment>`` into ``out_dir``; return their paths."""
-    module = importlib.import_module(f"{__name__}.{experiment}")
     names = [n for n in result.figures if only is None or n in only]
+    if not names:
+        return []  # an experiment with tables only has no figure module
+    module = importlib.import_module(f"{__name__}.{experiment}")
     return [save(module.plot(result, n), out_dir, n, pdf=pdf) for n in names]

@@ -12,7 +12,9 @@ from evs.analysis.experiments.fig3_continuum import ContourMap, Result
 AXIS_LABEL = {"theta0": "θ0 (deg)", "K": "K", "alpha": "α"}
 
 
-def _contour(ax, fig, data: ContourMap, field: str, title: str) -> None:
+def contour_panel(ax, fig, data: ContourMap, field: str, title: str) -> None:
+    """Contours of c or log10 W over (A, ``data.axis``), the paper's panels; grey hatching
+    where no soliton exists."""
     AA, YY, c, W, ok = data.A, data.Y, data.c, data.W, data.exists
     Z = c if field == "c" else np.log10(W)
     Yp = np.degrees(YY) if data.axis == "theta0" else YY
@@ -46,7 +48,7 @@ def plot(result: Result, name: str = "fig3bcd_contours") -> Figure:
         nrow, ncol, figsize=(5 * ncol, 4 * nrow), constrained_layout=True, squeeze=False
     )
     for ax, (axis, field, title) in zip(axes.ravel(), panels, strict=False):
-        _contour(ax, fig, result.maps[axis], field, f"{title} ({result.variant})")
+        contour_panel(ax, fig, result.maps[axis], field, f"{title} ({result.variant})")
     for ax in axes.ravel()[len(panels) :]:
         ax.set_visible(False)
     return fig

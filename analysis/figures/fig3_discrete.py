@@ -16,44 +16,18 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from evs.analysis.experiments.fig3_discrete import Result
+from evs.analysis.figures.fig3_continuum import AXIS_LABEL, contour_panel
 
 if TYPE_CHECKING:
     from evs.analysis.maps import Map
 
 AXES = ("theta0", "K", "alpha")  # the panels' columns
-AXIS_LABEL = {"theta0": "θ0 (deg)", "K": "K", "alpha": "α"}
 DEV_ROWS = (  # the deviation figures' rows: (the Map attribute, its label)
     ("dev_c", "c / c_cont − 1"),
     ("dev_W", "W / W_cont − 1 (θ fit)"),
     ("dev_W_U", "W_U / W_cont − 1 (U fit)"),
     ("drift", "max(|ΔA'|, |ΔW|) / value, 100 squares"),
 )
-
-
-def contour_panel(ax, fig, data, axis, field, title) -> None:
-    """Contours of c or log10 W over (A, ``axis``) from ``data`` = (AA, YY, c, W, exists), the
-    paper's panels; grey hatching where no soliton exists."""
-    AA, YY, c, W, ok = data
-    Z = c if field == "c" else np.log10(W)
-    Yp = np.degrees(YY) if axis == "theta0" else YY
-    cs = ax.contourf(AA, Yp, Z, levels=20, cmap="viridis")
-    fig.colorbar(cs, ax=ax, label="c (a sqrt(k/m))" if field == "c" else "log10 W (a)")
-    ax.contourf(AA, Yp, (~ok).astype(float), levels=[0.5, 1.5], colors=["0.85"], hatches=["//"])
-    bad = np.argwhere(~ok)
-    if len(bad):
-        r, q = bad[len(bad) // 2]
-        ax.text(
-            AA[r, q],
-            Yp[r, q],
-            "no soliton",
-            ha="center",
-            va="center",
-            fontsize=8,
-            bbox={"fc": "white", "alpha": 0.7, "lw": 0},
-        )
-    ax.set_xlabel("A (rad)")
-    ax.set_ylabel(AXIS_LABEL[axis])
-    ax.set_title(title)
 
 
 def _hatch_missing(ax, m: Map, Yp) -> None:
@@ -91,7 +65,7 @@ def plot_maps(chain: dict[tuple[str, str], Map]) -> Figure:
             m, ax = chain[(variant, axis)], axes[r, q]
             n = f"{len(m.spec.Y)}×{len(m.spec.A)}"
             title = f"discrete {fld}(A, {AXIS_LABEL[axis].split()[0]}), {variant}, {n}"
-            contour_panel(ax, fig, m.contour_data(), axis, fld, title)
+            contour_panel(ax, fig, m.contour_data(), fld, title)
             _mark(ax, m, np.meshgrid(m.A, plotted_y(m))[1])
     return fig
 
