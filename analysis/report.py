@@ -122,7 +122,9 @@ def experiment_section(
     else:
         result = step(name, experiment.compute)
         step.ran.append(name)
-    paths = step(f"{name}: figures", partial(figures.draw, name, result, out_dir, pdf=pdf))
+    paths = []
+    if result.figures:
+        paths = step(f"{name}: figures", partial(figures.draw, name, result, out_dir, pdf=pdf))
     parts = [f"## {experiment.title}", "", result.section().rstrip("\n"), ""]
     parts += [f"![{p.stem}]({p.name})\n" for p in paths]
     return "\n".join(parts)

@@ -137,9 +137,9 @@ def test_each_figure_module_has_its_experiment():
 
 
 def test_report_names_no_experiment():
-    """The report and the CLI loop over EXPERIMENTS: neither imports an experiment's module."""
+    """The report and the CLI loop over EXPERIMENTS: none imports an experiment's module."""
     experiments = {p.stem for p in (ROOT / "analysis/experiments").glob("*.py")} - {"__init__"}
-    for path in (ROOT / "analysis/report.py", ROOT / "analysis/cli.py"):
+    for path in (ROOT / "analysis/report.py", ROOT / "analysis/cli.py", ROOT / "analysis/verbs.py"):
         named = {
             m
             for m in _imports(path)
