@@ -217,8 +217,8 @@ def cheapest(points: list[Point], targets=TARGETS) -> dict[str, dict[str, Any] |
 
 
 def markdown(result: dict[str, Any]) -> str:
-    """README table: to reach error eps use method M at setting s: t ms (and the cheapest
-    engine method, the model with every effect)."""
+    """docs/performance.md's table: to reach error eps use method M at setting s: t ms (and
+    the cheapest engine method, the model with every effect)."""
     lines = [
         "| to reach error | use | at | wall time (ms) | cheapest engine method | at | ms |",
         "|---|---|---|---|---|---|---|",
@@ -237,7 +237,8 @@ def markdown(result: dict[str, Any]) -> str:
 
 
 def steps_markdown(result: dict[str, Any], duration_s: float = 20e-3) -> str:
-    """README table: steps per second of each fixed-step method at its middle timestep."""
+    """docs/performance.md's table: steps per second of each fixed-step method at its middle
+    timestep."""
     lines = ["| fixed-step method | dt | steps/s | error |", "|---|---|---|---|"]
     for name in STEPS:
         pts = sorted((p for p in result["points"] if p["method"] == name), key=lambda p: p["value"])

@@ -184,7 +184,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=verbs.cmd_run)
 
-    p = sub.add_parser("crosscheck", help="model-against-model differences (the README table)")
+    p = sub.add_parser(
+        "crosscheck", help="model-against-model differences (the table of docs/checks.md)"
+    )
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=verbs.cmd_crosscheck)
 

@@ -182,7 +182,7 @@ def map_markdown(m: MapSummary, u_marks: Sequence[float] = (2.0, 3.1, 4.0, 5.0))
 
 
 def scale_markdown(studies: dict[str, dict[str, np.ndarray]]) -> str:
-    """The README's "Fig. 4 at scale" tables, from the three studies' results tables."""
+    """docs/results.md's "Fig. 4 at scale" tables, from the three studies' results tables."""
     return from_studies(studies).markdown()
 
 
