@@ -126,7 +126,7 @@ def experiment_section(
     if result.figures:
         paths = step(f"{name}: figures", partial(figures.draw, name, result, out_dir, pdf=pdf))
     parts = [f"## {experiment.title}", "", result.section().rstrip("\n"), ""]
-    parts += [f"![{p.stem}]({p.name})\n" for p in paths]
+    parts += [f"![{p.stem}]({p.name})\n\n*{figures.caption(name, p.stem)}*\n" for p in paths]
     return "\n".join(parts)
 
 

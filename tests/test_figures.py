@@ -20,6 +20,7 @@ from evs.analysis.experiments import (
     figS8,
     figS9,
     figure_selection,
+    with_figures,
 )
 from evs.analysis.figures.style import save
 from evs.analysis.impacts import RowHistory
@@ -158,3 +159,11 @@ def test_results_turn_into_json():
 def test_pdf_flag(tmp_path):
     path = save(_plot("figS8", figS8.compute(n=20)), tmp_path, "s8", pdf=True)
     assert path.suffix == ".pdf" and path.read_bytes()[:4] == b"%PDF"
+
+
+def test_every_figure_has_a_one_line_caption():
+    """The report puts a caption under each figure: its figure module's CAPTIONS."""
+    for name, figs in with_figures().items():
+        for fig in figs:
+            text = figures.caption(name, fig)
+            assert text.endswith(".") and "\n" not in text and 20 < len(text) < 300, (name, fig)

@@ -48,6 +48,8 @@ import matplotlib.pyplot as plt
 
 from evs.analysis.experiments.toy import Result
 
+CAPTIONS = {"toy_squares": "y = x^2 at four points."}
+
 
 def plot(result: Result, name: str = "toy_squares"):
     fig, ax = plt.subplots()
@@ -100,7 +102,10 @@ def test_a_new_experiment_is_a_section_of_the_report(toy, tmp_path):
     step = report.Steps()
     text = report.experiment_section(toy, step, tmp_path)
     assert text.startswith("## A toy: y = x^2\n\n| x | y |\n")
-    assert "![toy_squares](toy_squares.png)" in text and (tmp_path / "toy_squares.png").exists()
+    assert (
+        "![toy_squares](toy_squares.png)\n\n*y = x^2 at four points.*" in text
+        and (tmp_path / "toy_squares.png").exists()
+    )
     assert step.ran == ["toy"] and step.skipped == []
 
 

@@ -1,5 +1,5 @@
 """The figures: one module per experiment, with the experiment's name, each
-``plot(result, name) -> Figure``.
+``plot(result, name) -> Figure``, and ``CAPTIONS``, one line per figure for the report.
 
 A figure module draws from its experiment's
 :class:`~evs.analysis.experiments.result.Result` only: it imports no model and runs no
@@ -32,3 +32,12 @@ def draw(
         return []  # an experiment with tables only has no figure module
     module = importlib.import_module(f"{__name__}.{experiment}")
     return [save(module.plot(result, n), out_dir, n, pdf=pdf) for n in names]
+
+
+def caption(experiment: str, name: str) -> str:
+    """The one-line caption of figure ``name`` (``CAPTIONS`` of its figure module).
+
+    Raises:
+        KeyError: the module gives no caption for ``name``.
+    """
+    return importlib.import_module(f"{__name__}.{experiment}").CAPTIONS[name]

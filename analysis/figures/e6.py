@@ -16,6 +16,18 @@ SQUARES = (5, 20)  # the squares whose u_j(t) is drawn
 LATERAL_MS = 10.0  # the time of the lateral profiles
 
 
+CAPTIONS = {  # one line under each figure in the report
+    "e6_lateral_motion": (
+        "E6: row 3 of the free 6-row sample with and without y motion, against the chain "
+        "model, for the (4.10 mm, 1166 mm/s) impact."
+    ),
+    "e6_lateral_edges": (
+        "What makes row 3 differ from the chain: (a) the number of rows, (b) the rows of the "
+        "tallest sample (the edge zone, t ≤ 10 ms), (c) the transverse hinge stiffness k_s/k."
+    ),
+}
+
+
 def plot(result: Result, name: str = "e6_lateral_motion") -> Figure:
     """The figure ``name`` of :attr:`Result.figures`: the comparison (``e6_lateral_motion``)
     or its explanation (``e6_lateral_edges``)."""

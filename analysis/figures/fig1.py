@@ -9,6 +9,13 @@ from matplotlib.figure import Figure
 from evs.analysis.experiments.fig1 import Result
 from evs.analysis.figures.style import profile
 
+CAPTIONS = {  # one line under each figure in the report
+    "fig1_impacts": (
+        "Engine, full 6x40 sample: row 3's u_j(t) and its profiles at 7, 10, 13 and 16 ms, "
+        "for the paper's two impacts."
+    ),
+}
+
 
 def plot(result: Result, name: str = "fig1_impacts") -> Figure:
     """Spatiotemporal u_j(t) of row 3 and profiles at t = 7, 10, 13, 16 ms, per impact."""

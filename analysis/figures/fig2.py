@@ -8,6 +8,14 @@ from matplotlib.figure import Figure
 from evs.analysis.experiments.fig2 import PANEL_C, Result
 from evs.analysis.figures.style import profile
 
+CAPTIONS = {  # one line under each figure in the report
+    "fig2_profiles": (
+        "Row 3's profiles, engine against the chain model (S8, energy): (b) five impacts at "
+        "9.5 ms (two of them the paper's); (c) (4.10 mm, 1166 mm/s) at 6.7, 10 and 13.3 ms, "
+        "with the engine's (x, rz) sample."
+    ),
+}
+
 
 def plot(result: Result, name: str = "fig2_profiles") -> Figure:
     """Profiles at 9.5 ms for several impacts, and at 6.7, 10, 13.3 ms for (4.10, 1166)."""

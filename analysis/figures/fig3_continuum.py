@@ -12,6 +12,18 @@ from evs.analysis.experiments.fig3_continuum import ContourMap, Result
 AXIS_LABEL = {"theta0": "θ0 (deg)", "K": "K", "alpha": "α"}
 
 
+CAPTIONS = {  # one line under each figure in the report
+    "fig3bcd_contours": (
+        "The continuum soliton's W(A, K), c(A, θ0) and c(A, K), printed variant; hatched "
+        "where no soliton exists ((S25) fails or A ≥ π/4 − θ0)."
+    ),
+    "figS5_contours": (
+        "The continuum soliton's W and c over (A, θ0), (A, K) and (A, α), printed variant; "
+        "hatched where no soliton exists."
+    ),
+}
+
+
 def contour_panel(ax, fig, data: ContourMap, field: str, title: str) -> None:
     """Contours of c or log10 W over (A, ``data.axis``), the paper's panels; grey hatching
     where no soliton exists."""

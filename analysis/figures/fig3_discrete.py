@@ -30,6 +30,22 @@ DEV_ROWS = (  # the deviation figures' rows: (the Map attribute, its label)
 )
 
 
+CAPTIONS = {  # one line under each figure in the report
+    "fig3_discrete": (
+        "c and W of the chain (S8) driven by its own soliton, by direct simulation, both "
+        "variants, 20x20 points per map."
+    ),
+    "fig3_discrete_dev_printed": (
+        "The printed chain's c and W (θ and U fits) against the continuum's (9)-(11), in "
+        "percent, and the pulse's drift over 100 squares."
+    ),
+    "fig3_discrete_dev_energy": (
+        "The energy chain's c and W (θ and U fits) against the continuum's (9)-(11), in "
+        "percent, and the pulse's drift over 100 squares."
+    ),
+}
+
+
 def _hatch_missing(ax, m: Map, Yp) -> None:
     """Grey hatching where the continuum soliton does not exist (not simulated)."""
     AA, _ = np.meshgrid(m.A, m.Y)

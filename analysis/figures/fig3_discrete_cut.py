@@ -9,6 +9,13 @@ from matplotlib.figure import Figure
 
 from evs.analysis.experiments.fig3_discrete_cut import Result
 
+CAPTIONS = {  # one line under each figure in the report
+    "fig3_discrete_cut": (
+        "Along A at the paper's (θ0, K, α): how far the chain's c and W are from the "
+        "continuum's, and the drift over 100 squares."
+    ),
+}
+
 
 def plot(result: Result, name: str = "fig3_discrete_cut") -> Figure:
     """|deviation| of c, W (theta and U fits) and the fitted amplitude from the continuum's,

@@ -16,6 +16,14 @@ if TYPE_CHECKING:
     from evs.analysis.maps import Map
 
 
+CAPTIONS = {  # one line under each figure in the report
+    "fig3_sample": (
+        "The free 6-row sample (lattice ODE) driven by the chain's energy soliton, row 3, "
+        "over (A, K): c and W against the continuum's and the chain's."
+    ),
+}
+
+
 def _annotate(ax, m: Map, Z: np.ndarray) -> None:
     """Each cell's value in percent."""
     for i, y in enumerate(plotted_y(m)):

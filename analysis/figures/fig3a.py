@@ -7,6 +7,14 @@ from matplotlib.figure import Figure
 
 from evs.analysis.experiments.fig3a import Result
 
+CAPTIONS = {  # one line under each figure in the report
+    "fig3a_soliton_profiles": (
+        "The chain driven by its own soliton (9)-(11), A = 0.05: U and θ at T = 10, 20, 30 "
+        "(colours), continuum lines and chain markers, both variants, with the fitted c and "
+        "W."
+    ),
+}
+
 
 def plot(result: Result, name: str = "fig3a_soliton_profiles") -> Figure:
     """Normalised U (left axis) and theta (right axis) at T = 10, 20, 30: continuum (lines) and

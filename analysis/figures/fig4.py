@@ -14,6 +14,14 @@ FILLS = {"chain": "full", "engine": "none"}  # filled markers: the chain model
 LABELS = {"chain": "chain model (S8), energy", "engine": "engine, free 6-row sample, row 3"}
 
 
+CAPTIONS = {  # one line under each figure in the report
+    "fig4_Umax_Vmax": (
+        "(a) The (S27) curve and the simulated (U^max, V^max) at squares 1-20, chain and "
+        "engine, 14 impacts; (b) V^max / V_(S27)(U^max) per impact against the square."
+    ),
+}
+
+
 def plot(result: Result, name: str = "fig4_Umax_Vmax") -> Figure:
     """(a) The (S27) curve in the U^max - V^max plane and the simulated maxima, zoomed to the
     markers (inset: the whole curve); (b) each impact's ratio V^max / V_(S27)(U^max) (energy

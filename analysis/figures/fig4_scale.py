@@ -11,6 +11,17 @@ from matplotlib.figure import Figure
 from evs.analysis.experiments.fig4 import Distance
 from evs.analysis.experiments.fig4_scale import Result
 
+CAPTIONS = {  # one line under each figure in the report
+    "fig4_ratio_map": (
+        "The chain model over 400 impacts: V^max / V_(S27)(U^max) at squares 1, 20, 40, and "
+        "its change from square 1 to 40."
+    ),
+    "fig4_ratio_distance": (
+        "V^max / V_(S27)(U^max) along a long chain (solid) and a long free 6-row sample "
+        "(dashed), per impact."
+    ),
+}
+
 
 def _ratio_norm(*grids):
     """A log colour scale centred on ratio 1 (symmetric in log)."""

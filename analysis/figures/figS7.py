@@ -8,6 +8,13 @@ from matplotlib.figure import Figure
 
 from evs.analysis.experiments.figS7 import Result
 
+CAPTIONS = {  # one line under each figure in the report
+    "figS7_sech_inputs": (
+        "The chain (S8, energy) driven by sech inputs (B = 20, 10, 5) and by its own soliton:"
+        " the rotation pulse's amplitude and width along the chain."
+    ),
+}
+
 
 def plot(result: Result, name: str = "figS7_sech_inputs") -> Figure:
     """Amplitude and width of the rotation pulse against distance: sech inputs vs the soliton."""

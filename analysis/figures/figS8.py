@@ -10,6 +10,14 @@ from evs.analysis.experiments.figS8 import Result
 LINES = {"printed": "-", "energy": "--"}
 
 
+CAPTIONS = {  # one line under each figure in the report
+    "figS8_dispersion": (
+        "The bands (S33) of both variants, and the lower band's group and phase velocities in"
+        " units of a√(k/m) (E5)."
+    ),
+}
+
+
 def plot(result: Result, name: str = "figS8_dispersion") -> Figure:
     """(a) Both bands per variant; (b) the lower band's group and phase velocity."""
     mu = result.mu

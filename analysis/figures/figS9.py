@@ -8,6 +8,13 @@ from matplotlib.figure import Figure
 
 from evs.analysis.experiments.figS9 import Result
 
+CAPTIONS = {  # one line under each figure in the report
+    "figS9_force_strain": (
+        "(S36)-(S37) against the engine's slow compression of a mirrored two-row lattice, in "
+        "its homogeneous window and after it buckles."
+    ),
+}
+
 
 def plot(result: Result, name: str = "figS9_force_strain") -> Figure:
     """(S36)-(S37) against the measured (eps, F), the homogeneous window and what follows it."""
