@@ -73,6 +73,7 @@ def test_fig3a(tmp_path):
     assert ("X (squares)", "U = u / a") in labels and ("", "θ (rad)") in labels
     legend = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert any("c = " in t and "W = " in t for t in legend)
+    assert [t for t in legend if t.startswith("T = ")] == ["T = 10", "T = 20", "T = 30"]
     # the continuum's curves are in the result: its peak at c T on the fine grid
     p = res.variants["energy"]
     k = int(np.argmax(p.theta_continuum[0]))

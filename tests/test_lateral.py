@@ -426,6 +426,7 @@ def test_lateral_figure(res, tmp_path):
     result = e6.Result(motion=_motion(), cause=res)
     fig = drawing.plot(result, "e6_lateral_edges")
     assert len(fig.axes) == 3
+    assert [ax.get_title()[:3] for ax in fig.axes] == ["(a)", "(b)", "(c)"]
     path = figures.style.save(fig, tmp_path, "e6_lateral_edges")
     assert path.stat().st_size > 10_000
     assert [p.name for p in figures.draw("e6", result, tmp_path)] == [

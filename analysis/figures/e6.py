@@ -140,7 +140,7 @@ def _profile_panel(ax, res: Cause, imps, styles) -> None:
     ax.axhline(e6.TARGET, color="grey", lw=0.8)
     ax.set_xlabel(f"row i (1-based) of the {max(p.rows for p in res.rows)}-row sample")
     ax.set_ylabel("difference from the chain, t <= 10 ms")
-    ax.set_title("(a) across the tallest sample: the edge zone")
+    ax.set_title("(b) across the tallest sample: the edge zone, t ≤ 10 ms")
     ax.legend(fontsize=7)
 
 

@@ -45,6 +45,8 @@ def plot(result: Result, name: str = "fig3a_soliton_profiles") -> Figure:
             label=f"discrete U: c = {r.c_U:.4f}, W = {r.W_U:.4f} (tanh fit)",
         )
         ax.plot([], [], "ks", ms=4, label=f"discrete θ: c = {r.c:.4f}, W = {r.W:.4f} (sech² fit)")
+        for k, T in enumerate(r.times):
+            ax.plot([], [], "s", color=f"C{k}", ms=6, label=f"T = {T:g}")
         ax.set_xlim(0, min(n - 1, 50))
         ax.set_xlabel("X (squares)")
         ax.set_ylabel("U = u / a")
