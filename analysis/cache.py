@@ -137,6 +137,16 @@ def _mismatch(traj: Trajectory, scene: Scene, settings: Settings, k: str) -> str
     return None
 
 
+def path_for(
+    scene: Scene, model: str = "engine", *, directory: Path | None = None, **settings: Any
+) -> Path:
+    """Where :func:`trajectory` keeps the run of ``scene`` under ``model`` with ``settings``
+    (whether or not it is there yet)."""
+    s = Settings(model=model, **settings)
+    d = directory if directory is not None else cache_dir()
+    return d / f"{scene.name}-{model}-{key(scene, s)}.npz"
+
+
 def trajectory(
     scene: Scene, model: str = "engine", *, directory: Path | None = None, **settings: Any
 ) -> Trajectory:
@@ -144,9 +154,8 @@ def trajectory(
     :class:`evs.models.runs.Settings`), from the cache if there and valid, else simulated and
     stored."""
     s = Settings(model=model, **settings)
-    d = directory if directory is not None else cache_dir()
-    k = key(scene, s)
-    path = d / f"{scene.name}-{model}-{k}.npz"
+    path = path_for(scene, model, directory=directory, **settings)
+    k, d = key(scene, s), path.parent
     if path.exists():
         try:
             traj = Trajectory.load(path, unverified="refuse")  # no checksum: a miss

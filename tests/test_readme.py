@@ -95,6 +95,19 @@ def test_report_explains_every_miss_but_the_real_ones():
     assert not [d for d in rows if d["pass"] and d["expected"]]
 
 
+def test_report_says_how_many_values_pass():
+    """The paper-values section opens with its count: 28 lines, 18 within tolerance, 10 expected
+    misses, 0 unexplained (a new value, pass or miss, changes it)."""
+    from evs.analysis.experiments import paper_values
+
+    res = paper_values.compute()
+    assert res.summary() == {"lines": 28, "within": 18, "expected": 10, "unexplained": 0}
+    assert res.section().startswith(
+        "28 lines (a value and a column each): 18 within tolerance, 10 expected misses, "
+        "0 unexplained."
+    )
+
+
 def test_readme_pairings_table_is_current():
     from evs.analysis.experiments import pairings
 

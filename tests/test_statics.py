@@ -46,3 +46,14 @@ def test_sech_inputs_form_no_soliton(B):
     ref = figS7.drift(figS7.soliton_response())
     assert abs(ref["amplitude_change"]) < 5e-3 and abs(ref["width_change"]) < 5e-3
     assert abs(d["amplitude_change"]) > 0.05 or abs(d["width_change"]) > 0.05
+
+
+def test_figS9_says_its_contact_warning_is_expected(tmp_path, monkeypatch, capfd):
+    """The run goes past the contact limit on purpose: a line before its warning says so, and a
+    cached run prints neither."""
+    monkeypatch.setenv("EVS_CACHE", str(tmp_path))
+    figS9.compute()
+    err = capfd.readouterr().err
+    assert err.index(figS9.EXPECTED_WARNING) < err.index("past the contact limit")
+    figS9.compute()
+    assert capfd.readouterr().err == ""

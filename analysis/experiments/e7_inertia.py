@@ -46,8 +46,11 @@ class Result(_Result):
         return (
             "`prl2017`'s J (fitted to alpha = 1.70) is above m l^2/3, which no square of the "
             "sample's make can exceed; `prl2017-geometric` takes m and J from a PDMS square "
-            "with a full-depth copper core (docs/physics.md, E7). What changes:\n\n"
-            + self.markdown()
+            "with a full-depth copper core (docs/physics.md, E7). The continuum rows use each "
+            f"preset's own normalised parameters, K = k_theta/(k l^2) = {preset().K:.5f} from the "
+            "printed k, k_theta and l, so their c and W differ in the fourth digit from the "
+            "paper-values table's, which uses the paper's rounded K = 0.073 (docs/physics.md, "
+            "Rounding). What changes:\n\n" + self.markdown()
         )
 
 

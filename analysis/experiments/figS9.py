@@ -7,6 +7,7 @@ lattice is still in its homogeneous state (:func:`homogeneous_window`).
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,6 +21,10 @@ from evs.models.runs import load_scene
 from evs.models.trajectory import Trajectory
 
 SCENE = "quasistatic_mirror"
+EXPECTED_WARNING = (
+    "figS9: the compression goes on past the homogeneous window, until the squares would touch; "
+    "the warning about the contact limit that follows is expected (the figure shows the window)"
+)
 
 
 def measured(
@@ -93,6 +98,8 @@ def result(params: Params, theta, F, eps, window) -> Result:
 def compute() -> Result:
     """The quasi-static engine run of ``quasistatic_mirror`` (cached), measured."""
     scene = load_scene(SCENE)
+    if not cache.path_for(scene, "engine").exists():  # the run, with its warning, is next
+        print(EXPECTED_WARNING, file=sys.stderr, flush=True)
     traj = cache.trajectory(scene, "engine")
     theta, F, eps = measured(traj, scene)
     return result(scene.params, theta, F, eps, homogeneous_window(traj))

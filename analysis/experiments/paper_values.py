@@ -270,9 +270,24 @@ class Result(_Result):
     def markdown(self) -> str:
         return markdown(list(self.rows))
 
+    def summary(self) -> dict[str, int]:
+        """Lines of the report's table (a value and a column each): within tolerance, missed
+        for a stated reason, missed without one."""
+        lines = report_rows(list(self.rows))
+        passed = sum(d["pass"] for d in lines)
+        expected = sum(not d["pass"] and not d["expected"].startswith("no") for d in lines)
+        return {"lines": len(lines), "within": passed, "expected": expected,
+                "unexplained": len(lines) - passed - expected}  # fmt: skip
+
     def section(self) -> str:
+        n = self.summary()
         unproduced = "\n".join(f"- `{k}`: {why}" for k, why in UNPRODUCED.items())
         return (
+            f"{n['lines']} lines (a value and a column each): {n['within']} within tolerance, "
+            f"{n['expected']} expected misses, {n['unexplained']} unexplained. *pass?*: within "
+            "the tolerance of `paper_values.toml` (the project's tolerances, not the paper's). "
+            "*deviation*: ours against the paper's, relative (in %) for a value with an rtol, "
+            "absolute (in the value's unit) for one with an atol.\n\n"
             f"{report_markdown(list(self.rows))}\nPaper values no model produces:\n\n{unproduced}\n"
         )
 
