@@ -94,7 +94,8 @@ class Params:
     # mechanics
     k: float = 19235.0  # N/m, p.2 and (S34)
     k_theta: float = 0.0427  # N m/rad, p.2 and Fig. S9
-    # drawing (not used by the dynamics: mass and J above are set explicitly)
+    # the make of a square: drawing, and m and J of prl2017-geometric (geometric(), E7); the
+    # other presets set m and J explicitly
     copper_radius: float = 2.38e-3  # m, p.1
     thickness: float = 10.0e-3  # m, out-of-plane, assumed: makes the drawn mass ~ m (drawn_mass)
     rho_pdms: float = 1030.0  # kg/m^3, Sylgard 184 datasheet (cured PDMS)
@@ -194,6 +195,30 @@ def geometric(base: Params | None = None) -> Params:
     thickness = base.m / (base.drawn_mass / base.thickness)  # drawn mass is linear in it
     p = base.replace(thickness=thickness)
     return p.replace(J=p.drawn_inertia)
+
+
+def square_of_inertia(J: float, base: Params | None = None) -> tuple[float, float]:
+    """E7: the square of the sample's make (PDMS with a copper slug of ``copper_radius`` at its
+    centre) that has mass ``base.m`` and inertia ``J``: its thickness and the slug's height (m).
+
+    With ``dm`` the slug's mass in excess of the PDMS it replaces, ``m = rho_pdms A d + dm`` and
+    ``J = rho_pdms A d l^2/3 + dm R^2/2`` (A = 2 l^2 the square's area, l^2/3 its mean squared
+    radius, R^2/2 the slug's), so ``dm = (m l^2/3 - J) / (l^2/3 - R^2/2)``.
+
+    Raises:
+        ValueError: ``J`` is above ``m l^2/3`` (no slug can raise it) or so low that the slug
+            would need more mass than m.
+    """
+    p = base or Params()
+    r2, l2 = p.copper_radius**2, p.l**2
+    excess = (p.m * l2 / 3.0 - J) / (l2 / 3.0 - r2 / 2.0)
+    if not 0.0 <= excess < p.m:
+        raise ValueError(
+            f"J = {J!r} kg m^2: no square of this make has it: allowed "
+            f"{p.m * r2 / 2.0:.4g} < J <= m l^2/3 = {p.m * l2 / 3.0:.4g} kg m^2"
+        )
+    thickness = (p.m - excess) / (p.rho_pdms * p.edge**2)
+    return thickness, excess / ((p.rho_copper - p.rho_pdms) * math.pi * r2)
 
 
 PRESETS: dict[str, Params] = {

@@ -93,3 +93,22 @@ def test_unknown_preset_and_field():
     with pytest.raises(ValueError, match="unknown parameter 'kk'"):
         preset().replace(kk=1.0)
     assert preset().replace(k=2.0).k == 2.0
+
+
+def test_the_printed_inertia_needs_an_implausible_square_E7():
+    """docs/physics.md, E7: with the measured m, J = 18.11 g mm^2 takes a square 26.6 mm thick
+    with a 3.0 mm copper slug (0.43 g of excess mass); the geometric preset's J gives back its
+    own full-depth core (an independent check of the two linear equations); J above m l^2/3
+    is no square of this make."""
+    from evs.mjcf_gen.params import geometric, square_of_inertia
+
+    thickness, slug = square_of_inertia(18.11e-9)
+    assert round(thickness * 1e3, 1) == 26.6 and round(slug * 1e3, 1) == 3.0
+    p = preset()
+    excess = (p.m * p.l**2 / 3 - 18.11e-9) / (p.l**2 / 3 - p.copper_radius**2 / 2)
+    assert round(excess * 1e3, 2) == 0.43
+    g = geometric()
+    thickness, slug = square_of_inertia(g.J)
+    assert thickness == pytest.approx(g.thickness, rel=1e-12) and slug == pytest.approx(thickness)
+    with pytest.raises(ValueError, match=r"J = 2\.2\d+e-08 kg m\^2: no square of this make"):
+        square_of_inertia(p.J)  # prl2017's, above m l^2/3
