@@ -37,32 +37,49 @@ class PulseFit:
     n_points: int
 
 
-def _fit(model, X: np.ndarray, y: np.ndarray, p0: tuple[float, float, float], mask) -> PulseFit:
+def _fit(
+    model, X: np.ndarray, y: np.ndarray, p0: tuple[float, ...], mask, held: float | None = None
+) -> PulseFit:
+    """Least squares of ``model(X, amplitude, centre, width)`` on ``mask``; with ``held``, the
+    amplitude is held there and ``p0`` is (centre, width)."""
     if mask.sum() < 4:
         raise ValueError(f"only {int(mask.sum())} points near the pulse: need >= 4 to fit")
+    f = model if held is None else (lambda X, Xc, W: model(X, held, Xc, W))
     with warnings.catch_warnings():  # a degenerate fit reports inf errors; callers check them
         warnings.simplefilter("ignore", OptimizeWarning)
-        p, cov = curve_fit(model, X[mask], y[mask], p0=p0, maxfev=20000)
+        p, cov = curve_fit(f, X[mask], y[mask], p0=p0, maxfev=20000)
     err = tuple(float(e) for e in np.sqrt(np.diag(cov)))
+    if held is not None:
+        p, err = (held, *p), (0.0, *err)
     return PulseFit(float(p[0]), float(p[1]), abs(float(p[2])), err, int(mask.sum()))  # type: ignore[arg-type]
 
 
 def fit_sech2(
-    X: np.ndarray, theta: np.ndarray, *, width_guess: float, window: float = 3.0
+    X: np.ndarray,
+    theta: np.ndarray,
+    *,
+    width_guess: float,
+    window: float = 3.0,
+    amplitude: float | None = None,
 ) -> PulseFit:
-    """Fit ``theta = A sech^2((X - Xc)/W)`` around the largest |theta|.
+    """Fit ``theta = A sech^2((X - Xc)/W)`` (9) around the largest |theta|.
 
     Args:
         X: (n,) positions (units of a).
         theta: (n,) rotations (rad).
         width_guess: starting W, also sets the window.
         window: squares within ``window * width_guess`` of the peak are fitted.
+        amplitude: hold A at this value (with the sign of the peak) and fit Xc and W only;
+            None: fit A too.
     """
     X = np.asarray(X, dtype=float)
     theta = np.asarray(theta, dtype=float)
     j = int(np.argmax(np.abs(theta)))
     mask = np.abs(X - X[j]) < window * width_guess
-    return _fit(sech2, X, theta, (theta[j], X[j], width_guess), mask)
+    if amplitude is None:
+        return _fit(sech2, X, theta, (theta[j], X[j], width_guess), mask)
+    held = float(np.copysign(amplitude, theta[j]))
+    return _fit(sech2, X, theta, (X[j], width_guess), mask, held=held)
 
 
 def fit_front(

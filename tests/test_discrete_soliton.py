@@ -48,6 +48,22 @@ def test_energy_soliton_misses_the_papers_width(pairings, pv):
         assert not W.agrees(p.W_theta) and not W.agrees(p.W_U)
 
 
+def test_with_the_amplitude_held_the_verdict_reverses(pairings, pv):
+    """W from the theta fit with its amplitude held at the drive's A = 0.05: the energy soliton
+    matches the paper's W on both chains (measured +0.64% printed chain, +0.25% energy chain)
+    and the printed soliton misses it on both (-1.06%, -1.47%), the other way round from the
+    fit with the amplitude free."""
+    W = pv("discrete_numerics.W_numeric")
+    for chain, dev in (("printed", 0.0064), ("energy", 0.0025)):
+        held = pairings[chain, "energy"].W_theta_held
+        assert W.agrees(held) and held / W.value - 1 == pytest.approx(dev, abs=1e-4)
+    for chain, dev in (("printed", -0.0106), ("energy", -0.0147)):
+        held = pairings[chain, "printed"].W_theta_held
+        assert not W.agrees(held) and held / W.value - 1 == pytest.approx(dev, abs=1e-4)
+    # held at A, the width is below the free fit's: the free fit's A' is below A
+    assert all(p.W_theta_held < p.W_theta for p in pairings.values())
+
+
 def test_speed_does_not_tell_the_chains_apart(pairings, pv):
     """c is within the paper's 1.5% for all four pairings (measured -0.77% .. +1.34%)."""
     c = pv("discrete_numerics.c_numeric")

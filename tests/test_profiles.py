@@ -51,3 +51,14 @@ def test_maxima_ignore_the_reflection():
     assert_allclose(V, sol.V_max, rtol=2e-3)
     U_all, _ = profiles.maxima(traj, squares, row=0, a=1.0, time_scale=1.0, c=None)
     assert np.all(U_all > 1.5 * sol.U_max)  # the whole record mixes in the reflected wave
+
+
+def test_sech2_fit_with_the_amplitude_held():
+    """Held at the true amplitude the fit returns the true centre and width (to rounding);
+    held below it, the width comes out wider to keep the pulse's area."""
+    X = np.arange(80.0)
+    theta = -0.05 * profiles.sech2(X, 1.0, 31.7, 5.9)
+    f = profiles.fit_sech2(X, theta, width_guess=5.0, amplitude=0.05)
+    assert f.amplitude == -0.05 and f.errors[0] == 0.0
+    assert abs(f.centre - 31.7) < 1e-9 and abs(f.width - 5.9) < 1e-9
+    assert profiles.fit_sech2(X, theta, width_guess=5.0, amplitude=0.045).width > 5.9 * 1.05
