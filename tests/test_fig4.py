@@ -220,10 +220,11 @@ def test_scale_studies_are_the_issues_sizes():
     m, c, s = (fig4.scale_spec(n) for n in fig4.SCALE)
     assert len(m["runs"]) == 400 and m["metrics"][0]["squares"] == [1, 20, 40]
     assert m["model"]["model"] == "chain" and m["model"]["variant"] == "energy"
-    assert c["metrics"][0]["squares"][-1] == 800
+    # every square 1..N of the long rows (fig4.within reads them all)
+    assert c["metrics"][0]["squares"] == list(range(1, 801))
     assert min(r["lattice.columns"] for r in c["runs"]) > 800
     assert s["model"] == {"model": "lattice", "method": "RK4", "timestep": 1 / 80000}
-    assert s["metrics"][0]["squares"][-1] == 150 and load_scene(s["base"]).rows == 6
+    assert s["metrics"][0]["squares"] == list(range(1, 151)) and load_scene(s["base"]).rows == 6
     assert load_scene(s["base"]).physics.lateral == "free"
 
     # results.md, Fig. 4 at scale: columns and durations (ms), smallest and largest
@@ -352,22 +353,95 @@ def test_long_chain_approaches_s27_slowly(studies):
     assert loss[(4.1, 1166.0)] == pytest.approx(0.802, abs=0.03)
     assert loss[FASTEST] == pytest.approx(0.428, abs=0.03)
     assert d[(4.1, 1166.0)].at(800) / d[(4.1, 1166.0)].at(400) == pytest.approx(0.925, abs=0.03)
+    # over every square: no above-curve input is within 10% of 1 anywhere; (2, 1300) is lowest
+    # at square 716 (measured 4.926; 4.988 at 800), a ripple past square 150
+    assert all(np.all(np.abs(d[imp].ratio - 1) > 0.1) for imp in above)
+    fast = d[FASTEST].ratio
+    assert int(np.argmin(fast)) + 1 == 716 and fast.min() == pytest.approx(4.926, abs=2e-3)
     on = d[fig4.ON_CURVE]
-    assert on.within_10 == 1 and np.abs(on.ratio - 1).max() < 0.02  # measured 0.0065
+    assert on.within_10 == 1 and np.abs(on.ratio - 1).max() < 0.02  # measured 0.0067 (every square)
     below = d[(5.0, 500.0)]
     assert below.ratio.max() < 0.8 and below.at(800) / below.at(1) - 1 < 0.03  # measured +1.0%
 
 
 def test_sample_ratio_falls_for_every_impact(studies):
     """results.md: in the free 6-row sample the ratio falls for all three impacts, the two of the
-    paper's to within 10% of 1 by square 125-150, the one that starts on (S27) below it."""
+    paper's to within 10% of 1 from square 135 and 145 (over every square), the one that starts
+    on (S27) below it. The committed results are what the code computes (rerun bit for bit,
+    test_committed_results_are_what_the_code_computes), so the squares are exact."""
     d = _distances(studies, "fig4_ratio_sample")
+    assert d[(3.11, 524.0)].within_10 == 135 and d[(4.1, 1166.0)].within_10 == 145
     for imp in fig4.PAPER_IMPACTS:
-        # measured within 10% from square 150 (3.11, 524) and 125 (4.10, 1166); 1.082 at 150
-        assert d[imp].within_10 in (100, 125, 150) and d[imp].at(150) < 1.1
+        assert d[imp].at(150) < 1.1 and d[imp].at(150) / d[imp].at(1) < 0.6  # measured 0.55, 0.43
     on = d[fig4.ON_CURVE]
     assert on.within_10 is None and on.at(150) == pytest.approx(0.748, abs=0.03)
-    assert all(np.all(np.diff(x.ratio) < 0.06) for x in d.values())  # falls (measured < 0.05)
+    # (3.11, 524) and the on-curve input fall almost monotonically (largest rise between
+    # neighbours: measured 0.0081 and 0.0024)
+    for imp in ((3.11, 524.0), fig4.ON_CURVE):
+        assert np.diff(d[imp].ratio).max() < 0.02
+
+
+def _dips(r: np.ndarray, depth: float) -> list[int]:
+    """The squares (1-based) of the local minima of ``r`` followed by a rise of ``depth`` or
+    more before the next local minimum."""
+    out = []
+    for i in range(1, len(r) - 1):
+        if r[i] < r[i - 1] and r[i] <= r[i + 1]:
+            k = i + 1
+            while k + 1 < len(r) and r[k + 1] >= r[k]:
+                k += 1
+            if r[k] - r[i] >= depth:
+                out.append(i + 1)
+    return out
+
+
+def test_sample_ratio_swings_past_square_100(studies):
+    """results.md: over every square from 100 on, (4.10, 1166) swings between 1.058 and 1.130
+    and (3.11, 524) lies between 1.082 and 1.198; the ratio of (4.10, 1166) dips at squares 10,
+    26, 46, 67, 89, 108, 130 and rises after each (0.27 after 10, 0.05 after 130), in the band
+    at 106-110 and 125-134 before it stays there from 145. 3-digit values as results.md prints
+    them (abs 2e-3 covers the rounding; the values themselves are the committed results')."""
+    d = _distances(studies, "fig4_ratio_sample")
+    sq = np.array(d[(4.1, 1166.0)].squares)
+    swing = {imp: d[imp].ratio[sq >= 100] for imp in fig4.PAPER_IMPACTS}
+    assert (swing[(4.1, 1166.0)].min(), swing[(4.1, 1166.0)].max()) == pytest.approx(
+        (1.058, 1.130), abs=2e-3
+    )
+    assert (swing[(3.11, 524.0)].min(), swing[(3.11, 524.0)].max()) == pytest.approx(
+        (1.082, 1.198), abs=2e-3
+    )
+    r = d[(4.1, 1166.0)].ratio
+    assert _dips(r, 0.02) == [10, 26, 46, 67, 89, 108, 130]
+    assert r[14] - r[9] == pytest.approx(0.267, abs=2e-3)  # square 10 -> 15
+    assert r[137] - r[129] == pytest.approx(0.0496, abs=2e-3) and r[137] == pytest.approx(
+        1.107, abs=2e-3
+    )
+    band = sq[np.abs(r - 1) <= 0.1]
+    expect = [*range(106, 111), *range(125, 135), *range(145, 151)]
+    assert band.tolist() == expect
+
+
+def test_within_reads_every_square(studies):
+    """The first square from which the ratio stays within 10% of 1, over every square: a ratio
+    that leaves the band at one square between tracked squares is seen. Read off the old
+    tracked squares (1, 2, 3, 5, 7, 10-90 by 10, 100, 125, 150) it was 125 (4.10, 1166 mm/s) and
+    150 (3.11, 524) in the committed sample, against 145 and 135 over every square."""
+    sq = list(range(1, 151))
+    r = np.linspace(1.5, 1.0, 150)  # within 10% from square 121 ...
+    r[129] = 1.2  # ... but out of the band at square 130 only
+    assert fig4.within(r, sq) == 131
+    assert fig4.within(r, sq, tol=0.6) == 1 and fig4.within(r + 0.2, sq) is None
+    old = [1, 2, 3, 5, 7, *range(10, 100, 10), 100, 125, 150]
+    with pytest.raises(ValueError, match=r"every square 1\.\.N"):
+        fig4.within(r[np.array(old) - 1], old)  # the old logic gave 125 here
+    with pytest.raises(ValueError, match="one per square"):
+        fig4.within(r[:-1], sq)
+    # the committed sample: what the old logic gave at its squares, now refused
+    d = _distances(studies, "fig4_ratio_sample")
+    assert [d[imp].within_10 for imp in fig4.PAPER_IMPACTS] == [135, 145]
+    ok = {imp: np.abs(np.array([d[imp].at(s) for s in old]) - 1) <= 0.1 for imp in d}
+    first = {imp: old[np.flatnonzero(~o)[-1] + 1] for imp, o in ok.items() if o[-1]}
+    assert first == {(3.11, 524.0): 150, (4.1, 1166.0): 125}  # the old, wrong reading
 
 
 # ---- the experiments' results and the figures --------------------------------------------
@@ -470,7 +544,7 @@ def test_scale_result_is_read_from_the_cache_only_when_complete(tmp_path, monkey
     line = fig4.s27_impact_velocity(res.line_u)
     np.testing.assert_array_equal(res.line_v, line)
     assert res.wall_s == pytest.approx(
-        {"fig4_ratio_map": 367.7, "fig4_ratio_chain": 47.8, "fig4_ratio_sample": 8.3}, abs=0.1
+        {"fig4_ratio_map": 367.7, "fig4_ratio_chain": 57.1, "fig4_ratio_sample": 15.2}, abs=0.1
     )
     # minutes of the registry: the committed runs' wall_s, one worker
     assert EXPERIMENTS["fig4_scale"].minutes == pytest.approx(

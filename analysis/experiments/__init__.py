@@ -72,7 +72,7 @@ EXPERIMENTS: dict[str, Experiment] = {
         Experiment("fig3_discrete_cut", "Along A at the paper's parameters", 0.74),
         Experiment("fig3_sample", "The free 6-row sample's (A, K) map", 0.79),
         Experiment("fig4", "Fig. 4: V^max / V_(S27)(U^max) per impact"),
-        Experiment("fig4_scale", "Fig. 4 at scale", 7.1),
+        Experiment("fig4_scale", "Fig. 4 at scale", 7.3),
         Experiment("figS7", "Fig. S7: sech inputs form no soliton"),
         Experiment("figS8", "Fig. S8: dispersion"),
         Experiment("figS9", "Fig. S9: quasi-static compression"),

@@ -311,10 +311,10 @@ LONG_HZ = 10000.0  # the long runs' record rate: V^max up to 0.9% low against 30
 ON_CURVE = (4.0, 440.0)  # ratio 1.00 at square 1: v_max = V_(S27)(4 mm) = 438 mm/s
 
 
-def _squares(last: int) -> list[int]:
-    """Tracked squares along a long row: dense near the driven end, then every 10, 25, 50."""
-    sq = [1, 2, 3, 5, 7, *range(10, 100, 10), *range(100, 200, 25), *range(200, last, 50)]
-    return [s for s in sq if s < last] + [last]
+def every_square(last: int) -> tuple[int, ...]:
+    """Every square 1..``last`` of a long row: :func:`within` needs them all (a square left out
+    can hide where the ratio leaves the band)."""
+    return tuple(range(1, last + 1))
 
 
 @dataclass(frozen=True)
@@ -334,10 +334,11 @@ class ScaleStudy:
 MAP_U_MM = tuple(float(x) for x in np.round(np.linspace(2.0, 5.0, 20), 6))
 MAP_V_MM_S = tuple(float(x) for x in np.round(sweep.spaced(100.0, 1600.0, 20, "log"), 3))
 
-# The descriptions still name evs.analysis.fig4.record_for (now in this module): a description
-# is part of the spec, so of its cache folder's name (sweep_dir) and of the spec in the
-# committed benchmarks/results/fig4/NAME/sweep.json; rewording it means a new cache folder
-# (the runs again) and those files out of date.
+# A description is part of the spec, so of its cache folder's name (sweep_dir) and of the spec
+# in the committed benchmarks/results/fig4/NAME/sweep.json. The map's still names
+# evs.analysis.fig4.record_for (now in this module): rewording it means running its 400 impacts
+# again (368 s) for nothing else; the chain's and the sample's were reworded when they came to
+# track every square (issue 18 §4), which changed their specs anyway.
 SCALE = {
     s.name: s
     for s in (
@@ -354,25 +355,26 @@ SCALE = {
         ),
         ScaleStudy(
             "fig4_ratio_chain",
-            "Fig. 4 at scale: U^max, V^max along an 800-square chain (energy) for five impacts; "
-            "each run's columns and duration from evs.analysis.fig4.record_for",
+            "Fig. 4 at scale: U^max, V^max at every square of an 800-square chain (energy) for "
+            "five impacts; each run's columns and duration from "
+            "evs.analysis.experiments.fig4.record_for",
             "chain_40",
             CHAIN_SETTINGS,
             LONG_HZ,
             0,
-            tuple(_squares(800)),
+            every_square(800),
             (*PAPER_IMPACTS, ON_CURVE, (2.0, 1300.0), (5.0, 500.0)),
         ),
         ScaleStudy(
             "fig4_ratio_sample",
-            "Fig. 4 at scale: U^max, V^max along row 3 of a free-edged 6-row sample (lattice "
-            "RK4, dt = record period / 8) for three impacts, squares up to 150; each run's "
-            "columns and duration from evs.analysis.fig4.record_for",
+            "Fig. 4 at scale: U^max, V^max at every square 1-150 of row 3 of a free-edged 6-row "
+            "sample (lattice RK4, dt = record period / 8) for three impacts; each run's columns "
+            "and duration from evs.analysis.experiments.fig4.record_for",
             "sample_6x40",
             {"model": "lattice", "method": "RK4", "timestep": 1.0 / (8 * LONG_HZ)},
             LONG_HZ,
             TRACKED_ROW,
-            tuple(_squares(150)),
+            every_square(150),
             (*PAPER_IMPACTS, ON_CURVE),
         ),
     )
@@ -404,13 +406,29 @@ def ratios_of(table: dict[str, np.ndarray], squares: Sequence[int]) -> dict:
 
 
 def within(ratio: np.ndarray, squares: Sequence[int], tol: float = 0.1) -> int | None:
-    """The first tracked square from which the ratio stays within ``tol`` of 1 (None: it does
-    not by the last square)."""
-    ok = np.abs(np.asarray(ratio) - 1.0) <= tol
+    """The first square from which the ratio stays within ``tol`` of 1 up to the row's last
+    square (None: it is not within by the last square). ``squares`` must be every square
+    1..N (:func:`every_square`): read off a selection of squares, a square left out where the
+    ratio is outside the band would go unseen.
+
+    Raises:
+        ValueError: ``squares`` not 1..N, or not as many as the ratios.
+    """
+    r = np.asarray(ratio, float)
+    sq = [int(s) for s in squares]
+    if sq != list(range(1, len(sq) + 1)):
+        gap = next((i + 1 for i, s in enumerate(sq) if s != i + 1), None)
+        raise ValueError(
+            f"within: squares must be every square 1..N, got a gap or disorder at square {gap} "
+            f"of {sq[:3]}...{sq[-1:]}"
+        )
+    if r.shape != (len(sq),):
+        raise ValueError(f"within: {r.shape} ratios for {len(sq)} squares; allowed one per square")
+    ok = np.abs(r - 1.0) <= tol
     if not ok[-1]:
         return None
     bad = np.flatnonzero(~ok)
-    return int(squares[0] if len(bad) == 0 else squares[bad[-1] + 1])
+    return int(sq[0] if len(bad) == 0 else sq[bad[-1] + 1])
 
 
 @dataclass(frozen=True)
@@ -420,7 +438,7 @@ class Distance:
     impact: tuple[float, float]
     squares: tuple[int, ...]
     ratio: np.ndarray
-    within_10: int | None  # :func:`within`, tol 0.1
+    within_10: int | None  # :func:`within`, tol 0.1, over every square
 
     def at(self, square: int) -> float:
         return float(self.ratio[self.squares.index(square)])
@@ -559,8 +577,8 @@ def result(
 
 def compute(*, workers: int | None = None) -> Result:
     """The figure's two sweeps (chain model and engine, 14 impacts each) and the 6 x 150
-    sample's (8 s of runs), each run or loaded under the cache directory (:func:`run_cached`;
-    all cores unless ``workers``)."""
+    sample's (15 s of runs with one worker), each run or loaded under the cache directory
+    (:func:`run_cached`; all cores unless ``workers``)."""
     markers = {m: fig4_markers(m, workers=workers) for m in FIG4_MODELS}
     sample = SCALE["fig4_ratio_sample"]
     table = run_cached(scale_spec(sample.name), sample.name, workers=workers)

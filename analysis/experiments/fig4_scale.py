@@ -3,8 +3,9 @@ and along long rows, without plotting (the figures are :mod:`evs.analysis.figure
 
 The three studies of :data:`~evs.analysis.experiments.fig4.SCALE` (defined with Fig. 4's
 records and ratio in :mod:`evs.analysis.experiments.fig4`): a map of the ratio at squares 1, 20
-and 40 over a 20 x 20 grid of impacts (chain), the ratio along an 800-square chain and along a
-6 x 150 free-edged sample (lattice RK4) for a few impacts.
+and 40 over a 20 x 20 grid of impacts (chain), the ratio at every square of an 800-square chain
+and of row 3 of a 6 x 150 free-edged sample (lattice RK4) for a few impacts (so that
+:func:`~evs.analysis.experiments.fig4.within` reads every square).
 
 - :func:`run_study` runs (or resumes) one through the sweep machinery, into its folder under
   the cache directory or into a folder given (``python benchmarks/fig4_scale.py`` writes

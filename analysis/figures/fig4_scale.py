@@ -71,7 +71,7 @@ def plot_ratio_distance(chain: list[Distance], sample: list[Distance]) -> Figure
     colour = {imp: f"C{k % 10}" for k, imp in enumerate(impacts)}
     for rows, ls, what in ((chain, "-", "chain"), (sample, "--", "6-row sample")):
         for d in rows:
-            ax.plot(d.squares, d.ratio, ls, color=colour[d.impact], marker=".", ms=3, lw=1.2)
+            ax.plot(d.squares, d.ratio, ls, color=colour[d.impact], lw=1.2)  # every square
         n = max(d.squares[-1] for d in rows)
         ax.plot([], [], ls, color="k", label=f"{what}, squares 1-{n}")
     for imp in impacts:
