@@ -20,7 +20,7 @@ import pytest
 
 from evs.analysis.paper import paper_value
 from evs.mjcf_gen import scene as scene_module
-from evs.mjcf_gen.params import PRESETS, Normalized, normalized_preset, preset
+from evs.mjcf_gen.params import PRESETS, Normalized, normalized_preset, preset, square_of_inertia
 from evs.mjcf_gen.scene import Scene, SceneError
 from evs.models import dispersion
 from evs.models.continuum import soliton
@@ -166,6 +166,11 @@ NUMBERS: dict[str, Callable[[], float | tuple[float, ...]]] = {
     "1.732": lambda: math.sqrt(3),
     "10.64": lambda: (_cored_square_J(P, P.rho_copper) * 1e9, preset("prl2017-geometric").J * 1e9),
     "10.27": lambda: preset("prl2017-geometric").thickness * 1e3,
+    # E7: the square of this make with the printed J (mjcf_gen.params.square_of_inertia)
+    "26.6": lambda: square_of_inertia(18.11e-9)[0] * 1e3,
+    "3.0": lambda: square_of_inertia(18.11e-9)[1] * 1e3,
+    "0.43": lambda: (P.m * P.l**2 / 3 - 18.11e-9) / (P.l**2 / 3 - P.copper_radius**2 / 2) * 1e3,
+    "7.8": lambda: P.edge * 1e3,
     "2.447": lambda: preset("prl2017-geometric").alpha,
     # rounding
     "5.9071": _pv("continuum.W_A005"),
