@@ -1,0 +1,172 @@
+"""The free 6-row strip's own solitary waves: launch the chain's soliton, relaunch its pulse.
+
+At each of :data:`AMPLITUDES` (over Fig. 3's axis, the paper's 0.05 included) the energy-chain
+soliton of amplitude A drives the free 6-row strip and its pulse is cut out and relaunched
+:data:`ITERATIONS` times on a fresh strip (:mod:`evs.analysis.strip_wave`: the method, why, and
+the definitions of the profile change and of the residual). Per amplitude it reports, at the
+last iteration, the strip pulse's c (a sqrt(k/m)), W (a) and fitted amplitude, whether the
+iteration converged (profile change below :data:`evs.analysis.strip_wave.TOL` and the
+amplitude changing by less than TOL/10 per iteration), and the residual; against the chain's
+soliton (the discrete chain (S8), energy variant, driven by the same continuum soliton,
+:mod:`evs.analysis.discrete_soliton`) and the paper's printed theory (continuum (9)-(11),
+printed variant) and numerics at A = 0.05.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+import numpy as np
+
+from evs.analysis import discrete_soliton, strip_wave
+from evs.analysis.experiments.result import Result as _Result
+from evs.analysis.paper import paper_value
+from evs.models import continuum
+
+AMPLITUDES = (0.02, 0.05, 0.08, 0.12, 0.16, 0.2, 0.25, 0.3)  # rad, Fig. 3's axis
+ITERATIONS = 8
+PROFILE_A = 0.05  # the amplitude whose last profile the figure shows
+FIELDS = ("A", "W", "c", "delta", "delta_theta", "residual", "residual_abs")
+
+
+@dataclass(frozen=True)
+class Result(_Result):
+    """Per amplitude (rows of the arrays, ``amplitudes`` the chain soliton's A that launched
+    the pulse): ``history[f]`` (n_A, ITERATIONS + 1), NaN after a pulse is lost, for f in
+    :data:`FIELDS` (iteration 0 is the launch); the last iteration's c, W, strip_A, residual,
+    converged; the chain's (chain_c, chain_W) and the continuum's printed-variant (theory_c,
+    theory_W) at the same A; and the last profile at :data:`PROFILE_A` (xi, u, v, theta, each
+    (6, n))."""
+
+    figures: ClassVar[tuple[str, ...]] = ("strip_wave",)
+    amplitudes: np.ndarray
+    history: dict[str, np.ndarray]
+    c: np.ndarray
+    W: np.ndarray
+    strip_A: np.ndarray
+    residual: np.ndarray
+    converged: np.ndarray
+    chain_c: np.ndarray
+    chain_W: np.ndarray
+    theory_c: np.ndarray
+    theory_W: np.ndarray
+    printed: dict[str, float]
+    profile_A: float
+    xi: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    theta: np.ndarray
+
+    def markdown(self) -> str:
+        lines = [
+            "| A (drive) | strip A (last) | c | W | chain c | chain W | theory c | theory W "
+            "| profile change | residual | converged |",
+            "|---|---|---|---|---|---|---|---|---|---|---|",
+        ]
+        delta = self.history["delta"]
+        for i, A in enumerate(self.amplitudes):
+            last = delta[i][np.isfinite(delta[i])]
+            lines.append(
+                f"| {A:.2f} | {self.strip_A[i]:.4f} | {self.c[i]:.4f} | {self.W[i]:.2f} "
+                f"| {self.chain_c[i]:.4f} | {self.chain_W[i]:.2f} | {self.theory_c[i]:.4f} "
+                f"| {self.theory_W[i]:.2f} | {last[-1] if len(last) else math.nan:.2f} "
+                f"| {self.residual[i]:.2f} | {'yes' if self.converged[i] else 'no'} |"
+            )
+        return "\n".join(lines)
+
+    def section(self) -> str:
+        n = int(self.converged.sum())
+        return (
+            "The chain's energy soliton launched into the free 6-row strip (lattice ODE, RK4), "
+            f"its pulse cut out and relaunched {ITERATIONS} times, "
+            f"{strip_wave.TRAVEL:g} squares each (`evs experiment strip_wave`). c in a√(k/m), "
+            "W in a; the strip's A, c and W are the last iteration's sech² fit of θ averaged "
+            "over the six rows; profile change and residual (relative, chain units) as defined "
+            "in `analysis/strip_wave.py`.\n\n"
+            + self.markdown()
+            + f"\n\n{n} of {len(self.amplitudes)} amplitudes converged. The paper prints "
+            f"c = {self.printed['c_theory']:.4f}, W = {self.printed['W_theory']:.4f} (theory) "
+            f"and c ≈ {self.printed['c_numeric']:.4f}, W ≈ {self.printed['W_numeric']:.4f} "
+            "(its chain numerics) at A = 0.05.\n"
+        )
+
+    def to_json(self) -> dict[str, Any]:
+        from evs.analysis.experiments.result import plain
+
+        return plain(
+            {
+                "amplitudes": self.amplitudes,
+                "c": self.c,
+                "W": self.W,
+                "converged": [bool(x) for x in self.converged],
+                "residual": self.residual,
+                "chain_c": self.chain_c,
+                "chain_W": self.chain_W,
+                "strip_A": self.strip_A,
+                "theory_c": self.theory_c,
+                "theory_W": self.theory_W,
+                "history": self.history,
+            }
+        )
+
+
+def converged(its: list[strip_wave.Iteration], n_expected: int) -> bool:
+    """The last iteration's profile change below TOL and its amplitude changing by less than
+    TOL/10 from the one before (a run that lost its pulse early never converges)."""
+    if len(its) < n_expected or len(its) < 2:
+        return False
+    a, b = its[-2], its[-1]
+    return bool(b.delta < strip_wave.TOL and abs(b.A - a.A) < strip_wave.TOL / 10 * abs(b.A))
+
+
+def compute(
+    amplitudes: tuple[float, ...] = AMPLITUDES, iterations: int = ITERATIONS
+) -> Result:
+    """Run the iteration at every amplitude (about 20 s on 2 cores)."""
+    K = strip_wave.paper_K()
+    norm = strip_wave.sample_scene(0.05, K, 2, 1e-3).params.normalized()
+    hist = {f: np.full((len(amplitudes), iterations + 1), np.nan) for f in FIELDS}
+    conv, chain_c, chain_W, th_c, th_W = [], [], [], [], []
+    profile = None
+    for i, A in enumerate(amplitudes):
+        its, prof = strip_wave.iterate(A, K, iterations=iterations)
+        for k, it in enumerate(its):
+            for f in FIELDS:
+                hist[f][i, k] = getattr(it, f)
+        conv.append(converged(its, iterations + 1))
+        if profile is None or math.isclose(A, PROFILE_A):
+            profile = (A, prof)
+        chain = discrete_soliton.run(A, norm, "energy")
+        chain_c.append(chain.c)
+        chain_W.append(chain.W)
+        sol = continuum.soliton(A, norm, "printed")
+        th_c.append(sol.c)
+        th_W.append(sol.W)
+    last = {f: np.array([row[np.isfinite(row)][-1] for row in hist[f]]) for f in FIELDS}
+    A_prof, prof = profile
+    return Result(
+        amplitudes=np.asarray(amplitudes, dtype=float),
+        history=hist,
+        c=last["c"],
+        W=last["W"],
+        strip_A=last["A"],
+        residual=last["residual"],
+        converged=np.asarray(conv, dtype=bool),
+        chain_c=np.asarray(chain_c),
+        chain_W=np.asarray(chain_W),
+        theory_c=np.asarray(th_c),
+        theory_W=np.asarray(th_W),
+        printed={
+            "c_theory": paper_value("continuum.c_A005").value,
+            "W_theory": paper_value("continuum.W_A005").value,
+            "c_numeric": paper_value("discrete_numerics.c_numeric").value,
+            "W_numeric": paper_value("discrete_numerics.W_numeric").value,
+        },
+        profile_A=float(A_prof),
+        xi=prof.xi,
+        u=prof.u,
+        v=prof.v,
+        theta=prof.theta,
+    )
