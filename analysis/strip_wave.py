@@ -68,6 +68,7 @@ BACK, FRONT = 5.0, 5.0  # the window, in fitted widths W behind and ahead of the
 OFFSET = 12  # columns between column 0 and the window's back edge (even)
 MARGIN = 16  # columns beyond the pulse's last position (its front stays at rest there)
 RECORD_EVERY_T = 1.0  # records per unit of T (about: the scene's rate is kept)
+CORE = 2.0  # the profile change compares |xi| < CORE W
 TOL = 1e-2  # converged: delta_n below this, and A changing by less than TOL / 10 per iteration
 
 
@@ -92,6 +93,7 @@ class Profile:
     theta_t: np.ndarray
     A: float
     W: float
+    Xc: float  # the fitted centre, columns of the strip it was cut from
 
 
 def _strip(A: float, K: float, columns: int, duration_T: float, drive: str):
@@ -140,17 +142,27 @@ def _pack(ode: LatticeODE, fields: tuple[np.ndarray, ...]) -> np.ndarray:
     return np.concatenate(parts)
 
 
-def _centre(ode: LatticeODE, RZ: np.ndarray, W_guess: float):
-    """The sech^2 fit of the row-mean theta (paper convention): (A, X_c, W)."""
+def _centre(ode: LatticeODE, RZ: np.ndarray, W_guess: float, X_guess: float | None = None):
+    """The sech^2 fit of the row-mean theta (paper convention) around its largest positive
+    value (the pulse; the dispersive tail's negative lobes are left out), looked for within
+    2 W_guess of ``X_guess`` where given (the faster precursor ahead is not the pulse):
+    (A, X_c, W)."""
     theta = (ode.sign * RZ).mean(axis=0)
-    f = fit_sech2(np.arange(ode.cols, dtype=float), theta, width_guess=W_guess)
+    X = np.arange(ode.cols, dtype=float)
+    look = theta if X_guess is None else np.where(np.abs(X - X_guess) < 2 * W_guess, theta, 0)
+    near = np.abs(X - X[int(np.argmax(look))]) < 3.0 * W_guess
+    f = fit_sech2(X, np.where(near, theta, 0.0), width_guess=W_guess)
+    if not (f.amplitude > 0 and 0.5 < f.width < ode.cols):
+        raise ValueError(f"no pulse to fit: A = {f.amplitude:.3g}, W = {f.width:.3g}")
     return f.amplitude, f.centre, f.width
 
 
-def cut(ode: LatticeODE, state: np.ndarray, W_guess: float) -> Profile:
+def cut(
+    ode: LatticeODE, state: np.ndarray, W_guess: float, X_guess: float | None = None
+) -> Profile:
     """The pulse's window of ``state`` (see the module docstring, step 2), as a Profile."""
     X, Y, RZ, VX, VY, VRZ = _fields(ode, state)
-    A, Xc, W = _centre(ode, RZ, W_guess)
+    A, Xc, W = _centre(ode, RZ, W_guess, X_guess)
     lo = int(math.floor(Xc - BACK * W))
     hi = int(math.ceil(Xc + FRONT * W))
     if lo < 1 or hi >= ode.cols:
@@ -170,6 +182,7 @@ def cut(ode: LatticeODE, state: np.ndarray, W_guess: float) -> Profile:
         theta_t=ode.sign[:, j] * VRZ[:, j] * ts,
         A=A,
         W=W,
+        Xc=Xc,
     )
 
 
@@ -241,7 +254,8 @@ def residual(ode: LatticeODE, prof: Profile, c: float, start: int) -> tuple[floa
 
 def change(new: Profile, old: Profile) -> dict[str, float]:
     """``delta_n`` per field: the largest relative change of u, v, theta between two cuts at
-    the same co-moving coordinate (each parity splined; the overlap of the two windows)."""
+    the same co-moving coordinate (each parity splined), over the pulse's core ``|xi| < CORE W``
+    (the wake behind it is what the cuts remove)."""
     worst = {}
     for name in ("u", "v", "theta"):
         fn, fo = getattr(new, name), getattr(old, name)
@@ -250,18 +264,21 @@ def change(new: Profile, old: Profile) -> dict[str, float]:
             i_n = np.flatnonzero(new.parity == p)
             i_o = np.flatnonzero(old.parity == p)
             xo = old.xi[i_o]
-            inside = (new.xi[i_n] > xo[0]) & (new.xi[i_n] < xo[-1])
+            x = new.xi[i_n]
+            inside = (x > xo[0]) & (x < xo[-1]) & (np.abs(x) < CORE * new.W)
             spl = CubicSpline(xo, fo[:, i_o], axis=1)
             diff.append(np.abs(fn[:, i_n[inside]] - spl(new.xi[i_n[inside]])))
-        scale = np.abs(fn).max()
+        scale = np.abs(fn[:, np.abs(new.xi) < CORE * new.W]).max()
         worst[name] = float(max(d.max() for d in diff) / scale)
     return worst
 
 
 @dataclass(frozen=True)
 class Iteration:
-    """One relaunch: the fitted A, W, c over it, and the convergence measures of its cut."""
+    """One relaunch: the fitted A, W, c over it, the distance its centre has travelled from
+    column 0 of the launch (squares), and the convergence measures of its cut."""
 
+    s: float
     A: float
     W: float
     c: float
@@ -271,14 +288,19 @@ class Iteration:
     residual_abs: float
 
 
-def _speed(ode: LatticeODE, T: np.ndarray, states: np.ndarray, W: float):
-    """(c, A, W) from the centre fits over the second half of a run."""
+def _speed(ode: LatticeODE, T: np.ndarray, states: np.ndarray, W: float, X0: float | None,
+           c0: float):
+    """(c, A, W, X_c at the end) from the centre fits over the second half of a run, the pulse
+    looked for near ``X0 + c0 T`` (anywhere if ``X0`` is None)."""
     half = len(T) // 2
     pick = np.linspace(half, len(T) - 1, 8).astype(int)
-    fits = [_centre(ode, _fields(ode, states[i])[2], W) for i in pick]
+    fits = []
+    for i in pick:
+        guess = None if X0 is None else X0 + c0 * T[i]
+        fits.append(_centre(ode, _fields(ode, states[i])[2], W, guess))
     Xc = np.array([f[1] for f in fits])
     c = float(np.polyfit(T[pick], Xc, 1)[0])
-    return c, float(np.mean([f[0] for f in fits])), float(np.mean([f[2] for f in fits]))
+    return c, float(np.mean([f[0] for f in fits])), float(np.mean([f[2] for f in fits])), Xc[-1]
 
 
 def iterate(
@@ -300,9 +322,10 @@ def iterate(
     duration = T_peak + launch / (0.8 * sol.c)
     ode = LatticeODE(_strip(A_drive, K, cols, duration, "soliton"))
     T, states = _run_driven(ode, duration)
-    c, A, W = _speed(ode, T, states, sol.W)
-    prof = cut(ode, states[-1], W)
+    c, A, W, Xe = _speed(ode, T, states, sol.W, None, 0.0)
+    prof = cut(ode, states[-1], W, Xe)
     out: list[Iteration] = []
+    travelled = prof.Xc
     for n in range(iterations + 1):
         start = OFFSET + (prof.parity[0] % 2)
         cols = int(start + len(prof.xi) + travel + FRONT * prof.W + MARGIN)
@@ -310,12 +333,16 @@ def iterate(
         if n:
             T, states = _run(ode, place(ode, prof, start), travel / c)
             try:
-                c, A, W = _speed(ode, T, states, prof.W)
-                new = cut(ode, states[-1], W)
+                c_prev = c
+                c, A, W, Xe = _speed(ode, T, states, prof.W, start - prof.xi[0], c)
+                if not 0.8 * c_prev < c < 1.25 * c_prev:
+                    raise ValueError(f"the fitted speed jumps from {c_prev:.3g} to {c:.3g}")
+                new = cut(ode, states[-1], W, Xe)
             except (ValueError, RuntimeError) as err:  # the pulse is gone: no wave to cut
                 if verbose:
                     print(f"iteration {n}: {err}", file=sys.stderr)
                 break
+            travelled += new.Xc - (start - prof.xi[0])
             d = change(new, prof)
             delta, delta_theta = max(d.values()), d["theta"]
             prof = new
@@ -324,10 +351,22 @@ def iterate(
             ode = LatticeODE(_strip(A_drive, K, cols + (cols % 2), 2.0, "none"))
         else:
             delta = delta_theta = math.nan
-        out.append(Iteration(A, W, c, delta, delta_theta, *residual(ode, prof, c, start)))
+        out.append(Iteration(travelled, A, W, c, delta, delta_theta, *residual(ode, prof, c, start)))
         if verbose:
             print(out[-1], file=sys.stderr)
     return out, prof
+
+
+def decay_exponent(its: list[Iteration]) -> float:
+    """``p`` in ``A ~ s^-p`` (s the distance travelled), the least-squares slope of log A
+    against log s over the second half of the iterations: 0 for a solitary wave, 1/3 for a
+    linear pulse spreading by dispersion (the Airy front)."""
+    half = its[len(its) // 2 :]
+    if len(half) < 2:
+        return math.nan
+    s = np.log([it.s for it in half])
+    a = np.log([it.A for it in half])
+    return float(-np.polyfit(s, a, 1)[0])
 
 
 def _run_driven(ode: LatticeODE, duration_T: float):

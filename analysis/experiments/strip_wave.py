@@ -26,9 +26,9 @@ from evs.analysis.paper import paper_value
 from evs.models import continuum
 
 AMPLITUDES = (0.02, 0.05, 0.08, 0.12, 0.16, 0.2, 0.25, 0.3)  # rad, Fig. 3's axis
-ITERATIONS = 8
+ITERATIONS = 6
 PROFILE_A = 0.05  # the amplitude whose last profile the figure shows
-FIELDS = ("A", "W", "c", "delta", "delta_theta", "residual", "residual_abs")
+FIELDS = ("s", "A", "W", "c", "delta", "delta_theta", "residual", "residual_abs")
 
 
 @dataclass(frozen=True)
@@ -48,6 +48,7 @@ class Result(_Result):
     strip_A: np.ndarray
     residual: np.ndarray
     converged: np.ndarray
+    decay: np.ndarray
     chain_c: np.ndarray
     chain_W: np.ndarray
     theory_c: np.ndarray
@@ -105,6 +106,7 @@ class Result(_Result):
                 "chain_c": self.chain_c,
                 "chain_W": self.chain_W,
                 "strip_A": self.strip_A,
+                "decay_exponent": self.decay,
                 "theory_c": self.theory_c,
                 "theory_W": self.theory_W,
                 "history": self.history,
@@ -128,7 +130,7 @@ def compute(
     K = strip_wave.paper_K()
     norm = strip_wave.sample_scene(0.05, K, 2, 1e-3).params.normalized()
     hist = {f: np.full((len(amplitudes), iterations + 1), np.nan) for f in FIELDS}
-    conv, chain_c, chain_W, th_c, th_W = [], [], [], [], []
+    conv, decay, chain_c, chain_W, th_c, th_W = [], [], [], [], [], []
     profile = None
     for i, A in enumerate(amplitudes):
         its, prof = strip_wave.iterate(A, K, iterations=iterations)
@@ -136,6 +138,7 @@ def compute(
             for f in FIELDS:
                 hist[f][i, k] = getattr(it, f)
         conv.append(converged(its, iterations + 1))
+        decay.append(strip_wave.decay_exponent(its))
         if profile is None or math.isclose(A, PROFILE_A):
             profile = (A, prof)
         chain = discrete_soliton.run(A, norm, "energy")
@@ -154,6 +157,7 @@ def compute(
         strip_A=last["A"],
         residual=last["residual"],
         converged=np.asarray(conv, dtype=bool),
+        decay=np.asarray(decay),
         chain_c=np.asarray(chain_c),
         chain_W=np.asarray(chain_W),
         theory_c=np.asarray(th_c),
