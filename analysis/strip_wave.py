@@ -371,3 +371,27 @@ def decay_exponent(its: list[Iteration]) -> float:
 
 def _run_driven(ode: LatticeODE, duration_T: float):
     return _run(ode, np.zeros(2 * ode.nq), duration_T)
+
+
+def chain_residual(A: float, travel: float = 100.0, c_factor: float = 1.0) -> tuple[float, float]:
+    """The same residual for the mirrored chain of ``soliton_chain`` (its energy soliton of
+    amplitude A, launched ``travel`` squares on the lattice ODE), at ``c_factor`` times its
+    fitted speed c: (residual, c). The chain carries a travelling wave, so this is the
+    measure's floor (1.2e-3 at A = 0.05)."""
+    if not (0 < A < math.pi / 4 - math.radians(25.0)):
+        raise ValueError(f"A = {A!r} is out of range: allowed 0 < A < pi/4 - theta0")
+    p = load_scene("soliton_chain").params
+    sol = continuum.soliton(A, p.normalized(), "energy")
+    duration = 8.0 * sol.W / sol.c + travel / sol.c
+    cols = int(travel + (8 + FRONT) * sol.W + MARGIN)
+    over = {"lattice.columns": cols, "drive.amplitude_rad": float(A)}
+    ode = LatticeODE(load_scene("soliton_chain", over | {"run.duration_s": duration * p.time_scale}))
+    T, states = _run_driven(ode, duration)
+    c, _, W, Xe = _speed(ode, T, states, sol.W, None, 0.0)
+    prof = cut(ode, states[-1], W, Xe)
+    start = OFFSET + (prof.parity[0] % 2)
+    n = int(start + len(prof.xi) + MARGIN)
+    rest = LatticeODE(
+        load_scene("soliton_chain", over | {"lattice.columns": n, "run.duration_s": 2 * p.time_scale})
+    )
+    return residual(rest, prof, c * c_factor, start)[0], c

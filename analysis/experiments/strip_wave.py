@@ -51,6 +51,7 @@ class Result(_Result):
     decay: np.ndarray
     chain_c: np.ndarray
     chain_W: np.ndarray
+    chain_residual: np.ndarray
     theory_c: np.ndarray
     theory_W: np.ndarray
     printed: dict[str, float]
@@ -62,32 +63,41 @@ class Result(_Result):
 
     def markdown(self) -> str:
         lines = [
-            "| A (drive) | strip A (last) | c | W | chain c | chain W | theory c | theory W "
-            "| profile change | residual | converged |",
-            "|---|---|---|---|---|---|---|---|---|---|---|",
+            "| A (drive) | relaunches | strip A (last) | c | W | chain c | chain W | theory c "
+            "| theory W | decay p | profile change | residual | chain's residual | converged |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
         ]
-        delta = self.history["delta"]
         for i, A in enumerate(self.amplitudes):
-            last = delta[i][np.isfinite(delta[i])]
+            done = np.isfinite(self.history["A"][i])
+            delta = self.history["delta"][i][done]
             lines.append(
-                f"| {A:.2f} | {self.strip_A[i]:.4f} | {self.c[i]:.4f} | {self.W[i]:.2f} "
-                f"| {self.chain_c[i]:.4f} | {self.chain_W[i]:.2f} | {self.theory_c[i]:.4f} "
-                f"| {self.theory_W[i]:.2f} | {last[-1] if len(last) else math.nan:.2f} "
-                f"| {self.residual[i]:.2f} | {'yes' if self.converged[i] else 'no'} |"
+                f"| {A:.2f} | {int(done.sum()) - 1} | {self.strip_A[i]:.4f} | {self.c[i]:.4f} "
+                f"| {self.W[i]:.2f} | {self.chain_c[i]:.4f} | {self.chain_W[i]:.2f} "
+                f"| {self.theory_c[i]:.4f} | {self.theory_W[i]:.2f} | {self.decay[i]:.2f} "
+                f"| {delta[-1]:.2f} | {self.residual[i]:.2f} | {self.chain_residual[i]:.1e} "
+                f"| {'yes' if self.converged[i] else 'no'} |"
             )
         return "\n".join(lines)
 
     def section(self) -> str:
         n = int(self.converged.sum())
+        A_first, A_last = self.history["A"][:, 1], self.strip_A
         return (
             "The chain's energy soliton launched into the free 6-row strip (lattice ODE, RK4), "
-            f"its pulse cut out and relaunched {ITERATIONS} times, "
+            f"its pulse cut out and relaunched up to {ITERATIONS} times, "
             f"{strip_wave.TRAVEL:g} squares each (`evs experiment strip_wave`). c in a√(k/m), "
-            "W in a; the strip's A, c and W are the last iteration's sech² fit of θ averaged "
-            "over the six rows; profile change and residual (relative, chain units) as defined "
-            "in `analysis/strip_wave.py`.\n\n"
+            "W in a; the strip's A, c and W are the last relaunch's sech² fit of θ averaged "
+            "over the six rows; decay p: A ~ s^-p over the second half of the relaunches "
+            "(s the distance travelled; 0 for a solitary wave, 1/3 for a linear pulse's Airy "
+            "spreading); profile change and residual (relative, chain units) as defined in "
+            "`analysis/strip_wave.py`; the chain's residual is the same measure for the "
+            "mirrored chain's soliton on the lattice ODE, 100 squares from its drive.\n\n"
             + self.markdown()
-            + f"\n\n{n} of {len(self.amplitudes)} amplitudes converged. The paper prints "
+            + f"\n\n{n} of {len(self.amplitudes)} amplitudes converged. Over the relaunches "
+            f"the pulse's amplitude falls from {A_first.min():.3f}–{A_first.max():.3f} to "
+            f"{A_last.min():.3f}–{A_last.max():.3f} and its speed stays within "
+            f"{self.c.min():.3f}–{self.c.max():.3f} (the chain's soliton: "
+            f"{self.chain_c.min():.3f}–{self.chain_c.max():.3f}). The paper prints "
             f"c = {self.printed['c_theory']:.4f}, W = {self.printed['W_theory']:.4f} (theory) "
             f"and c ≈ {self.printed['c_numeric']:.4f}, W ≈ {self.printed['W_numeric']:.4f} "
             "(its chain numerics) at A = 0.05.\n"
@@ -105,6 +115,7 @@ class Result(_Result):
                 "residual": self.residual,
                 "chain_c": self.chain_c,
                 "chain_W": self.chain_W,
+                "chain_residual": self.chain_residual,
                 "strip_A": self.strip_A,
                 "decay_exponent": self.decay,
                 "theory_c": self.theory_c,
@@ -130,7 +141,7 @@ def compute(
     K = strip_wave.paper_K()
     norm = strip_wave.sample_scene(0.05, K, 2, 1e-3).params.normalized()
     hist = {f: np.full((len(amplitudes), iterations + 1), np.nan) for f in FIELDS}
-    conv, decay, chain_c, chain_W, th_c, th_W = [], [], [], [], [], []
+    conv, decay, chain_c, chain_W, chain_r, th_c, th_W = [], [], [], [], [], [], []
     profile = None
     for i, A in enumerate(amplitudes):
         its, prof = strip_wave.iterate(A, K, iterations=iterations)
@@ -144,6 +155,7 @@ def compute(
         chain = discrete_soliton.run(A, norm, "energy")
         chain_c.append(chain.c)
         chain_W.append(chain.W)
+        chain_r.append(strip_wave.chain_residual(A)[0])
         sol = continuum.soliton(A, norm, "printed")
         th_c.append(sol.c)
         th_W.append(sol.W)
@@ -160,6 +172,7 @@ def compute(
         decay=np.asarray(decay),
         chain_c=np.asarray(chain_c),
         chain_W=np.asarray(chain_W),
+        chain_residual=np.asarray(chain_r),
         theory_c=np.asarray(th_c),
         theory_W=np.asarray(th_W),
         printed={
