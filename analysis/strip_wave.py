@@ -115,7 +115,7 @@ def _run(ode: LatticeODE, y0: np.ndarray, duration_T: float) -> tuple[np.ndarray
     h = period / sub
     if h > ode.stable_timestep("RK4"):
         raise ValueError(f"timestep {h:.3g} s is above the RK4 limit {ode.stable_timestep():.3g}")
-    nrec = int(math.floor(duration_T * p.time_scale / period + 1e-9))
+    nrec = math.floor(duration_T * p.time_scale / period + 1e-9)
     with contextlib.redirect_stderr(io.StringIO()):
         states = ode._rk4_run(y0, h, nrec * sub, sub)
     return np.arange(nrec + 1) * period / p.time_scale, states
@@ -126,8 +126,11 @@ def _fields(ode: LatticeODE, state: np.ndarray) -> tuple[np.ndarray, ...]:
     nq, nx, ny = ode.nq, ode.nx, ode.ny
     out = []
     for half in (state[:nq], state[nq:]):
-        for sl, mask in ((slice(0, nx), ode.fx), (slice(nx, nx + ny), ode.fy),
-                         (slice(nx + ny, nq), ode.frz)):
+        for sl, mask in (
+            (slice(0, nx), ode.fx),
+            (slice(nx, nx + ny), ode.fy),
+            (slice(nx + ny, nq), ode.frz),
+        ):
             f = np.zeros(ode.n)
             f[mask] = half[sl]
             out.append(f.reshape(ode.rows, ode.cols))
@@ -163,8 +166,8 @@ def cut(
     """The pulse's window of ``state`` (see the module docstring, step 2), as a Profile."""
     X, Y, RZ, VX, VY, VRZ = _fields(ode, state)
     A, Xc, W = _centre(ode, RZ, W_guess, X_guess)
-    lo = int(math.floor(Xc - BACK * W))
-    hi = int(math.ceil(Xc + FRONT * W))
+    lo = math.floor(Xc - BACK * W)
+    hi = math.ceil(Xc + FRONT * W)
     if lo < 1 or hi >= ode.cols:
         raise ValueError(f"the window [{lo}, {hi}] leaves the strip of {ode.cols} columns")
     j = np.arange(lo, hi + 1)
@@ -217,7 +220,7 @@ def _d2(f: np.ndarray, parity: np.ndarray) -> np.ndarray:
         g = np.diff(f[..., idx], axis=-1)
         pad = 4 * g.shape[-1]
         n = g.shape[-1] + pad
-        gp = np.concatenate([g, np.zeros(g.shape[:-1] + (pad,))], axis=-1)
+        gp = np.concatenate([g, np.zeros((*g.shape[:-1], pad))], axis=-1)
         k = 2 * np.pi * np.fft.fftfreq(n, d=2.0)
         mult = np.zeros(n, dtype=complex)
         nz = k != 0
@@ -288,8 +291,9 @@ class Iteration:
     residual_abs: float
 
 
-def _speed(ode: LatticeODE, T: np.ndarray, states: np.ndarray, W: float, X0: float | None,
-           c0: float):
+def _speed(
+    ode: LatticeODE, T: np.ndarray, states: np.ndarray, W: float, X0: float | None, c0: float
+):
     """(c, A, W, X_c at the end) from the centre fits over the second half of a run, the pulse
     looked for near ``X0 + c0 T`` (anywhere if ``X0`` is None)."""
     half = len(T) // 2
@@ -304,8 +308,12 @@ def _speed(ode: LatticeODE, T: np.ndarray, states: np.ndarray, W: float, X0: flo
 
 
 def iterate(
-    A_drive: float, K: float | None = None, iterations: int = 6, travel: float = TRAVEL,
-    launch: float = LAUNCH_SQUARES, verbose: bool = False,
+    A_drive: float,
+    K: float | None = None,
+    iterations: int = 6,
+    travel: float = TRAVEL,
+    launch: float = LAUNCH_SQUARES,
+    verbose: bool = False,
 ) -> tuple[list[Iteration], Profile]:
     """Launch the chain's soliton of amplitude ``A_drive`` into the strip and relaunch its pulse
     ``iterations`` times (module docstring). Iteration 0 is the launch itself (its ``delta``
@@ -351,7 +359,9 @@ def iterate(
             ode = LatticeODE(_strip(A_drive, K, cols + (cols % 2), 2.0, "none"))
         else:
             delta = delta_theta = math.nan
-        out.append(Iteration(travelled, A, W, c, delta, delta_theta, *residual(ode, prof, c, start)))
+        out.append(
+            Iteration(travelled, A, W, c, delta, delta_theta, *residual(ode, prof, c, start))
+        )
         if verbose:
             print(out[-1], file=sys.stderr)
     return out, prof
@@ -385,13 +395,17 @@ def chain_residual(A: float, travel: float = 100.0, c_factor: float = 1.0) -> tu
     duration = 8.0 * sol.W / sol.c + travel / sol.c
     cols = int(travel + (8 + FRONT) * sol.W + MARGIN)
     over = {"lattice.columns": cols, "drive.amplitude_rad": float(A)}
-    ode = LatticeODE(load_scene("soliton_chain", over | {"run.duration_s": duration * p.time_scale}))
+    ode = LatticeODE(
+        load_scene("soliton_chain", over | {"run.duration_s": duration * p.time_scale})
+    )
     T, states = _run_driven(ode, duration)
     c, _, W, Xe = _speed(ode, T, states, sol.W, None, 0.0)
     prof = cut(ode, states[-1], W, Xe)
     start = OFFSET + (prof.parity[0] % 2)
     n = int(start + len(prof.xi) + MARGIN)
     rest = LatticeODE(
-        load_scene("soliton_chain", over | {"lattice.columns": n, "run.duration_s": 2 * p.time_scale})
+        load_scene(
+            "soliton_chain", over | {"lattice.columns": n, "run.duration_s": 2 * p.time_scale}
+        )
     )
     return residual(rest, prof, c * c_factor, start)[0], c

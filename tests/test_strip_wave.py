@@ -47,11 +47,33 @@ def test_cut_and_place_give_back_the_window(short):
     for name in ("u", "v", "theta", "u_t", "v_t", "theta_t"):
         a, b = getattr(prof, name), getattr(again, name)
         n = min(a.shape[1], b.shape[1])
-        shift = int(round(again.xi[0] - prof.xi[0]))
+        shift = round(again.xi[0] - prof.xi[0])
         assert shift == 0
         np.testing.assert_allclose(b[:, :n], a[:, :n], rtol=0, atol=1e-12)
     with pytest.raises(ValueError, match="parity"):
         sw.place(ode, prof, start + 1)
+
+
+def test_cutting_does_not_change_what_the_pulse_does():
+    # The launched pulse at T_peak + 100, cut and placed at the same columns of a free strip,
+    # against the uncut run, both 100 T on. Measured: fitted A 0.0546714 against 0.0546770
+    # (1.0e-4 of it), centre 121.7936 against 121.7927. Tolerances 3e-3 of A and 0.03
+    # squares, 30x.
+    A, K = 0.05, sw.paper_K()
+    p = sw.sample_scene(A, K, 2, 1e-3).params
+    sol = sw.continuum.soliton(A, p.normalized(), "energy")
+    D = 8.0 * sol.W / sol.c + 100
+    ode = LatticeODE(sw._strip(A, K, 260, D + 100, "soliton"))
+    T, st = sw._run(ode, np.zeros(2 * ode.nq), D + 100)
+    i = int(np.argmin(abs(T - D)))
+    prof = sw.cut(ode, st[i], 6.0)
+    lo = round(prof.xi[0] + prof.Xc)
+    free = LatticeODE(sw._strip(A, K, 260, 100, "none"))
+    _, st2 = sw._run(free, sw.place(free, prof, lo), T[-1] - T[i] + 1e-9)
+    a = sw._centre(ode, sw._fields(ode, st[-1])[2], prof.W)
+    b = sw._centre(free, sw._fields(free, st2[-1])[2], prof.W)
+    assert abs(b[0] - a[0]) < 3e-3 * a[0]
+    assert abs(b[1] - a[1]) < 0.03
 
 
 def test_the_strip_pulse_decays_and_is_slower_than_the_chain(short):
@@ -92,7 +114,7 @@ def test_the_residual_sees_a_wrong_speed():
 
 
 def test_bad_input():
-    with pytest.raises(ValueError, match="A_drive = 0.5"):
+    with pytest.raises(ValueError, match=r"A_drive = 0\.5"):
         sw.iterate(0.5)
     with pytest.raises(ValueError, match="iterations = 0"):
         sw.iterate(0.05, iterations=0)
@@ -115,7 +137,14 @@ def test_the_docs_table_is_the_experiments():
     # ~30 s: the eight amplitudes, six relaunches each
     r = experiment.compute()
     assert block("strip_wave") == r.markdown() + "\n"
-    # no amplitude converges: the pulse decays at every one (p > 0.25, measured 0.33-0.64)
+    # what docs/results.md says of it. No amplitude converges: the pulse decays at every one
+    # (p measured 0.33-0.64; > 0.25 is what "decays" needs); c measured 0.632-0.641 (+-0.02,
+    # 4x the spread: the statement is "nearly independent of A, far below the chain's 0.78");
+    # residual 0.23-0.52 against the chain's 1.2e-3 and 1.3e-3 at A = 0.02, 0.05.
     assert not r.converged.any()
     assert (r.decay > 0.25).all()
-    assert (np.abs(r.c - 0.637) < 0.02).all()  # measured 0.632-0.641
+    assert (np.abs(r.c - 0.637) < 0.02).all()
+    assert (r.c < r.chain_c - 0.1).all()
+    assert (r.residual > 0.15).all()
+    assert (r.chain_residual[:2] < 5e-3).all()
+    assert (r.strip_A < r.history["A"][:, 1]).all()

@@ -134,9 +134,7 @@ def converged(its: list[strip_wave.Iteration], n_expected: int) -> bool:
     return bool(b.delta < strip_wave.TOL and abs(b.A - a.A) < strip_wave.TOL / 10 * abs(b.A))
 
 
-def compute(
-    amplitudes: tuple[float, ...] = AMPLITUDES, iterations: int = ITERATIONS
-) -> Result:
+def compute(amplitudes: tuple[float, ...] = AMPLITUDES, iterations: int = ITERATIONS) -> Result:
     """Run the iteration at every amplitude (about 20 s on 2 cores)."""
     K = strip_wave.paper_K()
     norm = strip_wave.sample_scene(0.05, K, 2, 1e-3).params.normalized()
