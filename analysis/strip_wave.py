@@ -9,7 +9,7 @@ the pulse in its co-moving window". The iteration is that map:
 
 1. launch: the chain's energy soliton (9)-(11) of amplitude ``A_drive`` drives column 0
    (``drive.kind = "soliton"``, :func:`evs.analysis.maps.sample_scene`) and the pulse runs
-   ``LAUNCH_SQUARES`` squares;
+   ``LAUNCH_SQUARES`` squares, or ``LAUNCH_WIDTHS`` of the soliton's widths if more;
 2. cut: the state (positions and velocities of all six rows) in ``[X_c - BACK, X_c + FRONT]``
    widths around the fitted centre is kept; behind it the strip is set at rest at the window's
    back-edge positions, ahead at its front-edge positions, translated so that the back is at
@@ -62,7 +62,8 @@ from evs.models import continuum
 from evs.models.lattice_ode import LatticeODE
 from evs.models.runs import load_scene
 
-LAUNCH_SQUARES = 60.0  # the launched pulse's travel before the first cut (squares)
+LAUNCH_SQUARES = 60.0  # the launched pulse's travel before the first cut (squares), at least
+LAUNCH_WIDTHS = 10.0  # ... and this many continuum widths (the window behind must fit)
 TRAVEL = 60.0  # squares per relaunch
 BACK, FRONT = 5.0, 5.0  # the window, in fitted widths W behind and ahead of the centre
 OFFSET = 12  # columns between column 0 and the window's back edge (even)
@@ -326,6 +327,7 @@ def iterate(
     p = sample_scene(A_drive, K, 2, 1e-3).params
     sol = continuum.soliton(A_drive, p.normalized(), "energy")
     T_peak = 8.0 * sol.W / sol.c
+    launch = max(launch, LAUNCH_WIDTHS * sol.W)
     cols = int(launch + 8 * sol.W + MARGIN)
     duration = T_peak + launch / (0.8 * sol.c)
     ode = LatticeODE(_strip(A_drive, K, cols, duration, "soliton"))
@@ -383,15 +385,19 @@ def _run_driven(ode: LatticeODE, duration_T: float):
     return _run(ode, np.zeros(2 * ode.nq), duration_T)
 
 
-def chain_residual(A: float, travel: float = 100.0, c_factor: float = 1.0) -> tuple[float, float]:
+def chain_residual(
+    A: float, travel: float | None = None, c_factor: float = 1.0
+) -> tuple[float, float]:
     """The same residual for the mirrored chain of ``soliton_chain`` (its energy soliton of
-    amplitude A, launched ``travel`` squares on the lattice ODE), at ``c_factor`` times its
+    amplitude A, launched ``travel`` squares on the lattice ODE, by default 100 or 12 of its
+    widths if more, so that the window behind it is clear of the drive), at ``c_factor`` times its
     fitted speed c: (residual, c). The chain carries a travelling wave, so this is the
     measure's floor (1.2e-3 at A = 0.05)."""
     if not (0 < A < math.pi / 4 - math.radians(25.0)):
         raise ValueError(f"A = {A!r} is out of range: allowed 0 < A < pi/4 - theta0")
     p = load_scene("soliton_chain").params
     sol = continuum.soliton(A, p.normalized(), "energy")
+    travel = max(100.0, 12.0 * sol.W) if travel is None else travel
     duration = 8.0 * sol.W / sol.c + travel / sol.c
     cols = int(travel + (8 + FRONT) * sol.W + MARGIN)
     over = {"lattice.columns": cols, "drive.amplitude_rad": float(A)}

@@ -134,17 +134,25 @@ def test_json_keys_and_table():
 
 @pytest.mark.slow
 def test_the_docs_table_is_the_experiments():
-    # ~30 s: the eight amplitudes, six relaunches each
+    # ~40 s: the ten amplitudes, six relaunches each
     r = experiment.compute()
     assert block("strip_wave") == r.markdown() + "\n"
-    # what docs/results.md says of it. No amplitude converges: the pulse decays at every one
-    # (p measured 0.33-0.64; > 0.25 is what "decays" needs); c measured 0.632-0.641 (+-0.02,
-    # 4x the spread: the statement is "nearly independent of A, far below the chain's 0.78");
-    # residual 0.23-0.52 against the chain's 1.2e-3 and 1.3e-3 at A = 0.02, 0.05.
+    # what docs/results.md says of it. No amplitude converges: the pulse's amplitude falls at
+    # every relaunch at every amplitude (p measured 0.10-0.64; > 0.05 is what "decays" needs);
+    # c measured 0.632-0.646 (+-0.02: "nearly independent of A, far below the chain's");
+    # residual 0.06-0.52 against the chain's 2.7e-4-1.2e-3 at A <= 0.05 (>= 110x).
     assert not r.converged.any()
-    assert (r.decay > 0.25).all()
-    assert (np.abs(r.c - 0.637) < 0.02).all()
+    assert (r.decay > 0.05).all()
+    for row in r.history["A"]:
+        a = row[1:][np.isfinite(row[1:])]
+        assert (np.diff(a) < 0).all()
+    assert (np.abs(r.c - 0.639) < 0.02).all()
     assert (r.c < r.chain_c - 0.1).all()
-    assert (r.residual > 0.15).all()
-    assert (r.chain_residual[:2] < 5e-3).all()
-    assert (r.strip_A < r.history["A"][:, 1]).all()
+    small = r.amplitudes <= 0.05
+    assert (r.chain_residual[small] < 5e-3).all()
+    assert (r.residual[small] > 50 * r.chain_residual[small]).all()
+    # the smallest amplitude, closest to keeping its shape: residual measured 0.026-0.059 at
+    # every iteration, delta 0.053-0.066 (the docs: "0.03-0.06", "0.05")
+    assert r.amplitudes[0] == 0.005
+    assert 0.02 < np.nanmin(r.history["residual"][0]) < np.nanmax(r.history["residual"][0]) < 0.07
+    assert 0.04 < np.nanmin(r.history["delta"][0]) < np.nanmax(r.history["delta"][0]) < 0.08

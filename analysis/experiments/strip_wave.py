@@ -25,7 +25,7 @@ from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.paper import paper_value
 from evs.models import continuum
 
-AMPLITUDES = (0.02, 0.05, 0.08, 0.12, 0.16, 0.2, 0.25, 0.3)  # rad, Fig. 3's axis
+AMPLITUDES = (0.005, 0.01, 0.02, 0.05, 0.08, 0.12, 0.16, 0.2, 0.25, 0.3)  # rad, Fig. 3's axis
 ITERATIONS = 6
 PROFILE_A = 0.05  # the amplitude whose last profile the figure shows
 FIELDS = ("s", "A", "W", "c", "delta", "delta_theta", "residual", "residual_abs")
@@ -71,7 +71,7 @@ class Result(_Result):
             done = np.isfinite(self.history["A"][i])
             delta = self.history["delta"][i][done]
             lines.append(
-                f"| {A:.2f} | {int(done.sum()) - 1} | {self.strip_A[i]:.4f} | {self.c[i]:.4f} "
+                f"| {A:.3g} | {int(done.sum()) - 1} | {self.strip_A[i]:.4f} | {self.c[i]:.4f} "
                 f"| {self.W[i]:.2f} | {self.chain_c[i]:.4f} | {self.chain_W[i]:.2f} "
                 f"| {self.theory_c[i]:.4f} | {self.theory_W[i]:.2f} | {self.decay[i]:.2f} "
                 f"| {delta[-1]:.2f} | {self.residual[i]:.2f} | {self.chain_residual[i]:.1e} "
@@ -91,7 +91,8 @@ class Result(_Result):
             "(s the distance travelled; 0 for a solitary wave, 1/3 for a linear pulse's Airy "
             "spreading); profile change and residual (relative, chain units) as defined in "
             "`analysis/strip_wave.py`; the chain's residual is the same measure for the "
-            "mirrored chain's soliton on the lattice ODE, 100 squares from its drive.\n\n"
+            "mirrored chain's soliton on the lattice ODE, 100 squares (or 12 W) from its "
+            "drive.\n\n"
             + self.markdown()
             + f"\n\n{n} of {len(self.amplitudes)} amplitudes converged. Over the relaunches "
             f"the pulse's amplitude falls from {A_first.min():.3f}–{A_first.max():.3f} to "
