@@ -68,7 +68,6 @@ TRAVEL = 60.0  # squares per relaunch
 BACK, FRONT = 5.0, 5.0  # the window, in fitted widths W behind and ahead of the centre
 OFFSET = 12  # columns between column 0 and the window's back edge (even)
 MARGIN = 16  # columns beyond the pulse's last position (its front stays at rest there)
-RECORD_EVERY_T = 1.0  # records per unit of T (about: the scene's rate is kept)
 CORE = 2.0  # the profile change compares |xi| < CORE W
 TOL = 1e-2  # converged: delta_n below this, and A changing by less than TOL / 10 per iteration
 
@@ -109,7 +108,9 @@ def _strip(A: float, K: float, columns: int, duration_T: float, drive: str):
 
 
 def _run(ode: LatticeODE, y0: np.ndarray, duration_T: float) -> tuple[np.ndarray, np.ndarray]:
-    """RK4 states (nrec, 2 nq) at the scene's record times (T), from ``y0``."""
+    """RK4 states (nrec, 2 nq) at the scene's record times (T), from ``y0``: the lattice ODE's
+    compiled RK4 loop itself (``LatticeODE.simulate`` keeps positions only, and a cut needs the
+    velocities too), at the sample maps' step, checked against the stability limit."""
     p = ode.p
     period = 1.0 / ode.scene.run.record_rate_hz
     sub = max(1, round(period / SAMPLE_TIMESTEP))
