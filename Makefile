@@ -4,7 +4,7 @@ VENV    := .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 
-.PHONY: venv gl test test-slow demo lint format clean
+.PHONY: venv gl xvfb test test-slow demo lint format clean
 
 venv: $(STAMP)
 
@@ -15,18 +15,25 @@ gl:
 	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
 	    libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 >/dev/null; }
 
+# `evs view`'s test opens MuJoCo's viewer on a virtual X display (Xvfb) and takes a screenshot
+# with xwd (x11-apps). Install them if Xvfb is not on PATH, as the EGL libraries above.
+xvfb:
+	@command -v Xvfb >/dev/null && command -v xwd >/dev/null || \
+	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	    xvfb x11-apps >/dev/null; }
+
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-test: venv gl
+test: venv gl xvfb
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 	$(BIN)/pytest
 
-test-slow: venv gl
+test-slow: venv gl xvfb
 	$(BIN)/pytest -m slow
 
 demo: venv gl

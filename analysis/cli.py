@@ -228,6 +228,36 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=verbs.cmd_movie)
 
+    p = sub.add_parser("view", help="play a scene live in MuJoCo's viewer (needs a display)")
+    p.add_argument("scene", help="scene TOML file, or the name of a shipped scene")
+    p.add_argument(
+        "--speed",
+        type=float,
+        default=0.005,
+        help="simulated seconds per wall second (default 0.005: 20 ms last 4 s); "
+        "keys - and = halve and double it",
+    )
+    p.add_argument("--color", default="rotation", help="rotation, displacement or none")
+    p.add_argument(
+        "--timestep",
+        type=_timestep,
+        help="engine timestep: seconds, T_rec/N or auto (default: the scene's)",
+    )
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a scene key by its dotted name, e.g. drive.u_max_mm=3.11",
+    )
+    p.add_argument(
+        "--steps", type=int, help="pause after this many steps (a scripted run; keys resume)"
+    )
+    p.add_argument(
+        "--save-state", help="with --steps: write n, t, u, v, theta there (.npz) on pausing"
+    )
+    p.set_defaults(func=verbs.cmd_view)
+
     p = sub.add_parser("bench", help="benchmarks: `accuracy` (work-precision study)")
     p.add_argument("study", choices=["accuracy"])
     p.add_argument("--scene", default="all", choices=["all", "sample_6x40", "soliton_chain"])

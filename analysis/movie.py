@@ -193,10 +193,19 @@ def entry_time(traj, fraction: float = 1e-2) -> float:
     return float(traj.t[0] + 0.9 * (traj.t[k] - traj.t[0]))
 
 
-class Renderer:
-    """Renders a scene's squares at given (u, v, theta) with per-square colours."""
+class DisplayModel:
+    """The scene's squares with their visual geoms (PDMS squares, copper inserts) on a white
+    backdrop, compiled for display only: :meth:`pose` sets its joints from (u, v, theta) and
+    colours each square, so that what drew a frame never touches a simulation's state. The
+    movies (:class:`Renderer`) and ``evs view`` (:mod:`evs.analysis.viewer`) both draw it."""
 
-    def __init__(self, scene, width: int, height: int, *, columns: int | None = None):
+    def __init__(
+        self,
+        scene,
+        *,
+        offscreen: tuple[int, int] | None = None,
+        columns: int | None = None,
+    ):
         import mujoco
 
         from evs.mjcf_gen.build import GROUP_COPPER, GROUP_PDMS, build_spec, joint_addresses
@@ -210,6 +219,9 @@ class Renderer:
         span_x, span_y = framed_span(scene, columns)
         x0, x1 = -a, -a + span_x
         y0, y1 = -a, -a + span_y
+        self.center = ((x0 + x1) / 2, (y0 + y1) / 2)
+        self.span = (span_x, span_y)
+        self.fill_x = fill_x(scene, columns)
         spec.worldbody.add_geom(
             type=mujoco.mjtGeom.mjGEOM_BOX,
             size=[4 * (x1 - x0), 4 * (y1 - y0) + 1, 1e-4],
@@ -220,7 +232,8 @@ class Renderer:
             conaffinity=0,
         )
         g = spec.visual.global_
-        g.offwidth, g.offheight = width, height
+        if offscreen is not None:
+            g.offwidth, g.offheight = offscreen
         g.orthographic = 1
         spec.visual.quality.offsamples = 0
         spec.visual.quality.shadowsize = 0
@@ -230,28 +243,7 @@ class Renderer:
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         m = self.model
-        # the framed squares span FILL_X of the frame width, or FILL_Y of the view height above
-        # the colour bar, whichever is the tighter
-        self.bar_h = colorbar_height(height)
-        self.view_h = height - self.bar_h
-        fx = fill_x(scene, columns)
-        ext = max(span_y / FILL_Y, span_x / fx * self.view_h / width)  # vertical extent, m
-        m.vis.global_.fovy = ext
-        self.cam = mujoco.MjvCamera()
-        self.cam.lookat[:] = [(x0 + x1) / 2, (y0 + y1) / 2, 0.0]
-        self.cam.distance = 1.0
-        self.cam.elevation = -90.0
-        self.cam.azimuth = 90.0
-        self.cam.orthographic = 1  # fovy is then the vertical extent in m
-        self.px_per_m = self.view_h / ext
-        self.opt = mujoco.MjvOption()
-        self.opt.sitegroup[:] = 0
-        self.opt.tendongroup[:] = 0
-        self.opt.geomgroup[:] = 0
-        self.opt.geomgroup[GROUP_PDMS] = 1
-        self.opt.geomgroup[GROUP_COPPER] = 1
-        self.renderer = mujoco.Renderer(m, self.view_h, width)
-        self.width = width
+        self.groups = (GROUP_PDMS, GROUP_COPPER)
         self.sign = scene.lattice.sign()
         rows, cols = scene.rows, scene.columns
         self.adr = joint_addresses(m, rows, cols)
@@ -264,6 +256,96 @@ class Renderer:
                 for i in range(rows)
             ]
         )
+        self._mujoco = mujoco
+
+    def top_camera(self, width: int, height: int, camera=None):
+        """An orthographic top camera (``camera``, a fresh ``MjvCamera`` if None) on the framed
+        squares, and the vertical extent in m a ``width`` x ``height`` px view must show
+        (``model.vis.global_.fovy`` for an orthographic camera) so that they span FILL_X of its
+        width or FILL_Y of its height, whichever is the tighter."""
+        mj = self._mujoco
+        cam = mj.MjvCamera() if camera is None else camera
+        span_x, span_y = self.span
+        ext = max(span_y / FILL_Y, span_x / self.fill_x * height / width)
+        cam.type = mj.mjtCamera.mjCAMERA_FREE
+        cam.lookat[:] = [self.center[0], self.center[1], 0.0]
+        cam.distance = 1.0
+        cam.elevation = -90.0
+        cam.azimuth = 90.0
+        cam.orthographic = 1  # fovy is then the vertical extent in m
+        return cam, ext
+
+    def option(self, opt=None):
+        """Render options (``opt``, a fresh ``MjvOption`` if None) that show the squares' PDMS
+        and copper geoms only: no sites, tendons or collision boxes."""
+        opt = self._mujoco.MjvOption() if opt is None else opt
+        opt.sitegroup[:] = 0
+        opt.tendongroup[:] = 0
+        opt.geomgroup[:] = 0
+        for grp in self.groups:
+            opt.geomgroup[grp] = 1
+        return opt
+
+    def pose(self, u, v, theta, rgba) -> None:
+        """Set the squares at (u, v, theta) ((rows, cols) m, m, rad, paper convention) with
+        colours ``rgba`` ((rows, cols, 4)), and their geoms' frames (``mj_kinematics``)."""
+        m, d = self.model, self.data
+        for dof, val in (("x", u), ("y", v), ("rz", self.sign * theta)):
+            a = self.adr[dof]
+            ok = a >= 0
+            d.qpos[a[ok]] = val[ok]
+        self._mujoco.mj_kinematics(m, d)
+        m.geom_rgba[self.pdms.ravel()] = rgba.reshape(-1, 4)
+
+
+PDMS_RGBA = np.array([0.80, 0.82, 0.86, 1.0])  # a square uncoloured (--color none)
+DRIVEN_RGBA = np.array([0.30, 0.30, 0.30, 1.0])  # the driven column
+
+
+def square_colors(u, theta, color: str, vmax: float) -> np.ndarray:
+    """Each square's colour, (rows, cols, 4): the field ``color`` names (rotation θ in rad,
+    displacement u in mm: :func:`field_of`) on the diverging ``coolwarm`` map over
+    [-vmax, vmax], or plain PDMS grey (``none``); the driven column dark grey.
+
+    Args:
+        u, theta: (rows, cols) m, rad.
+        vmax: the field's value at either end of the map, in its unit (rad or mm), > 0.
+    """
+    import matplotlib
+
+    if color == "none":
+        rgba = np.broadcast_to(PDMS_RGBA, (*np.shape(u), 4)).copy()
+    else:
+        _, scale = FIELD_UNITS[color]
+        field = (theta if color == "rotation" else u) * scale
+        rgba = matplotlib.colormaps["coolwarm"](0.5 + 0.5 * np.clip(field / vmax, -1, 1))
+    rgba[:, 0] = DRIVEN_RGBA
+    return rgba
+
+
+# each colour field's legend label and its scale from SI (rad, m) to the legend's unit
+FIELD_UNITS = {"rotation": ("rotation θ (rad)", 1.0), "displacement": ("displacement u (mm)", 1e3)}
+
+
+class Renderer:
+    """Renders a scene's squares at given (u, v, theta) with per-square colours."""
+
+    def __init__(self, scene, width: int, height: int, *, columns: int | None = None):
+        import mujoco
+
+        self.display = DisplayModel(scene, offscreen=(width, height), columns=columns)
+        self.model, self.data = self.display.model, self.display.data
+        m = self.model
+        # the framed squares span FILL_X of the frame width, or FILL_Y of the view height above
+        # the colour bar, whichever is the tighter
+        self.bar_h = colorbar_height(height)
+        self.view_h = height - self.bar_h
+        self.cam, ext = self.display.top_camera(width, self.view_h)
+        m.vis.global_.fovy = ext
+        self.px_per_m = self.view_h / ext
+        self.opt = self.display.option()
+        self.renderer = mujoco.Renderer(m, self.view_h, width)
+        self.width = width
         self._mujoco = mujoco
 
     def pixel_x(self, x: float) -> float:
@@ -281,13 +363,8 @@ class Renderer:
             u, v, theta: (rows, cols) m, m, rad (paper convention).
             rgba: (rows, cols, 4) colour of each square.
         """
-        mj, m, d = self._mujoco, self.model, self.data
-        for dof, val in (("x", u), ("y", v), ("rz", self.sign * theta)):
-            a = self.adr[dof]
-            ok = a >= 0
-            d.qpos[a[ok]] = val[ok]
-        mj.mj_kinematics(m, d)
-        m.geom_rgba[self.pdms.ravel()] = rgba.reshape(-1, 4)
+        mj, d = self._mujoco, self.data
+        self.display.pose(u, v, theta, rgba)
         self.renderer.update_scene(d, camera=self.cam, scene_option=self.opt)
         flags = self.renderer.scene.flags
         for f in (
@@ -303,13 +380,10 @@ class Renderer:
 
 
 def _field(traj, color: str) -> tuple[np.ndarray | None, str, float]:
-    if color == "rotation":
-        values, label, scale = traj.theta, "rotation θ (rad)", 1.0
-    elif color == "displacement":
-        values, label, scale = traj.u, "displacement u (mm)", 1e3
-    else:
+    if color == "none":
         return None, "", 1.0
-    return values, label, scale
+    label, scale = FIELD_UNITS[color]
+    return (traj.theta if color == "rotation" else traj.u), label, scale
 
 
 def _colorbar(width: int, height: int, vmax: float, label: str, cmap) -> np.ndarray:
@@ -369,20 +443,13 @@ def frames(traj, scene, settings: MovieSettings):
     font_path = font_manager.findfont("DejaVu Sans")
     font = ImageFont.truetype(font_path, max(12, min(18, height // 14)))
     bar = _colorbar(settings.width, ren.bar_h, vmax, label, cmap) if values is not None else None
-    pdms = np.array([0.80, 0.82, 0.86, 1.0])
-    driven = np.array([0.30, 0.30, 0.30, 1.0])
     a = scene.params.a
     x_drive = ren.pixel_x(-0.6 * a)
     y_lo, y_hi = ren.pixel_y(-0.6 * a), ren.pixel_y((scene.rows - 0.4) * a)
     try:
         for t in times:
             u, v, th = (interp[k](t) for k in ("u", "v", "theta"))
-            if values is None:
-                rgba = np.broadcast_to(pdms, (*u.shape, 4)).copy()
-            else:
-                field = (th if settings.color == "rotation" else u) * scale
-                rgba = cmap(0.5 + 0.5 * np.clip(field / vmax, -1, 1))
-            rgba[:, 0] = driven
+            rgba = square_colors(u, th, settings.color, vmax)
             view = ren.render(u, v, th, rgba)
             img = Image.new("RGB", (settings.width, height), "white")
             img.paste(Image.fromarray(view), (0, 0))

@@ -272,6 +272,35 @@ def cmd_movie(args: argparse.Namespace) -> None:
         print(f"wrote {res['out']}: {res['frames']} frames in {res['render_s']:.2f} s")
 
 
+def cmd_view(args: argparse.Namespace) -> None:
+    import os
+
+    from evs.analysis import viewer
+
+    settings = viewer.ViewSettings(speed=args.speed, color=args.color, stop_at=args.steps)
+    if args.save_state is not None:
+        if args.steps is None:
+            raise ValueError(f"--save-state {args.save_state}: needs --steps N")
+        check_writable_file(args.save_state, (".npz",), "--save-state")
+    # the viewer opens a GLFW window: MuJoCo's own GL back-end must be GLFW too
+    os.environ["MUJOCO_GL"] = "glfw"
+    os.environ.pop("PYOPENGL_PLATFORM", None)
+    viewer.check_display()  # before a build: no display is one line, exit 2
+    from evs.models import runs
+
+    scene = runs.load_scene(args.scene)
+    if args.set:
+        scene = scene.with_overrides(args.set)
+    res = viewer.run(
+        scene,
+        settings,
+        timestep=args.timestep,
+        save_state=args.save_state,
+        say=lambda line: print(line, flush=True),
+    )
+    print(f"closed at step {res['steps']} (t = {res['t'] * 1e3:.4f} ms, {res['loops']} loops)")
+
+
 def cmd_bench(args: argparse.Namespace) -> None:
     from evs.analysis import bench
 
