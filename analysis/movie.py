@@ -387,25 +387,34 @@ def _field(traj, color: str) -> tuple[np.ndarray | None, str, float]:
 
 
 def _colorbar(width: int, height: int, vmax: float, label: str, cmap) -> np.ndarray:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    # drawn on its own Agg canvas, not through pyplot: the caller's backend (a notebook's
+    # inline one) is left as it was
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.cm import ScalarMappable
     from matplotlib.colors import Normalize
+    from matplotlib.figure import Figure
 
-    fig = plt.figure(figsize=(width / 100, height / 100), dpi=100)
+    fig = Figure(figsize=(width / 100, height / 100), dpi=100)
+    canvas = FigureCanvasAgg(fig)
     ax = fig.add_axes([0.3, 0.62, 0.4, 0.16])
     cb = fig.colorbar(
-        plt.cm.ScalarMappable(norm=Normalize(-vmax, vmax), cmap=cmap),
+        ScalarMappable(norm=Normalize(-vmax, vmax), cmap=cmap),
         cax=ax,
         orientation="horizontal",
     )
     cb.set_label(label, fontsize=9, labelpad=1)
     cb.ax.tick_params(labelsize=8)
-    fig.canvas.draw()
-    img = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
-    plt.close(fig)
-    return img
+    canvas.draw()
+    return np.asarray(canvas.buffer_rgba())[..., :3].copy()
+
+
+def colorbar_image(width: int, height: int, vmax: float, color: str) -> np.ndarray:
+    """The colour bar of field ``color`` over [-vmax, vmax] (rad or mm) as the movies draw it:
+    (height, width, 3) uint8 (``evs view`` shows it in its overlay)."""
+    import matplotlib
+
+    label = FIELD_UNITS[color][0]
+    return _colorbar(width, height, vmax, label, matplotlib.colormaps["coolwarm"])
 
 
 def frame_times(traj, settings: MovieSettings) -> np.ndarray:

@@ -252,7 +252,6 @@ def run(
         show_right_ui=False,
     )
     viewer_threads = [t for t in threading.enumerate() if t not in before]
-    label = movie.FIELD_UNITS.get(settings.color, ("", 1.0))[0]
     bar_size = None
     bar = None
     stopped = False
@@ -302,11 +301,7 @@ def run(
             if settings.color != "none" and viewport is not None and viewport.width > 0:
                 size = (min(480, viewport.width), min(72, viewport.height // 3))
                 if size != bar_size:
-                    import matplotlib
-
-                    bar = movie._colorbar(
-                        size[0], size[1], vmax, label, matplotlib.colormaps["coolwarm"]
-                    )
+                    bar = movie.colorbar_image(size[0], size[1], vmax, settings.color)
                     bar_size = size
                     rect = mujoco.MjrRect(viewport.width - size[0], 0, size[0], size[1])
                     handle.set_images((rect, bar))
