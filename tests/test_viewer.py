@@ -172,8 +172,11 @@ def test_controls_keys():
     assert c.take() == (True, 0, False, 0.005)  # requests are taken once
 
 
-def test_view_without_a_display_is_one_line_exit_2():
+@pytest.mark.parametrize("display", [None, ":987"])  # unset; set, with no X server there
+def test_view_without_a_display_is_one_line_exit_2(display):
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    if display is not None:
+        env["DISPLAY"] = display
     res = subprocess.run(
         [*EVS, "view", "sample_6x40"], env=env, capture_output=True, text=True, timeout=120
     )
