@@ -78,6 +78,7 @@ EXPERIMENTS: dict[str, Experiment] = {
         Experiment("figS9", "Fig. S9: quasi-static compression"),
         Experiment("e6", "E6: lateral motion of the free 6-row sample, and its cause"),
         Experiment("edge_zone", "The edge zone against time in a tall sample"),
+        Experiment("refit_k", "The k that the free strip implies"),
         Experiment("e7_inertia", "E7: a physically possible inertia"),
         Experiment("damping", "Damping"),
         Experiment("pairings", "Which chain did the paper integrate?"),

@@ -1,0 +1,75 @@
+"""The k that the strip implies (analysis/experiments/refit_k.py): the arrival measurement on a
+known front, and the experiment's numbers."""
+
+from __future__ import annotations
+
+import functools
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from evs.analysis.experiments import refit_k
+
+from . import docs_blocks
+
+
+@functools.cache
+def result() -> refit_k.Result:
+    return refit_k.compute()  # ~8 s on 2 cores from an empty cache
+
+
+def front(c: float, a: float = 0.01) -> SimpleNamespace:
+    """A smooth front u_j(t) = tanh((t - x_j / c) / 1 ms) + 1 on a record grid of 30 kHz."""
+    t = np.arange(0, 0.03, 1 / 30000)
+    x = np.arange(40) * a
+    u = 1.0 + np.tanh((t[:, None] - 2e-3 - x[None, :] / c) / 1e-3)
+    return SimpleNamespace(t=t, u=u[:, None, :])
+
+
+def test_fastest_signal_of_a_known_front():
+    """Every level of a rigidly moving front arrives at its speed (linear interpolation
+    between records: measured 2e-6 relative)."""
+    for frac in (0.01, 0.05, 0.5):
+        assert refit_k.fastest_signal(front(21.0), 0, 0.01, frac) == pytest.approx(21.0, rel=5e-5)
+
+
+def test_fastest_signal_refuses_a_level_never_reached():
+    with pytest.raises(ValueError, match="fraction = 2"):
+        refit_k.fastest_signal(front(21.0), 0, 0.01, 2.0)
+
+
+def test_refit_k_numbers():
+    """Measured: strip 0.7090, chain 0.7898 a sqrt(k/m) (21.49, 23.94 m/s; RK4 at T_rec/2 and
+    the records' linear interpolation err well below 1e-4 here, the fit window moves them by
+    ~1%); k_strip = 1.900 k (k_theta scaled), 18.64 k with k_theta held, 1.467 k for the chain
+    measured alike. Tolerances: 0.005 in a sqrt(k/m), 2% in the k ratios (the arrival
+    measurement's sensitivity to the level, 1% against 5%: 1.2%)."""
+    r = result()
+    assert r.fastest_signal_strip == pytest.approx(0.709, abs=0.005)
+    assert r.fastest_signal_chain == pytest.approx(0.790, abs=0.005)
+    assert r.ratio == pytest.approx(1.900, rel=0.02)
+    assert r.k_strip_k_only_N_m / r.k_paper_N_m == pytest.approx(18.64, rel=0.02)
+    assert r.k_chain_N_m / r.k_paper_N_m == pytest.approx(1.467, rel=0.02)
+    assert r.check_m_s == pytest.approx(r.target_m_s, rel=10 * refit_k.SECANT_RTOL)
+    # the strip is slower than the chain for every input and level
+    for f in refit_k.FRACTIONS:
+        assert all(s < c for s, c in zip(r.strip_m_s[f], r.chain_m_s[f], strict=True))
+    # neither impact reaches the chain's c_g^max (0.8645): the impact's spectrum is too low
+    assert max(r.chain_m_s[refit_k.FRACTION][:2]) / r.unit_m_s < r.cg_max_chain
+    # Fig. 1-2 again: row 3 against the chain (E6's 0.261 before 10 ms at the paper's k)
+    f0, f1 = r.fig12
+    assert f0.diff_paper_early == pytest.approx(0.261, abs=0.003)
+    assert f0.diff_refit_early == pytest.approx(0.142, abs=0.01)
+    assert f1.diff_refit_early > f1.diff_paper_early  # the weaker impact: farther
+
+
+def test_refit_k_docs_block():
+    assert docs_blocks.block("refit_k") == result().markdown()
+
+
+def test_refit_k_json():
+    j = result().to_json()
+    keys = {"fastest_signal_chain", "fastest_signal_strip", "k_paper_N_m", "k_strip_N_m", "ratio"}
+    assert keys <= set(j)
+    assert j["ratio"] == pytest.approx(j["k_strip_N_m"] / j["k_paper_N_m"])
