@@ -65,30 +65,47 @@ def test_depth_of_an_exponential_profile():
 
 
 def test_edge_zone_growth_and_edge_hump():
-    """The full experiment (64 x 80 rows and columns, ~6 s). Measured: growth 1.65 rows/ms at
-    5% (16.5 m/s), 1.58 at 1% amplitude, 1.09 for (3.11 mm, 524 mm/s); RK4 at T_rec/8 errs
-    ~1e-6 of the pulse, so these change in the third digit only with the fit window. The
-    tolerances (0.05 rows/ms) are 10x the spread between the full and 1% cases' hump speed
-    relation below."""
+    """The full experiment (64 x 80 squares, ~6 s). Measured growth at 5%: 1.646154 rows/ms
+    (16.5 m/s) for (4.10 mm, 1166 mm/s), 1.581986 at 1% amplitude, 1.085562 for (3.11 mm,
+    524 mm/s). RK4 at T_rec/16 instead of T_rec/8 (and the chain at tighter tolerances) moves
+    them by at most 1.3e-6 rows/ms: tolerance 3e-5 (~20x)."""
     r = result()
     g = [c.growth_rows_per_ms[edge_zone.TARGET] for c in r.cases]
-    assert g[0] == pytest.approx(1.65, abs=0.05)
-    assert g[2] == pytest.approx(1.58, abs=0.05)
-    assert g[1] == pytest.approx(1.09, abs=0.05)
+    assert g == pytest.approx([1.646154, 1.085562, 1.581986], abs=3e-5)
     assert r.growth_m_s == pytest.approx(g[0] * r.a_mm)
-    # below the transverse wave speed at every level, approaching it as the level falls
+    assert r.a_mm == pytest.approx(10.0002, abs=1e-4)
+    # below the transverse wave speed at every level, rising as the level falls
     for c in r.cases:
-        levels = sorted(c.growth_rows_per_ms)
-        rates = [c.growth_rows_per_ms[lv] for lv in levels]
+        rates = [c.growth_rows_per_ms[lv] for lv in sorted(c.growth_rows_per_ms)]
         assert all(x > y for x, y in itertools.pairwise(rates))
         assert rates[0] * r.a_mm < r.predicted_m_s
-    # the edge hump falls behind the pulse: no steady wake; at 1% it runs at c_R within 5%
-    # (measured 13.7 against 14.1 m/s, 3%)
-    lin = r.cases[2]
-    assert lin.hump_m_s == pytest.approx(r.bands.c_R * r.unit_m_s, rel=0.06)
-    assert lin.bulk_m_s > 1.5 * lin.hump_m_s
+
+
+def test_edge_hump_falls_behind_the_pulse():
+    """The edge row's lateral hump: measured 12.48 (full) and 13.69 m/s (1%), the bulk pulse
+    24.19 and 24.36 m/s. The hump's column is the edge row's argmax (whole columns): a one-column
+    shift at either end of the 10 ms fit moves the slope by up to ~1 m/s; here the timestep's
+    effect is 0 (the same columns at T_rec/16). Tolerance 0.05 m/s guards the columns found;
+    docs/results.md states the 1% hump within 3% of c_R (measured 2.8%)."""
+    r = result()
+    full, lin = r.cases[0], r.cases[2]
+    assert full.hump_m_s == pytest.approx(12.484, abs=0.05)
+    assert lin.hump_m_s == pytest.approx(13.694, abs=0.05)
+    assert lin.bulk_m_s == pytest.approx(24.363, abs=0.05)
+    assert abs(lin.hump_m_s / (r.bands.c_R * r.unit_m_s) - 1) < 0.03
     k = [int(np.argmin(np.abs(lin.t_ms - t))) for t in (10.0, 22.0)]
     assert lin.bulk_col[k[1]] - lin.hump_col[k[1]] > lin.bulk_col[k[0]] - lin.hump_col[k[0]] + 8
+
+
+def test_edge_zone_figure(tmp_path):
+    from evs.analysis.figures import edge_zone as fig_module
+    from evs.analysis.figures.style import save
+
+    fig = fig_module.plot(result())
+    assert all(ax.get_xlabel() and ax.get_ylabel() and ax.get_title() for ax in fig.axes[:3])
+    assert save(fig, tmp_path, "edge_zone").stat().st_size > 10_000
+    with pytest.raises(ValueError, match="allowed edge_zone"):
+        fig_module.plot(result(), "nope")
 
 
 def test_edge_zone_docs_block():

@@ -40,17 +40,22 @@ def test_fastest_signal_refuses_a_level_never_reached():
 
 
 def test_refit_k_numbers():
-    """Measured: strip 0.7090, chain 0.7898 a sqrt(k/m) (21.49, 23.94 m/s; RK4 at T_rec/2 and
-    the records' linear interpolation err well below 1e-4 here, the fit window moves them by
-    ~1%); k_strip = 1.900 k (k_theta scaled), 18.64 k with k_theta held, 1.467 k for the chain
-    measured alike. Tolerances: 0.005 in a sqrt(k/m), 2% in the k ratios (the arrival
-    measurement's sensitivity to the level, 1% against 5%: 1.2%)."""
+    """Measured: strip 0.708954, chain 0.789752 a sqrt(k/m) (21.49, 23.94 m/s). The strip's
+    RK4 at T_rec/2 against T_rec/4 moves its speed by 5e-8 relative, the chain's solve_ivp at
+    tighter tolerances by 1e-10: tolerances 2e-6 (~40x). k_strip = 1.9005 k (k_theta scaled):
+    the secant stops within 1e-4 of 29 m/s and d log k / d log v = 2.1 there, so k is known to
+    ~2e-4 (tolerance 2e-3); 1.4671 k for the chain measured alike (from the measured speed,
+    tolerance 1e-5)."""
     r = result()
-    assert r.fastest_signal_strip == pytest.approx(0.709, abs=0.005)
-    assert r.fastest_signal_chain == pytest.approx(0.790, abs=0.005)
-    assert r.ratio == pytest.approx(1.900, rel=0.02)
-    assert r.k_strip_k_only_N_m / r.k_paper_N_m == pytest.approx(18.64, rel=0.02)
-    assert r.k_chain_N_m / r.k_paper_N_m == pytest.approx(1.467, rel=0.02)
+    assert r.fastest_signal_strip == pytest.approx(0.708954, rel=2e-6)
+    assert r.fastest_signal_chain == pytest.approx(0.789752, rel=2e-6)
+    assert r.ratio == pytest.approx(1.9005, rel=2e-3)
+    # k_theta held: the speed peaks at 26.4 m/s (k = 4 k_paper) and first reaches 29 m/s at
+    # 18.647 k_paper (two secant starts agree to 2e-4; tolerance 3e-3)
+    assert r.k_strip_k_only_N_m / r.k_paper_N_m == pytest.approx(18.647, rel=3e-3)
+    below = [v for x, v in zip(r.held_scan, r.held_scan_m_s, strict=True) if x <= 12]
+    assert max(below) == pytest.approx(26.37, abs=0.05) and max(below) < r.target_m_s
+    assert r.k_chain_N_m / r.k_paper_N_m == pytest.approx(1.46715, rel=1e-5)
     assert r.check_m_s == pytest.approx(r.target_m_s, rel=10 * refit_k.SECANT_RTOL)
     # the strip is slower than the chain for every input and level
     for f in refit_k.FRACTIONS:
@@ -59,8 +64,10 @@ def test_refit_k_numbers():
     assert max(r.chain_m_s[refit_k.FRACTION][:2]) / r.unit_m_s < r.cg_max_chain
     # Fig. 1-2 again: row 3 against the chain (E6's 0.261 before 10 ms at the paper's k)
     f0, f1 = r.fig12
-    assert f0.diff_paper_early == pytest.approx(0.261, abs=0.003)
-    assert f0.diff_refit_early == pytest.approx(0.142, abs=0.01)
+    # (measured 0.26062 and 0.14207; RK4 at T_rec/8 errs ~5e-7 of the pulse: tolerance 1e-4,
+    # which also covers k_strip's 2e-4)
+    assert f0.diff_paper_early == pytest.approx(0.26062, abs=1e-4)
+    assert f0.diff_refit_early == pytest.approx(0.14207, abs=1e-3)
     assert f1.diff_refit_early > f1.diff_paper_early  # the weaker impact: farther
 
 
@@ -73,3 +80,14 @@ def test_refit_k_json():
     keys = {"fastest_signal_chain", "fastest_signal_strip", "k_paper_N_m", "k_strip_N_m", "ratio"}
     assert keys <= set(j)
     assert j["ratio"] == pytest.approx(j["k_strip_N_m"] / j["k_paper_N_m"])
+
+
+def test_refit_k_figure(tmp_path):
+    from evs.analysis.figures import refit_k as fig_module
+    from evs.analysis.figures.style import save
+
+    fig = fig_module.plot(result())
+    assert all(ax.get_xlabel() and ax.get_ylabel() and ax.get_legend() for ax in fig.axes)
+    assert save(fig, tmp_path, "refit_k").stat().st_size > 10_000
+    with pytest.raises(ValueError, match="allowed refit_k"):
+        fig_module.plot(result(), "nope")

@@ -22,7 +22,8 @@ But the impact's time profile is fixed in seconds, so a stiffer lattice sees a r
 slower input and the measured speed does not scale exactly: ``k (29 m/s / v_strip)^2`` is the
 first guess, and k_strip (k_theta scaled alike) is found by the secant method on log v against
 log k, a run at each step, to :data:`SECANT_RTOL` of 29 m/s. With k_theta held at the paper's
-value K changes with k; that k is found the same way.
+value K changes with k: the strip's speed is scanned over k / k_paper in :data:`HELD_SCAN`
+and the first bracket of 29 m/s refined the same way.
 
 Fig. 1-2 again: the paper's two impacts on the strip at the paper's k and at k_strip (k_theta
 scaled), against the chain at the paper's k (the paper reports that this chain describes its
@@ -60,6 +61,7 @@ LATTICE = {"method": "RK4", "timestep": "T_rec/2"}
 LATTICE_FIG = {"method": "RK4", "timestep": "T_rec/8"}  # 3 kHz records, as E6
 CHAIN = {"variant": "energy"}
 SECANT_RTOL = 1e-4
+HELD_SCAN = (1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 20.0, 25.0)  # k / k_paper, k_theta held
 
 
 def inputs() -> list[tuple[str, float, float]]:
@@ -223,7 +225,9 @@ class Result(_Result):
     k_strip_N_m: float  # k and k_theta scaled together
     check_m_s: float  # the strip's fastest signal at k_strip (run)
 
-    k_strip_k_only_N_m: float  # k_theta held
+    k_strip_k_only_N_m: float  # k_theta held: the first k giving 29 m/s (NaN if none)
+    held_scan: list[float]  # k / k_paper
+    held_scan_m_s: list[float]  # the strip's fastest signal, k_theta held
     secant_steps: int  # of the k_strip refit
     k_chain_N_m: float  # the chain's fastest signal measured the same way, refitted to 29 m/s
     fig12: list[Fig12]
@@ -268,11 +272,24 @@ class Result(_Result):
             f"| the paper's (S34) | {self.k_paper_N_m:.0f} | {kt:.4f} | 1 |",
             f"| strip, 29 m/s, k_theta scaled with k | {self.k_strip_N_m:.0f} | "
             f"{kt * self.ratio:.4f} | {self.ratio:.3f} |",
-            f"| strip, 29 m/s, k_theta held | {self.k_strip_k_only_N_m:.0f} | {kt:.4f} | "
+            f"| strip, 29 m/s, k_theta held (first k that gives it) | "
+            f"{self.k_strip_k_only_N_m:.0f} | {kt:.4f} | "
             f"{self.k_strip_k_only_N_m / self.k_paper_N_m:.3f} |",
             f"| chain measured the same way, 29 m/s | {self.k_chain_N_m:.0f} | "
             f"{kt * self.k_chain_N_m / self.k_paper_N_m:.4f} | "
             f"{self.k_chain_N_m / self.k_paper_N_m:.3f} |",
+            "",
+            "| k / k_paper, k_theta held | " + " | ".join(f"{x:g}" for x in self.held_scan) + " |",
+            "|---|" + "---|" * len(self.held_scan),
+            "| strip's fastest signal, m/s | "
+            + " | ".join(f"{v:.1f}" for v in self.held_scan_m_s)
+            + " |",
+            "| the same, a sqrt(k/m) | "
+            + " | ".join(
+                f"{v / (self.unit_m_s * math.sqrt(x)):.3f}"
+                for x, v in zip(self.held_scan, self.held_scan_m_s, strict=True)
+            )
+            + " |",
             "",
             "| impact | row 3 vs chain (paper's k), t <= 10 ms / 20 ms: strip at the paper's k | "
             "strip at k_strip | half-u arrival at squares "
@@ -308,6 +325,7 @@ class Result(_Result):
             "k_strip_N_m": self.k_strip_N_m,
             "ratio": self.ratio,
             "k_strip_k_theta_held_N_m": self.k_strip_k_only_N_m,
+            "k_theta_held_scan": {"k_over_k_paper": self.held_scan, "m_s": self.held_scan_m_s},
             "k_chain_same_measurement_N_m": self.k_chain_N_m,
             "unit_m_s": self.unit_m_s,
             "check_m_s": self.check_m_s,
@@ -347,7 +365,13 @@ def compute() -> Result:
     u0, v0 = ins[0][1], ins[0][2]
     k_strip, steps, check = secant_k(u0, v0, target, p.k, p.k * s, scale_theta=True)
     over = overrides(k_strip, p.k, p.k_theta, True)
-    k_only, _, _ = secant_k(u0, v0, target, k_strip, k_strip * 1.05, scale_theta=False)
+    held = [strip_speed(u0, v0, **overrides(p.k * x, p.k, p.k_theta, False)) for x in HELD_SCAN]
+    k_only = math.nan
+    for n in range(len(held) - 1):
+        if (held[n] - target) * (held[n + 1] - target) <= 0:
+            k0, k1 = p.k * HELD_SCAN[n], p.k * HELD_SCAN[n + 1]
+            k_only, _, _ = secant_k(u0, v0, target, k0, k1, scale_theta=False)
+            break
     k_chain = p.k * (target / chain[FRACTION][0]) ** 2
     figs = [fig12(imp, over) for imp in IMPACTS]
     runs = {
@@ -372,6 +396,8 @@ def compute() -> Result:
         k_strip,
         check,
         k_only,
+        list(HELD_SCAN),
+        held,
         steps,
         k_chain,
         figs,
