@@ -16,7 +16,7 @@ from . import docs_blocks
 
 @functools.cache
 def result() -> refit_k.Result:
-    return refit_k.compute()  # ~8 s on 2 cores from an empty cache
+    return refit_k.compute()  # ~14 s on 2 cores from an empty cache (slow tests)
 
 
 def front(c: float, a: float = 0.01) -> SimpleNamespace:
@@ -39,6 +39,19 @@ def test_fastest_signal_refuses_a_level_never_reached():
         refit_k.fastest_signal(front(21.0), 0, 0.01, 2.0)
 
 
+def test_strip_fastest_signal_one_run():
+    """The measurement itself on one run (~1 s, in the default suite): the strip at the paper's
+    k, the first input, 0.708954 a sqrt(k/m) (tolerance as in test_refit_k_numbers); the
+    chain's 0.789752."""
+    label, u, v = refit_k.inputs()[0]
+    assert label.startswith("impact (4.1 mm, 1166 mm/s)")
+    sc = refit_k.scene("sample_6x40", u, v)
+    unit = sc.params.a * (sc.params.k / sc.params.m) ** 0.5
+    assert refit_k.strip_speed(u, v) / unit == pytest.approx(0.708954, rel=2e-6)
+    assert refit_k.chain_speed(u, v) / unit == pytest.approx(0.789752, rel=2e-6)
+
+
+@pytest.mark.slow
 def test_refit_k_numbers():
     """Measured: strip 0.708954, chain 0.789752 a sqrt(k/m) (21.49, 23.94 m/s). The strip's
     RK4 at T_rec/2 against T_rec/4 moves its speed by 5e-8 relative, the chain's solve_ivp at
@@ -71,10 +84,12 @@ def test_refit_k_numbers():
     assert f1.diff_refit_early > f1.diff_paper_early  # the weaker impact: farther
 
 
+@pytest.mark.slow
 def test_refit_k_docs_block():
     assert docs_blocks.block("refit_k") == result().markdown()
 
 
+@pytest.mark.slow
 def test_refit_k_json():
     j = result().to_json()
     keys = {"fastest_signal_chain", "fastest_signal_strip", "k_paper_N_m", "k_strip_N_m", "ratio"}
@@ -82,6 +97,7 @@ def test_refit_k_json():
     assert j["ratio"] == pytest.approx(j["k_strip_N_m"] / j["k_paper_N_m"])
 
 
+@pytest.mark.slow
 def test_refit_k_figure(tmp_path):
     from evs.analysis.figures import refit_k as fig_module
     from evs.analysis.figures.style import save

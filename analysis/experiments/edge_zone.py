@@ -18,14 +18,16 @@ The wave speed it is compared with: the 2D lattice's linear bands
 its 2 x 2 cell: ``omega^2 M v = D(q) v``, ``D(q)_ab = sum_s K_a,s exp(i q . (x_s - x_a))``.
 Along y (q = (0, q_y)) the two acoustic bands start as ``omega = c q``: a longitudinal wave
 (v), c_L, and a transverse one (u, polarised along the pulse), c_T, both from the slope at
-q_y a = 1e-3 (the lattice is C4-symmetric, so they are the same along x, and c_L is the chain's
-long-wave speed (S33)). The edge zone is a difference in u, carried inwards from the edge: a
-transverse wave along y is its candidate carrier, and the zone's front cannot run faster than
-the fastest band along y (its largest group velocity, also given).
+q_y a = 1e-3 (the same slopes along x, and c_L equal to the chain's long-wave speed (S33), are
+checked in tests/test_edge_zone.py). The edge zone is a difference in u carried inwards from
+the edge, so a transverse wave along y is the candidate carrier; the largest group velocity of
+any band along y bounds how fast a linear signal crosses the rows.
 
-The wake (:attr:`Result.wake_v_mm`): the edge row's lateral displacement v averaged over
-:data:`WAKE_BEHIND` columns behind the pulse's peak (the middle row's largest |theta|), at each
-record: constant in time where the wake is steady.
+The wake: the edge row's lateral hump behind the pulse (:func:`hump`: the edge row's largest v,
+its column and height per record) against the bulk pulse (the middle row's largest |theta|).
+A steady wake would keep its distance behind the pulse and its height. Its speed is compared
+with the Rayleigh speed of the long-wave continuum with the lattice's c_L, c_T and the
+longitudinal speed along (1, 1) (:func:`rayleigh`).
 """
 
 from __future__ import annotations
