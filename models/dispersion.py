@@ -303,19 +303,25 @@ def lattice_modes(scene, qx: float, qy: float, *, cell=None) -> tuple[np.ndarray
     return np.sqrt(np.clip(lam, 0.0, None)) / math.sqrt(p.k / p.m), vec
 
 
-def lattice_bands(scene, qx: ArrayLike, qy: ArrayLike, *, cell=None) -> np.ndarray:
+def lattice_bands(
+    scene, qx: ArrayLike, qy: ArrayLike, *, cell=None, hold_y: bool = False
+) -> np.ndarray:
     """The 2D lattice's 12 Bloch bands at wavevectors ``(qx, qy)`` (rad per a), units of
     sqrt(k/m): ``omega^2 M v = D(q) v`` with ``D(q)_ab = sum_s K_a,s exp(i q . (x_s - x_a))``
     over the squares s of site b (:func:`lattice_cell`), M the cell's masses and inertias
-    (the 2 x 2 cell's zone is |q_x|, |q_y| <= pi/2 per a; D has period pi).
+    (the 2 x 2 cell's zone is |q_x|, |q_y| <= pi/2 per a; D has period pi). ``hold_y``: y held
+    (D and M without the y dofs), 8 bands; at q_y = 0 they contain the chain's (S33) bands
+    (energy variant) at mu = q_x and pi - q_x.
 
     Returns:
-        (nq, 12) frequencies, ascending."""
+        (nq, 12) frequencies (8 with ``hold_y``), ascending."""
     cell = lattice_cell(scene) if cell is None else cell
     p = scene.params
+    keep = np.array([i for i in range(12) if not (hold_y and i % 3 == 1)])
+    M = np.diag(cell[1][keep])
     qx, qy = np.broadcast_arrays(np.atleast_1d(qx).astype(float), np.atleast_1d(qy).astype(float))
     out = []
     for kx, ky in zip(qx, qy, strict=True):
-        lam = eigh(_bloch(cell, kx, ky), np.diag(cell[1]), eigvals_only=True)
+        lam = eigh(_bloch(cell, kx, ky)[np.ix_(keep, keep)], M, eigvals_only=True)
         out.append(np.sqrt(np.clip(lam, 0.0, None)) / math.sqrt(p.k / p.m))
     return np.array(out)

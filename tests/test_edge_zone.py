@@ -49,6 +49,30 @@ def test_lattice_bands_two_zero_modes_and_period():
     )
 
 
+def test_lattice_bands_with_y_held_contain_the_chain_bands():
+    """With y held, the 2D lattice's bands at q = (mu, 0) contain the chain's (S33) bands
+    (energy variant) at mu and pi - mu (the 2 x 2 cell folds them): an independent formula
+    against the Hessian of the lattice ODE's forces. Measured: 9e-11 at most (central
+    differences, O(h^2)); tolerance 2e-9 (~20x)."""
+    sc = load_scene("sample_6x40")
+    norm = sc.params.normalized()
+    cell = dispersion.lattice_cell(sc)
+    for mu in (0.3, 0.8, 1.2):
+        w = dispersion.lattice_bands(sc, mu, 0.0, cell=cell, hold_y=True)[0]
+        chain = np.concatenate(
+            [
+                dispersion.bands(mu, norm, "energy")[0],
+                dispersion.bands(np.pi - mu, norm, "energy")[0],
+            ]
+        )
+        assert len(w) == 8
+        for x in chain:
+            assert np.abs(w - x).min() < 2e-9
+    # with y free they are not the chain's: y couples at q_y = 0 (E6); measured 0.060 here
+    w = dispersion.lattice_bands(sc, 0.8, 0.0, cell=cell)[0]
+    assert np.abs(w - dispersion.bands(0.8, norm, "energy")[0, 1]).min() > 1e-2
+
+
 def test_rayleigh_speed_of_an_isotropic_solid():
     """lambda = mu (Poisson 1/4): c_R = 0.91940 c_T (the textbook root)."""
     c = edge_zone.rayleigh(math.sqrt(3.0), 1.0, math.sqrt(3.0))
@@ -102,7 +126,7 @@ def test_edge_zone_figure(tmp_path):
     from evs.analysis.figures.style import save
 
     fig = fig_module.plot(result())
-    assert all(ax.get_xlabel() and ax.get_ylabel() and ax.get_title() for ax in fig.axes[:3])
+    assert all(ax.get_xlabel() and ax.get_ylabel() and ax.get_title() for ax in fig.axes[:4])
     assert save(fig, tmp_path, "edge_zone").stat().st_size > 10_000
     with pytest.raises(ValueError, match="allowed edge_zone"):
         fig_module.plot(result(), "nope")

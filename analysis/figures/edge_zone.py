@@ -14,10 +14,12 @@ from evs.analysis.figures import style  # noqa: F401  (the Agg back-end)
 
 
 def plot(result: Result, name: str = "edge_zone") -> Figure:
-    """The figure ``edge_zone``: (a) the map, (b) the depth, (c) the edge row's v(j)."""
+    """The figure ``edge_zone``: (a) the map, (b) the depth, (c) the edge row's v(j), (d) the
+    2D lattice's bands along y."""
     if name != "edge_zone":
         raise ValueError(f"unknown figure {name!r}: allowed {', '.join(Result.figures)}")
-    fig, axes = plt.subplots(1, 3, figsize=(16, 4.6), constrained_layout=True)
+    fig, grid = plt.subplots(2, 2, figsize=(13, 9), constrained_layout=True)
+    axes = grid.ravel()
     c0 = result.cases[0]
     ax = axes[0]
     rows = np.arange(1, c0.D.shape[1] + 1)
@@ -60,6 +62,19 @@ def plot(result: Result, name: str = "edge_zone") -> Figure:
         f"c_R = {result.bands.c_R * result.unit_m_s:.1f} m/s; dotted: the bulk pulse's peak",
         fontsize=10,
     )
+    ax.legend(fontsize=7)
+    ax = axes[3]
+    b = result.bands
+    for n in range(b.omega.shape[1]):
+        ax.plot(
+            b.q, b.omega[:, n], color="0.3", lw=1, label="bands (2 x 2 cell)" if n == 0 else None
+        )
+    qq = b.q[b.q <= 0.6]
+    ax.plot(qq, b.c_T * qq, "C3--", label=f"c_T q, c_T = {b.c_T:.4f}")
+    ax.plot(qq, b.c_L * qq, "C0--", label=f"c_L q, c_L = {b.c_L:.4f}")
+    ax.set_xlabel("q_y a (rad), q = (0, q_y)")
+    ax.set_ylabel("omega / sqrt(k/m)")
+    ax.set_title("(d) the 2D lattice's bands along y (lattice ODE's Hessian)", fontsize=10)
     ax.legend(fontsize=7)
     fig.suptitle("The edge zone: where the free sample differs from the chain (S8, energy)")
     return fig
