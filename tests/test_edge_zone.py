@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from evs.analysis.experiments import edge_zone
-from evs.models import dispersion
+from evs.models import dispersion, lattice_bands
 from evs.models.runs import load_scene
 
 from . import docs_blocks
@@ -41,11 +41,11 @@ def test_lattice_bands_two_zero_modes_and_period():
     """At q = 0 the 12 bands have two rigid translations (omega ~ 1e-4 of sqrt(k/m) from the
     differences' noise, measured) and the 2 x 2 cell's D(q) has period pi per a."""
     sc = load_scene("sample_6x40")
-    w = dispersion.lattice_bands(sc, [0.0, math.pi, 0.3], [0.0, 0.0, 0.2])
+    w = lattice_bands.lattice_bands(sc, [0.0, math.pi, 0.3], [0.0, 0.0, 0.2])
     assert (w[0, :2] < 1e-3).all() and w[0, 2] > 1.0
     np.testing.assert_allclose(w[1], w[0], atol=1e-3)
     np.testing.assert_allclose(
-        dispersion.lattice_bands(sc, 0.3 + math.pi, 0.2 - math.pi)[0], w[2], rtol=1e-9
+        lattice_bands.lattice_bands(sc, 0.3 + math.pi, 0.2 - math.pi)[0], w[2], rtol=1e-9
     )
 
 
@@ -56,9 +56,9 @@ def test_lattice_bands_with_y_held_contain_the_chain_bands():
     differences, O(h^2)); tolerance 2e-9 (~20x)."""
     sc = load_scene("sample_6x40")
     norm = sc.params.normalized()
-    cell = dispersion.lattice_cell(sc)
+    cell = lattice_bands.lattice_cell(sc)
     for mu in (0.3, 0.8, 1.2):
-        w = dispersion.lattice_bands(sc, mu, 0.0, cell=cell, hold_y=True)[0]
+        w = lattice_bands.lattice_bands(sc, mu, 0.0, cell=cell, hold_y=True)[0]
         chain = np.concatenate(
             [
                 dispersion.bands(mu, norm, "energy")[0],
@@ -69,7 +69,7 @@ def test_lattice_bands_with_y_held_contain_the_chain_bands():
         for x in chain:
             assert np.abs(w - x).min() < 2e-9
     # with y free they are not the chain's: y couples at q_y = 0 (E6); measured 0.060 here
-    w = dispersion.lattice_bands(sc, 0.8, 0.0, cell=cell)[0]
+    w = lattice_bands.lattice_bands(sc, 0.8, 0.0, cell=cell)[0]
     assert np.abs(w - dispersion.bands(0.8, norm, "energy")[0, 1]).min() > 1e-2
 
 

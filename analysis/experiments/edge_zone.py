@@ -14,7 +14,7 @@ crossing); its growth speed is the slope of a straight-line fit over :data:`FIT_
 per ms, and times the spacing a = 2 l cos(theta0) in m/s (rows/ms x a mm = m/s).
 
 The wave speed it is compared with: the 2D lattice's linear bands
-(:func:`evs.models.dispersion.lattice_bands`), from the Hessian of the lattice ODE's energy on
+(:func:`evs.models.lattice_bands.lattice_bands`), from the Hessian of the lattice ODE's energy on
 its 2 x 2 cell: ``omega^2 M v = D(q) v``, ``D(q)_ab = sum_s K_a,s exp(i q . (x_s - x_a))``.
 Along y (q = (0, q_y)) the two acoustic bands start as ``omega = c q``: a longitudinal wave
 (v), c_L, and a transverse one (u, polarised along the pulse), c_T, both from the slope at
@@ -42,7 +42,7 @@ from evs.analysis import cache
 from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.impacts import impact_scene
 from evs.mjcf_gen.scene import Scene
-from evs.models import dispersion
+from evs.models import lattice_bands
 from evs.models.runs import Settings
 from evs.models.trajectory import Trajectory
 
@@ -159,19 +159,19 @@ class Bands:
 
 
 def bands(scene: Scene, nq: int = 401) -> Bands:
-    """:class:`Bands` of ``scene``'s lattice (:func:`evs.models.dispersion.lattice_bands`).
+    """:class:`Bands` of ``scene``'s lattice (:func:`evs.models.lattice_bands.lattice_bands`).
 
     The acoustic bands are told apart by their polarisation at q a = 1e-3: the eigenvector's
     x (u) share against its y (v) share."""
-    cell = dispersion.lattice_cell(scene)
+    cell = lattice_bands.lattice_cell(scene)
     q = np.linspace(0.0, math.pi / 2, nq)
-    w = dispersion.lattice_bands(scene, 0 * q, q, cell=cell)
+    w = lattice_bands.lattice_bands(scene, 0 * q, q, cell=cell)
     cg = np.abs(np.gradient(w, q, axis=0))
     speeds = []
     e = 1e-3 / math.sqrt(2)
-    c_diag = float(dispersion.lattice_modes(scene, e, e, cell=cell)[0][1] / 1e-3)
+    c_diag = float(lattice_bands.lattice_modes(scene, e, e, cell=cell)[0][1] / 1e-3)
     for qx, qy in ((0.0, 1e-3), (1e-3, 0.0)):
-        vecs = dispersion.lattice_modes(scene, qx, qy, cell=cell)
+        vecs = lattice_bands.lattice_modes(scene, qx, qy, cell=cell)
         (w2, v2) = vecs
         ux = np.abs(v2[0::3, :2]).sum(axis=0)
         uy = np.abs(v2[1::3, :2]).sum(axis=0)
