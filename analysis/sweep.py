@@ -74,7 +74,7 @@ SPECS_DIR = Path(__file__).resolve().parent / "sweeps"  # the shipped specs (pac
 SPEC_KEYS = ("base", "model", "set", "axes", "runs", "metrics", "output", "description")
 RANGE_KEYS = {"start", "stop", "num", "spacing"}
 SPACINGS = ("linear", "log")
-SECTIONS = ("lattice", "physics", "drive", "run")
+SECTIONS = ("lattice", "physics", "drive", "drive_right", "run")
 
 
 class Interrupted(KeyboardInterrupt):

@@ -5,6 +5,7 @@ Each square ``[i, j]`` is a child body of the world at ``(j a, i a, 0)`` with an
 scene's dofs include y) and a hinge ``square_i_j_rz`` about z, and its four vertex sites
 ``square_i_j_v0..v3``. Column 0 is driven: it has the x joint (its position is prescribed), no
 y joint (held at 0), and an rz joint only if the drive prescribes a rotation (the soliton drive).
+A scene with ``[drive_right]`` drives the last column the same way.
 
 Every hinge has a spatial tendon ``spring_{h|v}_i_j`` between its two vertex sites, stiffness k
 and spring length 0 (an exact linear vector spring, ``F = -k (p_b - p_a)``), and a fixed tendon
@@ -56,7 +57,7 @@ import mujoco
 import numpy as np
 
 from evs.mjcf_gen.scene import Scene
-from evs.mjcf_gen.stability import stable_timestep
+from evs.mjcf_gen.stability import free_dof_indices, stable_timestep
 
 GROUP_SITES, GROUP_PDMS, GROUP_COPPER, GROUP_COLLISION = 3, 1, 2, 4
 # Collision boxes are this fraction of the square's edge: hinge neighbours meet at a vertex at
@@ -119,17 +120,27 @@ def wrap_force_name(end: str, j: int) -> str:
 
 
 def has_rz(scene: Scene, j: int) -> bool:
-    """Whether column ``j`` has rz joints (the driven column only if the drive rotates it; a
-    fixed right end never)."""
-    if scene.physics.right == "fixed" and j == scene.columns - 1:
+    """Whether column ``j`` has rz joints (a driven column, 0 or the last with
+    ``[drive_right]``, only if its drive rotates it; a fixed right end never)."""
+    last = j == scene.columns - 1
+    if scene.physics.right == "fixed" and last:
         return False
+    if last and scene.right_driven:  # the right-end drive's column, as column 0
+        return scene.drive_right.kind == "soliton"
     return j > 0 or scene.drive.kind == "soliton"
 
 
 def has_y(scene: Scene, j: int) -> bool:
-    """Whether column ``j`` has y joints (not the driven column, nor a fixed right end)."""
-    fixed = scene.physics.right == "fixed" and j == scene.columns - 1
-    return "y" in scene.physics.dofs and j > 0 and not fixed
+    """Whether column ``j`` has y joints (not a driven column, 0 or the last with
+    ``[drive_right]``, nor a fixed right end)."""
+    held = (scene.physics.right == "fixed" or scene.right_driven) and j == scene.columns - 1
+    return "y" in scene.physics.dofs and j > 0 and not held
+
+
+def driven_last(scene: Scene) -> int | None:
+    """The last column's index where ``[drive_right]`` drives it, else None (its squares are
+    then free, or held by ``right = "fixed"``)."""
+    return scene.columns - 1 if scene.right_driven else None
 
 
 @dataclass
@@ -421,7 +432,9 @@ def resolve_timestep(scene: Scene) -> float:
     if scene.run.timestep != "auto":
         return float(scene.run.timestep)
     spec, _ = build_spec(scene, timestep=1e-5)
-    limit = stable_timestep(spec.compile(), scene.run.integrator)
+    model = spec.compile()
+    free = free_dof_indices(model, driven_last(scene))
+    limit = stable_timestep(model, scene.run.integrator, free)
     return auto_timestep(limit, scene.run.record_rate_hz)
 
 
@@ -471,8 +484,9 @@ def compile_model(scene: Scene) -> mujoco.MjModel:
 # ---- compile once ------------------------------------------------------------------------------
 def structure_key(scene: Scene) -> str:
     """Hash of what decides the compiled model's elements and geometry: size, rest geometry
-    (theta0, l), dofs, lateral and right boundaries, contact and visual geoms, and whether the
-    driven column rotates. Two scenes with the same key compile to the same bodies, joints,
+    (theta0, l), dofs, lateral and right boundaries, contact and visual geoms, which ends are
+    driven (column 0 always, the last column with ``[drive_right]``) and whether each driven
+    column rotates. Two scenes with the same key compile to the same bodies, joints,
     sites, tendons and geoms; they differ at most in the values :func:`set_fields` writes.
 
     Exact (``float.hex``), not :func:`evs.mjcf_gen.digest.digest`'s rounding: the key never
@@ -490,6 +504,8 @@ def structure_key(scene: Scene) -> str:
             "contact": scene.physics.contact,
             "visual": scene.physics.visual,
             "driven_rz": has_rz(scene, 0),
+            "right_driven": scene.right_driven,
+            "right_driven_rz": scene.right_driven and has_rz(scene, scene.columns - 1),
         },
         sort_keys=True,
     )

@@ -17,6 +17,8 @@ Sections::
     [drive]    kind = "impact" | "soliton" | "sech" | "table" | "none", and its parameters
                (impact: u_max, v_max and t0, the time of peak velocity, "auto" by default:
                3 tau, which starts from rest)
+    [drive_right]  the drive of the last column, pushing toward -x: the keys of [drive]
+               (no table: the last column is not driven); not with right = "fixed"
     [run]      duration_ms, integrator, timestep ("auto" or seconds), record_rate_hz, fields
 
 Lateral ``chain`` realises the chain model's constraint (S2): two rows, a row and its mirror
@@ -253,7 +255,8 @@ class Physics:
 
 @dataclass(frozen=True)
 class DriveSpec:
-    """The drive of the first column, as data (SI); ``evs.models.drives.from_spec`` builds it."""
+    """A drive, as data (SI): ``[drive]``'s of the first column, ``[drive_right]``'s of the last
+    one; ``evs.models.scene_drive.from_spec`` builds it."""
 
     kind: str = "none"
     values: dict[str, Any] = field(default_factory=dict)
@@ -379,6 +382,13 @@ class Scene:
     raw: dict[str, Any]
     source: str = "<scene>"
     defects: tuple[tuple[int, int, float], ...] = ()  # (row, column, mass factor)
+    # the last column's drive ([drive_right]), pushing toward -x; kind "none": not driven
+    drive_right: DriveSpec = field(default_factory=DriveSpec)
+
+    @property
+    def right_driven(self) -> bool:
+        """Whether the last column is driven (``[drive_right]`` of a kind other than none)."""
+        return self.drive_right.kind != "none"
 
     # ---- loading ---------------------------------------------------------------------------
     @classmethod
@@ -405,6 +415,10 @@ class Scene:
         lat = _read_lattice(_Reader(source, "lattice", raw.get("lattice", {})))
         physics = _read_physics(_Reader(source, "physics", raw.get("physics", {})), lat.rows)
         drive = _read_drive(_Reader(source, "drive", raw.get("drive", {"kind": "none"})), source)
+        right = DriveSpec()
+        if "drive_right" in raw:
+            right = _read_drive(_Reader(source, "drive_right", raw["drive_right"]), source)
+            _check_right_drive(source, physics, right, lat)
         run = _read_run(_Reader(source, "run", raw.get("run", {})))
         return cls(
             name=name,
@@ -418,6 +432,7 @@ class Scene:
             run=run,
             raw=raw,
             source=source,
+            drive_right=right,
         )
 
     # ---- overrides -------------------------------------------------------------------------
@@ -443,8 +458,7 @@ class Scene:
             section, _, key = dotted.partition(".")
             if not key or section not in SECTIONS:
                 raise SceneError(
-                    f"override {dotted!r}: allowed section.key with section lattice, physics, "
-                    "drive or run"
+                    f"override {dotted!r}: allowed section.key with section {', '.join(SECTIONS)}"
                 )
             table = raw.setdefault(section, {})
             # a new unit suffix replaces the old spelling of the same quantity
@@ -529,7 +543,27 @@ def _quantity_base(key: str) -> str:
     return key
 
 
-SECTIONS = ("lattice", "physics", "drive", "run")
+SECTIONS = ("lattice", "physics", "drive", "drive_right", "run")
+
+
+def _check_right_drive(source: str, physics: Physics, right: DriveSpec, lat: Any) -> None:
+    """A driven last column (``[drive_right]`` of a kind other than none) is neither clamped
+    (``physics.right = "fixed"``) nor a defect's square (the driven squares' masses are the
+    preset's, as column 0's)."""
+    if right.kind == "none":
+        return
+    if physics.right == "fixed":
+        raise SceneError(
+            f"{source}: drive_right.kind = {right.kind!r} drives the last column, which "
+            "physics.right = 'fixed' clamps: allowed right = 'free' with a [drive_right]"
+        )
+    cols = lat.columns
+    for i, j, _ in lat.defects:
+        if j == cols - 1:
+            raise SceneError(
+                f"{source}: lattice.defects: square [{i}, {j}] is in the last column, which "
+                f"[drive_right] drives: allowed column 1..{cols - 2}"
+            )
 
 
 class _LatticeSection(NamedTuple):

@@ -446,12 +446,13 @@ def stable_timestep(
     return LIMIT[integrator] / max_frequency(model, free_dofs)
 
 
-def free_dof_indices(model: mujoco.MjModel) -> np.ndarray:
-    """Dofs of the squares not in the driven column 0 (bodies named ``square_<i>_<j>``), in
-    joint order (the first dof of each joint)."""
+def free_dof_indices(model: mujoco.MjModel, driven_last: int | None = None) -> np.ndarray:
+    """Dofs of the squares not in a driven column (bodies named ``square_<i>_<j>``): column 0,
+    and column ``driven_last`` where given (the last column of a scene with ``[drive_right]``),
+    in joint order (the first dof of each joint)."""
     free_body = np.zeros(model.nbody, dtype=bool)
     for b in range(model.nbody):
         m = _SQUARE.fullmatch(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b) or "")
-        free_body[b] = m is not None and int(m.group(1)) > 0
+        free_body[b] = m is not None and int(m.group(1)) > 0 and int(m.group(1)) != driven_last
     jnt = np.flatnonzero(free_body[np.asarray(model.jnt_bodyid)])
     return np.asarray(model.jnt_dofadr)[jnt].astype(int)

@@ -204,10 +204,30 @@ class Chain:
         return FU, self.inv_theta_mass * G
 
     # ---- integration -----------------------------------------------------------------------
-    def rhs(self, drive: Drive | None) -> Callable[[float, np.ndarray], np.ndarray]:
+    def rhs(
+        self, drive: Drive | None, drive_right: Drive | None = None
+    ) -> Callable[[float, np.ndarray], np.ndarray]:
         """First-order right-hand side ``y' = f(T, y)`` with ``y = (U, theta, U', theta')`` of the
-        free squares (all of them if ``drive`` is None, else squares 1..n-1)."""
+        free squares (all of them if ``drive`` and ``drive_right`` are None, else squares 1..n-1,
+        or 1..n-2 with ``drive_right``, which prescribes square n-1)."""
         n = self.n
+        if drive_right is not None:
+            if drive is None:
+                raise ValueError("drive_right needs a drive of square 0 too (a Drive() holds it)")
+            nf = n - 2
+
+            def f_both(T: float, y: np.ndarray) -> np.ndarray:
+                U = np.empty(n)
+                th = np.empty(n)
+                U[0] = drive.displacement(T)[0]
+                th[0] = drive.rotation(T)[0]
+                U[-1] = drive_right.displacement(T)[0]
+                th[-1] = drive_right.rotation(T)[0]
+                U[1:-1], th[1:-1] = y[:nf], y[nf : 2 * nf]
+                aU, ath = self.accelerations(U, th)
+                return np.concatenate([y[2 * nf :], aU[1:-1], ath[1:-1]])
+
+            return f_both
         if drive is None:
             nf = n
 
@@ -235,6 +255,7 @@ class Chain:
         T_end: float,
         *,
         drive: Drive | None = None,
+        drive_right: Drive | None = None,
         U0: np.ndarray | None = None,
         theta0: np.ndarray | None = None,
         V0: np.ndarray | None = None,
@@ -251,6 +272,8 @@ class Chain:
             T_end: normalised end time, > 0.
             drive: prescribes square 0 (``drive.displacement`` in units of a and
                 ``drive.rotation`` in rad, both in normalised time); None leaves it free.
+            drive_right: prescribes square n-1 likewise (already pointing toward -x:
+                ``evs.models.drives.Mirrored``); needs ``drive``.
             U0, theta0, V0, omega0: (n,) initial state (default at rest); entries of a
                 driven square are replaced by the drive.
             T_eval: (nt,) output times; default 201 equally spaced.
@@ -271,11 +294,12 @@ class Chain:
             if x.shape != (n,):
                 raise ValueError(f"{name} has shape {x.shape}: expected ({n},)")
         first = 0 if drive is None else 1
-        y0 = np.concatenate([x[first:] for x in state])
+        stop = n - 1 if drive_right is not None else n
+        y0 = np.concatenate([x[first:stop] for x in state])
         if T_eval is None:
             T_eval = np.linspace(0.0, T_end, 201)
         sol = solve_ivp(
-            self.rhs(drive),
+            self.rhs(drive, drive_right),
             (0.0, T_end),
             y0,
             method=method,
@@ -286,14 +310,17 @@ class Chain:
         )
         if not sol.success:
             raise RuntimeError(f"solve_ivp ({method}) failed at T = {sol.t[-1]:.6g}: {sol.message}")
-        nf = n - first
+        nf = stop - first
         Y = sol.y.T
         U, th, V, om = (np.empty((len(sol.t), n)) for _ in range(4))
-        U[:, first:], th[:, first:] = Y[:, :nf], Y[:, nf : 2 * nf]
-        V[:, first:], om[:, first:] = Y[:, 2 * nf : 3 * nf], Y[:, 3 * nf :]
+        U[:, first:stop], th[:, first:stop] = Y[:, :nf], Y[:, nf : 2 * nf]
+        V[:, first:stop], om[:, first:stop] = Y[:, 2 * nf : 3 * nf], Y[:, 3 * nf :]
         if drive is not None:
             U[:, 0], V[:, 0], _ = drive.displacement(sol.t)
             th[:, 0], om[:, 0], _ = drive.rotation(sol.t)
+        if drive_right is not None:
+            U[:, -1], V[:, -1], _ = drive_right.displacement(sol.t)
+            th[:, -1], om[:, -1], _ = drive_right.rotation(sol.t)
         energy = None
         if self.variant == "energy":
             energy = self.potential(U, th) + self.kinetic(V, om)
@@ -344,6 +371,7 @@ def run_scene(
     scene: Any,
     drive: Drive,
     *,
+    drive_right: Drive | None = None,
     variant: str | None = None,
     method: str | None = None,
     rtol: float | None = None,
@@ -351,7 +379,8 @@ def run_scene(
 ) -> Trajectory:
     """The chain model (S8) for a scene (``evs.models.runs``' adapter): one row of
     ``scene.columns`` squares driven by ``drive`` (the scene's, in SI:
-    ``evs.models.scene_drive.drive_of(scene)``), in the scene's own derived
+    ``evs.models.scene_drive.drive_of(scene)``), and its last square by ``drive_right`` where
+    given (``evs.models.scene_drive.drive_right_of(scene)``), in the scene's own derived
     ``params.normalized()``. Every row of the Trajectory is the chain's row, as (S2) ties them;
     ``v`` is 0 (no y motion). None takes the default (``energy``, :data:`DEFAULT_METHOD`,
     :data:`RTOL`, :data:`ATOL`).
@@ -364,12 +393,15 @@ def run_scene(
     t_eval = scene.run.record_times()
     ch = Chain(n=scene.columns, norm=p.normalized(), variant=variant or "energy")
     drive = Scaled(drive, length=p.a, time=p.time_scale)
+    if drive_right is not None:
+        drive_right = Scaled(drive_right, length=p.a, time=p.time_scale)
     T = t_eval / p.time_scale
     build_s = time.perf_counter() - t0
     wall = time.perf_counter()
     sol = ch.simulate(
         float(T[-1]),
         drive=drive,
+        drive_right=drive_right,
         T_eval=T,
         method=method or DEFAULT_METHOD,
         rtol=rtol if rtol is not None else RTOL,

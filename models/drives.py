@@ -242,3 +242,26 @@ class Scaled(Drive):
     def rotation(self, t: ArrayLike) -> Triple:
         th, w, al = self.drive.rotation(np.asarray(t, dtype=float) * self.time)
         return th, w * self.time, al * self.time**2
+
+
+@dataclass(frozen=True)
+class Mirrored(Drive):
+    """``drive`` at the last column, pushing toward -x: ``u_N(t) = -u(t)``, and the rotation
+    (paper convention) unchanged, ``theta_N(t) = theta(t)``.
+
+    The mirror image ``x -> -x`` of a pulse that ``drive`` launches from column 0: a
+    compressive pulse (``U' = -g theta < 0``, (S17)) closes the pores whichever way it travels,
+    so the paper-convention rotation keeps its sign and only the displacement turns round. On
+    an even number of columns the mirror maps the lattice onto itself (square ``j`` onto
+    ``N - 1 - j``, of the opposite orientation sign), so a right-driven run is the mirror image
+    ``u_j -> -u_{N-1-j}``, ``theta_j -> theta_{N-1-j}`` of the left-driven one.
+    """
+
+    drive: Drive
+
+    def displacement(self, t: ArrayLike) -> Triple:
+        u, v, a = self.drive.displacement(t)
+        return -u, -v, -a
+
+    def rotation(self, t: ArrayLike) -> Triple:
+        return self.drive.rotation(t)

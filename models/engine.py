@@ -52,6 +52,7 @@ from evs.mjcf_gen.build import (
     auto_timestep,
     build_spec,
     check_buildable,
+    driven_last,
     joint_addresses,
     set_fields,
     structure_key,
@@ -73,7 +74,7 @@ from evs.models.divergence import (
 )
 from evs.models.drives import Drive
 from evs.models.progress import bar as progress_bar
-from evs.models.scene_drive import drive_of
+from evs.models.scene_drive import drive_of, drive_right_of
 from evs.models.trajectory import Trajectory, model_meta
 
 # compiled structures kept per process (a sweep worker keeps the few it meets)
@@ -105,7 +106,7 @@ class Structure:
             model=model,
             data=mujoco.MjData(model),
             fields=FieldMap.of(model, scene),
-            free=free_dof_indices(model),
+            free=free_dof_indices(model, driven_last(scene)),
             x_adr=adr["x"],
             y_adr=adr["y"],
             rz_adr=adr["rz"],
@@ -185,6 +186,12 @@ class Engine:
     sign: np.ndarray  # (rows, cols)
     omega_max: float  # rad/s, largest linear frequency of the free dofs
     reused: bool  # the structure came from the cache
+    # the last column's drive ([drive_right], pushing toward -x), its x and rz joints and
+    # signs, as column 0's; None where the last column is not driven
+    drive_right: Drive | None = None
+    drv_x_right: np.ndarray | None = None
+    drv_rz_right: np.ndarray | None = None
+    drv_sign_right: np.ndarray | None = None
 
     @property
     def model(self) -> mujoco.MjModel:
@@ -220,7 +227,8 @@ class Engine:
             timestep = auto_timestep(limit, scene.run.record_rate_hz)
         st.model.opt.timestep = float(timestep)
         sign = scene.lattice.sign()
-        rz0 = st.rz_adr[:, 0]
+        rz0, rzn = st.rz_adr[:, 0], st.rz_adr[:, -1]
+        right = drive_right_of(scene)
         return cls(
             scene=scene,
             structure=st,
@@ -231,6 +239,10 @@ class Engine:
             sign=sign,
             omega_max=omega,
             reused=reused,
+            drive_right=right,
+            drv_x_right=st.x_adr[:, -1].copy() if right is not None else None,
+            drv_rz_right=rzn.copy() if right is not None and np.all(rzn >= 0) else None,
+            drv_sign_right=sign[:, -1].copy() if right is not None else None,
         )
 
     @property
@@ -239,7 +251,8 @@ class Engine:
 
     # ---- pieces ----------------------------------------------------------------------------
     def set_drive(self, t: float) -> None:
-        """Set the driven joints' position and velocity to the drive's at time t."""
+        """Set the driven joints' position and velocity to the drives' at time t (column 0's,
+        and the last column's with ``[drive_right]``)."""
         d = self.data
         u, v, _ = self.drive.displacement(t)
         d.qpos[self.drv_x] = u
@@ -248,6 +261,14 @@ class Engine:
             th, om, _ = self.drive.rotation(t)
             d.qpos[self.drv_rz] = self.drv_sign * th
             d.qvel[self.drv_rz] = self.drv_sign * om
+        if self.drive_right is not None:
+            u, v, _ = self.drive_right.displacement(t)
+            d.qpos[self.drv_x_right] = u
+            d.qvel[self.drv_x_right] = v
+            if self.drv_rz_right is not None:
+                th, om, _ = self.drive_right.rotation(t)
+                d.qpos[self.drv_rz_right] = self.drv_sign_right * th
+                d.qvel[self.drv_rz_right] = self.drv_sign_right * om
 
     def acceleration(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Free dofs' accelerations at (t, q, v) with the drive at t: (nfree,)."""

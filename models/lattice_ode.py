@@ -66,7 +66,7 @@ from evs.models.divergence import (
     stability_limit,
     unstable_timestep,
 )
-from evs.models.drives import Drive
+from evs.models.drives import Drive, Mirrored
 from evs.models.scene_drive import from_spec
 from evs.models.trajectory import Trajectory, model_meta, versions
 
@@ -81,11 +81,13 @@ RHS = ("numba", "numpy")
 #   a, b (nh,) uint64: flat square index of each hinge's vertex a and b; ra, rb, gap (nh, 2):
 #   rest vertex vectors and rest gap; kw, ktw (nh,): k w and k_theta w; sx, sy, srz (nx,),
 #   (ny,), (nrz,) uint64: the square of each free x, y, rz dof in state order; imx, imy, ijz:
-#   the reciprocals of their mass or inertia; drv (rows,) uint64: the driven squares, sdrv their
-#   orientation sign; ws (8, n): scratch (X, Y, RZ, cos, sin, Fx, Fy, Tz); aniso (bool): the
-#   anisotropic hinge law, with ksw (nh,) k_s w and nax (nh, 2) the rest ligament axes.
+#   the reciprocals of their mass or inertia; drv (ndrv,) uint64: the driven squares (column
+#   0's, then the last column's with [drive_right]), sdrv their orientation sign, dside (ndrv,)
+#   uint64 which drive moves each (0: column 0's, 1: the last column's); ws (8, n): scratch
+#   (X, Y, RZ, cos, sin, Fx, Fy, Tz); aniso (bool): the anisotropic hinge law, with ksw (nh,)
+#   k_s w and nax (nh, 2) the rest ligament axes.
 _Lattice = namedtuple(
-    "_Lattice", "a b ra rb gap kw ktw sx sy srz imx imy ijz drv sdrv ws aniso ksw nax"
+    "_Lattice", "a b ra rb gap kw ktw sx sy srz imx imy ijz drv sdrv dside ws aniso ksw nax"
 )
 
 
@@ -152,7 +154,8 @@ def _anisotropic_hinge_force(kw, ksw, nx, ny, gx, gy):  # pragma: no cover - com
 @numba.njit(cache=True)
 def _accelerations(q, u, th, acc, off, lat):  # pragma: no cover - compiled
     """``acc[off:off + nq]`` = the accelerations of the free dofs at positions ``q[:nq]``, the
-    driven column at displacement ``u`` (m) and paper-convention rotation ``th`` (rad).
+    driven columns at displacements ``u`` (2,) m and paper-convention rotations ``th`` (2,)
+    rad: ``u[0]``, ``th[0]`` column 0's, ``u[1]``, ``th[1]`` the last column's (``lat.dside``).
 
     The same arithmetic as :meth:`LatticeODE.forces`, hinge by hinge; multiplying by the
     reciprocal mass instead of dividing differs from it by at most an ulp."""
@@ -169,8 +172,9 @@ def _accelerations(q, u, th, acc, off, lat):  # pragma: no cover - compiled
         Tz[s] = 0.0
     for i in range(lat.drv.shape[0]):
         s = lat.drv[i]
-        X[s] = u
-        RZ[s] = lat.sdrv[i] * th
+        side = lat.dside[i]
+        X[s] = u[side]
+        RZ[s] = lat.sdrv[i] * th[side]
     for k in range(nx):
         X[lat.sx[k]] = q[k]
     for k in range(ny):
@@ -225,8 +229,8 @@ def _rhs_kernel(y, u, th, lat):  # pragma: no cover - compiled
 @numba.njit(cache=True)
 def _rk4_kernel(y0, h, nsteps, rec_every, u_half, th_half, lat, yrec):  # pragma: no cover
     """Classical RK4 from ``y0 = (q, v)`` over ``nsteps`` steps of ``h``; ``yrec[r]`` is the
-    state after ``r * rec_every`` steps. ``u_half[i]``, ``th_half[i]``: the drive at
-    ``t = i h / 2``.
+    state after ``r * rec_every`` steps. ``u_half[i]``, ``th_half[i]`` (2,): the drives
+    (column 0's, the last column's) at ``t = i h / 2``.
 
     Written for ``q' = v, v' = a(q)``: the stage values ``y + c h k`` are ``(q + c h V,
     v + c h A)``, the same operations as RK4 on the first-order state, without copying the
@@ -278,10 +282,12 @@ OMEGA_CACHE_SIZE = 64
 
 
 def _omega_key(scene: Scene) -> str:
-    """What omega_max depends on: every scene section but the drive and the run, exactly (the
-    key never leaves the process, so it is the floats' repr, not a rounded digest)."""
-    return json.dumps({k: v for k, v in scene.raw.items() if k not in ("drive", "run")},
-                      sort_keys=True, default=str)  # fmt: skip
+    """What omega_max depends on: every scene section but the drives and the run, and whether
+    the last column is driven, exactly (the key never leaves the process, so it is the floats'
+    repr, not a rounded digest)."""
+    keep = {k: v for k, v in scene.raw.items() if k not in ("drive", "drive_right", "run")}
+    # a driven last column holds its dofs: which ends are driven is in the key
+    return json.dumps({**keep, "right_driven": scene.right_driven}, sort_keys=True, default=str)
 
 
 class LatticeODE:
@@ -313,19 +319,22 @@ class LatticeODE:
         self.axis = h.axes()  # (nh, 2) rest ligament axes n
         self.n = self.rows * self.cols
         self.drive = from_spec(scene.drive, p)
+        # the last column's drive ([drive_right]), pushing toward -x; None: not driven
+        self.drive_right = Mirrored(from_spec(scene.drive_right, p)) if scene.right_driven else None
         # free dofs per kind, flat over squares: column 0 is driven (x prescribed, y held, rz
-        # prescribed or held); a fixed right end holds the last column
+        # prescribed or held); a fixed right end, or a driven one, holds the last column's
         shape = (self.rows, self.cols)
+        held_last = scene.physics.right == "fixed" or self.drive_right is not None
         fx = np.ones(shape, bool)
         fx[:, 0] = False
-        if scene.physics.right == "fixed":
+        if held_last:
             fx[:, -1] = False
         fy = np.zeros(shape, bool)
         if self.has_y:
             fy[:, 1:] = True
         frz = np.ones(shape, bool)
         frz[:, 0] = False
-        if scene.physics.right == "fixed":  # clamped: x, y and rz held
+        if held_last:  # clamped (x, y and rz held) or driven (x, rz prescribed, y held)
             fy[:, -1] = False
             frz[:, -1] = False
         self.fx, self.fy, self.frz = fx.ravel(), fy.ravel(), frz.ravel()
@@ -333,13 +342,20 @@ class LatticeODE:
         self.nq = self.nx + self.ny + self.nrz
         f = scene.mass_factors().ravel()
         self.mass, self.inertia = p.m * f, p.J * f  # (rows*cols,) kg, kg m^2
-        self.driven = np.zeros(shape, bool)
-        self.driven[:, 0] = True
-        self.driven = self.driven.ravel()
+        left = np.zeros(shape, bool)
+        left[:, 0] = True
+        right = np.zeros(shape, bool)
+        if self.drive_right is not None:
+            right[:, -1] = True
+        self.driven_left, self.driven_right = left.ravel(), right.ravel()
+        self.driven = self.driven_left | self.driven_right
         self._lat = self._compiled_lattice()
         self._omega_max: float | None = None
         # the base class's rotation is identically 0: skip evaluating it per RHS call
-        self._rotates = type(self.drive).rotation is not Drive.rotation
+        self._rotates = type(self.drive).rotation is not Drive.rotation or (
+            self.drive_right is not None
+            and type(self.drive_right.drive).rotation is not Drive.rotation
+        )
 
     def _compiled_lattice(self) -> _Lattice:
         """The arrays the compiled kernels read (see :data:`_Lattice`)."""
@@ -351,7 +367,8 @@ class LatticeODE:
             return np.ascontiguousarray(x, dtype=np.float64)
 
         sx, sy, srz = np.flatnonzero(self.fx), np.flatnonzero(self.fy), np.flatnonzero(self.frz)
-        drv = np.flatnonzero(self.driven)
+        drv = np.concatenate([np.flatnonzero(self.driven_left), np.flatnonzero(self.driven_right)])
+        dside = np.repeat([0, 1], [int(self.driven_left.sum()), int(self.driven_right.sum())])
         return _Lattice(
             a=idx(self.a_idx),
             b=idx(self.b_idx),
@@ -368,6 +385,7 @@ class LatticeODE:
             ijz=f64(1.0 / self.inertia[srz]),
             drv=idx(drv),
             sdrv=f64(self.sign.ravel()[drv]),
+            dside=idx(dside),
             ws=np.zeros((8, self.n)),
             aniso=bool(self.anisotropic),
             ksw=f64(self.ksw),
@@ -520,10 +538,10 @@ class LatticeODE:
         nq = self.nq
         with np.errstate(over="ignore", invalid="ignore"):
             kin = 0.5 * (states[:, nq:] ** 2 @ self.free_mass())
-            vd = self.drive.displacement(t)[1]
-            om = self.drive.rotation(t)[1]
-            d = self.driven
-            kin = kin + 0.5 * (self.mass[d].sum() * vd**2 + self.inertia[d].sum() * om**2)
+            for drive, d in self._drives():
+                vd = drive.displacement(t)[1]
+                om = drive.rotation(t)[1]
+                kin = kin + 0.5 * (self.mass[d].sum() * vd**2 + self.inertia[d].sum() * om**2)
         bound = energy_bound(self.scene)
         finite = np.isfinite(states).all(axis=1)
         bad = np.flatnonzero(~finite | ~(kin <= bound))
@@ -544,12 +562,20 @@ class LatticeODE:
         X[self.fx], VX[self.fx] = q[:nx], qd[:nx]
         Y[self.fy], VY[self.fy] = q[nx : nx + ny], qd[nx : nx + ny]
         RZ[self.frz], VRZ[self.frz] = q[nx + ny :], qd[nx + ny :]
-        u, v, _ = self.drive.displacement(t)
-        th, om, _ = self.drive.rotation(t)
-        d = self.driven
-        X[d], VX[d] = u, v
-        RZ[d], VRZ[d] = self.sign.ravel()[d] * th, self.sign.ravel()[d] * om
+        for drive, d in self._drives():
+            u, v, _ = drive.displacement(t)
+            th, om, _ = drive.rotation(t)
+            X[d], VX[d] = u, v
+            RZ[d], VRZ[d] = self.sign.ravel()[d] * th, self.sign.ravel()[d] * om
         return X, Y, RZ, VX, VY, VRZ
+
+    def _drives(self) -> list[tuple[Drive, np.ndarray]]:
+        """Each drive and the flat mask of the squares it moves: column 0's, then the last
+        column's (``[drive_right]``) where there is one."""
+        out = [(self.drive, self.driven_left)]
+        if self.drive_right is not None:
+            out.append((self.drive_right, self.driven_right))
+        return out
 
     def rhs(self, t: float, y: np.ndarray) -> np.ndarray:
         """``y' = f(t, y)``, ``y = (x, y, rz, vx, vy, vrz)`` of the free dofs."""
@@ -566,10 +592,19 @@ class LatticeODE:
         return kin + self.potential(X, Y, RZ)
 
     # ---- the compiled right-hand side ------------------------------------------------------
-    def _drive_at(self, t: float) -> tuple[float, float]:
-        """The driven column's displacement (m) and paper-convention rotation (rad) at ``t``."""
-        u = float(self.drive.displacement(t)[0])
-        th = float(self.drive.rotation(t)[0]) if self._rotates else 0.0
+    def _drive_at(self, t: float | np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The driven columns' displacements (m) and paper-convention rotations (rad) at
+        ``t`` (a time, or (nt,) times): ``(u, th)``, each (2,) or (nt, 2), column 0's then the
+        last column's (0 where it is not driven)."""
+        tt = np.asarray(t, dtype=np.float64)
+        u = np.zeros((*tt.shape, 2))
+        th = np.zeros((*tt.shape, 2))
+        for side, drive in enumerate((self.drive, self.drive_right)):
+            if drive is None:
+                continue
+            u[..., side] = np.broadcast_to(drive.displacement(tt)[0], tt.shape)
+            if self._rotates:
+                th[..., side] = np.broadcast_to(drive.rotation(tt)[0], tt.shape)
         return u, th
 
     def rhs_numba(self, t: float, y: np.ndarray) -> np.ndarray:
@@ -591,15 +626,7 @@ class LatticeODE:
         steps of ``h`` from ``t = 0``. The drive is evaluated here, vectorised, at all the
         stage times ``i h / 2``, i = 0 .. 2 nsteps."""
         times = np.arange(2 * nsteps + 1) * (0.5 * h)
-        u = np.array(
-            np.broadcast_to(self.drive.displacement(times)[0], times.shape), dtype=np.float64
-        )
-        if self._rotates:
-            th = np.array(
-                np.broadcast_to(self.drive.rotation(times)[0], times.shape), dtype=np.float64
-            )
-        else:
-            th = np.zeros_like(times)
+        u, th = self._drive_at(times)
         yrec = np.empty((nsteps // rec_every + 1, len(y0)))
         y0 = np.ascontiguousarray(y0, dtype=np.float64)
         _rk4_kernel(y0, float(h), int(nsteps), int(rec_every), u, th, self._lat, yrec)

@@ -48,7 +48,7 @@ from evs.mjcf_gen.scene import INTEGRATORS, Scene, SceneError, grid_timestep, pa
 from evs.mjcf_gen.stability import LIMIT
 from evs.models import chain, engine, lattice_ode
 from evs.models.divergence import is_above, stability_limit, timestep_cause
-from evs.models.scene_drive import drive_of, drive_reach
+from evs.models.scene_drive import drive_of, drive_reach, drive_right_of
 from evs.models.trajectory import MODEL_META_KEYS, Trajectory, versions
 
 SCENES_DIR = Path(__file__).resolve().parent / "scenes"
@@ -306,7 +306,13 @@ def _run_lattice(scene: Scene, s: Settings, progress: bool | None) -> Trajectory
 
 def _run_chain(scene: Scene, s: Settings, progress: bool | None) -> Trajectory:
     return chain.run_scene(
-        scene, drive_of(scene), variant=s.variant, method=s.method, rtol=s.rtol, atol=s.atol
+        scene,
+        drive_of(scene),
+        drive_right=drive_right_of(scene),
+        variant=s.variant,
+        method=s.method,
+        rtol=s.rtol,
+        atol=s.atol,
     )
 
 
@@ -500,8 +506,9 @@ def _engine_refusal(scene: Scene) -> tuple[str, str] | None:
 
 def _chain_refusal(scene: Scene) -> tuple[str, str] | None:
     """The chain model (S8) is one row tied to its mirror images (S2), y fixed, free at the
-    right end, its squares all alike, its springs isotropic: a scene is that with lateral =
-    "chain" (2 rows, dofs x, rz), right = "free", no defects and no k_s_over_k (as chain_40)."""
+    right end (or driven there, ``[drive_right]``), its squares all alike, its springs isotropic: a
+    scene is that with lateral = "chain" (2 rows, dofs x, rz), right = "free", no defects and no
+    k_s_over_k (as chain_40)."""
     ph = scene.physics
     why = None
     if ph.lateral != "chain":

@@ -15,7 +15,7 @@ import numpy as np
 from evs.mjcf_gen.params import Params
 from evs.mjcf_gen.scene import DriveSpec, Scene
 from evs.models.continuum import soliton
-from evs.models.drives import Drive, Impact, Scaled, Sech, SolitonMatched, Table
+from evs.models.drives import Drive, Impact, Mirrored, Scaled, Sech, SolitonMatched, Table
 
 
 def from_spec(spec: DriveSpec, params: Params) -> Drive:
@@ -43,6 +43,14 @@ def from_spec(spec: DriveSpec, params: Params) -> Drive:
 def drive_of(scene: Scene) -> Drive:
     """The SI drive of ``scene``'s first column."""
     return from_spec(scene.drive, scene.params)
+
+
+def drive_right_of(scene: Scene) -> Drive | None:
+    """The SI drive of ``scene``'s last column (``[drive_right]``), pushing toward -x
+    (:class:`evs.models.drives.Mirrored`), or None where the last column is not driven."""
+    if not scene.right_driven:
+        return None
+    return Mirrored(from_spec(scene.drive_right, scene.params))
 
 
 # A drive is "barely started" when, within the record, the driven column reaches less than this

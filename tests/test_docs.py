@@ -361,7 +361,7 @@ def _load(raw: dict, where: str) -> Scene:
 
 
 def _meaning(s: Scene) -> tuple:
-    return (s.rows, s.columns, s.params, s.defects, s.physics, s.drive, s.run)
+    return (s.rows, s.columns, s.params, s.defects, s.physics, s.drive, s.run, s.drive_right)
 
 
 SPELLINGS = [(k, i) for k in _key_table() for i in range(len(k.spellings))]
@@ -444,6 +444,24 @@ def test_every_key_the_readers_look_for_is_in_the_table(monkeypatch, where):
         f"{sec}.{key}" for sec, keys in seen.items() for key in keys if (sec, key) not in table
     )
     assert not missing, f"keys the readers accept that docs/scenes.md lacks: {missing}"
+
+
+def test_drive_right_reads_the_keys_of_drive_kind_by_kind(monkeypatch, where):
+    """``[drive_right]`` has one row in the table, which says it takes ``[drive]``'s keys:
+    its reader, on a scene of every drive kind given as ``[drive_right]``, looks for exactly
+    the keys that ``[drive]``'s reader looks for, with the same choices."""
+    seen, choices = _watch_the_readers(monkeypatch)
+    for kind in scene_module.DRIVES:
+        raw = _base(kind)
+        raw["drive_right"] = raw.pop("drive")
+        seen["drive"].clear()
+        seen["drive_right"].clear()
+        _load(raw, where)
+        left = _base(kind)
+        _load(left, where)
+        assert seen["drive_right"] == seen["drive"], kind
+        assert len(seen["drive"]) >= 1
+    assert choices[("drive_right", "kind")] == choices[("drive", "kind")]
 
 
 def test_every_key_named_in_scene_py_is_in_the_table():
