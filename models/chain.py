@@ -181,6 +181,22 @@ class Chain:
         """
         return self._energy_hinges(U, th, potential=True)
 
+    def energy_density(
+        self, U: np.ndarray, th: np.ndarray, V: np.ndarray, omega: np.ndarray
+    ) -> np.ndarray:
+        """The ``energy`` variant's energy / (k a^2) per square, (..., n): each square's
+        kinetic energy and vertical hinge (:meth:`_energy_hinges`), and half of each horizontal
+        hinge it has. Summed over the squares it is :meth:`potential` + :meth:`kinetic`."""
+        K = self.norm.K
+        c0, C, S, dx, dy, dth = self._hinge_terms(U, th)
+        tors = K / (8.0 * c0**2)
+        horizontal = 0.5 * (dx**2 + dy**2) + tors * dth**2
+        e = 0.5 * ((C - c0) / c0) ** 2 + tors * (2.0 * th) ** 2
+        e = e + 0.5 * V**2 + 0.5 * omega**2 / self.inv_theta_mass
+        _scatter(e, self.left, 0.5 * horizontal)
+        _scatter(e, self.right, 0.5 * horizontal)
+        return e
+
     def kinetic(self, V: np.ndarray, omega: np.ndarray) -> np.ndarray:
         """Kinetic energy / (k a^2) for velocities ``V = U'`` and ``omega = theta'``: (..., n)."""
         return 0.5 * (V**2).sum(axis=-1) + 0.5 * (omega**2).sum(axis=-1) / self.inv_theta_mass

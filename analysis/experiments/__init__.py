@@ -80,6 +80,7 @@ EXPERIMENTS: dict[str, Experiment] = {
         Experiment("e7_inertia", "E7: a physically possible inertia"),
         Experiment("damping", "Damping"),
         Experiment("pairings", "Which chain did the paper integrate?"),
+        Experiment("collisions", "Head-on collisions of vector solitons (issue 19)"),
     )
 }
 
