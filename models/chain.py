@@ -188,7 +188,7 @@ class Chain:
         kinetic energy and vertical hinge (:meth:`_energy_hinges`), and half of each horizontal
         hinge it has. Summed over the squares it is :meth:`potential` + :meth:`kinetic`."""
         K = self.norm.K
-        c0, C, S, dx, dy, dth = self._hinge_terms(U, th)
+        c0, C, _, dx, dy, dth = self._hinge_terms(U, th)
         tors = K / (8.0 * c0**2)
         horizontal = 0.5 * (dx**2 + dy**2) + tors * dth**2
         e = 0.5 * ((C - c0) / c0) ** 2 + tors * (2.0 * th) ** 2

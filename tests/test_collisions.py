@@ -105,9 +105,7 @@ def test_the_soliton_and_the_tensile_pulse_pass_through_each_other():
     assert o.outcome == "penetrate"
     # measured +0.131137 (the soliton, ahead) and -0.154609 (the tensile pulse, behind)
     assert o.positive.position - o.positive_alone.position == pytest.approx(0.131137, abs=1e-5)
-    assert -(o.negative.position - o.negative_alone.position) == pytest.approx(
-        -0.154609, abs=1e-5
-    )
+    assert -(o.negative.position - o.negative_alone.position) == pytest.approx(-0.154609, abs=1e-5)
 
 
 def test_the_strip_impacts_collide():
