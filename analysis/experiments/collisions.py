@@ -5,26 +5,29 @@ the same direction emerge unaltered from a head-on collision, and that solitons 
 rotations repel. This module tests the first claim in this project's models, and asks whether
 the second can be set up at all in this lattice (theta0 = 25 deg).
 
-- **Same direction** (:func:`same_direction`): the continuum soliton (9)-(11) (energy variant)
-  launched from both ends (``[drive]`` and ``[drive_right]``, kind soliton) of
+- **Same direction** (:func:`chain_collision`, :func:`lattice_collision`): the continuum
+  soliton (9)-(11) (energy variant) launched from both ends (``[drive]`` and
+  ``[drive_right]``, kind soliton), both drives peaking at :func:`launch_time`, of
   - ``chain``: the chain (S8), energy variant, :data:`N_CHAIN` squares (``Chain.simulate``
     directly, for its velocities: the energy density :meth:`Chain.energy_density`);
   - ``lattice``: the lattice ODE on 6 rows x :data:`N_LATTICE` columns, dofs (x, rz), free
     edges (``sample_6x40_noy`` lengthened), row 3, compiled RK4 at T_rec/8.
   Each pulse after the collision is compared with the same pulse travelling alone (the run
-  with only its own drive) at the same time :func:`measure_time`, when both pulses are a
-  quarter of the chain past the middle: amplitude and width (FWHM of theta) ratios, phase shift
-  (peak position with the other pulse minus without, in squares, counted along the pulse's
-  own direction of travel), and, in the chain, the energy the collision radiates: the energy
-  outside the pulses' windows (+-2 FWHM) in the collision run less that of the two solo runs,
-  over the collision run's total.
-- **Unequal pulses** (:func:`unequal`): the chain with A1 != A2 over :data:`AMPLITUDES`.
-- **Opposite directions** (:func:`opposite_direction`): drives that try to launch a pulse of
-  negative rotation into the chain: the soliton's signal negated (a tensile pulse), the
-  soliton's compression with its rotation prescribed negative, and the latter at theta0 = 5 deg.
-  A pulse counts as launched if, :data:`OPPOSITE_DISTANCE` squares from the driven end, the
-  largest negative rotation is at least :data:`LAUNCH_FRACTION` of the driven amplitude and
-  exceeds the largest positive one there.
+  with only its own end driven) at its :func:`measure_time`, when it is a quarter of the chain
+  past the middle: amplitude and width (FWHM of theta) ratios, phase shift (peak position with
+  the other pulse minus without, in squares, counted along the pulse's own direction of
+  travel), and, in the chain, the energy the collision radiates: the energy outside the
+  pulses' windows (+-2 FWHM) in the collision run less that of the two solo runs, over the
+  collision run's total.
+- **Unequal pulses** (:func:`chain_collision`): the chain with A1 != A2 over
+  :data:`AMPLITUDES`.
+- **Opposite directions** (:func:`attempt`, :func:`opposite_collision`): drives that try to
+  launch a pulse of negative rotation into the chain: the soliton's signal negated (a tensile
+  pulse), the soliton's compression with its rotation prescribed negative, and the latter at
+  theta0 = 5 deg. A pulse counts as launched if, ``DISTANCES[0]`` squares from the driven end,
+  the largest negative rotation is at least :data:`LAUNCH_FRACTION` of the driven amplitude and
+  exceeds the largest positive one there. The tensile pulse, which is launched, is collided
+  with the soliton.
 - **The free 6-row strip** (:func:`strip`): dofs (x, y, rz), free edges, 6 x :data:`N_STRIP`,
   the paper's impact (4.10 mm, 1166 mm/s) at both ends against the impact alone.
 
@@ -59,7 +62,6 @@ LEAD_WIDTHS = 8.0  # the soliton drive's peak passes the end square at T = 8 W /
 WINDOW_FWHM = 2.0  # the energy windows: +- 2 FWHM about each pulse's peak
 STRIP_IMPACT = (4.10, 1166.0)  # mm, mm/s: the paper's impact (Fig. 1)
 OPPOSITE_A = 0.05
-OPPOSITE_DISTANCE = 60  # squares from the driven end where a launched pulse is looked for
 LAUNCH_FRACTION = 0.5
 # The chain's DOP853 tolerances (normalised units): global error ~1e-8 of the pulse, far below
 # the differences measured (amplitude ratios 1e-4 off 1, phase shifts ~0.1 square).
@@ -140,11 +142,6 @@ def _soliton_drive(A: float) -> SolitonMatched:
     """The chain's soliton drive of amplitude A (normalised), peak at :func:`launch_time`."""
     s = continuum.soliton(A, normalized_preset("prl2017"), "energy")
     return s.drive(T_peak=launch_time())
-
-
-def chain_speed(A: float) -> float:
-    """The continuum soliton's speed c(A) (squares per unit T), energy variant."""
-    return continuum.soliton(A, normalized_preset("prl2017"), "energy").c
 
 
 def measure_time(a_left: float | None, a_right: float | None, n: int) -> float:
