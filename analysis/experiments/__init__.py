@@ -83,6 +83,7 @@ EXPERIMENTS: dict[str, Experiment] = {
         Experiment("damping", "Damping"),
         Experiment("pairings", "Which chain did the paper integrate?"),
         Experiment("strip_wave", "The free strip's own solitary waves"),
+        Experiment("collisions", "Head-on collisions of vector solitons"),
     )
 }
 
