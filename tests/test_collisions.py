@@ -15,6 +15,7 @@ import json
 import numpy as np
 import pytest
 
+from evs.analysis import collision_runs
 from evs.analysis.experiments import EXPERIMENTS, collisions
 from evs.mjcf_gen.params import normalized_preset
 from evs.models.chain import Chain
@@ -38,7 +39,7 @@ LATTICE_SHIFT_TOL = 2e-5
 
 @pytest.fixture(scope="module")
 def equal100():
-    return collisions.chain_collision(0.05, 0.05, n=100)
+    return collision_runs.chain_collision(0.05, 0.05, n=100)
 
 
 def test_energy_density_sums_to_the_chain_energy():
@@ -68,7 +69,7 @@ def test_equal_solitons_emerge_unaltered_in_the_chain(equal100):
 
 
 def test_unequal_pulses_in_the_chain():
-    c = collisions.chain_collision(0.02, 0.08, n=100)
+    c = collision_runs.chain_collision(0.02, 0.08, n=100)
     small, big = c.row("left"), c.row("right")
     # measured 1.0001358, -0.153847 (the small pulse), 0.9997593, -0.065066 (the big one)
     assert small["amplitude_ratio"] == pytest.approx(1.0001358, abs=CHAIN_RATIO_TOL * 10)
@@ -80,7 +81,7 @@ def test_unequal_pulses_in_the_chain():
 
 
 def test_equal_solitons_in_the_6_row_lattice():
-    c = collisions.lattice_collision(0.05, n=80)
+    c = collision_runs.lattice_collision(0.05, n=80)
     r = c.row("left")
     assert r["amplitude_ratio"] == pytest.approx(1.0005479, abs=LATTICE_RATIO_TOL)
     assert r["phase_shift_squares"] == pytest.approx(-0.158912, abs=LATTICE_SHIFT_TOL)
