@@ -302,14 +302,16 @@ PDMS_RGBA = np.array([0.80, 0.82, 0.86, 1.0])  # a square uncoloured (--color no
 DRIVEN_RGBA = np.array([0.30, 0.30, 0.30, 1.0])  # the driven column
 
 
-def square_colors(u, theta, color: str, vmax: float) -> np.ndarray:
+def square_colors(u, theta, color: str, vmax: float, *, right_driven: bool = False) -> np.ndarray:
     """Each square's colour, (rows, cols, 4): the field ``color`` names (rotation θ in rad,
     displacement u in mm: :func:`field_of`) on the diverging ``coolwarm`` map over
-    [-vmax, vmax], or plain PDMS grey (``none``); the driven column dark grey.
+    [-vmax, vmax], or plain PDMS grey (``none``); the driven columns dark grey (column 0, and
+    the last one with ``right_driven``).
 
     Args:
         u, theta: (rows, cols) m, rad.
         vmax: the field's value at either end of the map, in its unit (rad or mm), > 0.
+        right_driven: the scene drives its last column too (``[drive_right]``).
     """
     import matplotlib
 
@@ -320,6 +322,8 @@ def square_colors(u, theta, color: str, vmax: float) -> np.ndarray:
         field = (theta if color == "rotation" else u) * scale
         rgba = matplotlib.colormaps["coolwarm"](0.5 + 0.5 * np.clip(field / vmax, -1, 1))
     rgba[:, 0] = DRIVEN_RGBA
+    if right_driven:
+        rgba[:, -1] = DRIVEN_RGBA
     return rgba
 
 
@@ -427,7 +431,8 @@ def frame_times(traj, settings: MovieSettings) -> np.ndarray:
         )
     duration = float(traj.t[-1]) - t0
     nframes = int(np.floor(duration / settings.speed * settings.fps + 1e-9)) + 1
-    return t0 + np.arange(nframes) * settings.speed / settings.fps
+    # the last frame may land an ulp past the record's end (t0 + n dt rounds up): clip it
+    return np.minimum(t0 + np.arange(nframes) * settings.speed / settings.fps, traj.t[-1])
 
 
 def frames(traj, scene, settings: MovieSettings):
@@ -454,11 +459,15 @@ def frames(traj, scene, settings: MovieSettings):
     bar = _colorbar(settings.width, ren.bar_h, vmax, label, cmap) if values is not None else None
     a = scene.params.a
     x_drive = ren.pixel_x(-0.6 * a)
+    framed_right = settings.columns is None or settings.columns >= scene.columns
+    x_right = (
+        ren.pixel_x((scene.columns - 0.4) * a) if scene.right_driven and framed_right else None
+    )
     y_lo, y_hi = ren.pixel_y(-0.6 * a), ren.pixel_y((scene.rows - 0.4) * a)
     try:
         for t in times:
             u, v, th = (interp[k](t) for k in ("u", "v", "theta"))
-            rgba = square_colors(u, th, settings.color, vmax)
+            rgba = square_colors(u, th, settings.color, vmax, right_driven=scene.right_driven)
             view = ren.render(u, v, th, rgba)
             img = Image.new("RGB", (settings.width, height), "white")
             img.paste(Image.fromarray(view), (0, 0))
@@ -468,6 +477,10 @@ def frames(traj, scene, settings: MovieSettings):
             draw.text((10, 8), f"{scene.name}   t = {t * 1e3:7.2f} ms", fill="black", font=font)
             draw.line([(x_drive, y_hi), (x_drive, y_lo)], fill=(200, 0, 0), width=3)
             draw.text((x_drive - 4, y_lo + 4), "driven", fill=(200, 0, 0), font=font)
+            if x_right is not None:  # a [drive_right] at the last column
+                draw.line([(x_right, y_hi), (x_right, y_lo)], fill=(200, 0, 0), width=3)
+                w = draw.textlength("driven", font=font)
+                draw.text((x_right - w + 4, y_lo + 4), "driven", fill=(200, 0, 0), font=font)
             yield np.asarray(img)
     finally:
         ren.close()

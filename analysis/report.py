@@ -41,6 +41,13 @@ MOVIES = (
         60,
         "the A = 0.05 soliton in the chain (first 60 of 160 squares)",
     ),
+    (
+        "collision_6x40",
+        "collision_6x40",
+        14.0,
+        None,
+        "a head-on collision in the 6x40 sample: the (4.10 mm, 1166 mm/s) impact at both ends",
+    ),
 )
 
 
@@ -139,7 +146,7 @@ def report_text(out_dir: Path, *, still_dir: Path | None = None, say: Say | None
     step = Steps(say)
     sections = [experiment_section(e, step, out_dir) for e in EXPERIMENTS.values()]
     movies = step(
-        "movies (impact on the 6x40 sample, soliton in the chain)",
+        "movies (impact on the 6x40 sample, soliton in the chain, a head-on collision)",
         lambda: write_movies(out_dir, still_dir=still_dir, progress=None if say else False),
     )
     if say is not None:

@@ -286,7 +286,9 @@ def run(
                     budget -= player.dt
             last = frame_start
             u, v, th = player.state()
-            rgba = movie.square_colors(u, th, settings.color, vmax)
+            rgba = movie.square_colors(
+                u, th, settings.color, vmax, right_driven=player.scene.right_driven
+            )
             viewport = handle.viewport
             with handle.lock():
                 display.pose(u, v, th, rgba)

@@ -179,3 +179,27 @@ def test_movie_starts_where_the_pulse_enters():
     assert times[0] == pytest.approx(t_in) and times[-1] <= traj.t[-1] + 1e-12
     with pytest.raises(ValueError, match="past the record's end"):
         movie.frame_times(traj, movie.MovieSettings(start=1.0))
+
+
+def test_the_last_frame_never_passes_the_records_end():
+    """t0 + n dt can round an ulp past the last record (90 / 3000 s, at 30 fps and 0.01 s/s):
+    the frame times stay within the record, so interpolation never leaves its range."""
+    from evs.models.trajectory import Trajectory
+
+    t = np.arange(91) / 3000.0
+    z = np.zeros((91, 1, 2))
+    traj = Trajectory(t=t, u=z, v=z, theta=z)
+    assert 90 * 0.01 / 30 > t[-1]  # the rounding this guards against
+    times = movie.frame_times(traj, movie.MovieSettings(fps=30, speed=0.01))
+    assert len(times) == 91 and times[-1] == t[-1] and (np.diff(times) > 0).all()
+
+
+def test_both_driven_columns_are_marked():
+    """A scene with a [drive_right] drives its last column too: the movie greys it, as it does
+    column 0 (a scene without one leaves the last column in its field's colour)."""
+    u = np.zeros((2, 5))
+    both = movie.square_colors(u, u, "rotation", 0.1, right_driven=True)
+    left = movie.square_colors(u, u, "rotation", 0.1)
+    assert (both[:, 0] == movie.DRIVEN_RGBA).all() and (both[:, -1] == movie.DRIVEN_RGBA).all()
+    assert (left[:, -1] != movie.DRIVEN_RGBA).any()
+    assert runs.load_scene("collision_6x40").right_driven

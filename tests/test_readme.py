@@ -66,6 +66,7 @@ def test_reproduce_writes_everything(tmp_path, monkeypatch):
     assert "skipped (not in the cache): " in report and all(h in report for h in skipped)
     assert (out / "impact_4p10mm.mp4").stat().st_size > 10_000
     assert (out / "soliton_chain.mp4").stat().st_size > 10_000
+    assert (out / "collision_6x40.mp4").stat().st_size > 10_000
 
 
 def test_python_blocks_run(tmp_path, monkeypatch):
