@@ -20,7 +20,8 @@ from evs.mjcf_gen.scene import Scene
 from evs.models import continuum
 from evs.models.chain import Chain
 from evs.models.drives import Drive, Mirrored, SolitonMatched
-from evs.models.runs import load_scene, simulate
+from evs.models.lattice_ode import LatticeODE
+from evs.models.runs import load_scene
 
 AMPLITUDES = (0.02, 0.05, 0.08)  # rad, the issue's
 N_CHAIN = 200  # squares of the chain
@@ -170,7 +171,8 @@ class Collision:
     ``left``/``right``: the pulse launched from that end (measured at T_m and T_m_right),
     after the collision (``_alone``: in
     its solo run). ``phase_shift_*``: squares, along the pulse's own direction of travel.
-    ``radiated_energy_fraction``: None where the model gives no energy density (the lattice)."""
+    ``radiated_energy_fraction``: the energy outside the pulses' windows in the collision run
+    less that of the two solo runs, over the collision run's total."""
 
     model: str
     A: tuple[float, float]
@@ -179,11 +181,11 @@ class Collision:
     left_alone: Pulse
     right: Pulse
     right_alone: Pulse
-    radiated_energy_fraction: float | None
+    radiated_energy_fraction: float
     # the lone pulses' own energy outside their windows over the collision run's total: what
     # the windows leave out without a collision (the scale below which the fraction means
-    # nothing); None with the fraction
-    window_floor: float | None = None
+    # nothing)
+    window_floor: float
     T_m_right: float | None = None  # when the right pulse is measured (None: at T_m)
 
     @property
@@ -288,32 +290,69 @@ def _lattice_scene(a_left: float | None, a_right: float | None, columns: int, T_
     )
 
 
+@dataclass(frozen=True)
+class LatticeRun:
+    """A 6-row lattice run: times T (nt,) (normalised), row 3's theta (nt, columns) and the
+    energy per column (nt, columns) / (k a^2) (:meth:`LatticeODE.column_energy`)."""
+
+    T: np.ndarray
+    theta: np.ndarray
+    energy: np.ndarray
+
+
 @functools.cache
+def lattice_run(
+    a_left: float | None,
+    a_right: float | None,
+    columns: int,
+    T_end: float,
+    timestep: str = LATTICE_TIMESTEP,
+) -> LatticeRun:
+    """The 6-row lattice run (compiled RK4 at ``timestep``) with the soliton of amplitude
+    ``a_left`` at column 0 and ``a_right`` at the last (None: none), ``T_end`` long."""
+    sc = _lattice_scene(a_left, a_right, columns, T_end)
+    ode = LatticeODE(sc)
+    t, states, meta = ode.integrate(method="RK4", timestep=timestep)
+    tr = ode.trajectory(t, states, meta)
+    p = sc.params
+    energy = ode.column_energy(t, states) / (p.k * p.a**2)
+    return LatticeRun(t / p.time_scale, tr.theta[:, TRACKED_ROW].copy(), energy)
+
+
 def lattice_theta(
     a_left: float | None, a_right: float | None, columns: int, T_end: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(T (nt,), row 3's theta (nt, columns)) of the 6-row lattice run (RK4, T_rec/8)."""
-    sc = _lattice_scene(a_left, a_right, columns, T_end)
-    tr = simulate(sc, model="lattice", method="RK4", timestep=LATTICE_TIMESTEP)
-    return tr.t / sc.params.time_scale, tr.theta[:, TRACKED_ROW].copy()
+    """(T (nt,), row 3's theta (nt, columns)) of :func:`lattice_run` (RK4, T_rec/8)."""
+    r = lattice_run(a_left, a_right, columns, T_end)
+    return r.T, r.theta
 
 
-def lattice_collision(a: float, n: int = N_LATTICE) -> Collision:
-    """The 6-row lattice's collision of two solitons of amplitude ``a``."""
+def lattice_collision(a: float, n: int = N_LATTICE, timestep: str = LATTICE_TIMESTEP) -> Collision:
+    """The 6-row lattice's collision of two solitons of amplitude ``a``, measured at
+    :func:`measure_time`; the radiated fraction as the chain's (:func:`chain_collision`),
+    from the energy per column (summed over the 6 rows)."""
     T_m = measure_time(a, a, n)
     T_end = math.ceil(T_m) + 10.0
-    T, both = lattice_theta(a, a, n, T_end)
-    _, solo_l = lattice_theta(a, None, n, T_end)
-    _, solo_r = lattice_theta(None, a, n, T_end)
-    k = int(np.argmin(np.abs(T - T_m)))
+    both = lattice_run(a, a, n, T_end, timestep)
+    solo_l = lattice_run(a, None, n, T_end, timestep)
+    solo_r = lattice_run(None, a, n, T_end, timestep)
+    k = int(np.argmin(np.abs(both.T - T_m)))
     mid = n // 2
+    left = pulse_in(both.theta[k], mid, n - 2)
+    right = pulse_in(both.theta[k], 2, mid)
+    left_alone = pulse_in(solo_l.theta[k], mid, n - 2)
+    right_alone = pulse_in(solo_r.theta[k], 2, mid)
+    e_total = float(both.energy[k].sum())
+    alone = _outside(solo_l.energy[k], [left_alone]) + _outside(solo_r.energy[k], [right_alone])
+    rad = (_outside(both.energy[k], [left, right]) - alone) / e_total
     return Collision(
         "lattice",
         (a, a),
-        float(T[k]),
-        pulse_in(both[k], mid, n - 2),
-        pulse_in(solo_l[k], mid, n - 2),
-        pulse_in(both[k], 2, mid),
-        pulse_in(solo_r[k], 2, mid),
-        None,
+        float(both.T[k]),
+        left,
+        left_alone,
+        right,
+        right_alone,
+        rad,
+        alone / e_total,
     )

@@ -591,6 +591,34 @@ class LatticeODE:
         kin = 0.5 * (self.mass * (VX**2 + VY**2)).sum() + 0.5 * (self.inertia * VRZ**2).sum()
         return kin + self.potential(X, Y, RZ)
 
+    def column_energy(self, t: np.ndarray, states: np.ndarray) -> np.ndarray:
+        """The energy per column, J, (nt, cols), of the free states (nt, 2 nq) at times t (nt,)
+        s: each square's kinetic energy (the driven columns' included, their velocities from
+        the drive) plus half of each hinge's energy, linear and torsional, to each of its two
+        squares (the whole of it where both are one square, a mirrored chain's vertical
+        hinge), summed over the rows of each column. The energy density of the vertex-spring
+        energy of the module docstring; summed over the columns it is :meth:`energy`."""
+        t = np.asarray(t, dtype=float)
+        states = np.asarray(states, dtype=float)
+        if states.shape != (len(t), 2 * self.nq):
+            raise ValueError(f"states has shape {states.shape}: expected ({len(t)}, {2 * self.nq})")
+        full = np.array([np.stack(self._full(tk, yk)) for tk, yk in zip(t, states, strict=True)])
+        out = np.zeros((len(t), self.cols))
+        a_col, b_col = self.a_idx % self.cols, self.b_idx % self.cols
+        sq_col = np.arange(self.n) % self.cols
+        for k in range(len(t)):
+            X, Y, RZ, VX, VY, VRZ = full[k]
+            kin = 0.5 * self.mass * (VX**2 + VY**2) + 0.5 * self.inertia * VRZ**2
+            gx, gy, *_ = self._gaps(X, Y, RZ)
+            dth = RZ[self.b_idx] - RZ[self.a_idx]
+            half = 0.5 * (self._hinge_law(gx, gy, energy=True) + 0.5 * self.ktw * dth**2)
+            out[k] = (
+                np.bincount(sq_col, kin, self.cols)
+                + np.bincount(a_col, half, self.cols)
+                + np.bincount(b_col, half, self.cols)
+            )
+        return out
+
     # ---- the compiled right-hand side ------------------------------------------------------
     def _drive_at(self, t: float | np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The driven columns' displacements (m) and paper-convention rotations (rad) at
@@ -645,7 +673,36 @@ class LatticeODE:
         timestep: float | str | None = None,
         check_timestep: bool = True,
     ) -> Trajectory:
-        """Integrate the scene and record at the scene's rate.
+        """Integrate the scene and record at the scene's rate: :meth:`integrate` (its
+        arguments, returns and errors) with the states turned into a Trajectory."""
+        return self.trajectory(
+            *self.integrate(
+                method=method,
+                rtol=rtol,
+                atol=atol,
+                t_eval=t_eval,
+                y0=y0,
+                rhs=rhs,
+                timestep=timestep,
+                check_timestep=check_timestep,
+            )
+        )
+
+    def integrate(
+        self,
+        *,
+        method: str = DEFAULT_METHOD,
+        rtol: float = RTOL,
+        atol: float = ATOL,
+        t_eval: np.ndarray | None = None,
+        y0: np.ndarray | None = None,
+        rhs: str = "numba",
+        timestep: float | str | None = None,
+        check_timestep: bool = True,
+    ) -> tuple[np.ndarray, np.ndarray, dict]:
+        """Integrate the scene and record the free states at the scene's rate: ``(t (nt,) s,
+        states (nt, 2 nq), meta)``, which :meth:`trajectory` turns into a Trajectory and
+        :meth:`column_energy` into the energy per column.
 
         Args:
             method: a ``solve_ivp`` method (:data:`METHODS`) or ``"RK4"``, the compiled
@@ -665,10 +722,11 @@ class LatticeODE:
                 diverges (as the engine counts it) stops it with a DivergenceError.
 
         Returns:
-            The trajectory; ``meta`` has ``model``, ``method``, ``rhs``, ``nfev`` (RHS
-            evaluations), ``wall_s`` (stepping only), ``compile_s`` (this call's JIT compile
-            or cache load, 0 if already compiled), and ``rtol``, ``atol`` (``solve_ivp``) or
-            ``timestep``, ``steps``, ``omega_max`` (RK4).
+            The record times, the free states at them and ``meta``, which has ``model``,
+            ``method``, ``rhs``, ``nfev`` (RHS evaluations), ``wall_s`` (stepping only),
+            ``compile_s`` (this call's JIT compile or cache load, 0 if already compiled),
+            and ``rtol``, ``atol`` (``solve_ivp``) or ``timestep``, ``steps``, ``omega_max``
+            (RK4).
 
         Raises:
             ValueError: an unknown method or rhs, options that do not go together, a y0 of
@@ -719,7 +777,7 @@ class LatticeODE:
             diverged = self._diverged(t, states)
             if diverged is not None:
                 k, why = diverged
-                part = self._trajectory(t[: k + 1], states[: k + 1], {})
+                part = self.trajectory(t[: k + 1], states[: k + 1], {})
                 raise divergence(
                     self.scene,
                     float(t[k]),
@@ -774,9 +832,9 @@ class LatticeODE:
             compile_s=compile_s,
             versions=versions(),
         )
-        return self._trajectory(t, states, meta)
+        return t, states, meta
 
-    def _trajectory(self, t: np.ndarray, states: np.ndarray, meta: dict) -> Trajectory:
+    def trajectory(self, t: np.ndarray, states: np.ndarray, meta: dict) -> Trajectory:
         """Per-square records from the free states (nt, 2 nq) at times ``t``."""
         shape = (len(t), self.rows, self.cols)
         U, V, TH = np.zeros(shape), np.zeros(shape), np.zeros(shape)

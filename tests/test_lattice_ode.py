@@ -88,3 +88,60 @@ def test_lattice_on_chain_scene_is_the_energy_chain():
     assert_allclose(L.theta, C.theta, rtol=0, atol=LATTICE_VS_CHAIN_THETA * np.abs(C.theta).max())
     P = runs.simulate(scene, model="chain", variant="printed")
     assert np.abs(L.u - P.u).max() > 1e-2 * np.abs(C.u).max()  # and it is not the printed one
+
+
+# LatticeODE.column_energy (issue 19: the lattice's radiated energy). Summed over the columns it
+# is LatticeODE.energy: the same terms, summed in another order, so they differ by rounding
+# (measured 2.1e-16 of the largest energy on chain_40; 4.4e-16 on the 3 x 5 free lattice).
+COLUMN_SUM = 5e-15
+# On chain_40 (a row and its mirror image, doubled vertical hinges) each column's energy is the
+# rows times the chain's Chain.energy_density of the same state (k a^2 units): the same energy
+# written in normalised units (the chain's hinge terms from (S8)), so again rounding, measured
+# 4.9e-14 of the largest column energy.
+COLUMN_VS_CHAIN = 1e-12
+
+
+def _chain40_states():
+    scene = Scene.load(SCENES["chain_40"]).with_overrides({"run.duration_ms": 10.0})
+    ode = LatticeODE(scene)
+    t, states, _ = ode.integrate(method="RK4", timestep="T_rec/8")
+    return ode, t, states
+
+
+def test_column_energy_sums_to_the_energy():
+    ode, t, states = _chain40_states()
+    ce = ode.column_energy(t, states)
+    assert ce.shape == (len(t), ode.cols)
+    E = np.array([ode.energy(tk, yk) for tk, yk in zip(t, states, strict=True)])
+    assert E.max() > 0
+    assert_allclose(ce.sum(axis=1), E, rtol=0, atol=COLUMN_SUM * E.max())
+    # a 2-D lattice with y, random state: every hinge kind and dof enters
+    free = LatticeODE(_free_scene())
+    y = np.random.default_rng(3).normal(0, 1e-3, (4, 2 * free.nq))
+    tt = np.zeros(4)
+    Ef = np.array([free.energy(0.0, yk) for yk in y])
+    assert_allclose(free.column_energy(tt, y).sum(axis=1), Ef, rtol=0, atol=COLUMN_SUM * Ef.max())
+
+
+def test_column_energy_on_the_chain_scene_is_the_chain_energy_density():
+    from evs.models.chain import Chain
+
+    ode, t, states = _chain40_states()
+    p, cols = ode.p, ode.cols
+    full = np.array([np.stack(ode._full(tk, yk)) for tk, yk in zip(t, states, strict=True)])
+    sign = ode.sign.ravel()[:cols]
+    X, RZ, VX, VRZ = (full[:, i, :cols] for i in (0, 2, 3, 5))  # row 0
+    chain = Chain(cols, p.normalized(), "energy")
+    e = chain.energy_density(
+        X / p.a, sign * RZ, VX * p.time_scale / p.a, sign * VRZ * p.time_scale
+    ) * (p.k * p.a**2 * ode.rows)
+    ce = ode.column_energy(t, states)
+    assert_allclose(ce, e, rtol=0, atol=COLUMN_VS_CHAIN * ce.max())
+    # the pulse is in the middle columns at the end: a wrong share of a hinge would move it
+    assert ce[-1].argmax() not in (0, cols - 1)
+
+
+def test_column_energy_refuses_states_of_the_wrong_shape():
+    ode = LatticeODE(_free_scene())
+    with pytest.raises(ValueError, match="states has shape"):
+        ode.column_energy(np.zeros(2), np.zeros((2, 3)))

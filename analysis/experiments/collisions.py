@@ -12,12 +12,13 @@ the second can be set up at all in this lattice (theta0 = 25 deg).
   - ``chain``: the chain (S8), energy variant, :data:`N_CHAIN` squares (``Chain.simulate``
     directly, for its velocities: the energy density :meth:`Chain.energy_density`);
   - ``lattice``: the lattice ODE on 6 rows x :data:`N_LATTICE` columns, dofs (x, rz), free
-    edges (``sample_6x40_noy`` lengthened), row 3, compiled RK4 at T_rec/8.
+    edges (``sample_6x40_noy`` lengthened), row 3, compiled RK4 at T_rec/8 (its energy per
+    column, summed over the rows: :meth:`LatticeODE.column_energy`).
   Each pulse after the collision is compared with the same pulse travelling alone (the run
   with only its own end driven) at its :func:`measure_time`, when it is a quarter of the chain
   past the middle: amplitude and width (FWHM of theta) ratios, phase shift (peak position with
   the other pulse minus without, in squares, counted along the pulse's own direction of
-  travel), and, in the chain, the energy the collision radiates: the energy outside the
+  travel), and, in both models, the energy the collision radiates: the energy outside the
   pulses' windows (+-2 FWHM) in the collision run less that of the two solo runs, over the
   collision run's total.
 - **Unequal pulses** (``chain_collision``): the chain with A1 != A2 over
@@ -373,11 +374,10 @@ class Result(_Result):
         for c in (*self.same, *self.unequal):
             for side in ("left",) if c.A[0] == c.A[1] else ("left", "right"):
                 r = c.row(side)
-                rad = r["radiated_energy_fraction"]
-                rad_s = "not measured" if rad is None else f"{rad:.1e}"
                 lines.append(
                     f"| {r['model']} | {r['A']:g} | {r['A_other']:g} | {r['amplitude_ratio']:.4f} "
-                    f"| {r['width_ratio']:.4f} | {r['phase_shift_squares']:+.3f} | {rad_s} |"
+                    f"| {r['width_ratio']:.4f} | {r['phase_shift_squares']:+.3f} "
+                    f"| {r['radiated_energy_fraction']:.1e} |"
                 )
         lines += [
             "",
@@ -413,7 +413,10 @@ class Result(_Result):
     def section(self) -> str:
         o, st = self.opposite, self.strip
         tensile, soliton = self.attempts[0], self.attempts[-1]
-        chains = [c for c in (*self.same, *self.unequal) if c.radiated_energy_fraction is not None]
+        chains = [c for c in (*self.same, *self.unequal) if c.model == "chain"]
+        lattice = [c for c in self.same if c.model == "lattice"]
+        everyone = [*chains, *lattice]
+        below = sum(abs(c.radiated_energy_fraction) < c.window_floor for c in everyone)
         return (
             "Head-on collisions (issue 19): the continuum soliton (9)-(11) launched from both "
             f"ends of the chain (S8, energy variant, {N_CHAIN} squares) and of the 6-row lattice "
@@ -422,10 +425,12 @@ class Result(_Result):
             "along the pulse's own direction (negative: behind).\n\n"
             + self.markdown()
             + "\nThe radiated fraction is the collision run's energy outside +-2 FWHM of its "
-            "two peaks less that of the lone pulses; it is at most "
-            f"{max(abs(c.radiated_energy_fraction) for c in chains):.1e}, below the lone "
-            f"pulses' own energy outside their windows ({min(c.window_floor for c in chains):.1e}"
-            " and more).\n"
+            "two peaks less that of the lone pulses, over the collision run's total; its size "
+            f"is at most {max(abs(c.radiated_energy_fraction) for c in chains):.1e} in the "
+            f"chain and {max(abs(c.radiated_energy_fraction) for c in lattice):.1e} in the "
+            f"6-row lattice, and in {below} of the {len(everyone)} collisions it is below what "
+            "the windows leave out of the lone pulses themselves (their energy outside their "
+            f"windows, {min(c.window_floor for c in everyone):.1e} and more).\n"
             "\nA compressive drive launches a positive rotation whatever rotation it prescribes "
             "at the end square; the tensile drive launches a negative one, whose amplitude is "
             f"{tensile.decay:.3f} times as large at square {DISTANCES[-1]} as at square "
