@@ -38,6 +38,7 @@ LATTICE_SHIFT_TOL = 2e-5
 # its radiated fraction and window floor: RK4 T_rec/8 -> T_rec/16 (4th order: the change is
 # ~15/16 of the T_rec/8 error) moved them by 1.9e-12 and 2.5e-13 (of the total energy)
 LATTICE_RAD_TOL = 5e-11
+LATTICE_FLOOR_TOL = 5e-12
 
 
 @pytest.fixture(scope="module")
@@ -88,10 +89,10 @@ def test_equal_solitons_in_the_6_row_lattice():
     r = c.row("left")
     assert r["amplitude_ratio"] == pytest.approx(1.0005479, abs=LATTICE_RATIO_TOL)
     assert r["phase_shift_squares"] == pytest.approx(-0.158912, abs=LATTICE_SHIFT_TOL)
-    # measured -2.069559e-06: the collision run has less energy outside the windows than the
-    # lone runs, by less than what the windows leave out of the lone pulses (2.543529e-06)
-    assert c.radiated_energy_fraction == pytest.approx(-2.069559e-06, abs=LATTICE_RAD_TOL)
-    assert c.window_floor == pytest.approx(2.543529e-06, abs=LATTICE_RAD_TOL)
+    # measured -2.0695590e-06: the collision run has less energy outside the windows than the
+    # lone runs, by less than what the windows leave out of the lone pulses (2.5435288e-06)
+    assert c.radiated_energy_fraction == pytest.approx(-2.0695590e-06, abs=LATTICE_RAD_TOL)
+    assert c.window_floor == pytest.approx(2.5435288e-06, abs=LATTICE_FLOOR_TOL)
     assert abs(c.radiated_energy_fraction) < c.window_floor
 
 
