@@ -57,7 +57,9 @@ def pulse_in(theta: np.ndarray, lo: int, hi: int) -> Pulse:
     seg = theta[lo:hi]
     k = int(np.argmax(seg))
     j = lo + k
-    if 0 < j < len(theta) - 1:
+    # the parabola through the peak and its neighbours refines it only at a true local maximum:
+    # at the edge of ``lo .. hi`` on a slope (a pulse still entering) it would extrapolate
+    if 0 < j < len(theta) - 1 and theta[j - 1] <= theta[j] >= theta[j + 1]:
         a, b, c = theta[j - 1], theta[j], theta[j + 1]
         den = a - 2 * b + c
         dx = 0.5 * (a - c) / den if den != 0 else 0.0

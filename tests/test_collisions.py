@@ -141,3 +141,14 @@ def test_the_full_experiment_is_the_docs_table_and_its_figure(tmp_path):
     assert all(abs(r["amplitude_ratio"] - 1) < 3e-3 for r in js["same_direction"])
     paths = figures.draw("collisions", res, tmp_path)
     assert [p.name for p in paths] == ["collisions.png"]
+
+
+def test_a_pulse_on_a_slope_is_not_extrapolated():
+    """pulse_in refines the peak with a parabola only at a local maximum: searched from square 3
+    of a pulse still entering at square 0 (falling from there), it is square 3 itself, not a
+    parabola's vertex tens of squares away (the free-flight stubs of an earlier figure)."""
+    X = np.arange(60.0)
+    entering = 0.05 * np.exp(-X / 4.0)
+    assert collision_runs.pulse_in(entering, 3, 57).position == 3.0
+    peak = collision_runs.pulse_in(0.05 / np.cosh((X - 20.3) / 5.0) ** 2, 3, 57)
+    assert abs(peak.position - 20.3) < 0.05  # a real peak is still refined between squares
