@@ -4,7 +4,8 @@ A MuJoCo upgrade changes ``MjSpec.to_xml``'s text (the shipped ``models/mjcf/*.x
 regenerated), so the text is no evidence that the model is the same. This script dumps, for
 every shipped scene and from three sources, every numeric array of the compiled ``MjModel``
 (``model.opt`` and ``model.stat`` too, and the sizes ``nq``, ``nv``, ...) and the passive
-force, the acceleration and 20 steps of a fixed random state:
+force, the acceleration and 20 steps of a fixed random state, and (with ``--runs``) the
+records of the engine's runs in :data:`RUNS` (contact included: no shipped scene has geoms):
 
 * ``xml``: ``MjModel.from_xml_path`` of the MJCF file in ``--xml-dir`` (default the shipped
   ``models/mjcf``);
@@ -13,11 +14,13 @@ force, the acceleration and 20 steps of a fixed random state:
 
 ``compare`` then reports, per scene, source and field, whether the two dumps are equal and
 the largest absolute and relative difference; fields that exist in one version only are
-listed apart (a new version adds fields its predecessor did not have). Run, once with each
+listed apart (a new version adds fields its predecessor did not have); ``within_a`` is how far a
+1-ulp change of the contact run's drive moves that run within the first dump's version (a
+buckling run amplifies rounding, so its records are compared against that). Run, once with each
 version installed::
 
-    .venv/bin/python benchmarks/model_compare.py dump /tmp/mj40.npz
-    .venv/bin/python benchmarks/model_compare.py dump /tmp/mj41.npz
+    .venv/bin/python benchmarks/model_compare.py dump /tmp/mj40.npz --runs
+    .venv/bin/python benchmarks/model_compare.py dump /tmp/mj41.npz --runs
     .venv/bin/python benchmarks/model_compare.py compare /tmp/mj40.npz /tmp/mj41.npz
 
 ``compare`` writes ``benchmarks/results/model_compare.json`` (``--out``).
@@ -28,6 +31,7 @@ from __future__ import annotations
 import argparse
 import datetime
 import json
+import math
 import os
 import sys
 from pathlib import Path
@@ -39,6 +43,23 @@ SOURCES = ("xml", "text", "spec")
 # The random state the forward check starts from: qpos N(0, 1e-3), qvel N(0, 1e-2).
 SEED = 20
 STEPS = 20
+# Engine runs whose records are compared (``--runs``): label, shipped scene, overrides. The
+# last two are tests/test_effects.py's contact scene (pushed past the contact limit, squares
+# touch and the lattice buckles), the second with the drive 1 ulp larger: how far rounding alone
+# moves that run within one version (``compare``: ``within_a``).
+_CONTACT = {"drive.v_max_mm_s": 60.0, "physics.contact": True}
+RUNS = (
+    ("run_sample_6x40", "sample_6x40", {}),
+    ("run_sample_6x40_damped", "sample_6x40_damped", {}),
+    ("run_collision_6x40", "collision_6x40", {}),
+    ("run_contact", "quasistatic_mirror", _CONTACT | {"drive.u_max_mm": 30.0}),
+    (
+        "run_contact_nudged",
+        "quasistatic_mirror",
+        _CONTACT | {"drive.u_max_mm": math.nextafter(30.0, 31.0)},
+    ),
+)
+NUDGED = "_nudged"
 
 
 def model_arrays(model) -> dict[str, np.ndarray]:
@@ -89,8 +110,18 @@ def forward_arrays(model) -> dict[str, np.ndarray]:
     return out
 
 
-def dump(path: Path, xml_dir: Path | None) -> None:
-    """Write every scene's arrays from every source (see the module docstring) to ``path``."""
+def run_arrays(name: str, over: dict) -> dict[str, np.ndarray]:
+    """The records of the engine's run of scene ``name`` with ``over``, and its timestep."""
+    from evs.models.runs import load_scene, simulate
+
+    traj = simulate(load_scene(name, over), model="engine")
+    out = {f: getattr(traj, f) for f in ("t", "u", "v", "theta") if getattr(traj, f) is not None}
+    return out | {"timestep": np.array(traj.meta["timestep"])}
+
+
+def dump(path: Path, xml_dir: Path | None, runs: bool = False) -> None:
+    """Write every scene's arrays from every source (see the module docstring) to ``path``;
+    with ``runs``, the records of :data:`RUNS` too."""
     import mujoco
 
     from evs.mjcf_gen.build import compile_model
@@ -111,6 +142,13 @@ def dump(path: Path, xml_dir: Path | None) -> None:
             for field, arr in (model_arrays(model) | forward_arrays(model)).items():
                 arrays[f"{name}/{source}/{field}"] = arr
         print(f"{name}: {len(arrays)} arrays so far", flush=True)
+    for label, name, over in RUNS if runs else ():
+        for field, arr in run_arrays(name, over).items():
+            arrays[f"{label}/engine/{field}"] = np.asarray(arr)
+        model = compile_model(load_scene(name, over))
+        for field, arr in (model_arrays(model) | forward_arrays(model)).items():
+            arrays[f"{label}/text/{field}"] = arr
+        print(f"{label}: run", flush=True)
     np.savez_compressed(path, **arrays)
     print(f"wrote {path} (mujoco {mujoco.__version__})")
 
@@ -153,10 +191,19 @@ def compare(path_a: Path, path_b: Path) -> dict:
                 entry["equal"] += 1
             else:
                 entry["differ"][field] = diff
+    within = {}  # a run against its nudged twin, in dump a: what rounding alone changes
+    for key in sorted(keys_a):
+        label, source, field = key.split("/", 2)
+        twin = f"{label}{NUDGED}/{source}/{field}"
+        if source == "engine" and twin in keys_a:
+            within.setdefault(f"{label}/engine vs {label}{NUDGED}/engine", {})[field] = difference(
+                a[key], a[twin]
+            )
     return {
         "a": {"file": str(path_a), "mujoco": str(a["mujoco_version"])},
         "b": {"file": str(path_b), "mujoco": str(b["mujoco_version"])},
         "models": models,
+        "within_a": within,
     }
 
 
@@ -166,13 +213,14 @@ def main(argv: list[str] | None = None) -> int:
     d = sub.add_parser("dump", help="write this MuJoCo's compiled arrays of the shipped scenes")
     d.add_argument("npz", type=Path)
     d.add_argument("--xml-dir", type=Path, default=None, help="MJCF files (default the shipped)")
+    d.add_argument("--runs", action="store_true", help="also the records of the engine's RUNS")
     c = sub.add_parser("compare", help="compare two dumps; write the JSON")
     c.add_argument("a", type=Path)
     c.add_argument("b", type=Path)
     c.add_argument("--out", type=Path, default=OUT)
     args = ap.parse_args(argv)
     if args.cmd == "dump":
-        dump(args.npz, args.xml_dir)
+        dump(args.npz, args.xml_dir, args.runs)
         return 0
     doc = {
         "command": " ".join(["python", *sys.argv]),
@@ -191,6 +239,9 @@ def main(argv: list[str] | None = None) -> int:
             + (f"; only in a: {e['only_a']}" if e["only_a"] else "")
             + (f"; only in b: {e['only_b']}" if e["only_b"] else "")
         )
+    for pair, fields in doc["within_a"].items():
+        worst = {f: v.get("max_abs", 0.0) for f, v in fields.items()}
+        print(f"within a ({doc['a']['mujoco']}), {pair}: max abs {worst}")
     print(f"wrote {args.out}")
     return 0
 
