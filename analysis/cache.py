@@ -2,7 +2,8 @@
 
 A trajectory is stored as NPZ under the cache directory, keyed by the scene's content hash,
 the model settings (:class:`evs.models.runs.Settings`) and a fingerprint of the code that produced
-it (:func:`code_fingerprint`: the model's source files and the package versions). The
+it (:func:`code_fingerprint`: the model's source files and the versions of the packages they
+import). The
 directory is ``$EVS_CACHE`` if set, else the one :func:`use` sets (``OUT/cache`` under the
 ``--out`` of ``evs figure`` and ``evs reproduce``), else ``out/cache``.
 
@@ -83,16 +84,44 @@ def code_modules(modules: tuple[str, ...]) -> dict[str, Path]:
     return seen
 
 
+# The packages of evs.models.trajectory.PACKAGES that a source file may import, by import name:
+# a code digest holds the version of those its files import (and Python's and the project's),
+# so that a new MuJoCo changes the keys of what runs MuJoCo and leaves the chain's alone.
+IMPORTED_PACKAGES = {"mujoco": "mujoco", "numpy": "numpy", "scipy": "scipy", "numba": "numba"}
+
+
+def _imported_packages(path: Path) -> set[str]:
+    """The top-level names a source file imports (``import a.b``, ``from a.b import c``: a)."""
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            out.add(node.module.split(".")[0])
+        elif isinstance(node, ast.Import):
+            out.update(a.name.split(".")[0] for a in node.names)
+    return out
+
+
+def code_versions(files: dict[str, Path]) -> dict[str, str]:
+    """The versions (:func:`evs.models.trajectory.versions`) that ``files`` depend on: Python's,
+    the project's and those of the :data:`IMPORTED_PACKAGES` that any of them imports."""
+    imported = set().union(*(_imported_packages(p) for p in files.values()))
+    return {
+        name: v
+        for name, v in versions().items()
+        if name not in IMPORTED_PACKAGES or IMPORTED_PACKAGES[name] in imported
+    }
+
+
 @functools.cache
 def code_digest(modules: tuple[str, ...], alone: tuple[str, ...] = ()) -> str:
     """SHA-256 (16 hex digits) of the source files of ``modules`` and of what they import
     (:func:`code_modules`), of the modules ``alone`` (their own file, not what they import),
-    and of the package versions."""
+    and of the versions of the packages those files import (:func:`code_versions`)."""
     files = code_modules(modules) | {m: p for m in alone if (p := _source(m)) is not None}
     h = hashlib.sha256()
     for mod in sorted(files):
         h.update(mod.encode() + b"\0" + files[mod].read_bytes() + b"\0")
-    h.update(json.dumps(versions(), sort_keys=True).encode())
+    h.update(json.dumps(code_versions(files), sort_keys=True).encode())
     return h.hexdigest()[:16]
 
 

@@ -16,40 +16,55 @@ times separately, each stage in its own process (so that its peak memory is its 
   Lanczos steps and omega_max with the real one), and an estimate of the whole analysis (the
   other parts scaled with nv).
 
-Cheap stages are repeated (median of ``--repeats``); one taking over ``CHEAP_S`` runs once.
-Peak memory is the stage process's maximum resident set size (``getrusage``).
+Cheap stages are repeated (median of ``--repeats``); one taking over ``--cheap-s`` (default
+``CHEAP_S``) runs once. Peak memory is the stage process's maximum resident set size
+(``getrusage``). The machine's load (``os.getloadavg()``) is recorded at the start and end of the
+benchmark and of each build: other processes on a shared machine slow the build down. The
+build and the sparse analysis also record their CPU time (``*_cpu_s``, ``time.process_time``),
+which the load barely changes: ``evs.mjcf_gen.cost``'s laws are fitted to it.
 
 Writes ``benchmarks/results/stability.json``. Run::
 
     .venv/bin/python benchmarks/stability.py [--sizes 6x40,20x100] [--repeats 3] [--cache DIR]
-        [--build-limit-s SECONDS]
+        [--build-limit-s SECONDS] [--cheap-s SECONDS]
 
 ``--cache DIR`` keeps each size's compiled model (``sample_RxC.mjb``) and its build timings
 (``sample_RxC.json``) in DIR and reuses them on a later run (the JSON then says so and when
 they were measured). ``--build-limit-s`` gives up a size whose build does not finish in time and
-records it as failed: building is superlinear in the number of squares (MuJoCo's MjSpec: 2000
-squares 1.5 s, 8000 34 s, 18000 154 s), and 100x1000 did not finish in the 5 to 10 minutes tried
-(about an hour at that growth).
+records it as failed: building is superlinear in the number of squares (MuJoCo 4.1's compile
+grows ~n^1.9; 4.0's MjSpec grew ~n^2 too: 2000 squares 1.5 s, 8000 34 s, 18000 154 s, and
+100x1000 did not finish in the 5 to 10 minutes tried). 100x1000 is more squares than MuJoCo
+compiles bodies: ``build_spec`` refuses it (the JSON records the refusal), and the tiled stage
+still estimates its analysis.
 """
 
 from __future__ import annotations
 
-import argparse
-import datetime
-import json
 import os
-import platform
-import resource
-import statistics
-import subprocess
-import sys
-import tempfile
-import time
-from pathlib import Path
 
-import numpy as np
+# One BLAS thread (as benchmarks/model_cost.py): next to other processes on this shared machine,
+# the sparse analysis's numpy work with two threads ran 10 times slower than alone (40x200:
+# 7.3 s against 0.53 s). Set before numpy is imported; the stages' processes inherit it.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
-SIZES = ((6, 40), (10, 100), (20, 100), (40, 200), (60, 300), (100, 1000))
+import argparse  # noqa: E402
+import datetime  # noqa: E402
+import json  # noqa: E402
+import platform  # noqa: E402
+import resource  # noqa: E402
+import statistics  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import tempfile  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+# 100x330: about the largest lattice the size guard admits (evs.mjcf_gen.cost); 100x1000: more
+# squares than MuJoCo compiles bodies (evs.mjcf_gen.build.MAX_SQUARES), refused at once.
+SIZES = ((6, 40), (10, 100), (20, 100), (40, 200), (60, 300), (100, 330), (100, 1000))
 DENSE_MAX_NV = 3000
 CHEAP_S = 5.0
 # Arena for a model whose compile fails with MuJoCo's automatic size (it grows ~nv^2: 1.7 GB at
@@ -62,16 +77,31 @@ def _peak_rss_mib() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # KiB on Linux
 
 
+# The CPU time of the last _timed call's repeats (time.process_time: this process, all threads).
+_cpu_times: list[float] = []
+
+
 def _timed(fn, repeats: int) -> tuple[float, list[float], object]:
-    """Median wall time of ``fn()`` over ``repeats`` calls (one if the first is not cheap)."""
+    """Median wall time of ``fn()`` over ``repeats`` calls (one if the first is not cheap); the
+    CPU time of each call is left in ``_cpu_times`` (:func:`_cpu`)."""
     times, out = [], None
+    _cpu_times.clear()
+    cheap_s = float(os.environ.get("EVS_BENCH_CHEAP_S", CHEAP_S))  # --cheap-s, to the stages
     for _ in range(repeats):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         out = fn()
         times.append(time.perf_counter() - t)
-        if times[0] > CHEAP_S:
+        _cpu_times.append(time.process_time() - c)
+        if times[0] > cheap_s:
             break
     return statistics.median(times), times, out
+
+
+def _cpu() -> tuple[float, list[float]]:
+    """Median CPU time of the last :func:`_timed` call's repeats, and each: on a shared machine
+    the wall time of a single-threaded stage grows with the other processes, its CPU time
+    barely."""
+    return statistics.median(_cpu_times), list(_cpu_times)
 
 
 def _scene(rows: int, cols: int):
@@ -86,7 +116,9 @@ def _stage_build(rows: int, cols: int, mjb: Path, repeats: int) -> dict:
     from evs.mjcf_gen.build import build_spec
 
     scene = _scene(rows, cols)
+    load_before = list(os.getloadavg())
     spec_t, spec_all, (spec, _) = _timed(lambda: build_spec(scene, timestep=1e-5), repeats)
+    spec_cpu, spec_cpu_all = _cpu()
     default_arena = None
     try:
         comp_t, comp_all, model = _timed(spec.compile, repeats)
@@ -96,6 +128,7 @@ def _stage_build(rows: int, cols: int, mjb: Path, repeats: int) -> dict:
         default_arena = str(exc)
         spec.memory = ARENA_MIB * 2**20
         comp_t, comp_all, model = _timed(spec.compile, repeats)
+    comp_cpu, comp_cpu_all = _cpu()
     mujoco.mj_saveModel(model, str(mjb), None)
     return {
         "arena_mib": model.narena / 2**20,
@@ -104,7 +137,13 @@ def _stage_build(rows: int, cols: int, mjb: Path, repeats: int) -> dict:
         "build_spec_repeats_s": spec_all,
         "compile_s": comp_t,
         "compile_repeats_s": comp_all,
+        "build_spec_cpu_s": spec_cpu,
+        "build_spec_cpu_repeats_s": spec_cpu_all,
+        "compile_cpu_s": comp_cpu,
+        "compile_cpu_repeats_s": comp_cpu_all,
         "measured_at": datetime.datetime.now().isoformat(timespec="seconds"),
+        "loadavg_before": load_before,
+        "loadavg_after": list(os.getloadavg()),
         "peak_rss_mib": _peak_rss_mib(),
     }
 
@@ -122,6 +161,7 @@ def _stage_sparse(mjb: Path, repeats: int) -> dict:
         return stability.max_frequency(model, stability.free_dof_indices(model))
 
     tot, tot_all, omega = _timed(total, repeats)
+    tot_cpu, tot_cpu_all = _cpu()
     parts = {}
     t = time.perf_counter()
     free = stability.free_dof_indices(model)
@@ -150,6 +190,8 @@ def _stage_sparse(mjb: Path, repeats: int) -> dict:
         "omega_from_parts_rad_s": float(np.sqrt(lam)),
         "sparse_s": tot,
         "sparse_repeats_s": tot_all,
+        "sparse_cpu_s": tot_cpu,
+        "sparse_cpu_repeats_s": tot_cpu_all,
         "parts": parts,
         "colours": res.colours,
         "evaluations": res.evaluations,
@@ -343,6 +385,12 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="give up a size whose build and compile take longer (recorded as failed)",
     )
+    ap.add_argument(
+        "--cheap-s",
+        type=float,
+        default=CHEAP_S,
+        help="a stage whose first call takes longer runs once (else --repeats times)",
+    )
     ap.add_argument("--stage", nargs=3, metavar=("STAGE", "RxC", "MJB"), help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.stage:
@@ -361,6 +409,8 @@ def main(argv: list[str] | None = None) -> int:
 
     from evs.models.trajectory import versions
 
+    os.environ["EVS_BENCH_CHEAP_S"] = repr(args.cheap_s)  # the stages' processes inherit it
+    load_start = list(os.getloadavg())
     results = []
     with tempfile.TemporaryDirectory() as tmp:
         cache = args.cache if args.cache is not None else Path(tmp)
@@ -416,11 +466,18 @@ def main(argv: list[str] | None = None) -> int:
     doc = {
         "command": " ".join([_python(), *sys.argv]),
         "date": datetime.datetime.now().isoformat(timespec="seconds"),
-        "machine": {"cpus": os.cpu_count(), "platform": platform.platform()},
+        "machine": {
+            "cpus": os.cpu_count(),
+            "platform": platform.platform(),
+            "blas_threads": os.environ["OPENBLAS_NUM_THREADS"],
+        },
         "versions": versions(),
         "repeats": args.repeats,
         "dense_max_nv": DENSE_MAX_NV,
         "build_limit_s": args.build_limit_s,
+        "cheap_s": args.cheap_s,
+        "loadavg_start": load_start,
+        "loadavg_end": list(os.getloadavg()),
         "results": results,
     }
     OUT.parent.mkdir(exist_ok=True)

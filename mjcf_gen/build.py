@@ -89,16 +89,31 @@ NO_TRANSVERSE_STIFFNESS = (
 )
 
 
+# MuJoCo (4.1.0) compiles fewer than 65534 bodies plus flexes, the world body included: a
+# lattice of more squares failed in spec.compile(), after its MjSpec was built (100x1000: 135 s
+# of building, then "number of bodies plus flexes must be less than 65534").
+MAX_SQUARES = 65532
+
+
 def check_buildable(scene: Scene) -> None:
     """Refuse a scene that has no MuJoCo model: the hinge law with a transverse stiffness
-    (``physics.k_s_over_k``). It is in no :func:`structure_key`, so the engine checks it before
-    it looks for a compiled structure too (a cached one would run the isotropic law).
+    (``physics.k_s_over_k``), or more squares than MuJoCo compiles bodies (:data:`MAX_SQUARES`).
+    It is in no :func:`structure_key`, so the engine checks it before it looks for a compiled
+    structure too (a cached one would run the isotropic law).
 
     Raises:
-        ValueError: ``physics.k_s_over_k`` is set (:data:`NO_TRANSVERSE_STIFFNESS`).
+        ValueError: ``physics.k_s_over_k`` is set (:data:`NO_TRANSVERSE_STIFFNESS`), or the
+            lattice has more than :data:`MAX_SQUARES` squares.
     """
     if scene.physics.k_s_over_k is not None:
         raise ValueError(f"scene {scene.name!r}: {NO_TRANSVERSE_STIFFNESS}")
+    n = scene.rows * scene.columns
+    if n > MAX_SQUARES:
+        raise ValueError(
+            f"scene {scene.name!r}: {scene.rows}x{scene.columns} = {n} squares: allowed at most "
+            f"{MAX_SQUARES} for the engine (MuJoCo compiles fewer than 65534 bodies, the world "
+            "included); the lattice and chain models have no such limit"
+        )
 
 
 def body_name(i: int, j: int) -> str:

@@ -16,31 +16,41 @@ from evs.mjcf_gen.scene import Scene
 
 # What building a scene's model costs, as laws in the number of squares n = rows x columns,
 # fitted to benchmarks/results/stability.json (benchmarks/stability.py: the 6-row sample resized,
-# dofs x, y, rz, no geoms; 2 cores, MuJoCo 4.0.1); tests/test_failures_input.py fits them again
-# from that file. Measured at n = 1000, 2000, 8000, 18000 (10x100 ... 60x300):
-#   build_spec + compile: 0.352, 1.53, 33.7, 154 s -> 1.50e-7 s n^2.126 (least squares in
-#     log-log, each within 12%; MjSpec's compile grows ~n^2: 100x1000 did not finish in 300 s)
-#   the stability analysis (sparse max_frequency): 0.046, 0.099, 0.528, 1.79 s
-#     -> 7.34e-6 s n^1.257
-#   peak resident memory of the build, all five sizes (n = 240 too): 174, 211, 262, 466, 885 MiB
-#     -> 169 MiB + 0.0394 MiB n (least squares, each within 6%)
-# MuJoCo also reserves an arena that grows ~48 nv^2 bytes (1.7 GB at 20x100) but touches little
-# of it; at 60x300 it could not be allocated (the benchmark's compile failed, and passed with a
-# 512 MiB arena): the estimate is resident memory.
-BUILD_S_LAW = (1.50e-7, 2.126)  # (s, exponent)
-STABILITY_S_LAW = (7.34e-6, 1.257)  # (s, exponent)
-BUILD_MIB_LAW = (169.0, 0.0394)  # (MiB, MiB per square)
+# dofs x, y, rz, no geoms; 2 cores shared with other processes, load average 3 to 4.5, one BLAS
+# thread, MuJoCo 4.1.0); tests/test_failures_input.py fits them again from that file. Each law
+# is least squares in log-log over n = 1000, 2000, 8000, 18000, 33000 (10x100 ... 100x330) of the
+# CPU time (time.process_time), which the machine's load changes far less than the wall time:
+#   build_spec: 0.639, 0.667, 2.80, 6.69, 11.9 s -> 1.02e-3 s n^0.892 (MuJoCo 4.0's MjSpec grew
+#     ~n^2: each add re-serialised the whole spec; 4.1's adds are O(1))
+#   compile: 0.117, 0.668, 5.83, 36.3, 119 s -> 2.20e-7 s n^1.928 (MuJoCo's compile is still
+#     superlinear); each spec + compile within 22% of the two laws' sum
+#   the stability analysis (sparse max_frequency): 0.093, 0.126, 0.548, 1.63, 3.81 s
+#     -> 4.14e-5 s n^1.081 (each within 26%)
+#   peak resident memory of the build, all six sizes (n = 240 too): 237, 276, 290, 583, 1204,
+#     1452 MiB -> 261 MiB + 0.0397 MiB n (least squares, each within 19%)
+# MuJoCo 4.0.1's laws (stability.json before issue 20, wall times on a quieter machine): build
+# + compile 1.50e-7 s n^2.126, stability 7.34e-6 s n^1.257, 169 MiB + 0.0394 MiB n. MuJoCo also
+# reserves an arena that grows ~48 nv^2 bytes (1.7 GB at 20x100) but touches little of it; from
+# 60x300 on it could not be allocated (the benchmark's compile failed, and passed with a 512 MiB
+# arena): the estimate is resident memory.
+SPEC_S_LAW = (1.02e-3, 0.892)  # (s, exponent)
+COMPILE_S_LAW = (2.20e-7, 1.928)  # (s, exponent)
+STABILITY_S_LAW = (4.14e-5, 1.081)  # (s, exponent)
+BUILD_MIB_LAW = (261.0, 0.0397)  # (MiB, MiB per square)
 # Geoms make the build slower (the measured scenes have none): with visual geoms 1.30x and 1.35x,
-# with contact boxes 0.93x and 1.25x, at 10x100 and 20x100 (faster of 2 builds each).
+# with contact boxes 0.93x and 1.25x, at 10x100 and 20x100 (faster of 2 builds each, MuJoCo
+# 4.0.1).
 GEOM_FACTOR = 1.35
 # Refused unless forced: an estimated build (with its stability analysis) or run (every
 # model's, evs.models.runs.cost: the engine's build, the stepping and the records) above
 # BUILD_LIMIT_S, memory above MEMORY_LIMIT_FRACTION of this machine's, or a Trajectory file
-# above OUTPUT_LIMIT_BYTES. 120 s: 60x300 (154 s measured) is refused, 40x200 (34 s) is not; a
-# 200x2000 lattice would take ~34 h. Half the memory leaves the other half to the run and to
-# the rest of the machine. 2 GiB of output: Trajectory.save assembles the file in memory and
-# Trajectory.load (evs movie, evs plot, the cache) reads all of it; it is 6000 times the
-# sample's 20 ms record (351 KiB).
+# above OUTPUT_LIMIT_BYTES. 120 s: the largest lattice the laws admit has 31900 squares
+# (100x319: 120 s estimated, 100x330 127 s, measured 131 s of CPU; with MuJoCo 4.0.1's law,
+# 15300 squares); 60x300 (43 s estimated, 43.0 s of CPU measured; 4.0.1: 154 s) is well inside.
+# The engine cannot build more than evs.mjcf_gen.build.MAX_SQUARES squares at all. Half the
+# memory leaves the other half to the run and to the rest of the machine. 2 GiB of output:
+# Trajectory.save assembles the file in memory and Trajectory.load (evs movie, evs plot, the
+# cache) reads all of it; it is 6000 times the sample's 20 ms record (351 KiB).
 BUILD_LIMIT_S = 120.0
 MEMORY_LIMIT_FRACTION = 0.5
 OUTPUT_LIMIT_BYTES = 2.0 * 2**30
@@ -106,11 +116,10 @@ def format_bytes(b: float) -> str:
 def build_cost(scene: Scene, *, what: str = "engine model", stability: bool = True) -> Cost:
     """The estimated time and resident memory of building and compiling ``scene``'s MuJoCo
     model (and, with ``stability``, of its stability analysis), from the laws fitted to the
-    measured builds (``BUILD_S_LAW``, ``STABILITY_S_LAW``, ``BUILD_MIB_LAW``; ``GEOM_FACTOR``
-    with visual geoms or contact boxes)."""
+    measured builds (``SPEC_S_LAW`` + ``COMPILE_S_LAW``, ``STABILITY_S_LAW``,
+    ``BUILD_MIB_LAW``; ``GEOM_FACTOR`` with visual geoms or contact boxes)."""
     n = scene.rows * scene.columns
-    c, e = BUILD_S_LAW
-    seconds = c * n**e
+    seconds = sum(c * n**e for c, e in (SPEC_S_LAW, COMPILE_S_LAW))
     if scene.physics.visual or scene.physics.contact:
         seconds *= GEOM_FACTOR
     if stability:

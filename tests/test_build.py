@@ -148,3 +148,29 @@ def test_max_frequency_close_to_estimate():
 
     top = summary(p.normalized(), p, "energy").upper_band_max / p.time_scale
     assert max_frequency(chain, free_dof_indices(chain)) > top
+
+
+def test_more_squares_than_mujoco_compiles_are_refused_before_building():
+    """MuJoCo compiles fewer than 65534 bodies, the world included: MAX_SQUARES empty bodies
+    compile, one more fails in compile (after the MjSpec is built: 135 s at 100x1000); a lattice
+    above it is refused by build_spec before anything is built, in one line."""
+    from evs.mjcf_gen.build import MAX_SQUARES, build_spec, check_buildable
+
+    for n, ok in ((MAX_SQUARES, True), (MAX_SQUARES + 1, False)):
+        spec = mujoco.MjSpec()
+        for i in range(n):
+            spec.worldbody.add_body(name=f"b{i}", mass=1.0, inertia=[1.0, 1.0, 1.0])
+        if ok:
+            assert spec.compile().nbody == n + 1
+        else:
+            with pytest.raises(ValueError, match="bodies plus flexes must be less than 65534"):
+                spec.compile()
+    check_buildable(_minimal().with_overrides({"lattice.rows": 4, "lattice.columns": 16383}))
+    big = _minimal().with_overrides({"lattice.rows": 4, "lattice.columns": 16384})
+    with pytest.raises(ValueError) as err:
+        build_spec(big)
+    assert str(err.value) == (
+        "scene 'minimal': 4x16384 = 65536 squares: allowed at most 65532 for the engine (MuJoCo "
+        "compiles fewer than 65534 bodies, the world included); the lattice and chain models "
+        "have no such limit"
+    )

@@ -120,6 +120,23 @@ def test_code_fingerprint_follows_the_models_sources(monkeypatch, tmp_path):
         cache.code_digest.cache_clear()
 
 
+def test_code_fingerprint_follows_the_versions_of_the_packages_it_imports(monkeypatch):
+    """Another MuJoCo changes the keys of the engine and the lattice (whose stability limit
+    lives in evs.mjcf_gen.stability, which imports MuJoCo), not the chain's, which imports
+    no MuJoCo; another numpy changes all three."""
+    real = cache.versions()
+    before = {m: cache.code_fingerprint(m) for m in ("engine", "lattice", "chain")}
+    try:
+        for package, changed in (("mujoco", {"engine", "lattice"}), ("numpy", set(before))):
+            other = real | {package: real[package] + ".post1"}
+            monkeypatch.setattr(cache, "versions", lambda other=other: other)
+            cache.code_digest.cache_clear()
+            after = {m: cache.code_fingerprint(m) for m in before}
+            assert {m for m in before if after[m] != before[m]} == changed, package
+    finally:
+        cache.code_digest.cache_clear()
+
+
 def test_cache_refuses_another_runs_arrays_under_the_right_meta(tmp_path, capsys):
     """The issue's forged file (fig1 drew the 3.11 mm run under the 4.10 mm title): the meta of
     this run, the arrays of another. The arrays' checksum in the meta makes it a miss: one line,

@@ -89,14 +89,14 @@ def test_a_large_scene_is_refused_before_building(tmp_path, capsys, no_build):
 def test_a_large_scene_in_a_sweep_is_refused_before_anything_runs(tmp_path, capsys, no_build):
     spec = tmp_path / "big.toml"
     spec.write_text(
-        'base = "sample_6x40"\n[set]\n"lattice.rows" = 60\n"lattice.columns" = 300\n'
+        'base = "sample_6x40"\n[set]\n"lattice.rows" = 100\n"lattice.columns" = 500\n'
         '[[runs]]\n"drive.u_max_mm" = 3.0\n[[metrics]]\nname = "lateral"\n'
     )
     out = tmp_path / "sweep_out"
     rc, _, err = _evs(capsys, "sweep", str(spec), "--out", str(out))
     line = _one_error_line(err, "sweep")
     assert rc == 2
-    assert f"{spec}: run 0: building 60x300 engine model and running it: estimated " in line
+    assert f"{spec}: run 0: building 100x500 engine model and running it: estimated " in line
     assert "over the limit of 120 s (laws fitted to measured builds" in line and "--force" in line
     assert not out.exists()
 
@@ -287,27 +287,42 @@ def test_a_a_run_over_two_seconds_says_so_in_one_line(capsys, monkeypatch, no_ru
 
 
 def test_a_build_laws_are_the_measured_ones():
-    """The laws in evs.mjcf_gen.build, fitted again from benchmarks/results/stability.json:
-    the same exponents and coefficients (to their 3 printed digits), and each measured size
-    within 15% (the fit's largest residual is 12%)."""
+    """The laws in evs.mjcf_gen.cost, fitted again from benchmarks/results/stability.json's CPU
+    times (the wall times of a shared machine carry its load): the same exponents and
+    coefficients (to their 3 printed digits); each measured build within 40% of the spec and
+    compile laws' sum, each stability analysis within 40% of its law (measured: 21% and 25%,
+    on a shared machine)."""
     doc = json.loads((ROOT / "benchmarks" / "results" / "stability.json").read_text())
     built = [e for e in doc["results"] if "failed" not in e["build"]]
     n = np.array([e["bodies"] for e in built], float)
-    t = np.array([e["build"]["build_spec_s"] + e["build"]["compile_s"] for e in built])
-    st = np.array([e["sparse"]["sparse_s"] for e in built])
+    spec = np.array([e["build"]["build_spec_cpu_s"] for e in built])
+    comp = np.array([e["build"]["compile_cpu_s"] for e in built])
+    st = np.array([e["sparse"]["sparse_cpu_s"] for e in built])
     mib = np.array([e["build"]["peak_rss_mib"] for e in built])
     big = n >= 1000
-    for law, y in ((cost_model.BUILD_S_LAW, t), (cost_model.STABILITY_S_LAW, st)):
+    laws = (
+        (cost_model.SPEC_S_LAW, spec),
+        (cost_model.COMPILE_S_LAW, comp),
+        (cost_model.STABILITY_S_LAW, st),
+    )
+    for law, y in laws:
         e, logc = np.polyfit(np.log(n[big]), np.log(y[big]), 1)
         assert law[1] == pytest.approx(e, abs=1e-3)
         assert law[0] == pytest.approx(math.exp(logc), rel=5e-3)
-        assert np.all(np.abs(law[0] * n[big] ** law[1] / y[big] - 1) <= 0.15)
+    build = sum(c * n[big] ** e for c, e in (cost_model.SPEC_S_LAW, cost_model.COMPILE_S_LAW))
+    assert np.all(np.abs(build / (spec + comp)[big] - 1) <= 0.4)
+    c, e = cost_model.STABILITY_S_LAW
+    assert np.all(np.abs(c * n[big] ** e / st[big] - 1) <= 0.4)
     slope, base = np.polyfit(n, mib, 1)
     assert cost_model.BUILD_MIB_LAW == pytest.approx((base, slope), rel=5e-3)
-    # what the limit means: 40x200 is under it, 60x300 (154 s measured) over
-    assert build_cost(load_scene("sample_6x40", {"lattice.rows": 40})).seconds < 120
+    # what the limit means: 60x300 (18000 squares) is well under it, 100x330 (measured) over;
+    # the largest lattice under it has 31900 squares (evs.mjcf_gen.cost)
     sample = load_scene("sample_6x40", {"lattice.rows": 60, "lattice.columns": 300})
-    assert build_cost(sample).seconds > cost_model.BUILD_LIMIT_S
+    assert build_cost(sample).seconds < cost_model.BUILD_LIMIT_S / 2
+    near = {"lattice.rows": 100, "lattice.columns": 319}
+    assert build_cost(load_scene("sample_6x40", near)).seconds < cost_model.BUILD_LIMIT_S
+    over = {"lattice.rows": 100, "lattice.columns": 330}
+    assert build_cost(load_scene("sample_6x40", over)).seconds > cost_model.BUILD_LIMIT_S
 
 
 def _two_point_law(n, y) -> tuple[float, float]:
