@@ -14,6 +14,7 @@ reflections, skybox and multisampling are all off.
 
 from __future__ import annotations
 
+import math
 import os
 import subprocess
 import sys
@@ -260,9 +261,9 @@ class DisplayModel:
 
     def top_camera(self, width: int, height: int, camera=None):
         """An orthographic top camera (``camera``, a fresh ``MjvCamera`` if None) on the framed
-        squares, and the vertical extent in m a ``width`` x ``height`` px view must show
-        (``model.vis.global_.fovy`` for an orthographic camera) so that they span FILL_X of its
-        width or FILL_Y of its height, whichever is the tighter."""
+        squares, and the vertical extent in m a ``width`` x ``height`` px view must show (set
+        ``model.vis.global_.fovy`` to :func:`orthographic_fovy` of it) so that they span FILL_X
+        of its width or FILL_Y of its height, whichever is the tighter."""
         mj = self._mujoco
         cam = mj.MjvCamera() if camera is None else camera
         span_x, span_y = self.span
@@ -272,7 +273,7 @@ class DisplayModel:
         cam.distance = 1.0
         cam.elevation = -90.0
         cam.azimuth = 90.0
-        cam.orthographic = 1  # fovy is then the vertical extent in m
+        cam.orthographic = 1  # the vertical extent: orthographic_fovy
         return cam, ext
 
     def option(self, opt=None):
@@ -331,6 +332,15 @@ def square_colors(u, theta, color: str, vmax: float, *, right_driven: bool = Fal
 FIELD_UNITS = {"rotation": ("rotation θ (rad)", 1.0), "displacement": ("displacement u (mm)", 1e3)}
 
 
+def orthographic_fovy(extent: float, distance: float = 1.0) -> float:
+    """The ``model.vis.global_.fovy`` (degrees) at which an orthographic camera at
+    ``distance`` m from its look-at point shows ``extent`` m vertically. MuJoCo 4.1 sizes an
+    orthographic view as a perspective one's at the look-at point, 2 distance tan(fovy / 2);
+    4.0 read fovy as the extent in m itself (with 4.1 that value zoomed the movies in on one
+    square, tests/test_movie.py)."""
+    return math.degrees(2.0 * math.atan(extent / (2.0 * distance)))
+
+
 class Renderer:
     """Renders a scene's squares at given (u, v, theta) with per-square colours."""
 
@@ -345,7 +355,7 @@ class Renderer:
         self.bar_h = colorbar_height(height)
         self.view_h = height - self.bar_h
         self.cam, ext = self.display.top_camera(width, self.view_h)
-        m.vis.global_.fovy = ext
+        m.vis.global_.fovy = orthographic_fovy(ext, self.cam.distance)
         self.px_per_m = self.view_h / ext
         self.opt = self.display.option()
         self.renderer = mujoco.Renderer(m, self.view_h, width)

@@ -293,8 +293,8 @@ def run(
             with handle.lock():
                 display.pose(u, v, th, rgba)
                 if viewport is not None and viewport.width > 0:
-                    _, ext = display.top_camera(viewport.width, viewport.height, handle.cam)
-                    handle.m.vis.global_.fovy = ext
+                    cam, ext = display.top_camera(viewport.width, viewport.height, handle.cam)
+                    handle.m.vis.global_.fovy = movie.orthographic_fovy(ext, cam.distance)
             (status, keys) = overlay_text(player, speed, paused)
             font, grid = mujoco.mjtFontScale.mjFONTSCALE_150, mujoco.mjtGridPos
             handle.set_texts(
