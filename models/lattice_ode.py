@@ -49,6 +49,7 @@ from __future__ import annotations
 
 import json
 import math
+import threading
 import time
 from collections import namedtuple
 
@@ -267,9 +268,11 @@ def _rk4_kernel(y0, h, nsteps, rec_every, u_half, th_half, lat, yrec):  # pragma
 
 
 def _compile_time(kernel, call) -> float:
-    """Run ``call()`` (a warm-up of ``kernel``); its time if it compiled or loaded ``kernel``
-    from numba's cache in this process, else 0."""
+    """Run ``call()`` (a warm-up of ``kernel``) unless ``kernel`` is compiled in this process
+    already; its time if it compiled or loaded ``kernel`` from numba's cache, else 0."""
     before = len(kernel.signatures)
+    if before:  # compiled in this process already (the kernels' argument types never change)
+        return 0.0
     t = time.perf_counter()
     call()
     t = time.perf_counter() - t
@@ -279,6 +282,20 @@ def _compile_time(kernel, call) -> float:
 # omega_max of the lattices analysed in this process, by _omega_key (oldest dropped first)
 _OMEGA: dict[str, float] = {}
 OMEGA_CACHE_SIZE = 64
+
+
+class _Built(threading.local):
+    """Per thread (the compiled kernels' scratch arrays are written by each run): the
+    drive-free attributes of the lattices built, by :func:`_omega_key` (oldest dropped first)."""
+
+    def __init__(self) -> None:
+        self.built: dict[str, dict] = {}
+
+
+_STRUCTURES = _Built()
+STRUCTURE_CACHE_SIZE = 8
+# squares x records that LatticeODE.energies takes at a time
+ENERGY_CHUNK = 1 << 18
 
 
 def _omega_key(scene: Scene) -> str:
@@ -291,10 +308,38 @@ def _omega_key(scene: Scene) -> str:
 
 
 class LatticeODE:
-    """The scene's lattice as a first-order ODE in its free dofs."""
+    """The scene's lattice as a first-order ODE in its free dofs.
+
+    What does not depend on the drives (hinges, masses, free dofs, the compiled kernels'
+    arrays) is built once per lattice in a thread (:data:`_STRUCTURES`, keyed as omega_max):
+    a sweep over drives builds its lattice once. Those arrays are shared between the
+    LatticeODEs of one lattice: read them, do not write them."""
 
     def __init__(self, scene: Scene):
+        key = _omega_key(scene)
+        cache = _STRUCTURES.built
+        built = cache.get(key)
+        if built is None:
+            built = self._structure(scene)
+            cache[key] = built
+            while len(cache) > STRUCTURE_CACHE_SIZE:
+                cache.pop(next(iter(cache)))
+        self.__dict__.update(built)
         self.scene = scene
+        p = scene.params
+        self.drive = from_spec(scene.drive, p)
+        # the last column's drive ([drive_right]), pushing toward -x; None: not driven
+        self.drive_right = Mirrored(from_spec(scene.drive_right, p)) if scene.right_driven else None
+        self._omega_max: float | None = None
+        # the base class's rotation is identically 0: skip evaluating it per RHS call
+        self._rotates = type(self.drive).rotation is not Drive.rotation or (
+            self.drive_right is not None
+            and type(self.drive_right.drive).rotation is not Drive.rotation
+        )
+
+    def _structure(self, scene: Scene) -> dict:
+        """The attributes that do not depend on the drives (the lattice, its hinges, masses
+        and free dofs, and the compiled kernels' arrays), as a dict."""
         p = scene.params
         lat = scene.lattice
         self.p = p
@@ -318,13 +363,10 @@ class LatticeODE:
         self.ksw = (p.k * ratio if self.anisotropic else p.k) * w  # k_s w
         self.axis = h.axes()  # (nh, 2) rest ligament axes n
         self.n = self.rows * self.cols
-        self.drive = from_spec(scene.drive, p)
-        # the last column's drive ([drive_right]), pushing toward -x; None: not driven
-        self.drive_right = Mirrored(from_spec(scene.drive_right, p)) if scene.right_driven else None
         # free dofs per kind, flat over squares: column 0 is driven (x prescribed, y held, rz
         # prescribed or held); a fixed right end, or a driven one, holds the last column's
         shape = (self.rows, self.cols)
-        held_last = scene.physics.right == "fixed" or self.drive_right is not None
+        held_last = scene.physics.right == "fixed" or scene.right_driven
         fx = np.ones(shape, bool)
         fx[:, 0] = False
         if held_last:
@@ -345,17 +387,13 @@ class LatticeODE:
         left = np.zeros(shape, bool)
         left[:, 0] = True
         right = np.zeros(shape, bool)
-        if self.drive_right is not None:
+        if scene.right_driven:
             right[:, -1] = True
         self.driven_left, self.driven_right = left.ravel(), right.ravel()
         self.driven = self.driven_left | self.driven_right
         self._lat = self._compiled_lattice()
-        self._omega_max: float | None = None
-        # the base class's rotation is identically 0: skip evaluating it per RHS call
-        self._rotates = type(self.drive).rotation is not Drive.rotation or (
-            self.drive_right is not None
-            and type(self.drive_right.drive).rotation is not Drive.rotation
-        )
+        self._free_mass = self.free_mass()
+        return dict(self.__dict__)
 
     def _compiled_lattice(self) -> _Lattice:
         """The arrays the compiled kernels read (see :data:`_Lattice`)."""
@@ -394,19 +432,21 @@ class LatticeODE:
 
     # ---- mechanics -------------------------------------------------------------------------
     def _gaps(self, X: np.ndarray, Y: np.ndarray, RZ: np.ndarray):
-        """Hinge gaps (gx, gy) and the current vertex vectors (rax, ray, rbx, rby), each (nh,).
+        """Hinge gaps (gx, gy) and the current vertex vectors (rax, ray, rbx, rby), each (nh,)
+        (or (..., nh) for states (..., n)).
 
         Written component by component: on 434 hinges numpy's per-call overhead, not
         arithmetic, is the cost, so fewer and simpler calls are what makes it fast."""
         a, b = self.a_idx, self.b_idx
         c, s = np.cos(RZ), np.sin(RZ)
-        ca, sa, cb, sb = c[a], s[a], c[b], s[b]
+        ca, sa, cb, sb = c[..., a], s[..., a], c[..., b], s[..., b]
         rax = ca * self.ra[:, 0] - sa * self.ra[:, 1]
         ray = sa * self.ra[:, 0] + ca * self.ra[:, 1]
         rbx = cb * self.rb[:, 0] - sb * self.rb[:, 1]
         rby = sb * self.rb[:, 0] + cb * self.rb[:, 1]
-        gx = self.rest_gap[:, 0] + (X[b] - X[a]) + (rbx - self.rb[:, 0]) - (rax - self.ra[:, 0])
-        gy = self.rest_gap[:, 1] + (Y[b] - Y[a]) + (rby - self.rb[:, 1]) - (ray - self.ra[:, 1])
+        dx, dy = X[..., b] - X[..., a], Y[..., b] - Y[..., a]
+        gx = self.rest_gap[:, 0] + dx + (rbx - self.rb[:, 0]) - (rax - self.ra[:, 0])
+        gy = self.rest_gap[:, 1] + dy + (rby - self.rb[:, 1]) - (ray - self.ra[:, 1])
         return gx, gy, rax, ray, rbx, rby
 
     def _vertex_hinge(self, gx: np.ndarray, gy: np.ndarray, *, energy: bool = False):
@@ -474,6 +514,13 @@ class LatticeODE:
         dth = RZ[self.b_idx] - RZ[self.a_idx]
         return float(self._hinge_law(gx, gy, energy=True).sum() + 0.5 * (self.ktw * dth**2).sum())
 
+    def potentials(self, X: np.ndarray, Y: np.ndarray, RZ: np.ndarray) -> np.ndarray:
+        """:meth:`potential` of many states at once: ``X``, ``Y``, ``RZ`` (nt, n) -> (nt,) J."""
+        gx, gy, *_ = self._gaps(X, Y, RZ)
+        dth = RZ[..., self.b_idx] - RZ[..., self.a_idx]
+        hinge = self._hinge_law(gx, gy, energy=True).sum(axis=-1)
+        return hinge + 0.5 * (self.ktw * dth**2).sum(axis=-1)
+
     # ---- stability -------------------------------------------------------------------------
     def free_forces(self, q: np.ndarray) -> np.ndarray:
         """The spring forces and torques on the free dofs (nq,) at free positions ``q`` (nq,),
@@ -537,7 +584,7 @@ class LatticeODE:
         driven column's included), and why; None if none."""
         nq = self.nq
         with np.errstate(over="ignore", invalid="ignore"):
-            kin = 0.5 * (states[:, nq:] ** 2 @ self.free_mass())
+            kin = 0.5 * (states[:, nq:] ** 2 @ self._free_mass)
             for drive, d in self._drives():
                 vd = drive.displacement(t)[1]
                 om = drive.rotation(t)[1]
@@ -602,7 +649,8 @@ class LatticeODE:
         states = np.asarray(states, dtype=float)
         if states.shape != (len(t), 2 * self.nq):
             raise ValueError(f"states has shape {states.shape}: expected ({len(t)}, {2 * self.nq})")
-        full = np.array([np.stack(self._full(tk, yk)) for tk, yk in zip(t, states, strict=True)])
+        pos, vel = self.full_records(t, states)
+        full = np.concatenate([pos, vel]).swapaxes(0, 1)  # (nt, 6, n)
         out = np.zeros((len(t), self.cols))
         a_col, b_col = self.a_idx % self.cols, self.b_idx % self.cols
         sq_col = np.arange(self.n) % self.cols
@@ -835,17 +883,69 @@ class LatticeODE:
         return t, states, meta
 
     def trajectory(self, t: np.ndarray, states: np.ndarray, meta: dict) -> Trajectory:
-        """Per-square records from the free states (nt, 2 nq) at times ``t``."""
+        """Per-square records from the free states (nt, 2 nq) at times ``t``, all records at
+        once (:meth:`full_records`, :meth:`energies`): the values of :meth:`_full` and
+        :meth:`energy` record by record, to rounding."""
+        t = np.asarray(t, dtype=float)
+        want_energy = "energy" in self.scene.run.fields
+        pos, vel = self.full_records(t, states, velocities=want_energy)
+        E = self.energies(pos, vel) if want_energy else None
         shape = (len(t), self.rows, self.cols)
-        U, V, TH = np.zeros(shape), np.zeros(shape), np.zeros(shape)
-        E = np.zeros(len(t)) if "energy" in self.scene.run.fields else None
-        for k, tk in enumerate(t):
-            X, Y, RZ, *_ = self._full(tk, states[k])
-            U[k], V[k] = X.reshape(self.rows, self.cols), Y.reshape(self.rows, self.cols)
-            TH[k] = self.sign * RZ.reshape(self.rows, self.cols)
-            if E is not None:
-                E[k] = self.energy(tk, states[k])
-        return Trajectory(t=np.asarray(t, dtype=float), u=U, v=V, theta=TH, energy=E, meta=meta)
+        pos[2] *= self.sign.ravel()  # theta, paper convention
+        return Trajectory(
+            t=t,
+            u=pos[0].reshape(shape),
+            v=pos[1].reshape(shape),
+            theta=pos[2].reshape(shape),
+            energy=E,
+            meta=meta,
+        )
+
+    def full_records(
+        self, t: np.ndarray, states: np.ndarray, *, velocities: bool = True
+    ) -> tuple[np.ndarray, np.ndarray | None]:
+        """:meth:`_full` at every record at once: the positions (X, Y, RZ) and, with
+        ``velocities``, the velocities (VX, VY, VRZ) of all squares, each (3, nt, n) (else
+        None), from the free states (nt, 2 nq) and the drives evaluated at all the times
+        ``t`` (nt,) in one call each."""
+        t = np.asarray(t, dtype=float)
+        nx, ny, nq = self.nx, self.ny, self.nq
+        if states.shape != (len(t), 2 * nq):
+            raise ValueError(f"states has shape {states.shape}: expected ({len(t)}, {2 * nq})")
+        pos = np.zeros((3, len(t), self.n))
+        vel = np.zeros((3, len(t), self.n)) if velocities else None
+        lat = self._lat  # the free squares of each kind as indices (sx, sy, srz)
+        cuts = ((lat.sx, 0, nx), (lat.sy, nx, nx + ny), (lat.srz, nx + ny, nq))
+        for k, (free, lo, hi) in enumerate(cuts):
+            pos[k][:, free] = states[:, lo:hi]
+            if vel is not None:
+                vel[k][:, free] = states[:, nq + lo : nq + hi]
+        sign = self.sign.ravel()
+        for drive, d in self._drives():
+            u, v, _ = drive.displacement(t)
+            th, om, _ = drive.rotation(t)
+            pos[0][:, d] = np.broadcast_to(u, t.shape)[:, None]
+            pos[2][:, d] = sign[d] * np.broadcast_to(th, t.shape)[:, None]
+            if vel is not None:
+                vel[0][:, d] = np.broadcast_to(v, t.shape)[:, None]
+                vel[2][:, d] = sign[d] * np.broadcast_to(om, t.shape)[:, None]
+        return pos, vel
+
+    def energies(self, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:
+        """:meth:`energy` at every record: kinetic plus potential energy, J, (nt,), of the
+        squares' positions and velocities (3, nt, n) (:meth:`full_records`), taken
+        :data:`ENERGY_CHUNK` values at a time (a large lattice's hinge gaps are not all held
+        at once)."""
+        nt = pos.shape[1]
+        out = np.empty(nt)
+        step = max(1, ENERGY_CHUNK // max(self.n, 1))
+        for k in range(0, nt, step):
+            X, Y, RZ = pos[:, k : k + step]
+            VX, VY, VRZ = vel[:, k : k + step]
+            kin = 0.5 * (self.mass * (VX**2 + VY**2)).sum(axis=-1)
+            kin = kin + 0.5 * (self.inertia * VRZ**2).sum(axis=-1)
+            out[k : k + step] = kin + self.potentials(X, Y, RZ)
+        return out
 
 
 def simulate(scene: Scene, **kwargs) -> Trajectory:

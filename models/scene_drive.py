@@ -119,7 +119,7 @@ def drive_reach(scene: Scene) -> DriveReach | None:
         peak, u_max = float(t[np.argmax(u)]), float(u.max())
     else:
         return None
-    times = np.union1d(record, np.linspace(0.0, end, 4097))
+    times = np.concatenate([record, np.linspace(0.0, end, 4097)])  # (the max: no sort needed)
     within = float(np.abs(drive.displacement(times)[0]).max())
     reached = within / u_max if u_max > 0 else 1.0
     return DriveReach(scene.drive.kind, peak, end, u_max, min(reached, 1.0))
