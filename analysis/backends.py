@@ -1,7 +1,8 @@
 """Where the rows of a sweep or a map run: local worker processes (default, one per core), this
 process (one worker), or a ``dask.distributed`` scheduler (``scheduler="tcp://HOST:PORT"``).
 
-A backend has ``workers`` (how many rows run at once), ``submit(fn, arg)`` (a future),
+A backend has ``workers`` (how many rows run at once), ``batched`` (whether its runs are handed
+out in batches of consecutive runs, sized from their measured time), ``submit(fn, arg)`` (a future),
 ``wait(futures)`` (those done, at least one) and ``close(cancel=...)``
 (:func:`evs.analysis.results_file.append_rows` runs the rows on one). Local workers are forked
 with the modules imported, leave SIGINT to the driver, die plainly on SIGTERM and die with the
@@ -27,6 +28,8 @@ from evs.analysis.sweep_error import SweepError
 
 class _Local:
     """Worker processes on this machine (forked: they start with the modules imported)."""
+
+    batched = True  # runs go to other processes: handed out in batches (results_file._ordered)
 
     def __init__(self, workers: int):
         self.workers = workers
@@ -105,6 +108,7 @@ class _Serial:
     """One worker: the runs in this process, in order (no pickling; easiest to debug)."""
 
     workers = 1
+    batched = False
 
     def submit(self, fn: Callable, arg: Any):
         f: cf.Future = cf.Future()
@@ -120,6 +124,8 @@ class _Serial:
 
 class _Dask:
     """A running ``dask.distributed`` scheduler (any cluster: local, SSH, dask-jobqueue...)."""
+
+    batched = True
 
     def __init__(self, address: str):
         from distributed import Client

@@ -17,7 +17,9 @@ import io
 import json
 import math
 import re
+import statistics
 import sys
+import time
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
@@ -332,28 +334,74 @@ def append_rows(
     _in_run_order(path)
 
 
+# Seconds of work a batch of rows sent to a worker holds (:func:`_ordered`): a run's measured
+# time decides how many runs that is, so that handing out runs and returning rows costs little
+# against the runs themselves (a 4 ms lattice run on its own spent a large part of its time
+# there), while the last batches shrink so that the workers finish together.
+BATCH_S = 0.2
+MAX_BATCH = 256  # runs in a batch at most
+BATCH_SAMPLES = 32  # the latest run times the batch size is sized from (their median)
+
+
+def _run_batch(job: tuple[Callable[[Any], dict[str, Any]], list[Any]]) -> list[tuple[Any, float]]:
+    """A worker's batch: ``fn(arg)`` for each arg of ``job = (fn, args)``, in order, with the
+    seconds each took."""
+    fn, args = job
+    out = []
+    for arg in args:
+        t0 = time.perf_counter()
+        res = fn(arg)
+        out.append((res, time.perf_counter() - t0))
+    return out
+
+
+def batch_size(run_s: float | None, remaining: int, workers: int, batch_s: float) -> int:
+    """How many runs the next batch holds: ``batch_s`` seconds of runs of ``run_s`` seconds
+    each (1 while no run has been timed, or with ``batch_s`` 0), at most :data:`MAX_BATCH`
+    and at most ``remaining / (2 workers)``, so that the last batches shrink to single runs
+    and no worker is left with a long batch while the others are done."""
+    if run_s is None or batch_s <= 0:
+        return 1
+    n = int(batch_s / max(run_s, 1e-9))
+    return max(1, min(n, MAX_BATCH, remaining // (2 * workers)))
+
+
 def _ordered(
     backend, fn: Callable[[Any], dict[str, Any]], todo: Sequence[tuple[dict[str, Any], Any]]
 ) -> Iterator[dict[str, Any]]:
-    """Results of ``fn`` on ``todo``'s arguments in order, with at most a few in flight per
-    worker (memory stays flat however long the sweep)."""
-    window = 4 * backend.workers
-    pending: dict[Any, int] = {}
+    """Results of ``fn`` on ``todo``'s arguments in order. A backend whose runs go to other
+    processes (``backend.batched``: the local pool, dask) gets them in batches of consecutive
+    runs, :func:`batch_size` runs each, sized from the times of the runs done so far
+    (:data:`BATCH_S`); at most two batches per worker are in flight (memory stays flat however
+    long the sweep)."""
+    batched = getattr(backend, "batched", False)
+    window = (2 if batched else 4) * backend.workers
+    batch_s = BATCH_S if batched else 0.0
+    pending: dict[Any, tuple[int, int]] = {}  # future -> (first position, runs)
     ready: dict[int, dict] = {}
+    times: list[float] = []  # seconds of the runs done, latest last
     nxt = 0  # next position of todo to yield
-    queue = iter(enumerate(todo))
-    exhausted = False
+    sent = 0  # positions handed out
     while nxt < len(todo):
-        while not exhausted and len(pending) + len(ready) < window:
-            item = next(queue, None)
-            if item is None:
-                exhausted = True
-                break
-            pos, (_, arg) = item
-            pending[backend.submit(fn, arg)] = pos
+        while sent < len(todo) and len(pending) < window and len(ready) < window * MAX_BATCH:
+            run_s = statistics.median(times[-BATCH_SAMPLES:]) if times else None
+            n = batch_size(run_s, len(todo) - sent, backend.workers, batch_s)
+            args = [arg for _, arg in todo[sent : sent + n]]
+            if batched:
+                pending[backend.submit(_run_batch, (fn, args))] = (sent, n)
+            else:
+                pending[backend.submit(fn, args[0])] = (sent, 1)
+            sent += n
         if nxt not in ready:
             for f in backend.wait(set(pending)):
-                ready[pending.pop(f)] = f.result()
+                first, n = pending.pop(f)
+                if batched:
+                    for k, (res, seconds) in enumerate(f.result()):
+                        ready[first + k] = res
+                        times.append(seconds)
+                    del times[:-BATCH_SAMPLES]
+                else:
+                    ready[first] = f.result()
         while nxt in ready:
             yield ready.pop(nxt)
             nxt += 1

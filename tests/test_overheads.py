@@ -1,13 +1,19 @@
 """Issue 20, section 4: the Python around the compiled loops. A warm lattice RK4 run assembles
 its Trajectory with array operations over all records (``LatticeODE.trajectory``), which must
 give the per-record reference (``LatticeODE._full`` and ``LatticeODE.energy``, record by record)
-to rounding; the lattice's drive-free arrays are built once per lattice."""
+to rounding; the lattice's drive-free arrays are built once per lattice. A sweep hands its
+runs to the workers in batches sized from their measured time, its rows still in order."""
 
 from __future__ import annotations
+
+import csv
+import time
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from evs.analysis import backends, results_file, sweep
 from evs.models import lattice_ode
 from evs.models.lattice_ode import LatticeODE
 from evs.models.runs import load_scene
@@ -87,3 +93,96 @@ def test_the_lattice_is_built_once_and_the_drives_are_each_scenes_own():
     assert c.a_idx is not a.a_idx and len(c.a_idx) != len(a.a_idx)
     right = LatticeODE(load_scene("collision_6x40"))  # [drive_right]: the last column held
     assert right.nx == a.nx - a.rows and right.drive_right is not None
+
+
+# ---- sweeps: runs handed out in batches sized from their measured time ----------------------
+LATTICE_SPEC = """
+base = "sample_6x40"
+[model]
+model = "lattice"
+method = "RK4"
+timestep = 1.6666666666666666e-4
+[set]
+"run.duration_ms" = 3.0
+"drive.t0_ms" = "auto"
+[axes]
+"drive.u_max_mm" = {start = 2.0, stop = 5.0, num = 6}
+"drive.v_max_mm_s" = {start = 400.0, stop = 1600.0, num = 8}
+[[metrics]]
+name = "lateral"
+"""
+
+
+def _rows(path: Path) -> list[dict[str, str]]:
+    with open(path, newline="") as fh:
+        return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(fh)]
+
+
+def test_batch_size_is_sized_from_the_run_time_and_shrinks_at_the_end():
+    assert results_file.batch_size(None, 1000, 2, 0.2) == 1  # nothing timed yet
+    assert results_file.batch_size(0.004, 1000, 2, 0.2) == 50  # 0.2 s of 4 ms runs
+    assert results_file.batch_size(0.004, 1000, 2, 0.0) == 1  # batch_s 0: one run at a time
+    assert results_file.batch_size(1e-7, 10**6, 2, 0.2) == results_file.MAX_BATCH
+    assert results_file.batch_size(0.004, 40, 2, 0.2) == 10  # the tail: remaining / (2 workers)
+    assert results_file.batch_size(0.004, 3, 2, 0.2) == 1
+    assert results_file.batch_size(0.5, 1000, 2, 0.2) == 1  # a run longer than a batch
+
+
+class _Shuffled(backends._Serial):
+    """A batched backend that finishes the futures in flight last-submitted first (as workers
+    of different speeds would), recording each batch's size."""
+
+    batched = True
+    workers = 2
+
+    def __init__(self) -> None:
+        self.sizes: list[int] = []
+
+    def submit(self, fn, arg):
+        if fn is results_file._run_batch:
+            self.sizes.append(len(arg[1]))
+        return super().submit(fn, arg)
+
+    def wait(self, futures: set) -> set:
+        return {max(futures, key=id)}  # one of them, not the first submitted
+
+
+def _slow_square(x: float) -> dict:
+    time.sleep(0.002)
+    return {"y": x * x, "status": "ok"}
+
+
+def test_batched_rows_are_written_in_order_as_one_at_a_time(tmp_path, monkeypatch):
+    monkeypatch.setattr(results_file, "BATCH_S", 0.02)  # ~10 runs of 2 ms a batch
+    cols = ["index", "key", "x", "y", "status"]
+    todo = [({"index": i, "key": f"{i:x}", "x": float(i)}, float(i)) for i in range(60)]
+    backend = _Shuffled()
+    results_file.append_rows(tmp_path / "b.csv", cols, backend, _slow_square, todo)
+    results_file.append_rows(tmp_path / "s.csv", cols, backends._Serial(), _slow_square, todo)
+    assert (tmp_path / "b.csv").read_text() == (tmp_path / "s.csv").read_text()
+    assert backend.sizes[:4] == [1, 1, 1, 1] and max(backend.sizes) > 3  # timed, then batches
+    assert backend.sizes[-1] == 1 and sum(backend.sizes) == 60
+
+
+def test_a_batched_sweep_is_the_one_run_at_a_time_sweep_and_resumes(tmp_path, monkeypatch):
+    """The lattice sweep on 2 workers in batches, on 2 workers one run at a time (BATCH_S 0)
+    and on 1 worker: the same rows in the same order; a sweep killed after some rows (its
+    results.csv cut to them and a torn line) resumes to the same file."""
+    spec = tmp_path / "spec.toml"
+    spec.write_text(LATTICE_SPEC)
+    one = sweep.run_sweep(spec, tmp_path / "one", workers=1)
+    batched = sweep.run_sweep(spec, tmp_path / "batched", workers=2)
+    monkeypatch.setattr(results_file, "BATCH_S", 0.0)
+    single = sweep.run_sweep(spec, tmp_path / "single", workers=2)
+    assert one.ok == batched.ok == single.ok == 48
+    want = _rows(tmp_path / "one" / "results.csv")
+    assert _rows(tmp_path / "batched" / "results.csv") == want
+    assert _rows(tmp_path / "single" / "results.csv") == want
+    monkeypatch.setattr(results_file, "BATCH_S", 0.05)
+    part = tmp_path / "part"
+    part.mkdir()
+    lines = (tmp_path / "one" / "results.csv").read_text().splitlines(keepends=True)
+    (part / "results.csv").write_text("".join(lines[:12]) + lines[12][:30])  # 11 rows + torn
+    res = sweep.run_sweep(spec, part, workers=2)
+    assert res.done == 48 - 11 and res.ok == 48
+    assert _rows(part / "results.csv") == want
