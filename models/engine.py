@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import threading
 import time
 from collections import OrderedDict
@@ -270,6 +271,35 @@ class Engine:
                 d.qpos[self.drv_rz_right] = self.drv_sign_right * th
                 d.qvel[self.drv_rz_right] = self.drv_sign_right * om
 
+    def drive_table(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`set_drive` at many times at once: the driven joints' addresses (nd,) (x and
+        rz of column 0, then of the last column with ``[drive_right]``) and their positions
+        and velocities at each time of ``t``, each (nt, nd), every drive evaluated once on all
+        of ``t``. Setting ``qpos[adr] = pos[i]``, ``qvel[adr] = vel[i]`` is :meth:`set_drive`
+        at ``t[i]``, the same values to the bit."""
+        t = np.asarray(t, dtype=float)
+        adr, pos, vel = [], [], []
+        sides = [(self.drive, self.drv_x, self.drv_rz, self.drv_sign)]
+        if self.drive_right is not None:
+            sides.append(
+                (self.drive_right, self.drv_x_right, self.drv_rz_right, self.drv_sign_right)
+            )
+        for drive, x, rz, sign in sides:
+            u, v, _ = (np.broadcast_to(a, t.shape) for a in drive.displacement(t))
+            adr.append(x)
+            pos.append(np.repeat(u[:, None], len(x), axis=1))
+            vel.append(np.repeat(v[:, None], len(x), axis=1))
+            if rz is not None:
+                th, om, _ = (np.broadcast_to(a, t.shape) for a in drive.rotation(t))
+                adr.append(rz)
+                pos.append(sign * th[:, None])
+                vel.append(sign * om[:, None])
+        return (
+            np.concatenate(adr),
+            np.ascontiguousarray(np.concatenate(pos, axis=1)),
+            np.ascontiguousarray(np.concatenate(vel, axis=1)),
+        )
+
     def acceleration(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Free dofs' accelerations at (t, q, v) with the drive at t: (nfree,)."""
         d = self.data
@@ -311,6 +341,16 @@ class Engine:
         v = np.where(st.y_adr >= 0, q[np.maximum(st.y_adr, 0)], 0.0)
         rz = np.where(st.rz_adr >= 0, q[np.maximum(st.rz_adr, 0)], 0.0)
         return u, v, self.sign * rz
+
+    def records(self, states: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`record` of many states at once: qpos (nrec, nq) -> (u, v, theta), each
+        (nrec, rows, cols)."""
+        st = self.structure
+
+        def field(adr: np.ndarray) -> np.ndarray:
+            return np.where(adr >= 0, states[:, np.maximum(adr, 0)], 0.0)
+
+        return field(st.x_adr), field(st.y_adr), self.sign * field(st.rz_adr)
 
     def stable_timestep(self, integrator: str | None = None) -> float:
         """Largest stable timestep of this model for ``integrator`` (s), from omega_max."""
@@ -377,8 +417,6 @@ def simulate(
     # record at the step nearest each record time (exact if dt divides the record period)
     rec_steps = np.minimum(np.round(run.record_times() / dt).astype(int), nsteps)
     nrec = len(rec_steps)
-    rows, cols = scene.rows, scene.columns
-    U, V, TH = (np.zeros((nrec, rows, cols)) for _ in range(3))
     T = rec_steps * dt
     E = np.zeros(nrec) if "energy" in run.fields else None
     e_bound = energy_bound(scene)
@@ -388,19 +426,32 @@ def simulate(
     build_s = time.perf_counter() - wall0
     bar = progress_bar(nsteps, scene.name, "step", progress, leave=False)
     step_wall = time.perf_counter()
+    # the drives at every time a step sets them (:meth:`Engine.drive_table`), evaluated once:
+    # t_n = n dt (records, stage 1, mj_step), and RK4's t_n + dt/2 and t_n + dt
+    tn = np.arange(nsteps + 1) * dt
+    adr, at_q, at_v = eng.drive_table(tn)
+    stepper = _RK4(eng, adr, tn[:-1], dt) if integ == "RK4" else None
+    qpos, qvel = d.qpos, d.qvel
+    states = np.empty((nrec, model.nq))  # qpos at each record
+    m0 = model.dof_M0
     k = 0
     for n in range(nsteps + 1):
         t = n * dt
         while k < nrec and rec_steps[k] == n:
             d.time = t
-            eng.set_drive(t)
+            qpos[adr] = at_q[n]
+            qvel[adr] = at_v[n]
             if E is not None:
                 mujoco.mj_forward(model, d)
                 E[k] = d.energy[0] + d.energy[1]
-            U[k], V[k], TH[k] = eng.record()
-            why = _diverged(eng, e_bound)
+            states[k] = qpos
+            # a cheap test first (the kinetic energy as Engine.kinetic_energy computes it); the
+            # reference check, which says why, where it fails
+            kin = 0.5 * (m0 * qvel**2).sum()
+            fine = kin <= e_bound and math.isfinite(qpos.sum()) and not d.warning.number.any()
+            why = None if fine else _diverged(eng, e_bound)
             if why is not None:
-                rec = (T[: k + 1], U[: k + 1], V[: k + 1], TH[: k + 1])
+                rec = (T[: k + 1], *eng.records(states[: k + 1]))
                 raise divergence(
                     scene,
                     t,
@@ -415,11 +466,15 @@ def simulate(
             k += 1
         if n == nsteps:
             break
-        if integ == "RK4":
-            eng.rk4_step(t, dt)
+        if stepper is not None:
+            stepper.step(n, t, at_q[n], at_v[n])
         else:
-            eng.mujoco_step(t)
+            d.time = t
+            qpos[adr] = at_q[n]
+            qvel[adr] = at_v[n]
+            mujoco.mj_step(model, d)
         bar.update(1)
+    U, V, TH = eng.records(states)
     step_s = time.perf_counter() - step_wall
     bar.close()
     meta = model_meta(
@@ -435,6 +490,79 @@ def simulate(
         timestep_given=given,  # as given (a number, T_rec/N or auto); timestep: as used
     )
     return Trajectory(t=T, u=U, v=V, theta=TH, energy=E, meta=meta)
+
+
+class _RK4:
+    """:meth:`Engine.rk4_step` without its Python overheads: the drive taken from tables
+    evaluated once (:meth:`Engine.drive_table`), the stages computed on the whole qpos and qvel
+    in place (every dof that is not free is driven: the drive overwrites what the stage wrote
+    there) in buffers allocated once. The same operations on the free dofs, in the same order,
+    as :meth:`Engine.rk4_step`: the same state to the bit."""
+
+    def __init__(self, eng: Engine, adr: np.ndarray, tn: np.ndarray, h: float):
+        self.model, self.data = eng.model, eng.data
+        self.adr, self.h = adr, h
+        self.hh, self.h6 = 0.5 * h, h / 6
+        _, self.mid_q, self.mid_v = eng.drive_table(tn + 0.5 * h)
+        _, self.end_q, self.end_v = eng.drive_table(tn + h)
+        nv = self.model.nv
+        self.q0, self.v0, self.v2, self.v3, self.v4, self.a1, self.a2, self.a3, self.tmp = (
+            np.empty(nv) for _ in range(9)
+        )
+
+    def _stage(self, c: float, v: np.ndarray, a: np.ndarray, dq: np.ndarray, dv: np.ndarray):
+        """qpos = q0 + c v, qvel = v0 + c a, the driven joints at (dq, dv)."""
+        d = self.data
+        qpos, qvel = d.qpos, d.qvel
+        np.multiply(v, c, out=qpos)
+        qpos += self.q0
+        qpos[self.adr] = dq
+        np.multiply(a, c, out=qvel)
+        qvel += self.v0
+        qvel[self.adr] = dv
+
+    def _combine(self, x0, x1, x2, x3, x4, out) -> None:
+        """``out = x0 + h/6 (x1 + 2 x2 + 2 x3 + x4)``, in rk4_step's order of operations."""
+        tmp = self.tmp
+        np.multiply(x2, 2, out=tmp)
+        np.add(x1, tmp, out=tmp)
+        np.multiply(x3, 2, out=out)
+        tmp += out
+        tmp += x4
+        tmp *= self.h6
+        np.add(x0, tmp, out=out)
+
+    def step(self, n: int, t: float, dq: np.ndarray, dv: np.ndarray) -> None:
+        """Step ``n``, from ``t`` to ``t + h``; (dq, dv) the drive at t."""
+        m, d, adr, hh, h = self.model, self.data, self.adr, self.hh, self.h
+        qpos, qvel, qacc = d.qpos, d.qvel, d.qacc
+        q0, v0, v2, v3, v4 = self.q0, self.v0, self.v2, self.v3, self.v4
+        a1, a2, a3 = self.a1, self.a2, self.a3
+        d.time = t
+        qpos[adr] = dq
+        qvel[adr] = dv
+        q0[:] = qpos
+        v0[:] = qvel
+        mujoco.mj_forward(m, d)
+        a1[:] = qacc
+        mq, mv = self.mid_q[n], self.mid_v[n]
+        self._stage(hh, v0, a1, mq, mv)
+        v2[:] = qvel
+        d.time = t + 0.5 * h
+        mujoco.mj_forward(m, d)
+        a2[:] = qacc
+        self._stage(hh, v2, a2, mq, mv)
+        v3[:] = qvel
+        mujoco.mj_forward(m, d)
+        a3[:] = qacc
+        self._stage(h, v3, a3, self.end_q[n], self.end_v[n])
+        v4[:] = qvel
+        d.time = t + h
+        mujoco.mj_forward(m, d)
+        self._combine(v0, a1, a2, a3, qacc, qvel)  # (before qpos: it reads v4, not qvel)
+        self._combine(q0, v0, v2, v3, v4, qpos)
+        qpos[adr] = self.end_q[n]
+        qvel[adr] = self.end_v[n]
 
 
 def _diverged(eng: Engine, e_bound: float) -> str | None:

@@ -10,11 +10,12 @@ import csv
 import time
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 
 from evs.analysis import backends, results_file, sweep
-from evs.models import lattice_ode
+from evs.models import engine, lattice_ode
 from evs.models.lattice_ode import LatticeODE
 from evs.models.runs import load_scene
 
@@ -186,3 +187,64 @@ def test_a_batched_sweep_is_the_one_run_at_a_time_sweep_and_resumes(tmp_path, mo
     res = sweep.run_sweep(spec, part, workers=2)
     assert res.done == 48 - 11 and res.ok == 48
     assert _rows(part / "results.csv") == want
+
+
+# ---- the engine: the stage-timed RK4 without its Python overheads ---------------------------
+ENGINE_CASES = {
+    "sample_energy": ("sample_6x40", {"run.fields": ["u", "v", "theta", "energy"]}),
+    "both_ends": ("collision_6x40", {}),  # [drive_right]
+    "soliton_rotates": ("soliton_chain", {}),  # column 0's rz driven too
+    "euler": ("sample_6x40", {"run.integrator": "Euler", "run.timestep": "T_rec/16"}),
+}
+
+
+def _engine_reference(scene, timestep):
+    """The engine's loop as it was: Engine.set_drive, rk4_step (or mujoco_step) and record,
+    step by step."""
+    eng = engine.Engine.load(scene, timestep=timestep)
+    dt, run = eng.timestep, scene.run
+    nsteps = round(run.duration / dt)
+    rec_steps = np.minimum(np.round(run.record_times() / dt).astype(int), nsteps)
+    d = eng.data
+    mujoco.mj_resetData(eng.model, d)
+    eng.set_drive(0.0)
+    out, energy, k = [], [], 0
+    for n in range(nsteps + 1):
+        t = n * dt
+        while k < len(rec_steps) and rec_steps[k] == n:
+            d.time = t
+            eng.set_drive(t)
+            mujoco.mj_forward(eng.model, d)
+            energy.append(d.energy[0] + d.energy[1])
+            out.append(eng.record())
+            k += 1
+        if n == nsteps:
+            break
+        eng.rk4_step(t, dt) if scene.run.integrator == "RK4" else eng.mujoco_step(t)
+    u, v, th = (np.array([r[i] for r in out]) for i in range(3))
+    return u, v, th, np.array(energy)
+
+
+@pytest.mark.parametrize("case", sorted(ENGINE_CASES))
+def test_the_engine_loop_is_its_step_by_step_reference_to_the_bit(case):
+    """The same operations in the same order on the free dofs, the drive from tables evaluated
+    once: the same records, bit for bit (measured: identical in every case)."""
+    name, over = ENGINE_CASES[case]
+    scene = load_scene(name, {"run.duration_ms": 3.0, **over})
+    ts = None if "run.timestep" in over else "T_rec/2"
+    traj = engine.simulate(scene, timestep=ts)
+    u, v, th, energy = _engine_reference(scene, ts)
+    assert np.array_equal(traj.u, u) and np.array_equal(traj.v, v)
+    assert np.array_equal(traj.theta, th)
+    if traj.energy is not None:
+        assert np.array_equal(traj.energy, energy)
+    assert np.abs(traj.u).max() > 0
+
+
+def test_the_engine_stops_a_diverging_run_as_before():
+    """The cheap per-record test lets the reference check (_diverged) name the cause."""
+    base = load_scene("chain_40", {"run.duration_ms": 20.0})
+    limit = engine.Engine.load(base).stable_timestep()
+    scene = base.with_overrides({"run.record_rate_hz": 1 / (1.2 * limit)})  # a record a step
+    with pytest.raises(engine.DivergenceError, match=r"diverged at t = .* ms \((kinetic|the s)"):
+        engine.simulate(scene, timestep=1.2 * limit, check_timestep=False)
