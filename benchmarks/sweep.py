@@ -16,6 +16,21 @@ writes ``benchmarks/results/sweep.json``. In one run, on this machine:
    an earlier commit checked out in a temporary git worktree.
 
 ``--quick`` runs 100 impacts instead of 1000 (a smoke test of the script).
+
+``--only overheads [--before COMMIT]`` measures the three ratios of issue 20 section 4 alone, into
+the existing JSON's ``overheads`` (``--before``: also with that commit's code, in a temporary git
+worktree, in the same run; about 2 minutes for each tree on this 2-core machine):
+
+a. a warm lattice run, ``simulate(sample_6x40, model="lattice", method="RK4",
+   timestep="T_rec/8")``: the whole call against its compiled loop (``meta["wall_s"]``), medians
+   of 21 warm calls (target <= 1.15), and what the call spends outside the loop, part by part;
+b. the lattice sweep (1000 impacts) on 1 and on 2 workers: the scaling (target >= 1.85), and,
+   where the tree batches runs, the same on 2 workers one run at a time;
+c. the engine sweep (1000 impacts) on 2 workers against MuJoCo's floor, ``mj_forward`` x 4
+   stages x steps x runs / 2 (target <= 1.25), and one worker's runs in this process against the
+   floor of one run (medians of 20, the floor measured before and after them).
+
+The machine's load (``os.getloadavg()``) is recorded before and after each part.
 """
 
 from __future__ import annotations
@@ -114,6 +129,174 @@ def floor(name: str) -> dict:
     return {"mj_forward_s": fwd, "stages": 4, "steps": steps, "floor_s": fwd * 4 * steps}
 
 
+# ---- issue 20, section 4: the Python around the compiled loops and the sweeps ---------------
+WARM_LATTICE = {"model": "lattice", "method": "RK4", "timestep": "T_rec/8"}
+
+
+def _load() -> list[float]:
+    return [round(x, 2) for x in os.getloadavg()]
+
+
+def _median_ms(f, repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times) * 1e3
+
+
+def warm_lattice(repeats: int = 21) -> dict:
+    """(a) The whole warm ``simulate`` call against its compiled loop, and its parts."""
+    from evs.mjcf_gen.limits import physical_limits
+    from evs.models.lattice_ode import LatticeODE
+    from evs.models.runs import Settings, check
+    from evs.models.scene_drive import drive_reach
+
+    scene = load_scene("sample_6x40")
+    for _ in range(3):  # numba's cache loaded, omega_max computed
+        simulate(scene, **WARM_LATTICE)
+    whole, loop = [], []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        traj = simulate(scene, **WARM_LATTICE)
+        whole.append(time.perf_counter() - t)
+        loop.append(traj.meta["wall_s"])
+    ode = LatticeODE(scene)
+    t, states, meta = ode.integrate(method="RK4", timestep="T_rec/8")
+    parts = {
+        "check_and_cost": _median_ms(lambda: check(scene, Settings(**WARM_LATTICE)), repeats),
+        "drive_reach": _median_ms(lambda: drive_reach(scene), repeats),
+        "LatticeODE": _median_ms(lambda: LatticeODE(scene), repeats),
+        "trajectory": _median_ms(lambda: ode.trajectory(t, states, meta), repeats),
+        "physical_limits": _median_ms(
+            lambda: physical_limits(scene, traj.t, traj.u, traj.v, traj.theta), repeats
+        ),
+    }
+    if hasattr(ode, "_diverged"):
+        parts["divergence_check"] = _median_ms(lambda: ode._diverged(t, states), repeats)
+    w, lp = statistics.median(whole), statistics.median(loop)
+    return {
+        "call": "simulate(load_scene('sample_6x40'), model='lattice', method='RK4', "
+        "timestep='T_rec/8')",
+        "repeats": repeats,
+        "whole_ms": w * 1e3,
+        "loop_ms": lp * 1e3,
+        "ratio": w / lp,
+        "ratio_per_call_median": statistics.median(a / b for a, b in zip(whole, loop, strict=True)),
+        "target": 1.15,
+        "outside_loop_ms": (w - lp) * 1e3,
+        "parts_ms": parts,
+    }
+
+
+def _sweep_run(name: str, workers: int, tmp: Path, tag: str = "") -> dict:
+    spec = _spec(name, False)
+    res = sweep.run_sweep(spec, tmp / f"{name}-{workers}{tag}", workers=workers, progress=False)
+    assert res.failed == 0, f"{name}: {res.failed} runs failed"
+    print(f"{name}: {workers} worker(s){tag}: {res.done} runs in {res.wall_s:.2f} s", flush=True)
+    return {
+        "runs": res.done,
+        "wall_s": res.wall_s,
+        "runs_per_s": res.runs_per_s,
+        "median_run_s": float(np.median(res.table["wall_s"])),
+    }
+
+
+def lattice_scaling(tmp: Path) -> dict:
+    """(b) The lattice sweep on 1 and 2 workers (and 2 workers one run at a time)."""
+    from evs.analysis import results_file
+
+    out: dict = {"load_before": _load()}
+    name = "impacts_lattice.toml"
+    out["workers_1"] = _sweep_run(name, 1, tmp)
+    out["workers_2"] = _sweep_run(name, 2, tmp)
+    out["scaling_1_to_2"] = out["workers_2"]["runs_per_s"] / out["workers_1"]["runs_per_s"]
+    if hasattr(results_file, "BATCH_S"):  # this tree batches: the same without batches
+        batch_s = results_file.BATCH_S
+        out["batch_s"] = batch_s
+        results_file.BATCH_S = 0.0
+        try:
+            out["workers_2_one_run_at_a_time"] = _sweep_run(name, 2, tmp, "-unbatched")
+        finally:
+            results_file.BATCH_S = batch_s
+        one = out["workers_2_one_run_at_a_time"]["runs_per_s"]
+        out["scaling_1_to_2_one_run_at_a_time"] = one / out["workers_1"]["runs_per_s"]
+    out["target"] = 1.85
+    out["load_after"] = _load()
+    return out
+
+
+def engine_floor_ratio(tmp: Path, single: int = 20) -> dict:
+    """(c) The engine sweep on 2 workers against the floor, and single runs here."""
+    name = "impacts_engine.toml"
+    out: dict = {"load_before": _load()}
+    spec = sweep.load_spec(SPECS / name)
+    tasks = [(r, spec.settings, spec.metrics, None) for r in spec.runs[:single]]
+    sweep.run_one(tasks[0])  # the structure compiled
+    before = floor(name)
+    per_run = []
+    for task in tasks:
+        t = time.perf_counter()
+        sweep.run_one(task)
+        per_run.append(time.perf_counter() - t)
+    after = floor(name)
+    floor_s = statistics.median([before["floor_s"], after["floor_s"]])
+    run_s = statistics.median(per_run)
+    out["single"] = {
+        "runs": single,
+        "median_run_s": run_s,
+        "floor_s": floor_s,
+        "floor_before_after_s": [before["floor_s"], after["floor_s"]],
+        "mj_forward_s": statistics.median([before["mj_forward_s"], after["mj_forward_s"]]),
+        "ratio": run_s / floor_s,
+    }
+    out["workers_2"] = _sweep_run(name, 2, tmp)
+    fl = floor(name)
+    runs = out["workers_2"]["runs"]
+    sweep_floor = fl["floor_s"] * runs / 2
+    out["floor"] = fl | {"sweep_floor_s": sweep_floor, "runs": runs, "workers": 2}
+    out["ratio"] = out["workers_2"]["wall_s"] / sweep_floor
+    out["target"] = 1.25
+    out["load_after"] = _load()
+    return out
+
+
+def overheads(tmp: Path) -> dict:
+    """The three ratios of issue 20 section 4, in one run."""
+    res = {"machine": {"cpus": os.cpu_count()}, "commit": _commit("HEAD")}
+    res["warm_lattice"] = warm_lattice() | {"load": _load()}
+    res["lattice_sweep"] = lattice_scaling(tmp)
+    res["engine_sweep"] = engine_floor_ratio(tmp)
+    return res
+
+
+def overheads_before(tmp: Path, before: str) -> dict:
+    """:func:`overheads` with ``before``'s code (a temporary git worktree on PYTHONPATH), in a
+    subprocess."""
+    tree = tmp / "before-overheads"
+    subprocess.run(
+        ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(tree), before],
+        check=True,
+        capture_output=True,
+    )
+    try:
+        _, pythonpath = _importable(tree, tmp)
+        out = tmp / "before-overheads.json"
+        env = os.environ | {"PYTHONPATH": str(pythonpath)}
+        cmd = [sys.executable, __file__, "--only", "overheads", "--out", str(out)]
+        subprocess.run(cmd, check=True, env=env, cwd=tree)
+        res = json.loads(out.read_text())["overheads"]["after"]
+        res["commit"] = _commit(before)
+        return res
+    finally:
+        subprocess.run(
+            ["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)],
+            check=True,
+            capture_output=True,
+        )
+
+
 def setup_vs_stepping(repeats: int = 9) -> dict:
     """A repeated 6x40 engine run (the drive changes each time): build_s against wall_s."""
     base = load_scene("sample_6x40", {"drive.t0_ms": "auto"})
@@ -200,6 +383,21 @@ def fig4(tmp: Path, before: str | None) -> dict:
     return out
 
 
+def _ratios(part: dict) -> dict:
+    """The three ratios of :func:`overheads` results (after, and before where measured)."""
+    out = {}
+    for when in ("before", "after"):
+        if when in part:
+            r = part[when]
+            out[when] = {
+                "warm_lattice_ratio": r["warm_lattice"]["ratio"],
+                "lattice_scaling_1_to_2": r["lattice_sweep"]["scaling_1_to_2"],
+                "engine_sweep_over_floor": r["engine_sweep"]["ratio"],
+                "engine_single_run_over_floor": r["engine_sweep"]["single"]["ratio"],
+            }
+    return out
+
+
 def _commit(ref: str) -> str:
     return subprocess.run(
         ["git", "-C", str(ROOT), "rev-parse", "--short", ref], capture_output=True, text=True
@@ -211,7 +409,9 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="100 impacts instead of 1000")
     ap.add_argument("--before", help="commit to time `evs figure fig4` on, for comparison")
     ap.add_argument("--out", default=str(OUT))
-    ap.add_argument("--only", choices=["fig4"], help="rerun one part into the existing JSON")
+    ap.add_argument(
+        "--only", choices=["fig4", "overheads"], help="rerun one part into the existing JSON"
+    )
     args = ap.parse_args()
     res: dict = {
         "command": "python benchmarks/sweep.py"
@@ -220,6 +420,21 @@ def main() -> None:
         "machine": {"cpus": os.cpu_count()},
         "versions": versions(),
     }
+    if args.only == "overheads":  # issue 20 section 4's ratios, into the existing results
+        path = Path(args.out)
+        res = json.loads(path.read_text()) if path.exists() else res
+        with tempfile.TemporaryDirectory() as d:
+            part = {"command": "python benchmarks/sweep.py --only overheads"}
+            if args.before:
+                part["command"] += f" --before {args.before}"
+            part["after"] = overheads(Path(d))
+            if args.before:
+                part["before"] = overheads_before(Path(d), args.before)
+        res["overheads"] = part
+        path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(path, json.dumps(res, indent=2, default=float) + "\n")
+        print(json.dumps(_ratios(part), indent=2))
+        return
     if args.only == "fig4":  # rerun the Fig. 4 timing alone, into the existing results
         res = json.loads(Path(args.out).read_text())
         with tempfile.TemporaryDirectory() as d:
