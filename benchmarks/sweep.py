@@ -38,6 +38,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -190,9 +191,22 @@ def warm_lattice(repeats: int = 21) -> dict:
     }
 
 
+def _cpu_s() -> tuple[float, float]:
+    """CPU seconds (user + system) of this process and of its children that have ended."""
+    me, kids = (
+        resource.getrusage(resource.RUSAGE_SELF),
+        resource.getrusage(resource.RUSAGE_CHILDREN),
+    )
+    return me.ru_utime + me.ru_stime, kids.ru_utime + kids.ru_stime
+
+
 def _sweep_run(name: str, workers: int, tmp: Path, tag: str = "") -> dict:
+    """One sweep of the spec: wall time, and the CPU time of the driver and of its workers
+    (ended when the sweep returns), which the other work on a shared machine does not change."""
     spec = _spec(name, False)
+    cpu0 = _cpu_s()
     res = sweep.run_sweep(spec, tmp / f"{name}-{workers}{tag}", workers=workers, progress=False)
+    cpu1 = _cpu_s()
     assert res.failed == 0, f"{name}: {res.failed} runs failed"
     print(f"{name}: {workers} worker(s){tag}: {res.done} runs in {res.wall_s:.2f} s", flush=True)
     return {
@@ -200,7 +214,20 @@ def _sweep_run(name: str, workers: int, tmp: Path, tag: str = "") -> dict:
         "wall_s": res.wall_s,
         "runs_per_s": res.runs_per_s,
         "median_run_s": float(np.median(res.table["wall_s"])),
+        "cpu_driver_s": cpu1[0] - cpu0[0],
+        "cpu_workers_s": cpu1[1] - cpu0[1],
     }
+
+
+def _cpu_scaling(one: dict, two: dict) -> float:
+    """The scaling 1 -> 2 workers that the CPU time allows: 2 x the CPU seconds of the one
+    worker sweep over those of the two worker sweep (driver and workers), what the wall times
+    would give on two cores free of other work, the tail and the start left out."""
+    return (
+        2
+        * (one["cpu_driver_s"] + one["cpu_workers_s"])
+        / (two["cpu_driver_s"] + two["cpu_workers_s"])
+    )
 
 
 def lattice_scaling(tmp: Path) -> dict:
@@ -212,6 +239,7 @@ def lattice_scaling(tmp: Path) -> dict:
     out["workers_1"] = _sweep_run(name, 1, tmp)
     out["workers_2"] = _sweep_run(name, 2, tmp)
     out["scaling_1_to_2"] = out["workers_2"]["runs_per_s"] / out["workers_1"]["runs_per_s"]
+    out["scaling_from_cpu_time"] = _cpu_scaling(out["workers_1"], out["workers_2"])
     if hasattr(results_file, "BATCH_S"):  # this tree batches: the same without batches
         batch_s = results_file.BATCH_S
         out["batch_s"] = batch_s
@@ -222,6 +250,9 @@ def lattice_scaling(tmp: Path) -> dict:
             results_file.BATCH_S = batch_s
         one = out["workers_2_one_run_at_a_time"]["runs_per_s"]
         out["scaling_1_to_2_one_run_at_a_time"] = one / out["workers_1"]["runs_per_s"]
+        out["scaling_from_cpu_time_one_run_at_a_time"] = _cpu_scaling(
+            out["workers_1"], out["workers_2_one_run_at_a_time"]
+        )
     out["target"] = 1.85
     out["load_after"] = _load()
     return out
@@ -257,6 +288,9 @@ def engine_floor_ratio(tmp: Path, single: int = 20) -> dict:
     sweep_floor = fl["floor_s"] * runs / 2
     out["floor"] = fl | {"sweep_floor_s": sweep_floor, "runs": runs, "workers": 2}
     out["ratio"] = out["workers_2"]["wall_s"] / sweep_floor
+    # the same from the CPU seconds of driver and workers, over 2 x the floor of the sweep
+    w2 = out["workers_2"]
+    out["ratio_from_cpu_time"] = (w2["cpu_driver_s"] + w2["cpu_workers_s"]) / (2 * sweep_floor)
     out["target"] = 1.25
     out["load_after"] = _load()
     return out
@@ -392,6 +426,7 @@ def _ratios(part: dict) -> dict:
             out[when] = {
                 "warm_lattice_ratio": r["warm_lattice"]["ratio"],
                 "lattice_scaling_1_to_2": r["lattice_sweep"]["scaling_1_to_2"],
+                "lattice_scaling_from_cpu_time": r["lattice_sweep"]["scaling_from_cpu_time"],
                 "engine_sweep_over_floor": r["engine_sweep"]["ratio"],
                 "engine_single_run_over_floor": r["engine_sweep"]["single"]["ratio"],
             }

@@ -326,7 +326,7 @@ class LatticeODE:
                 cache.pop(next(iter(cache)))
         self.__dict__.update(built)
         self.scene = scene
-        p = scene.params
+        p = self.p  # (the scene's params: they are in the key)
         self.drive = from_spec(scene.drive, p)
         # the last column's drive ([drive_right]), pushing toward -x; None: not driven
         self.drive_right = Mirrored(from_spec(scene.drive_right, p)) if scene.right_driven else None
@@ -393,6 +393,7 @@ class LatticeODE:
         self.driven = self.driven_left | self.driven_right
         self._lat = self._compiled_lattice()
         self._free_mass = self.free_mass()
+        self._energy_bound = energy_bound(scene)
         return dict(self.__dict__)
 
     def _compiled_lattice(self) -> _Lattice:
@@ -589,7 +590,7 @@ class LatticeODE:
                 vd = drive.displacement(t)[1]
                 om = drive.rotation(t)[1]
                 kin = kin + 0.5 * (self.mass[d].sum() * vd**2 + self.inertia[d].sum() * om**2)
-        bound = energy_bound(self.scene)
+        bound = self._energy_bound  # energy_bound(self.scene)
         finite = np.isfinite(states).all(axis=1)
         bad = np.flatnonzero(~finite | ~(kin <= bound))
         if not len(bad):
