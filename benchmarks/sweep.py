@@ -25,12 +25,14 @@ a. a warm lattice run, ``simulate(sample_6x40, model="lattice", method="RK4",
    timestep="T_rec/8")``: the whole call against its compiled loop (``meta["wall_s"]``), medians
    of 21 warm calls (target <= 1.15), and what the call spends outside the loop, part by part;
 b. the lattice sweep (1000 impacts) on 1 and on 2 workers: the scaling (target >= 1.85), and,
-   where the tree batches runs, the same on 2 workers one run at a time;
+   where the tree batches runs, the same on 2 workers one run at a time; 3 rounds in turn,
+   medians; also the scaling the CPU seconds allow (2 x those of 1 worker over those of 2);
 c. the engine sweep (1000 impacts) on 2 workers against MuJoCo's floor, ``mj_forward`` x 4
-   stages x steps x runs / 2 (target <= 1.25), and one worker's runs in this process against the
-   floor of one run (medians of 20, the floor measured before and after them).
+   stages x steps x runs / 2 (target <= 1.25; the floor measured before and after it), and 20
+   single runs in this process, each against the floor measured right after it (median).
 
-The machine's load (``os.getloadavg()``) is recorded before and after each part.
+The machine's load (``os.getloadavg()``) is recorded before and after each part: on a machine
+shared with other work the wall-time ratios move by tens of percent.
 """
 
 from __future__ import annotations
@@ -230,63 +232,93 @@ def _cpu_scaling(one: dict, two: dict) -> float:
     )
 
 
-def lattice_scaling(tmp: Path) -> dict:
-    """(b) The lattice sweep on 1 and 2 workers (and 2 workers one run at a time)."""
+def lattice_scaling(tmp: Path, repeats: int = 3) -> dict:
+    """(b) The lattice sweep on 1 and 2 workers (and, where this tree batches runs, 2 workers
+    one run at a time), ``repeats`` times in turn: the scalings of each round and their
+    medians (other work on a shared machine comes and goes between rounds)."""
     from evs.analysis import results_file
 
-    out: dict = {"load_before": _load()}
     name = "impacts_lattice.toml"
-    out["workers_1"] = _sweep_run(name, 1, tmp)
-    out["workers_2"] = _sweep_run(name, 2, tmp)
-    out["scaling_1_to_2"] = out["workers_2"]["runs_per_s"] / out["workers_1"]["runs_per_s"]
-    out["scaling_from_cpu_time"] = _cpu_scaling(out["workers_1"], out["workers_2"])
-    if hasattr(results_file, "BATCH_S"):  # this tree batches: the same without batches
-        batch_s = results_file.BATCH_S
-        out["batch_s"] = batch_s
-        results_file.BATCH_S = 0.0
-        try:
-            out["workers_2_one_run_at_a_time"] = _sweep_run(name, 2, tmp, "-unbatched")
-        finally:
-            results_file.BATCH_S = batch_s
-        one = out["workers_2_one_run_at_a_time"]["runs_per_s"]
-        out["scaling_1_to_2_one_run_at_a_time"] = one / out["workers_1"]["runs_per_s"]
-        out["scaling_from_cpu_time_one_run_at_a_time"] = _cpu_scaling(
-            out["workers_1"], out["workers_2_one_run_at_a_time"]
-        )
+    batches = hasattr(results_file, "BATCH_S")  # this tree batches runs
+    out: dict = {"load_before": _load(), "repeats": repeats, "rounds": []}
+    for k in range(repeats):
+        rnd = {"workers_1": _sweep_run(name, 1, tmp, f"-{k}"), "load": _load()}
+        rnd["workers_2"] = _sweep_run(name, 2, tmp, f"-{k}")
+        if batches:
+            batch_s = results_file.BATCH_S
+            results_file.BATCH_S = 0.0
+            try:
+                rnd["workers_2_one_run_at_a_time"] = _sweep_run(name, 2, tmp, f"-{k}-unbatched")
+            finally:
+                results_file.BATCH_S = batch_s
+        one = rnd["workers_1"]
+        for key in ("workers_2", "workers_2_one_run_at_a_time"):
+            if key in rnd:
+                tag = key.removeprefix("workers_2")
+                rnd[f"scaling_1_to_2{tag}"] = one["wall_s"] / rnd[key]["wall_s"]
+                rnd[f"scaling_from_cpu_time{tag}"] = _cpu_scaling(one, rnd[key])
+        out["rounds"].append(rnd)
+    for key in (
+        "scaling_1_to_2",
+        "scaling_from_cpu_time",
+        "scaling_1_to_2_one_run_at_a_time",
+        "scaling_from_cpu_time_one_run_at_a_time",
+    ):
+        if key in out["rounds"][0]:
+            out[key] = statistics.median(r[key] for r in out["rounds"])
+    if batches:
+        out["batch_s"] = results_file.BATCH_S
     out["target"] = 1.85
     out["load_after"] = _load()
     return out
 
 
+def _mj_forward_s(model, data, calls: int = 100) -> float:
+    t = time.perf_counter()
+    for _ in range(calls):
+        mujoco.mj_forward(model, data)
+    return (time.perf_counter() - t) / calls
+
+
 def engine_floor_ratio(tmp: Path, single: int = 20) -> dict:
-    """(c) The engine sweep on 2 workers against the floor, and single runs here."""
+    """(c) The engine sweep on 2 workers against the floor, and single runs here, each against
+    the floor measured right after it (the pairs' median: load that comes and goes hits both)."""
     name = "impacts_engine.toml"
     out: dict = {"load_before": _load()}
     spec = sweep.load_spec(SPECS / name)
     tasks = [(r, spec.settings, spec.metrics, None) for r in spec.runs[:single]]
     sweep.run_one(tasks[0])  # the structure compiled
-    before = floor(name)
-    per_run = []
+    eng = engine.Engine.load(spec.runs[0].scene, timestep=spec.settings.timestep)
+    m, d = eng.model, eng.data  # (the structure every run of the spec shares)
+    steps = round(spec.runs[0].scene.run.duration / eng.timestep)
+    runs, fwds = [], []
     for task in tasks:
         t = time.perf_counter()
         sweep.run_one(task)
-        per_run.append(time.perf_counter() - t)
-    after = floor(name)
-    floor_s = statistics.median([before["floor_s"], after["floor_s"]])
-    run_s = statistics.median(per_run)
+        runs.append(time.perf_counter() - t)
+        fwds.append(_mj_forward_s(m, d))
+    ratios = [r / (f * 4 * steps) for r, f in zip(runs, fwds, strict=True)]
     out["single"] = {
         "runs": single,
-        "median_run_s": run_s,
+        "median_run_s": statistics.median(runs),
+        "median_mj_forward_s": statistics.median(fwds),
+        "steps": steps,
+        "ratio": statistics.median(ratios),
+        "ratios": ratios,
+    }
+    before = floor(name)
+    out["workers_2"] = _sweep_run(name, 2, tmp)
+    after = floor(name)
+    floor_s = statistics.median([before["floor_s"], after["floor_s"]])
+    runs_n = out["workers_2"]["runs"]
+    sweep_floor = floor_s * runs_n / 2
+    out["floor"] = after | {
         "floor_s": floor_s,
         "floor_before_after_s": [before["floor_s"], after["floor_s"]],
-        "mj_forward_s": statistics.median([before["mj_forward_s"], after["mj_forward_s"]]),
-        "ratio": run_s / floor_s,
+        "sweep_floor_s": sweep_floor,
+        "runs": runs_n,
+        "workers": 2,
     }
-    out["workers_2"] = _sweep_run(name, 2, tmp)
-    fl = floor(name)
-    runs = out["workers_2"]["runs"]
-    sweep_floor = fl["floor_s"] * runs / 2
-    out["floor"] = fl | {"sweep_floor_s": sweep_floor, "runs": runs, "workers": 2}
     out["ratio"] = out["workers_2"]["wall_s"] / sweep_floor
     # the same from the CPU seconds of driver and workers, over 2 x the floor of the sweep
     w2 = out["workers_2"]
