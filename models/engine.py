@@ -45,6 +45,7 @@ from collections import OrderedDict
 from dataclasses import dataclass
 
 import mujoco
+import numba
 import numpy as np
 
 from evs.mjcf_gen.build import (
@@ -492,45 +493,55 @@ def simulate(
     return Trajectory(t=T, u=U, v=V, theta=TH, energy=E, meta=meta)
 
 
+@numba.njit(cache=True)
+def _rk4_stage(qpos, qvel, q0, v0, v, a, c, adr, dq, dv, v_out, a_out):  # pragma: no cover
+    """One RK4 stage's state: ``qpos = q0 + c v``, ``qvel = v0 + c a`` (the same two
+    operations per element as numpy's ``q0 + c * v``), ``v_out = qvel``, ``a_out = a`` (the
+    previous stage's qacc, kept), then the driven joints ``adr`` at ``(dq, dv)``."""
+    for i in range(qpos.shape[0]):
+        ai = a[i]
+        qpos[i] = q0[i] + c * v[i]
+        qvel[i] = v0[i] + c * ai
+        v_out[i] = qvel[i]
+        a_out[i] = ai
+    for j in range(adr.shape[0]):
+        qpos[adr[j]] = dq[j]
+        qvel[adr[j]] = dv[j]
+
+
+@numba.njit(cache=True)
+def _rk4_update(
+    qpos, qvel, q0, v0, v2, v3, v4, a1, a2, a3, a4, h6, adr, dq, dv
+):  # pragma: no cover
+    """RK4's update in :meth:`Engine.rk4_step`'s order of operations, ``q0 + h/6 (v0 + 2 v2 +
+    2 v3 + v4)`` and ``v0 + h/6 (a1 + 2 a2 + 2 a3 + a4)``, then the driven joints at
+    ``(dq, dv)``."""
+    for i in range(qpos.shape[0]):
+        qpos[i] = q0[i] + h6 * (((v0[i] + 2.0 * v2[i]) + 2.0 * v3[i]) + v4[i])
+        qvel[i] = v0[i] + h6 * (((a1[i] + 2.0 * a2[i]) + 2.0 * a3[i]) + a4[i])
+    for j in range(adr.shape[0]):
+        qpos[adr[j]] = dq[j]
+        qvel[adr[j]] = dv[j]
+
+
 class _RK4:
     """:meth:`Engine.rk4_step` without its Python overheads: the drive taken from tables
-    evaluated once (:meth:`Engine.drive_table`), the stages computed on the whole qpos and qvel
-    in place (every dof that is not free is driven: the drive overwrites what the stage wrote
-    there) in buffers allocated once. The same operations on the free dofs, in the same order,
-    as :meth:`Engine.rk4_step`: the same state to the bit."""
+    evaluated once (:meth:`Engine.drive_table`), the stages and the update computed on the whole
+    qpos and qvel in place by two small compiled loops (every dof that is not free is driven:
+    the drive overwrites what they wrote there), in buffers allocated once. The same operations
+    on the free dofs, in the same order, as :meth:`Engine.rk4_step`: the same state to the bit
+    (``tests/test_overheads.py``)."""
 
     def __init__(self, eng: Engine, adr: np.ndarray, tn: np.ndarray, h: float):
         self.model, self.data = eng.model, eng.data
-        self.adr, self.h = adr, h
+        self.adr, self.h = np.ascontiguousarray(adr, dtype=np.int64), h
         self.hh, self.h6 = 0.5 * h, h / 6
         _, self.mid_q, self.mid_v = eng.drive_table(tn + 0.5 * h)
         _, self.end_q, self.end_v = eng.drive_table(tn + h)
         nv = self.model.nv
-        self.q0, self.v0, self.v2, self.v3, self.v4, self.a1, self.a2, self.a3, self.tmp = (
-            np.empty(nv) for _ in range(9)
+        self.q0, self.v0, self.v2, self.v3, self.v4, self.a1, self.a2, self.a3 = (
+            np.empty(nv) for _ in range(8)
         )
-
-    def _stage(self, c: float, v: np.ndarray, a: np.ndarray, dq: np.ndarray, dv: np.ndarray):
-        """qpos = q0 + c v, qvel = v0 + c a, the driven joints at (dq, dv)."""
-        d = self.data
-        qpos, qvel = d.qpos, d.qvel
-        np.multiply(v, c, out=qpos)
-        qpos += self.q0
-        qpos[self.adr] = dq
-        np.multiply(a, c, out=qvel)
-        qvel += self.v0
-        qvel[self.adr] = dv
-
-    def _combine(self, x0, x1, x2, x3, x4, out) -> None:
-        """``out = x0 + h/6 (x1 + 2 x2 + 2 x3 + x4)``, in rk4_step's order of operations."""
-        tmp = self.tmp
-        np.multiply(x2, 2, out=tmp)
-        np.add(x1, tmp, out=tmp)
-        np.multiply(x3, 2, out=out)
-        tmp += out
-        tmp += x4
-        tmp *= self.h6
-        np.add(x0, tmp, out=out)
 
     def step(self, n: int, t: float, dq: np.ndarray, dv: np.ndarray) -> None:
         """Step ``n``, from ``t`` to ``t + h``; (dq, dv) the drive at t."""
@@ -538,31 +549,38 @@ class _RK4:
         qpos, qvel, qacc = d.qpos, d.qvel, d.qacc
         q0, v0, v2, v3, v4 = self.q0, self.v0, self.v2, self.v3, self.v4
         a1, a2, a3 = self.a1, self.a2, self.a3
+        mq, mv = self.mid_q[n], self.mid_v[n]
         d.time = t
         qpos[adr] = dq
         qvel[adr] = dv
         q0[:] = qpos
         v0[:] = qvel
         mujoco.mj_forward(m, d)
-        a1[:] = qacc
-        mq, mv = self.mid_q[n], self.mid_v[n]
-        self._stage(hh, v0, a1, mq, mv)
-        v2[:] = qvel
+        _rk4_stage(qpos, qvel, q0, v0, v0, qacc, hh, adr, mq, mv, v2, a1)
         d.time = t + 0.5 * h
         mujoco.mj_forward(m, d)
-        a2[:] = qacc
-        self._stage(hh, v2, a2, mq, mv)
-        v3[:] = qvel
+        _rk4_stage(qpos, qvel, q0, v0, v2, qacc, hh, adr, mq, mv, v3, a2)
         mujoco.mj_forward(m, d)
-        a3[:] = qacc
-        self._stage(h, v3, a3, self.end_q[n], self.end_v[n])
-        v4[:] = qvel
+        _rk4_stage(qpos, qvel, q0, v0, v3, qacc, h, adr, self.end_q[n], self.end_v[n], v4, a3)
         d.time = t + h
         mujoco.mj_forward(m, d)
-        self._combine(v0, a1, a2, a3, qacc, qvel)  # (before qpos: it reads v4, not qvel)
-        self._combine(q0, v0, v2, v3, v4, qpos)
-        qpos[adr] = self.end_q[n]
-        qvel[adr] = self.end_v[n]
+        _rk4_update(
+            qpos,
+            qvel,
+            q0,
+            v0,
+            v2,
+            v3,
+            v4,
+            a1,
+            a2,
+            a3,
+            qacc,
+            self.h6,
+            adr,
+            self.end_q[n],
+            self.end_v[n],
+        )
 
 
 def _diverged(eng: Engine, e_bound: float) -> str | None:
