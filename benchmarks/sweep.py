@@ -29,9 +29,11 @@ b. the lattice sweep (1000 impacts) on 1 and on 2 workers: the scaling (target >
    medians; also the scaling the CPU seconds allow (2 x those of 1 worker over those of 2);
 c. the engine sweep (1000 impacts) on 2 workers against MuJoCo's floor, ``mj_forward`` x 4
    stages x steps x runs / 2 (target <= 1.25; the floor measured before and after it), and 20
-   single runs in this process, each against the floor measured right after it (median).
+   single runs in this process, each against the floor measured right after it (median), and
+   the Python between the mj_forward calls alone (10 runs with mj_forward a no-op).
 
-The machine's load (``os.getloadavg()``) is recorded before and after each part: on a machine
+A rerun keeps the earlier results under ``overheads_earlier``, newest first. The machine's
+load (``os.getloadavg()``) is recorded before and after each part: on a machine
 shared with other work the wall-time ratios move by tens of percent.
 """
 
@@ -298,6 +300,16 @@ def engine_floor_ratio(tmp: Path, single: int = 20) -> dict:
         runs.append(time.perf_counter() - t)
         fwds.append(_mj_forward_s(m, d))
     ratios = [r / (f * 4 * steps) for r, f in zip(runs, fwds, strict=True)]
+    # the Python between the mj_forward calls alone: a run's loop with mj_forward a no-op (its
+    # records meaningless, its time what the loop adds to the floor; load changes it little)
+    forward, python = mujoco.mj_forward, []
+    mujoco.mj_forward = lambda model, data: None
+    try:
+        for task in tasks[:10]:
+            traj = engine.simulate(task[0].scene, timestep=spec.settings.timestep)
+            python.append(traj.meta["wall_s"])
+    finally:
+        mujoco.mj_forward = forward
     out["single"] = {
         "runs": single,
         "median_run_s": statistics.median(runs),
@@ -305,6 +317,8 @@ def engine_floor_ratio(tmp: Path, single: int = 20) -> dict:
         "steps": steps,
         "ratio": statistics.median(ratios),
         "ratios": ratios,
+        "python_between_mj_forward_s": statistics.median(python),
+        "python_over_floor": statistics.median(python) / (statistics.median(fwds) * 4 * steps),
     }
     before = floor(name)
     out["workers_2"] = _sweep_run(name, 2, tmp)
@@ -461,6 +475,7 @@ def _ratios(part: dict) -> dict:
                 "lattice_scaling_from_cpu_time": r["lattice_sweep"]["scaling_from_cpu_time"],
                 "engine_sweep_over_floor": r["engine_sweep"]["ratio"],
                 "engine_single_run_over_floor": r["engine_sweep"]["single"]["ratio"],
+                "engine_python_over_floor": r["engine_sweep"]["single"].get("python_over_floor"),
             }
     return out
 
@@ -497,6 +512,8 @@ def main() -> None:
             part["after"] = overheads(Path(d))
             if args.before:
                 part["before"] = overheads_before(Path(d), args.before)
+        if "overheads" in res:  # the earlier runs are kept, newest first
+            res["overheads_earlier"] = [res["overheads"], *res.get("overheads_earlier", [])]
         res["overheads"] = part
         path.parent.mkdir(parents=True, exist_ok=True)
         atomic_write_text(path, json.dumps(res, indent=2, default=float) + "\n")
