@@ -7,7 +7,10 @@ of convergence:
 - ``RK4`` (default): a stage-timed classical RK4 built on ``mj_forward``. At each of the four
   stages the driven joints are set to the drive's position and velocity *at that stage's time*
   and MuJoCo computes the free dofs' accelerations; the update is RK4's. It converges at 4th
-  order (tests/test_engine.py measures the slope).
+  order (tests/test_engine.py measures the slope). A run's loop takes the drive from tables
+  evaluated once at every stage time (:meth:`Engine.drive_table`) and computes the stages in
+  place in two small compiled loops (:class:`_RK4`): :meth:`Engine.rk4_step`, step by step,
+  to the bit, with little Python between the ``mj_forward`` calls.
 - ``Euler`` and ``implicitfast``: MuJoCo's own ``mj_step``, with the drive set at the start of
   each step. Both are first order.
 - ``mujoco-RK4``: MuJoCo's built-in RK4, which holds the driven qpos and qvel constant across its
