@@ -16,6 +16,25 @@ writes ``benchmarks/results/sweep.json``. In one run, on this machine:
    an earlier commit checked out in a temporary git worktree.
 
 ``--quick`` runs 100 impacts instead of 1000 (a smoke test of the script).
+
+``--only overheads [--before COMMIT]`` measures the three ratios of issue 20 section 4 alone, into
+the existing JSON's ``overheads`` (``--before``: also with that commit's code, in a temporary git
+worktree, in the same run; about 2 minutes for each tree on this 2-core machine):
+
+a. a warm lattice run, ``simulate(sample_6x40, model="lattice", method="RK4",
+   timestep="T_rec/8")``: the whole call against its compiled loop (``meta["wall_s"]``), medians
+   of 21 warm calls (target <= 1.15), and what the call spends outside the loop, part by part;
+b. the lattice sweep (1000 impacts) on 1 and on 2 workers: the scaling (target >= 1.85), and,
+   where the tree batches runs, the same on 2 workers one run at a time; 3 rounds in turn,
+   medians; also the scaling the CPU seconds allow (2 x those of 1 worker over those of 2);
+c. the engine sweep (1000 impacts) on 2 workers against MuJoCo's floor, ``mj_forward`` x 4
+   stages x steps x runs / 2 (target <= 1.25; the floor measured before and after it), and 20
+   single runs in this process, each against the floor measured right after it (median), and
+   the Python between the mj_forward calls alone (10 runs with mj_forward a no-op).
+
+A rerun keeps the earlier results under ``overheads_earlier``, newest first. The machine's
+load (``os.getloadavg()``) is recorded before and after each part: on a machine
+shared with other work the wall-time ratios move by tens of percent.
 """
 
 from __future__ import annotations
@@ -23,6 +42,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -114,6 +134,249 @@ def floor(name: str) -> dict:
     return {"mj_forward_s": fwd, "stages": 4, "steps": steps, "floor_s": fwd * 4 * steps}
 
 
+# ---- issue 20, section 4: the Python around the compiled loops and the sweeps ---------------
+WARM_LATTICE = {"model": "lattice", "method": "RK4", "timestep": "T_rec/8"}
+
+
+def _load() -> list[float]:
+    return [round(x, 2) for x in os.getloadavg()]
+
+
+def _median_ms(f, repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times) * 1e3
+
+
+def warm_lattice(repeats: int = 21) -> dict:
+    """(a) The whole warm ``simulate`` call against its compiled loop, and its parts."""
+    from evs.mjcf_gen.limits import physical_limits
+    from evs.models.lattice_ode import LatticeODE
+    from evs.models.runs import Settings, check
+    from evs.models.scene_drive import drive_reach
+
+    scene = load_scene("sample_6x40")
+    for _ in range(3):  # numba's cache loaded, omega_max computed
+        simulate(scene, **WARM_LATTICE)
+    whole, loop = [], []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        traj = simulate(scene, **WARM_LATTICE)
+        whole.append(time.perf_counter() - t)
+        loop.append(traj.meta["wall_s"])
+    ode = LatticeODE(scene)
+    t, states, meta = ode.integrate(method="RK4", timestep="T_rec/8")
+    parts = {
+        "check_and_cost": _median_ms(lambda: check(scene, Settings(**WARM_LATTICE)), repeats),
+        "drive_reach": _median_ms(lambda: drive_reach(scene), repeats),
+        "LatticeODE": _median_ms(lambda: LatticeODE(scene), repeats),
+        "trajectory": _median_ms(lambda: ode.trajectory(t, states, meta), repeats),
+        "physical_limits": _median_ms(
+            lambda: physical_limits(scene, traj.t, traj.u, traj.v, traj.theta), repeats
+        ),
+    }
+    if hasattr(ode, "_diverged"):
+        parts["divergence_check"] = _median_ms(lambda: ode._diverged(t, states), repeats)
+    w, lp = statistics.median(whole), statistics.median(loop)
+    return {
+        "call": "simulate(load_scene('sample_6x40'), model='lattice', method='RK4', "
+        "timestep='T_rec/8')",
+        "repeats": repeats,
+        "whole_ms": w * 1e3,
+        "loop_ms": lp * 1e3,
+        "ratio": w / lp,
+        "ratio_per_call_median": statistics.median(a / b for a, b in zip(whole, loop, strict=True)),
+        "target": 1.15,
+        "outside_loop_ms": (w - lp) * 1e3,
+        "parts_ms": parts,
+    }
+
+
+def _cpu_s() -> tuple[float, float]:
+    """CPU seconds (user + system) of this process and of its children that have ended."""
+    me, kids = (
+        resource.getrusage(resource.RUSAGE_SELF),
+        resource.getrusage(resource.RUSAGE_CHILDREN),
+    )
+    return me.ru_utime + me.ru_stime, kids.ru_utime + kids.ru_stime
+
+
+def _sweep_run(name: str, workers: int, tmp: Path, tag: str = "") -> dict:
+    """One sweep of the spec: wall time, and the CPU time of the driver and of its workers
+    (ended when the sweep returns), which the other work on a shared machine does not change."""
+    spec = _spec(name, False)
+    cpu0 = _cpu_s()
+    res = sweep.run_sweep(spec, tmp / f"{name}-{workers}{tag}", workers=workers, progress=False)
+    cpu1 = _cpu_s()
+    assert res.failed == 0, f"{name}: {res.failed} runs failed"
+    print(f"{name}: {workers} worker(s){tag}: {res.done} runs in {res.wall_s:.2f} s", flush=True)
+    return {
+        "runs": res.done,
+        "wall_s": res.wall_s,
+        "runs_per_s": res.runs_per_s,
+        "median_run_s": float(np.median(res.table["wall_s"])),
+        "cpu_driver_s": cpu1[0] - cpu0[0],
+        "cpu_workers_s": cpu1[1] - cpu0[1],
+    }
+
+
+def _cpu_scaling(one: dict, two: dict) -> float:
+    """The scaling 1 -> 2 workers that the CPU time allows: 2 x the CPU seconds of the one
+    worker sweep over those of the two worker sweep (driver and workers), what the wall times
+    would give on two cores free of other work, the tail and the start left out."""
+    return (
+        2
+        * (one["cpu_driver_s"] + one["cpu_workers_s"])
+        / (two["cpu_driver_s"] + two["cpu_workers_s"])
+    )
+
+
+def lattice_scaling(tmp: Path, repeats: int = 3) -> dict:
+    """(b) The lattice sweep on 1 and 2 workers (and, where this tree batches runs, 2 workers
+    one run at a time), ``repeats`` times in turn: the scalings of each round and their
+    medians (other work on a shared machine comes and goes between rounds)."""
+    from evs.analysis import results_file
+
+    name = "impacts_lattice.toml"
+    batches = hasattr(results_file, "BATCH_S")  # this tree batches runs
+    out: dict = {"load_before": _load(), "repeats": repeats, "rounds": []}
+    for k in range(repeats):
+        rnd = {"workers_1": _sweep_run(name, 1, tmp, f"-{k}"), "load": _load()}
+        rnd["workers_2"] = _sweep_run(name, 2, tmp, f"-{k}")
+        if batches:
+            batch_s = results_file.BATCH_S
+            results_file.BATCH_S = 0.0
+            try:
+                rnd["workers_2_one_run_at_a_time"] = _sweep_run(name, 2, tmp, f"-{k}-unbatched")
+            finally:
+                results_file.BATCH_S = batch_s
+        one = rnd["workers_1"]
+        for key in ("workers_2", "workers_2_one_run_at_a_time"):
+            if key in rnd:
+                tag = key.removeprefix("workers_2")
+                rnd[f"scaling_1_to_2{tag}"] = one["wall_s"] / rnd[key]["wall_s"]
+                rnd[f"scaling_from_cpu_time{tag}"] = _cpu_scaling(one, rnd[key])
+        out["rounds"].append(rnd)
+    for key in (
+        "scaling_1_to_2",
+        "scaling_from_cpu_time",
+        "scaling_1_to_2_one_run_at_a_time",
+        "scaling_from_cpu_time_one_run_at_a_time",
+    ):
+        if key in out["rounds"][0]:
+            out[key] = statistics.median(r[key] for r in out["rounds"])
+    if batches:
+        out["batch_s"] = results_file.BATCH_S
+    out["target"] = 1.85
+    out["load_after"] = _load()
+    return out
+
+
+def _mj_forward_s(model, data, calls: int = 100) -> float:
+    t = time.perf_counter()
+    for _ in range(calls):
+        mujoco.mj_forward(model, data)
+    return (time.perf_counter() - t) / calls
+
+
+def engine_floor_ratio(tmp: Path, single: int = 20) -> dict:
+    """(c) The engine sweep on 2 workers against the floor, and single runs here, each against
+    the floor measured right after it (the pairs' median: load that comes and goes hits both)."""
+    name = "impacts_engine.toml"
+    out: dict = {"load_before": _load()}
+    spec = sweep.load_spec(SPECS / name)
+    tasks = [(r, spec.settings, spec.metrics, None) for r in spec.runs[:single]]
+    sweep.run_one(tasks[0])  # the structure compiled
+    eng = engine.Engine.load(spec.runs[0].scene, timestep=spec.settings.timestep)
+    m, d = eng.model, eng.data  # (the structure every run of the spec shares)
+    steps = round(spec.runs[0].scene.run.duration / eng.timestep)
+    runs, fwds = [], []
+    for task in tasks:
+        t = time.perf_counter()
+        sweep.run_one(task)
+        runs.append(time.perf_counter() - t)
+        fwds.append(_mj_forward_s(m, d))
+    ratios = [r / (f * 4 * steps) for r, f in zip(runs, fwds, strict=True)]
+    # the Python between the mj_forward calls alone: a run's loop with mj_forward a no-op (its
+    # records meaningless, its time what the loop adds to the floor; load changes it little)
+    forward, python = mujoco.mj_forward, []
+    mujoco.mj_forward = lambda model, data: None
+    try:
+        for task in tasks[:10]:
+            traj = engine.simulate(task[0].scene, timestep=spec.settings.timestep)
+            python.append(traj.meta["wall_s"])
+    finally:
+        mujoco.mj_forward = forward
+    out["single"] = {
+        "runs": single,
+        "median_run_s": statistics.median(runs),
+        "median_mj_forward_s": statistics.median(fwds),
+        "steps": steps,
+        "ratio": statistics.median(ratios),
+        "ratios": ratios,
+        "python_between_mj_forward_s": statistics.median(python),
+        "python_over_floor": statistics.median(python) / (statistics.median(fwds) * 4 * steps),
+    }
+    before = floor(name)
+    out["workers_2"] = _sweep_run(name, 2, tmp)
+    after = floor(name)
+    floor_s = statistics.median([before["floor_s"], after["floor_s"]])
+    runs_n = out["workers_2"]["runs"]
+    sweep_floor = floor_s * runs_n / 2
+    out["floor"] = after | {
+        "floor_s": floor_s,
+        "floor_before_after_s": [before["floor_s"], after["floor_s"]],
+        "sweep_floor_s": sweep_floor,
+        "runs": runs_n,
+        "workers": 2,
+    }
+    out["ratio"] = out["workers_2"]["wall_s"] / sweep_floor
+    # the same from the CPU seconds of driver and workers, over 2 x the floor of the sweep
+    w2 = out["workers_2"]
+    out["ratio_from_cpu_time"] = (w2["cpu_driver_s"] + w2["cpu_workers_s"]) / (2 * sweep_floor)
+    out["target"] = 1.25
+    out["load_after"] = _load()
+    return out
+
+
+def overheads(tmp: Path) -> dict:
+    """The three ratios of issue 20 section 4, in one run."""
+    res = {"machine": {"cpus": os.cpu_count()}, "commit": _commit("HEAD")}
+    res["warm_lattice"] = warm_lattice() | {"load": _load()}
+    res["lattice_sweep"] = lattice_scaling(tmp)
+    res["engine_sweep"] = engine_floor_ratio(tmp)
+    return res
+
+
+def overheads_before(tmp: Path, before: str) -> dict:
+    """:func:`overheads` with ``before``'s code (a temporary git worktree on PYTHONPATH), in a
+    subprocess."""
+    tree = tmp / "before-overheads"
+    subprocess.run(
+        ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(tree), before],
+        check=True,
+        capture_output=True,
+    )
+    try:
+        _, pythonpath = _importable(tree, tmp)
+        out = tmp / "before-overheads.json"
+        env = os.environ | {"PYTHONPATH": str(pythonpath)}
+        cmd = [sys.executable, __file__, "--only", "overheads", "--out", str(out)]
+        subprocess.run(cmd, check=True, env=env, cwd=tree)
+        res = json.loads(out.read_text())["overheads"]["after"]
+        res["commit"] = _commit(before)
+        return res
+    finally:
+        subprocess.run(
+            ["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)],
+            check=True,
+            capture_output=True,
+        )
+
+
 def setup_vs_stepping(repeats: int = 9) -> dict:
     """A repeated 6x40 engine run (the drive changes each time): build_s against wall_s."""
     base = load_scene("sample_6x40", {"drive.t0_ms": "auto"})
@@ -200,6 +463,23 @@ def fig4(tmp: Path, before: str | None) -> dict:
     return out
 
 
+def _ratios(part: dict) -> dict:
+    """The three ratios of :func:`overheads` results (after, and before where measured)."""
+    out = {}
+    for when in ("before", "after"):
+        if when in part:
+            r = part[when]
+            out[when] = {
+                "warm_lattice_ratio": r["warm_lattice"]["ratio"],
+                "lattice_scaling_1_to_2": r["lattice_sweep"]["scaling_1_to_2"],
+                "lattice_scaling_from_cpu_time": r["lattice_sweep"]["scaling_from_cpu_time"],
+                "engine_sweep_over_floor": r["engine_sweep"]["ratio"],
+                "engine_single_run_over_floor": r["engine_sweep"]["single"]["ratio"],
+                "engine_python_over_floor": r["engine_sweep"]["single"].get("python_over_floor"),
+            }
+    return out
+
+
 def _commit(ref: str) -> str:
     return subprocess.run(
         ["git", "-C", str(ROOT), "rev-parse", "--short", ref], capture_output=True, text=True
@@ -211,7 +491,9 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="100 impacts instead of 1000")
     ap.add_argument("--before", help="commit to time `evs figure fig4` on, for comparison")
     ap.add_argument("--out", default=str(OUT))
-    ap.add_argument("--only", choices=["fig4"], help="rerun one part into the existing JSON")
+    ap.add_argument(
+        "--only", choices=["fig4", "overheads"], help="rerun one part into the existing JSON"
+    )
     args = ap.parse_args()
     res: dict = {
         "command": "python benchmarks/sweep.py"
@@ -220,6 +502,23 @@ def main() -> None:
         "machine": {"cpus": os.cpu_count()},
         "versions": versions(),
     }
+    if args.only == "overheads":  # issue 20 section 4's ratios, into the existing results
+        path = Path(args.out)
+        res = json.loads(path.read_text()) if path.exists() else res
+        with tempfile.TemporaryDirectory() as d:
+            part = {"command": "python benchmarks/sweep.py --only overheads"}
+            if args.before:
+                part["command"] += f" --before {args.before}"
+            part["after"] = overheads(Path(d))
+            if args.before:
+                part["before"] = overheads_before(Path(d), args.before)
+        if "overheads" in res:  # the earlier runs are kept, newest first
+            res["overheads_earlier"] = [res["overheads"], *res.get("overheads_earlier", [])]
+        res["overheads"] = part
+        path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(path, json.dumps(res, indent=2, default=float) + "\n")
+        print(json.dumps(_ratios(part), indent=2))
+        return
     if args.only == "fig4":  # rerun the Fig. 4 timing alone, into the existing results
         res = json.loads(Path(args.out).read_text())
         with tempfile.TemporaryDirectory() as d:
