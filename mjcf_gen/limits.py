@@ -12,6 +12,7 @@ pure geometry that the scene reader builds on (``scene.py`` imports it), while
 from __future__ import annotations
 
 import math
+import warnings
 from typing import Any
 
 import numpy as np
@@ -74,17 +75,23 @@ def physical_limits(
     step = LIMITS_CHUNK  # records at a time: a large lattice's strains are not all held at once
     for k in range(0, len(t), step):
         chunk = slice(k, k + step)
-        for name, x in (
-            ("theta", theta[chunk].reshape(len(t[chunk]), -1)),
-            ("strain", hinge_strain(a, u[chunk], v[chunk])),
-        ):
-            x = np.where(np.isfinite(x), x, np.nan)
+        if all(np.isfinite(x[chunk]).all() for x in (u, v, theta)):
+            per_record = _finite_extremes(a, u[chunk], v[chunk], theta[chunk])
+        else:
+            per_record = _extremes(a, u[chunk], v[chunk], theta[chunk])
+        for name, (rmin, rmax) in per_record.items():
             with np.errstate(invalid="ignore"):
-                if np.isfinite(x).any():
-                    ext[name] = [min(ext[name][0], np.nanmin(x)), max(ext[name][1], np.nanmax(x))]
-                past = (x < lo) | (x > hi) if name == "theta" else np.abs(x) > STRAIN_LIMIT
+                if np.isfinite(rmin).any():
+                    ext[name] = [
+                        min(ext[name][0], np.nanmin(rmin)),
+                        max(ext[name][1], np.nanmax(rmax)),
+                    ]
+                if name == "theta":
+                    past = (rmin < lo) | (rmax > hi)
+                else:
+                    past = (np.abs(rmin) > STRAIN_LIMIT) | (np.abs(rmax) > STRAIN_LIMIT)
             key = "contact" if name == "theta" else "strain"
-            hits = np.flatnonzero(past.any(axis=1))
+            hits = np.flatnonzero(past)
             if first[key] is None and hits.size:
                 first[key] = float(t[chunk][hits[0]])
     if scene.physics.contact:
@@ -103,6 +110,45 @@ def physical_limits(
         "strain_limit": STRAIN_LIMIT,
         "exceeded": exceeded,
         "t_exceeded": min((first[k] for k in exceeded), default=None),
+    }
+
+
+def _extremes(
+    a: float, u: np.ndarray, v: np.ndarray, theta: np.ndarray
+) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Per record (nt,): the smallest and largest theta and :func:`hinge_strain`, skipping
+    non-finite values (NaN where a record has none)."""
+    out = {}
+    nt = len(theta)
+    for name, x in (("theta", theta.reshape(nt, -1)), ("strain", hinge_strain(a, u, v))):
+        if not x.shape[1]:  # no hinge (one square)
+            out[name] = (np.full(nt, np.nan), np.full(nt, np.nan))
+            continue
+        x = np.where(np.isfinite(x), x, np.nan)
+        with np.errstate(invalid="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # an all-NaN record: NaN, skipped
+            out[name] = (np.nanmin(x, axis=1), np.nanmax(x, axis=1))
+    return out
+
+
+def _finite_extremes(
+    a: float, u: np.ndarray, v: np.ndarray, theta: np.ndarray
+) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """:func:`_extremes` of finite records, faster: the strain's extremes from those of the
+    squared centre distances (the strain is monotonic in them), square roots of 2 nt numbers
+    instead of one per hinge."""
+    nt = len(theta)
+    th = theta.reshape(nt, -1)
+    d2 = [
+        ((a + np.diff(u, axis=-1)) ** 2 + np.diff(v, axis=-1) ** 2).reshape(nt, -1),
+        (np.diff(u, axis=-2) ** 2 + (a + np.diff(v, axis=-2)) ** 2).reshape(nt, -1),
+    ]
+    d2 = [x for x in d2 if x.shape[1]]  # a single row or column has one kind of hinge
+    lo = np.minimum.reduce([x.min(axis=1) for x in d2]) if d2 else np.full(nt, np.nan)
+    hi = np.maximum.reduce([x.max(axis=1) for x in d2]) if d2 else np.full(nt, np.nan)
+    return {
+        "theta": (th.min(axis=1), th.max(axis=1)),
+        "strain": (np.sqrt(lo) / a - 1.0, np.sqrt(hi) / a - 1.0),
     }
 
 

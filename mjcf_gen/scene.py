@@ -505,8 +505,13 @@ class Scene:
     def content_hash(self) -> str:
         """SHA-256 (first 16 hex digits) of the scene's content, its floats rounded
         (:func:`evs.mjcf_gen.digest.digest`: an override computed a few ulps off on another CPU
-        hashes the same)."""
-        return digest(self.raw)
+        hashes the same). Computed once per Scene (a Scene and its ``raw`` are not changed
+        after it is read)."""
+        cached = self.__dict__.get("_content_hash")
+        if cached is None:
+            cached = digest(self.raw)
+            object.__setattr__(self, "_content_hash", cached)
+        return cached
 
     def as_dict(self) -> dict[str, Any]:
         return {"name": self.name, "source": self.source, "hash": self.content_hash(), **self.raw}

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from evs.analysis import backends, results_file, sweep
+from evs.mjcf_gen import limits
 from evs.models import engine, lattice_ode
 from evs.models.lattice_ode import LatticeODE
 from evs.models.runs import load_scene
@@ -248,3 +249,36 @@ def test_the_engine_stops_a_diverging_run_as_before():
     scene = base.with_overrides({"run.record_rate_hz": 1 / (1.2 * limit)})  # a record a step
     with pytest.raises(engine.DivergenceError, match=r"diverged at t = .* ms \((kinetic|the s)"):
         engine.simulate(scene, timestep=1.2 * limit, check_timestep=False)
+
+
+# ---- the limit checks: finite records take a faster path to the same extremes -------------
+@pytest.mark.parametrize("shape", [(61, 6, 40), (5, 1, 9), (7, 4, 1), (3, 1, 1)])
+def test_finite_limits_are_the_per_hinge_extremes(shape):
+    """limits._finite_extremes (the strain's extremes from squared centre distances) against
+    limits._extremes (hinge_strain at every hinge), the reference; records big enough to pass
+    both limits. Measured 4.4e-16 (a square root against hypot); 5x, the rounding of one strain."""
+    rng = np.random.default_rng(3)
+    a = 0.01
+    u, v = rng.normal(0, 3e-3, shape), rng.normal(0, 3e-3, shape)
+    theta = rng.normal(0, 0.4, shape)
+    fast = limits._finite_extremes(a, u, v, theta)
+    ref = limits._extremes(a, u, v, theta)
+    for name in ("theta", "strain"):
+        for got, want in zip(fast[name], ref[name], strict=True):
+            np.testing.assert_allclose(got, want, rtol=0, atol=2.2e-15, equal_nan=True)
+
+
+def test_limits_of_records_with_non_finite_values_skip_them():
+    """A non-finite value takes the reference path: it is skipped, the finite values of its
+    record still count."""
+    scene = load_scene("sample_6x40")
+    rng = np.random.default_rng(4)
+    u, v = rng.normal(0, 1e-4, (2, 9, 6, 40))
+    theta = rng.normal(0, 0.05, (9, 6, 40))
+    clean = limits.physical_limits(scene, np.arange(9) * 1e-4, u, v, theta)
+    theta[4, 2, 7], u[6, 0, 0] = np.nan, np.inf
+    theta[5, 1, 1] = 2.0  # past the contact limit, in a record that is finite
+    dirty = limits.physical_limits(scene, np.arange(9) * 1e-4, u, v, theta)
+    assert dirty["exceeded"] == ["contact"] and dirty["t_exceeded"] == pytest.approx(5e-4)
+    assert dirty["theta_max"] == 2.0 and clean["exceeded"] == []
+    assert dirty["strain_max"] is not None and np.isfinite(dirty["strain_max"])
