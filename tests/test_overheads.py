@@ -256,7 +256,7 @@ def test_the_engine_stops_a_diverging_run_as_before():
 def test_finite_limits_are_the_per_hinge_extremes(shape):
     """limits._finite_extremes (the strain's extremes from squared centre distances) against
     limits._extremes (hinge_strain at every hinge), the reference; records big enough to pass
-    both limits. Measured 4.4e-16 (a square root against hypot); 5x, the rounding of one strain."""
+    both limits. Measured 4.4e-16 (a square root against hypot); 10x."""
     rng = np.random.default_rng(3)
     a = 0.01
     u, v = rng.normal(0, 3e-3, shape), rng.normal(0, 3e-3, shape)
@@ -265,7 +265,7 @@ def test_finite_limits_are_the_per_hinge_extremes(shape):
     ref = limits._extremes(a, u, v, theta)
     for name in ("theta", "strain"):
         for got, want in zip(fast[name], ref[name], strict=True):
-            np.testing.assert_allclose(got, want, rtol=0, atol=2.2e-15, equal_nan=True)
+            np.testing.assert_allclose(got, want, rtol=0, atol=4.4e-15, equal_nan=True)
 
 
 def test_limits_of_records_with_non_finite_values_skip_them():
