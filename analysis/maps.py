@@ -13,8 +13,11 @@ off the paper's point:
   fastest linear wave of the point's bands, so nothing reaches the free end in the run), and
   the fit window is at least ``3 * MIN_WIDTH_GUESS`` squares (the same window as Fig. 3(a)'s
   wherever ``W >= MIN_WIDTH_GUESS``; the continuum's W falls below one square near K = 0.4);
-- ``solve_ivp`` runs at rtol 1e-7 (c and W change by < 1e-6 relative from rtol 1e-10, see
-  ``tests/test_maps.py``).
+- the chain runs on its compiled fixed-step RK4 (:func:`evs.models.chain_fast.simulate`) at
+  ``STEP_FRACTION`` of its stable step ``2 sqrt 2 / omega_max``, recorded at the exact profile
+  times; ``benchmarks/chain_fast.py`` is the accuracy study that chose the step (c and W within
+  1e-3 relative of DOP853 at rtol 1e-7, the method before; ``method="DOP853"`` is kept as the
+  reference).
 
 **Is it a soliton?** The same run goes on until the pulse has travelled ``DRIFT_SQUARES`` = 100
 squares past its fit at T = 30 (fits at 90, 100, 110 and 120 squares of nominal travel at the
@@ -67,13 +70,13 @@ from evs.analysis.sweep import spaced
 from evs.mjcf_gen.digest import digest
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.params import Normalized, normalized_preset
-from evs.models import continuum, dispersion
+from evs.models import chain_fast, continuum, dispersion
 from evs.models.chain import VARIANTS as CHAIN_VARIANTS
 from evs.models.chain import Chain
 from evs.models.progress import bar as progress_bar
 from evs.models.runs import load_scene, simulate
 
-VERSION = 1  # bump when the method changes: every cached map is then recomputed
+VERSION = 2  # bump when the method changes: every cached map is then recomputed
 AXES = ("K", "theta0", "alpha")
 VARIANTS = CHAIN_VARIANTS[::-1]  # the chain's variants, printed first (the paper's maps)
 A_RANGE = (0.005, 0.33)  # the amplitudes of fig3_continuum.contour_data
@@ -85,6 +88,11 @@ DRIFT_SQUARES = 100.0
 DRIFT_TRAVEL = (90.0, 100.0, 110.0, 120.0)  # nominal travel (squares) of the drift fits
 MIN_WIDTH_GUESS = 2.0
 TOL = 0.01
+# the chain's integrator: the compiled RK4 at STEP_FRACTION of its stable step (the accuracy
+# study benchmarks/chain_fast.py -> benchmarks/results/chain_fast.json); DOP853 at RTOL, ATOL is
+# the reference it was checked against (the maps' method up to VERSION 1)
+CHAIN_METHOD = "RK4"
+STEP_FRACTION = 0.125
 RTOL, ATOL = 1e-7, 1e-10
 SAMPLE_RECORD_HZ = 3000.0
 SAMPLE_TIMESTEP = 1.0 / SAMPLE_RECORD_HZ / 8  # s, T_rec/8 (the lattice RK4's 1e-6 setting)
@@ -96,6 +104,7 @@ CHAIN, SAMPLE = "chain", "sample"  # MapSpec.kind
 # recomputes the maps, a change elsewhere (the scene reader, say, for a chain map) does not
 CHAIN_CODE = (
     "evs.models.chain",
+    "evs.models.chain_fast",
     "evs.models.continuum",
     "evs.models.dispersion",
     "evs.analysis.profiles",
@@ -152,13 +161,11 @@ class MapSpec:
             "drift_travel": DRIFT_TRAVEL,
             "drift_squares": DRIFT_SQUARES,
             "min_width_guess": MIN_WIDTH_GUESS,
-            "rtol": RTOL,
-            "atol": ATOL,
             "lead_widths": LEAD_WIDTHS,
             **(
                 {"record_hz": SAMPLE_RECORD_HZ, "timestep": SAMPLE_TIMESTEP}
                 if self.is_sample
-                else {}
+                else {"method": CHAIN_METHOD, "step_fraction": STEP_FRACTION}
             ),
         }
 
@@ -310,17 +317,38 @@ def _end_ratio(theta: np.ndarray, amplitude: float) -> float:
     return float(np.max(np.abs(theta[:, -5:])) / amplitude)
 
 
+def chain_timestep(chain: Chain, step_fraction: float = STEP_FRACTION) -> float:
+    """The maps' RK4 step for ``chain``: ``step_fraction`` of its stable step ``2 sqrt 2 /
+    omega_max`` (:func:`evs.models.chain_fast.stable_timestep`), normalised time."""
+    return step_fraction * chain_fast.stable_timestep(chain)
+
+
 def chain_point(
-    A: float, norm: Normalized, variant: str, *, rtol: float = RTOL, atol: float = ATOL
+    A: float,
+    norm: Normalized,
+    variant: str,
+    *,
+    method: str = CHAIN_METHOD,
+    step_fraction: float = STEP_FRACTION,
+    rtol: float = RTOL,
+    atol: float = ATOL,
 ) -> dict[str, float]:
-    """The chain of ``variant`` driven by its own soliton of amplitude A (module docstring)."""
+    """The chain of ``variant`` driven by its own soliton of amplitude A (module docstring):
+    ``method`` ``"RK4"`` (compiled, at :func:`chain_timestep` of ``step_fraction``, the
+    records at the exact profile times), or a ``solve_ivp`` method at ``rtol``, ``atol`` (the
+    reference)."""
     sol = continuum.soliton(A, norm, variant)
     times = _times(sol.c)
     T_peak = LEAD_WIDTHS * sol.W / sol.c
     n = chain_length(sol, norm, times[-1])
-    res = Chain(n=n, norm=norm, variant=variant).simulate(
-        T_peak + times[-1], drive=sol.drive(T_peak), T_eval=T_peak + times, rtol=rtol, atol=atol
-    )
+    chain = Chain(n=n, norm=norm, variant=variant)
+    run = {"drive": sol.drive(T_peak), "T_eval": T_peak + times}
+    if method == chain_fast.METHOD:
+        res = chain_fast.simulate(
+            chain, T_peak + times[-1], timestep=chain_timestep(chain, step_fraction), **run
+        )
+    else:
+        res = chain.simulate(T_peak + times[-1], method=method, rtol=rtol, atol=atol, **run)
     th, Uf = _fits(np.arange(n, dtype=float), res.theta, res.U, sol.W)
     out = _fig3a(times, th, Uf) | _drift(th)
     return out | {"n": float(n), "limits_exceeded": 0.0, "end_ratio": _end_ratio(res.theta, A)}

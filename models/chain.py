@@ -303,15 +303,9 @@ class Chain:
             if not tol > 0:
                 raise ValueError(f"{name} = {tol!r} is out of range: allowed {name} > 0")
         n = self.n
-        state = [
-            np.zeros(n) if x is None else np.asarray(x, float) for x in (U0, theta0, V0, omega0)
-        ]
-        for name, x in zip(("U0", "theta0", "V0", "omega0"), state, strict=True):
-            if x.shape != (n,):
-                raise ValueError(f"{name} has shape {x.shape}: expected ({n},)")
         first = 0 if drive is None else 1
         stop = n - 1 if drive_right is not None else n
-        y0 = np.concatenate([x[first:stop] for x in state])
+        y0 = self.initial_state(U0, theta0, V0, omega0, first=first, stop=stop)
         if T_eval is None:
             T_eval = np.linspace(0.0, T_end, 201)
         sol = solve_ivp(
@@ -326,17 +320,70 @@ class Chain:
         )
         if not sol.success:
             raise RuntimeError(f"solve_ivp ({method}) failed at T = {sol.t[-1]:.6g}: {sol.message}")
+        return self.solution(
+            sol.t,
+            sol.y.T,
+            drive=drive,
+            drive_right=drive_right,
+            method=method,
+            rtol=rtol,
+            atol=atol,
+            nfev=int(sol.nfev),
+        )
+
+    def initial_state(
+        self,
+        U0: np.ndarray | None = None,
+        theta0: np.ndarray | None = None,
+        V0: np.ndarray | None = None,
+        omega0: np.ndarray | None = None,
+        *,
+        first: int = 0,
+        stop: int | None = None,
+    ) -> np.ndarray:
+        """The first-order state ``y = (U, theta, U', theta')`` of squares ``first .. stop - 1``
+        (the free ones: :meth:`rhs`) from (n,) arrays, each at rest where None.
+
+        Raises:
+            ValueError: an array not of shape (n,).
+        """
+        n = self.n
+        stop = n if stop is None else stop
+        state = [
+            np.zeros(n) if x is None else np.asarray(x, float) for x in (U0, theta0, V0, omega0)
+        ]
+        for name, x in zip(("U0", "theta0", "V0", "omega0"), state, strict=True):
+            if x.shape != (n,):
+                raise ValueError(f"{name} has shape {x.shape}: expected ({n},)")
+        return np.concatenate([x[first:stop] for x in state])
+
+    def solution(
+        self,
+        T: np.ndarray,
+        Y: np.ndarray,
+        *,
+        drive: Drive | None,
+        drive_right: Drive | None,
+        method: str,
+        **settings: Any,
+    ) -> ChainSolution:
+        """The :class:`ChainSolution` of free-square states ``Y`` (nt, 4 nf) at times ``T``
+        (nt,), as :meth:`rhs` orders them: the driven squares filled in from their drives, the
+        energy (``energy`` variant) and the meta (``settings``: the integrator's, e.g. rtol,
+        atol, nfev or timestep, steps)."""
+        n = self.n
+        first = 0 if drive is None else 1
+        stop = n - 1 if drive_right is not None else n
         nf = stop - first
-        Y = sol.y.T
-        U, th, V, om = (np.empty((len(sol.t), n)) for _ in range(4))
+        U, th, V, om = (np.empty((len(T), n)) for _ in range(4))
         U[:, first:stop], th[:, first:stop] = Y[:, :nf], Y[:, nf : 2 * nf]
         V[:, first:stop], om[:, first:stop] = Y[:, 2 * nf : 3 * nf], Y[:, 3 * nf :]
         if drive is not None:
-            U[:, 0], V[:, 0], _ = drive.displacement(sol.t)
-            th[:, 0], om[:, 0], _ = drive.rotation(sol.t)
+            U[:, 0], V[:, 0], _ = drive.displacement(T)
+            th[:, 0], om[:, 0], _ = drive.rotation(T)
         if drive_right is not None:
-            U[:, -1], V[:, -1], _ = drive_right.displacement(sol.t)
-            th[:, -1], om[:, -1], _ = drive_right.rotation(sol.t)
+            U[:, -1], V[:, -1], _ = drive_right.displacement(T)
+            th[:, -1], om[:, -1], _ = drive_right.rotation(T)
         energy = None
         if self.variant == "energy":
             energy = self.potential(U, th) + self.kinetic(V, om)
@@ -344,16 +391,14 @@ class Chain:
             "chain",
             method,
             variant=self.variant,
-            rtol=rtol,
-            atol=atol,
-            nfev=int(sol.nfev),
+            **settings,
             n=n,
             theta0=self.norm.theta0,
             K=self.norm.K,
             alpha=self.norm.alpha,
             periodic=self.periodic,
         )
-        return ChainSolution(T=sol.t, U=U, theta=th, V=V, omega=om, energy=energy, meta=meta)
+        return ChainSolution(T=T, U=U, theta=th, V=V, omega=om, energy=energy, meta=meta)
 
 
 @dataclass(frozen=True)

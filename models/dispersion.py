@@ -96,6 +96,28 @@ def phase_velocity(mu: ArrayLike, norm: Normalized, variant: str = "printed") ->
     return cp
 
 
+# omega_max's grid over [0, pi]: the upper band is smooth, so its largest sample is within
+# ~1e-7 relative of the maximum (tests/test_chain_fast.py checks it against the ring's own)
+_MU_GRID = 2049
+
+
+def max_frequency(norm: Normalized, variant: str = "printed") -> float:
+    """omega_max, the largest linear frequency of the chain (S33), units of sqrt(k/m): the
+    upper band's maximum over ``mu in [0, pi]`` (largest of a fine grid). ``variant`` may also
+    be the chain's ``eq1`` (docs/physics.md E2): its U equation's k_theta term has the printed
+    one's opposite sign, so its coupling is ``f = 1 + K``.
+
+    Every finite chain's frequencies lie below it (a ring's are the bands at its wavenumbers;
+    an open or driven chain's Hessian is the ring's less a hinge, and fewer dofs), so it sets
+    RK4's stable step ``2 sqrt 2 / omega_max`` (:mod:`evs.models.chain_fast`)."""
+    check_variant(variant, ("energy", "printed", "eq1"))
+    f = 1.0 + norm.K if variant == "eq1" else float(coupling(variant, norm.K))
+    mu = np.linspace(0.0, math.pi, _MU_GRID)
+    a, d, bc, *_ = _entries(mu, norm, f)
+    upper = 0.5 * (a + d) + np.sqrt(0.25 * (a - d) ** 2 + bc)
+    return float(math.sqrt(max(float(np.max(upper)), 0.0)))
+
+
 def longwave_speed(norm: Normalized, variant: str = "printed") -> float:
     """``lim omega/mu`` of the lower band: ``sqrt(1 - f sin^2 theta0 / (2 (sin^2 theta0 + K)))``.
 
