@@ -468,12 +468,13 @@ def compute(
     spec: MapSpec,
     directory: str | Path | None = None,
     *,
-    workers: int = 1,
+    workers: int | None = 1,
     progress: bool | None = None,
     repair: bool = False,
 ) -> Map:
     """Compute (or resume) ``spec`` into :func:`map_dir` and return the whole map. ``repair``
-    drops the damaged rows of its results.csv (one line on stderr) and computes them again.
+    drops the damaged rows of its results.csv (one line on stderr) and computes them again;
+    ``workers`` None: one per core.
 
     Raises:
         ResultsError: a damaged row in results.csv (without ``repair``): the file, the line and
@@ -546,7 +547,7 @@ def compute_all(
     specs: Iterable[MapSpec] | None = None,
     directory: str | Path | None = None,
     *,
-    workers: int = 1,
+    workers: int | None = 1,
     progress: bool | None = None,
     say: Callable[[str], None] | None = None,
     repair: bool = False,

@@ -164,13 +164,56 @@ def point_times(repeats: int, fraction: float, ref: Path) -> list[dict]:
     return out
 
 
+def compare_all(new: Path, ref: Path) -> dict:
+    """Every point of every map in ``new`` (CSVs as ``--export`` writes them) against ``ref``:
+    per map and over all, the largest |dc|, |dW| (absolute and relative) and the other
+    quantities' deviations over the points fitted in both, the points whose status or whose
+    soliton mark (``Map.soliton``: drift within maps.TOL) differs, and the computing time."""
+    per_map, total = {}, {}
+    for spec in maps.all_specs():
+        a = maps.read_map(spec, new / f"{spec.name}.csv")
+        b = maps.read_map(spec, ref / f"{spec.name}.csv")
+        assert a is not None and b is not None, spec.name
+        both = a.ok & b.ok
+        rec: dict = {"points_fitted_in_both": int(both.sum())}
+        for k in REL_KEYS:
+            rec[f"max_rel_{k}"] = float(np.max(np.abs(a[k][both] / b[k][both] - 1.0)))
+        for k in ("c", "W"):
+            rec[f"max_abs_{k}"] = float(np.max(np.abs(a[k][both] - b[k][both])))
+        for k in ABS_KEYS:
+            rec[f"max_abs_{k}"] = float(np.max(np.abs(a[k][both] - b[k][both])))
+        rec["status_flips"] = int((a["status"] != b["status"]).sum())
+        rec["soliton_flips"] = int((a.soliton() != b.soliton()).sum())
+        rec["wall_s_new"] = float(np.sum(a["wall_s"]))
+        rec["wall_s_ref"] = float(np.sum(b["wall_s"]))
+        per_map[spec.name] = rec
+        for k, v in rec.items():
+            total[k] = max(total.get(k, 0), v) if k.startswith("max_") else total.get(k, 0) + v
+    chain_only = [v for k, v in per_map.items() if not k.startswith("sample-")]
+    total["max_rel_c_W_chain_maps"] = max(max(v["max_rel_c"], v["max_rel_W"]) for v in chain_only)
+    return {"all": total, "per_map": per_map}
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--reference", help="the maps' CSVs to compare with (module docstring)")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "chain_fast.json"))
+    ap.add_argument(
+        "--compare",
+        metavar="DIR",
+        help="only compare every point of the maps exported to DIR with the reference and add "
+        "it to the JSON as all_maps (the recomputed maps: fig3_discrete --workers 2 --export DIR)",
+    )
     args = ap.parse_args()
     ref = _reference_dir(args.reference)
+    if args.compare:
+        out = Path(args.out)
+        result = json.loads(out.read_text()) if out.exists() else {}
+        result["all_maps"] = {"compared": args.compare, **compare_all(Path(args.compare), ref)}
+        out.write_text(json.dumps(result, indent=2) + "\n")
+        print(json.dumps(result["all_maps"]["all"], indent=1))
+        return 0
     compile_s = chain_fast.compile()
     points = study_points(ref)
     rows = []

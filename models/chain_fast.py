@@ -7,8 +7,10 @@ optionally at square n-1:
 * :func:`accelerations` / :func:`rhs`: ``@numba.njit(cache=True)`` kernels with plain loops
   over squares and hinges, the arithmetic of :meth:`Chain.accelerations` operation by
   operation and in its order (the hinges' stretch, shear and relative rotation first, then
-  the scatters onto the left and the right squares); they differ from it by rounding
-  (libm's sin and cos against numpy's; tests/test_chain_fast.py).
+  the scatters onto the left and the right squares), with the lattice kernel's vectorisable
+  sin/cos (``evs.models.lattice_ode._sincos_into``, 1.1e-16 from numpy's; libm's scalar
+  calls were most of the kernel's time); they differ from it by rounding
+  (tests/test_chain_fast.py).
 * :func:`simulate`: classical RK4 whose whole time loop runs in numba, as the lattice's
   (:mod:`evs.models.lattice_ode`). The steps go from record to record: each interval between
   consecutive output times (and from T = 0 to the first) is cut into the fewest equal steps
@@ -45,6 +47,7 @@ from evs.models.chain import _NONCONSERVATIVE, Chain, ChainSolution
 from evs.models.dispersion import max_frequency as band_max_frequency
 from evs.models.divergence import UnstableTimestepError, is_above, stability_limit
 from evs.models.drives import Drive
+from evs.models.lattice_ode import _sincos_into
 
 METHOD = "RK4"
 
@@ -59,12 +62,12 @@ def _forces(U, th, L, R, c0, t0, K, extra, FU, G, ws):  # pragma: no cover - com
     scratch."""
     n = U.shape[0]
     nh = L.shape[0]
-    C, S, DX, DY, DTH = ws[0], ws[1], ws[2], ws[3], ws[4]
+    C, S, DX, DY, DTH = ws[0, :n], ws[1, :n], ws[2], ws[3], ws[4]
     for j in range(n):
-        C[j] = math.cos(t0 + th[j])
-        S[j] = math.sin(t0 + th[j])
+        DX[j] = t0 + th[j]  # the angles, before DX holds the stretches
         FU[j] = 0.0
         G[j] = 0.0
+    _sincos_into(DX[:n], C, S)
     cc = c0
     two = 2.0 * cc
     for h in range(nh):

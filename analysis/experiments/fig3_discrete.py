@@ -131,9 +131,10 @@ def result(loaded: dict[str, Map]) -> Result:
 
 
 def compute() -> Result:
-    """The six maps, computed into the cache where missing (~18 min on 2 cores; a damaged row
-    of a results.csv is dropped, one line on stderr, and computed again)."""
-    return result(maps.compute_all(specs(), repair=True))
+    """The six maps, computed into the cache where missing, one worker per core (about a
+    minute on 2 cores: docs/performance.md; a damaged row of a results.csv is dropped, one line
+    on stderr, and computed again)."""
+    return result(maps.compute_all(specs(), workers=None, repair=True))
 
 
 def cached() -> Result | None:

@@ -79,8 +79,8 @@ def result(loaded: dict[str, Map]) -> Result:
 
 def compute() -> Result:
     """Both maps, computed into the cache where missing (a damaged row of a results.csv is
-    dropped, one line on stderr, and computed again)."""
-    return result(maps.compute_all(specs(), repair=True))
+    dropped, one line on stderr, and computed again), one worker per core."""
+    return result(maps.compute_all(specs(), workers=None, repair=True))
 
 
 def cached() -> Result | None:
