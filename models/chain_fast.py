@@ -8,8 +8,8 @@ optionally at square n-1:
   over squares and hinges, the arithmetic of :meth:`Chain.accelerations` operation by
   operation and in its order (the hinges' stretch, shear and relative rotation first, then
   the scatters onto the left and the right squares), with the lattice kernel's vectorisable
-  sin/cos (``evs.models.lattice_ode._sincos_into``, 1.1e-16 from numpy's; libm's scalar
-  calls were most of the kernel's time); they differ from it by rounding
+  sin/cos (:func:`evs.models.sincos.sincos_into`, 1.1e-16 from numpy's; libm's scalar calls
+  were most of the kernel's time); they differ from it by rounding
   (tests/test_chain_fast.py).
 * :func:`simulate`: classical RK4 whose whole time loop runs in numba, as the lattice's
   (:mod:`evs.models.lattice_ode`). The steps go from record to record: each interval between
@@ -45,11 +45,17 @@ from evs.mjcf_gen.params import normalized_preset
 from evs.mjcf_gen.stability import LIMIT
 from evs.models.chain import _NONCONSERVATIVE, Chain, ChainSolution
 from evs.models.dispersion import max_frequency as band_max_frequency
-from evs.models.divergence import UnstableTimestepError, is_above, stability_limit
 from evs.models.drives import Drive
-from evs.models.lattice_ode import _sincos_into
+from evs.models.sincos import sincos_into
 
 METHOD = "RK4"
+# a step counts as above the limit past this relative margin (evs.models.divergence.ABOVE_RTOL;
+# that module imports the scene reader, which the chain maps' code digest leaves out)
+ABOVE_RTOL = 1e-12
+
+
+class UnstableTimestepError(ValueError):
+    """The requested RK4 step is above the chain's stability limit."""
 
 
 # ---- the kernels -----------------------------------------------------------------------------
@@ -67,7 +73,7 @@ def _forces(U, th, L, R, c0, t0, K, extra, FU, G, ws):  # pragma: no cover - com
         DX[j] = t0 + th[j]  # the angles, before DX holds the stretches
         FU[j] = 0.0
         G[j] = 0.0
-    _sincos_into(DX[:n], C, S)
+    sincos_into(DX[:n], C, S)
     cc = c0
     two = 2.0 * cc
     for h in range(nh):
@@ -262,7 +268,7 @@ def max_frequency(chain: Chain) -> float:
 
 def stable_timestep(chain: Chain) -> float:
     """RK4's largest stable step, normalised time: ``2 sqrt 2 / omega_max``."""
-    return stability_limit(METHOD, max_frequency(chain))
+    return LIMIT[METHOD] / max_frequency(chain)
 
 
 def step_grid(T_eval: np.ndarray, timestep: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -372,8 +378,8 @@ def simulate(
 
     Raises:
         ValueError: T_end, timestep or T_eval out of range, a state of the wrong shape;
-            an :class:`evs.models.divergence.UnstableTimestepError` for a timestep above the
-            stability limit (``check_timestep``).
+            an :class:`UnstableTimestepError` for a timestep above the stability limit
+            (``check_timestep``).
         RuntimeError: the run diverged (the module docstring).
     """
     if not (np.isfinite(T_end) and T_end > 0):
@@ -390,8 +396,8 @@ def simulate(
             f"T_eval = {what!r} is out of range: allowed increasing times in [0, T_end = {T_end!r}]"
         )
     omega = max_frequency(chain)
-    limit = stability_limit(METHOD, omega)
-    if check_timestep and is_above(timestep, limit):
+    limit = LIMIT[METHOD] / omega
+    if check_timestep and timestep > limit * (1.0 + ABOVE_RTOL):
         raise UnstableTimestepError(
             f"timestep {timestep!r} is above the RK4 stability limit {limit:.4g} "
             f"({LIMIT[METHOD]:.3g}/omega_max, omega_max = {omega:.5g}): allowed timestep <= "

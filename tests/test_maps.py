@@ -2,8 +2,8 @@
 fig3_discrete, fig3_discrete_cut, fig3_sample): the grid, the cache, the method, the figures,
 and every claim of results.md's "Fig. 3(b)-(d) and S5 from the discrete model".
 
-The full maps take ~30 min (results.md); the tests recompute a few of their points, and read the
-committed results (benchmarks/results/maps/*.csv, written by
+The full maps take a few minutes (docs/performance.md); the tests recompute a few of their
+points, and read the committed results (benchmarks/results/maps/*.csv, written by
 ``python -m evs.analysis.experiments.fig3_discrete --export benchmarks/results/maps``) for
 results.md's tables.
 """
@@ -198,17 +198,18 @@ def test_drift_is_taken_at_100_squares_past_the_fit_at_T30():
     assert maps._drift(short)["drift_A"] == pytest.approx(0.2, rel=1e-12)
 
 
-def test_rtol_1e7_gives_the_numbers_of_rtol_1e10():
-    """The maps' solve_ivp rtol 1e-7 against the default 1e-10 at a hard point (A = 0.3,
-    theta0 = 5 deg): measured |dc/c| 6e-9, |dW/W| 4.1e-8, drifts 5e-8 absolute
-    (`maps.chain_point` with rtol=1e-10, atol=1e-12); tolerances ~25x."""
+def test_rk4_gives_the_numbers_of_dop853():
+    """The maps' compiled RK4 (maps.STEP_FRACTION of the stable step) against DOP853 at rtol
+    1e-10 (the maps' method up to VERSION 1 ran it at 1e-7) at a hard point (A = 0.3,
+    theta0 = 5 deg): measured |dc/c| 5.9e-7, |dW/W| 3.0e-6, c_U 2.5e-8, W_U 8.2e-7, amplitude
+    2.2e-6, drifts 1.5e-5 and 3.4e-5 absolute; tolerances ~20x (the amplitude's 25x)."""
     norm = maps.norm_at("theta0", math.radians(5.0))
-    lo = maps.chain_point(0.3, norm, "printed")
-    hi = maps.chain_point(0.3, norm, "printed", rtol=1e-10, atol=1e-12)
-    for k in ("c", "W", "c_U", "W_U"):
-        assert lo[k] == pytest.approx(hi[k], rel=1e-6)
-    for k in ("drift_A", "drift_W"):
-        assert lo[k] == pytest.approx(hi[k], abs=1e-6)
+    rk4 = maps.chain_point(0.3, norm, "printed")
+    ref = maps.chain_point(0.3, norm, "printed", method="DOP853", rtol=1e-10, atol=1e-12)
+    for k, rel in (("c", 1.2e-5), ("W", 6e-5), ("c_U", 5e-7), ("W_U", 1.6e-5), ("amplitude", 5e-5)):
+        assert rk4[k] == pytest.approx(ref[k], rel=rel), k
+    assert rk4["drift_A"] == pytest.approx(ref["drift_A"], abs=3e-4)
+    assert rk4["drift_W"] == pytest.approx(ref["drift_W"], abs=7e-4)
 
 
 def test_nothing_reaches_the_free_end(results):
@@ -380,7 +381,15 @@ def _tiny(monkeypatch, tmp_path) -> list[float]:
     monkeypatch.setattr(fig3_discrete, "specs", lambda: chain)
     monkeypatch.setattr(cache, "_chosen", tmp_path / "cache")
     monkeypatch.delenv("EVS_CACHE", raising=False)
+    # the experiments ask for one worker per core (workers=None); the fake points run here,
+    # so that ``calls`` sees them
+    serial = maps.backend_for
+    monkeypatch.setattr(maps, "backend_for", lambda w, runs: WORKERS.append(w) or serial(1, runs))
+    WORKERS.clear()
     return calls
+
+
+WORKERS: list = []  # the workers each map computed by _tiny's experiments asked for
 
 
 def test_figures_draw_from_the_cache_only_when_computed(monkeypatch, tmp_path):
@@ -399,7 +408,7 @@ def test_figures_draw_from_the_cache_only_when_computed(monkeypatch, tmp_path):
         "fig3_sample",
     ]
     for name in MAP_EXPERIMENTS:
-        assert EXPERIMENTS[name].cached() is None
+        assert EXPERIMENTS[name].module.cached() is None
     assert calls == []
     for name in MAP_EXPERIMENTS:
         result = EXPERIMENTS[name].compute()  # computes into the cache
@@ -409,22 +418,23 @@ def test_figures_draw_from_the_cache_only_when_computed(monkeypatch, tmp_path):
     n = len(calls)
     assert n > 0
     for name in MAP_EXPERIMENTS:
-        again = EXPERIMENTS[name].cached()  # now it is there
+        again = EXPERIMENTS[name].module.cached()  # now it is there
         assert again is not None
         assert figures.draw(name, again, tmp_path / "c")[0].name == f"{again.figures[0]}.png"
     assert len(calls) == n
 
 
-def test_report_takes_these_figures_from_the_cache(monkeypatch, tmp_path):
-    """evs reproduce spends no time on the maps: these experiments are slow, so the report
-    reads them from the cache only, and names the command that computes what is not there."""
+def test_report_computes_these_figures(monkeypatch, tmp_path):
+    """evs reproduce computes the maps (these experiments are fast since the chain's compiled
+    RK4) and draws their figures; nothing is skipped."""
     from evs.analysis import report
     from evs.analysis.experiments import EXPERIMENTS
 
     calls = _tiny(monkeypatch, tmp_path)
     step = report.Steps()
     for name in MAP_EXPERIMENTS:
-        assert EXPERIMENTS[name].slow
-        assert report.experiment_section(EXPERIMENTS[name], step, tmp_path / "out") is None
-    assert calls == [] and [e.name for e in step.skipped] == list(MAP_EXPERIMENTS)
-    assert "`evs experiment fig3_discrete --out OUT`" in step.summary()[-1]
+        assert not EXPERIMENTS[name].slow
+        text = report.experiment_section(EXPERIMENTS[name], step, tmp_path / "out")
+        assert text is not None and f"![{EXPERIMENTS[name].figures[0]}]" in text
+    assert calls and step.ran == list(MAP_EXPERIMENTS) and step.skipped == []
+    assert WORKERS and set(WORKERS) == {None}  # one worker per core

@@ -104,7 +104,9 @@ def markdown(loaded: dict[str, Map]) -> str:
         ch = chains.get(s.spec.name.replace("sample-K", "chain-energy-K-sample"))
         parts.append(fig3_sample.table(s, ch))
     total = sum(float(np.sum(m["wall_s"])) for m in ms)
-    parts.append(f"All {len(ms)} maps: {total:.0f} s of computing, one worker.")
+    parts.append(
+        f"All {len(ms)} maps: {total:.0f} s of computing (the points' wall times, summed)."
+    )
     return "\n\n".join(parts)
 
 
