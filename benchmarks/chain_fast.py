@@ -43,7 +43,7 @@ from evs.models.chain import Chain
 from evs.models.trajectory import versions
 
 ROOT = Path(__file__).resolve().parents[1]
-FRACTIONS = (1.0, 0.5, 0.25, 0.125, 0.0625)
+FRACTIONS = (1.0, 0.5, 0.25, 1 / 6, 0.125, 0.0625)
 TARGET = 1e-4
 REL_KEYS = ("c", "W", "c_U", "W_U", "amplitude")
 ABS_KEYS = ("drift_A", "drift_W")

@@ -241,11 +241,12 @@ SPOT = {  # one simulated point (A, y) of each committed map, recomputed by the 
 def test_committed_results_are_this_codes(results, name):
     """The nearest grid point to SPOT[name], recomputed now, equals the committed row: the same
     code gives the same numbers, up to the CPU. Bit for bit on the machine that wrote them;
-    on another CPU (another SIMD exp/log, numba's FMA) the adaptive steps differ, and measured
-    (an AMD EPYC against the committing machine, all ten spots): c, W, c_U, W_U and the
-    amplitude within 9.9e-9 relative (the sample's W; the chain's 1.1e-9), the drifts (which
-    are themselves relative changes, judged against maps.TOL = 1e-2) within 1.4e-8 absolute.
-    Hence rel 2e-7 and abs 3e-7 (about 20x; the solver's rtol is 1e-7)."""
+    on another CPU (another SIMD exp/log, numba's FMA) they differ by rounding. Measured when
+    the chain ran DOP853 (an AMD EPYC against the committing machine, all ten spots, the
+    adaptive steps differing): c, W, c_U, W_U and the amplitude within 9.9e-9 relative (the
+    sample's W; the chain's 1.1e-9), the drifts (themselves relative changes, judged against
+    maps.TOL = 1e-2) within 1.4e-8 absolute. Hence rel 2e-7 and abs 3e-7 (about 20x), kept for
+    the chain's fixed-step RK4 (maps.VERSION 2), which has no adaptive step to part."""
     m = results[name]
     a, y = SPOT[name]
     j = int(np.argmin(np.abs(m.A - a)))

@@ -45,7 +45,7 @@ def test_readme_e6_table_is_current():
 
 @pytest.mark.slow
 def test_reproduce_writes_everything(tmp_path, monkeypatch):
-    """`evs reproduce` end to end: the report, every figure, both movies (about 1 minute)."""
+    """`evs reproduce` end to end: the report, every figure, the movies (a few minutes)."""
     from evs.analysis.cli import main
     from evs.analysis.experiments import EXPERIMENTS
 
@@ -57,7 +57,7 @@ def test_reproduce_writes_everything(tmp_path, monkeypatch):
         "| quantity | paper | ours | variant/model | deviation | tolerance | pass? | expected? "
         "| command |" in report
     )
-    # the slow experiments (the discrete maps, Fig. 4 at scale) are drawn only from the cache
+    # the slow experiments (Fig. 4 at scale) are drawn only from the cache; the maps are computed
     fast = [f for e in EXPERIMENTS.values() if not e.slow for f in e.figures]
     assert sorted(p.stem for p in out.glob("*.png")) == sorted(fast)
     for e in EXPERIMENTS.values():
