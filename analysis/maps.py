@@ -15,9 +15,9 @@ off the paper's point:
   wherever ``W >= MIN_WIDTH_GUESS``; the continuum's W falls below one square near K = 0.4);
 - the chain runs on its compiled fixed-step RK4 (:func:`evs.models.chain_fast.simulate`) at
   ``STEP_FRACTION`` of its stable step ``2 sqrt 2 / omega_max``, recorded at the exact profile
-  times; ``benchmarks/chain_fast.py`` is the accuracy study that chose the step (c and W within
-  1e-3 relative of DOP853 at rtol 1e-7, the method before; ``method="DOP853"`` is kept as the
-  reference).
+  times; ``benchmarks/chain_fast.py`` is the accuracy study that chose the step (over every
+  map point c and W within 6.9e-7 and 1.8e-5 relative of DOP853 at rtol 1e-7, the method
+  before; ``method="DOP853"`` is kept as the reference).
 
 **Is it a soliton?** The same run goes on until the pulse has travelled ``DRIFT_SQUARES`` = 100
 squares past its fit at T = 30 (fits at 90, 100, 110 and 120 squares of nominal travel at the
