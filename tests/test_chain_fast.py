@@ -19,9 +19,9 @@ from evs.models.drives import Mirrored
 NORM = normalized_preset("prl2017")
 VARIANTS = ("energy", "printed", "eq1")
 # numba against numpy, each block to this times its own max: the same operations in the same
-# order; measured 0.0 (bit for bit) on the machine that wrote this, where libm's and numpy's
-# sin/cos agree; a 1-ulp sin/cos difference elsewhere would give ~2.2e-16: 20x that.
-NUMBA_VS_NUMPY_RHS = 5e-15
+# order, with the kernel's own sin/cos (evs.models.sincos, an ulp from numpy's): measured
+# 8.5e-16 at most over test_compiled_rhs_is_the_numpy_rhs's cases; 20x.
+NUMBA_VS_NUMPY_RHS = 2e-14
 # RK4 at the stable step / 8 against DOP853 at rtol 1e-12 (the paper's point to T = 40, the
 # pulse still entering): measured 7.4e-7 of max|theta| (next to the driven square; DOP853 at
 # rtol 1e-13 moves it by 9e-11); 20x.
