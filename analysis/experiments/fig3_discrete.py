@@ -104,7 +104,9 @@ def markdown(loaded: dict[str, Map]) -> str:
         ch = chains.get(s.spec.name.replace("sample-K", "chain-energy-K-sample"))
         parts.append(fig3_sample.table(s, ch))
     total = sum(float(np.sum(m["wall_s"])) for m in ms)
-    parts.append(f"All {len(ms)} maps: {total:.0f} s of computing, one worker.")
+    parts.append(
+        f"All {len(ms)} maps: {total:.0f} s of computing (the points' wall times, summed)."
+    )
     return "\n\n".join(parts)
 
 
@@ -131,9 +133,10 @@ def result(loaded: dict[str, Map]) -> Result:
 
 
 def compute() -> Result:
-    """The six maps, computed into the cache where missing (~18 min on 2 cores; a damaged row
-    of a results.csv is dropped, one line on stderr, and computed again)."""
-    return result(maps.compute_all(specs(), repair=True))
+    """The six maps, computed into the cache where missing, one worker per core (about a
+    minute on 2 cores: docs/performance.md; a damaged row of a results.csv is dropped, one line
+    on stderr, and computed again)."""
+    return result(maps.compute_all(specs(), workers=None, repair=True))
 
 
 def cached() -> Result | None:
