@@ -1,8 +1,8 @@
-"""sin and cos for compiled kernels, vectorisable: the chain's (:mod:`evs.models.chain_fast`).
+"""sin and cos for compiled kernels, vectorisable: the lattice's (:mod:`evs.models.lattice_ode`)
+and the chain's (:mod:`evs.models.chain_fast`).
 
-A copy of :func:`evs.models.lattice_ode._sincos_into` (the lattice's kernel has its own, in a
-module whose code the chain maps' cache digest must not follow: it imports the scene reader).
-``tests/test_chain_fast.py`` holds the two to the bit; the lattice could import this one.
+A module of its own, importing nothing of the project, so that the chain maps' cache digest
+(which follows a module's project imports) does not follow the lattice or the scene reader.
 """
 
 from __future__ import annotations

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from evs.mjcf_gen.params import normalized_preset
-from evs.models import chain_fast, continuum, dispersion, lattice_ode, sincos
+from evs.models import chain_fast, continuum, dispersion
 from evs.models.chain import Chain
 from evs.models.chain_fast import UnstableTimestepError
 from evs.models.drives import Mirrored
@@ -187,14 +187,3 @@ def test_bad_input_is_one_line(kwargs, message):
 def test_compile_reports_once():
     chain_fast.compile()
     assert chain_fast.compile() == {"rhs": 0.0, "rk4": 0.0}
-
-
-def test_sincos_is_the_lattice_kernels():
-    """evs.models.sincos is a copy of the lattice kernel's sin/cos: the same to the bit."""
-    rng = np.random.default_rng(4)
-    x = np.concatenate([rng.normal(0, 0.3, 2000), rng.uniform(-1e5, 1e5, 2000), [np.nan, 3e5]])
-    out = [np.empty_like(x) for _ in range(4)]
-    sincos.sincos_into(x, out[0], out[1])
-    lattice_ode._sincos_into(x, out[2], out[3])
-    assert np.array_equal(out[0], out[2], equal_nan=True)
-    assert np.array_equal(out[1], out[3], equal_nan=True)

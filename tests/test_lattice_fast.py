@@ -12,7 +12,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from evs.mjcf_gen.scene import Scene, record_substeps
-from evs.models import lattice_ode
+from evs.models import lattice_ode, sincos
 from evs.models.engine import DivergenceError, UnstableTimestepError  # (evs.models.divergence)
 from evs.models.lattice_ode import LatticeODE
 from evs.models.runs import load_scene
@@ -118,18 +118,18 @@ def test_compiled_sincos_is_numpys():
         [
             rng.normal(0, 0.1, 5000),
             rng.uniform(-10, 10, 5000),
-            rng.uniform(-lattice_ode.SINCOS_MAX, lattice_ode.SINCOS_MAX, 5000),
+            rng.uniform(-sincos.SINCOS_MAX, sincos.SINCOS_MAX, 5000),
             np.arange(-8, 9) * np.pi / 4,  # the quadrant edges
             [0.0, -0.0, 1e-300],
         ]
     )
     C, S = np.empty_like(x), np.empty_like(x)
-    lattice_ode._sincos_into(x, C, S)
+    sincos.sincos_into(x, C, S)
     assert np.abs(C - np.cos(x)).max() <= 4.5e-16
     assert np.abs(S - np.sin(x)).max() <= 4.5e-16
-    big = np.array([0.3, 2 * lattice_ode.SINCOS_MAX, np.nan])  # libm's then
+    big = np.array([0.3, 2 * sincos.SINCOS_MAX, np.nan])  # libm's then
     C, S = np.empty(3), np.empty(3)
-    lattice_ode._sincos_into(big, C, S)
+    sincos.sincos_into(big, C, S)
     assert_allclose(C[:2], np.cos(big[:2]), rtol=0, atol=1e-15)
     assert_allclose(S[:2], np.sin(big[:2]), rtol=0, atol=1e-15)
     assert np.isnan(C[2]) and np.isnan(S[2])
