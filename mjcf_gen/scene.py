@@ -474,8 +474,13 @@ class Scene:
     # ---- derived ---------------------------------------------------------------------------
     @property
     def params(self) -> Params:
-        """The dimensional parameters: the preset with this scene's overrides."""
-        return preset(self.preset).replace(**self.overrides)
+        """The dimensional parameters: the preset with this scene's overrides (frozen; built
+        once per Scene)."""
+        cached = self.__dict__.get("_params")
+        if cached is None:
+            cached = preset(self.preset).replace(**self.overrides)
+            object.__setattr__(self, "_params", cached)
+        return cached
 
     @property
     def lattice(self) -> Lattice:

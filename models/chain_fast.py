@@ -46,6 +46,7 @@ from evs.mjcf_gen.stability import LIMIT
 from evs.models.chain import _NONCONSERVATIVE, Chain, ChainSolution
 from evs.models.dispersion import max_frequency as band_max_frequency
 from evs.models.drives import Drive
+from evs.models.jit import compile_time
 from evs.models.sincos import sincos_into
 
 METHOD = "RK4"
@@ -299,16 +300,6 @@ def step_grid(T_eval: np.ndarray, timestep: float) -> tuple[np.ndarray, np.ndarr
     return hs, rec, stages
 
 
-def _compile_time(kernel, call) -> float:
-    """Run ``call()`` (a warm-up of ``kernel``); its time if it compiled or loaded ``kernel``
-    from numba's cache in this process, else 0 (the lattice's ``_compile_time``)."""
-    before = len(kernel.signatures)
-    t = time.perf_counter()
-    call()
-    t = time.perf_counter() - t
-    return t if len(kernel.signatures) > before else 0.0
-
-
 def _tiny():
     """The kernels' arguments for a chain of 4 squares driven at both ends (warm-ups)."""
     return _layout(Chain(n=4, norm=normalized_preset("prl2017")), Drive(), Drive())
@@ -321,10 +312,10 @@ def compile() -> dict[str, float]:
     y = np.zeros(4 * (stop - first))
     one = np.ones(1)
     return {
-        "rhs": _compile_time(
+        "rhs": compile_time(
             _rhs_kernel, lambda: _rhs_kernel(y, np.zeros(4), first, stop, n, p, L, R, scratch)
         ),
-        "rk4": _compile_time(
+        "rk4": compile_time(
             _rk4_kernel,
             lambda: _rk4_kernel(
                 y,
@@ -407,7 +398,7 @@ def simulate(
     y0 = np.ascontiguousarray(
         chain.initial_state(U0, theta0, V0, omega0, first=first, stop=stop), dtype=np.float64
     )
-    compile_s = compile()["rk4"] if not _rk4_kernel.signatures else 0.0
+    compile_s = compile()["rk4"] if not _rk4_kernel.overloads else 0.0
     wall = time.perf_counter()
     hs, rec, stages = step_grid(T_eval, float(timestep))
     drv = _drives_at(stages, drive, drive_right)

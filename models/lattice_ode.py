@@ -67,6 +67,7 @@ from evs.models.divergence import (
     unstable_timestep,
 )
 from evs.models.drives import Drive, Mirrored
+from evs.models.jit import compile_time
 from evs.models.scene_drive import from_spec
 from evs.models.sincos import sincos_into
 from evs.models.trajectory import Trajectory, model_meta, versions
@@ -225,18 +226,6 @@ def _rk4_kernel(y0, h, nsteps, rec_every, u_half, th_half, lat, yrec):  # pragma
             yrec[r, :nq] = q
             yrec[r, nq:] = v
             r += 1
-
-
-def _compile_time(kernel, call) -> float:
-    """Run ``call()`` (a warm-up of ``kernel``) unless ``kernel`` is compiled in this process
-    already; its time if it compiled or loaded ``kernel`` from numba's cache, else 0."""
-    before = len(kernel.signatures)
-    if before:  # compiled in this process already (the kernels' argument types never change)
-        return 0.0
-    t = time.perf_counter()
-    call()
-    t = time.perf_counter() - t
-    return t if len(kernel.signatures) > before else 0.0
 
 
 # omega_max of the lattices analysed in this process, by _omega_key (oldest dropped first)
@@ -654,8 +643,8 @@ class LatticeODE:
         were already compiled in this process."""
         y = np.zeros(2 * self.nq)
         return {
-            "rhs": _compile_time(_rhs_kernel, lambda: self.rhs_numba(0.0, y)),
-            "rk4": _compile_time(_rk4_kernel, lambda: self._rk4_run(y, 1e-9, 1, 1)),
+            "rhs": compile_time(_rhs_kernel, lambda: self.rhs_numba(0.0, y)),
+            "rk4": compile_time(_rk4_kernel, lambda: self._rk4_run(y, 1e-9, 1, 1)),
         }
 
     def _rk4_run(self, y0: np.ndarray, h: float, nsteps: int, rec_every: int) -> np.ndarray:
@@ -778,7 +767,7 @@ class LatticeODE:
                     record_rate_hz=run.record_rate_hz,
                     offer_auto=False,
                 )
-            compile_s = _compile_time(_rk4_kernel, lambda: self._rk4_run(y0, h, 1, 1))
+            compile_s = compile_time(_rk4_kernel, lambda: self._rk4_run(y0, h, 1, 1))
             wall = time.perf_counter()
             states = self._rk4_run(y0, h, steps, sub)
             wall = time.perf_counter() - wall
@@ -813,7 +802,7 @@ class LatticeODE:
             compile_s = 0.0
             if rhs == "numba":
                 fun = self.rhs_numba
-                compile_s = _compile_time(_rhs_kernel, lambda: fun(0.0, y0))
+                compile_s = compile_time(_rhs_kernel, lambda: fun(0.0, y0))
             wall = time.perf_counter()
             sol = solve_ivp(
                 fun,
