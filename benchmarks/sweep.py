@@ -40,6 +40,7 @@ shared with other work the wall-time ratios move by tens of percent.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import resource
@@ -48,6 +49,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import mujoco
@@ -354,13 +356,7 @@ def overheads(tmp: Path) -> dict:
 def overheads_before(tmp: Path, before: str) -> dict:
     """:func:`overheads` with ``before``'s code (a temporary git worktree on PYTHONPATH), in a
     subprocess."""
-    tree = tmp / "before-overheads"
-    subprocess.run(
-        ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(tree), before],
-        check=True,
-        capture_output=True,
-    )
-    try:
+    with _worktree(before, tmp / "before-overheads") as tree:
         _, pythonpath = _importable(tree, tmp)
         out = tmp / "before-overheads.json"
         env = os.environ | {"PYTHONPATH": str(pythonpath)}
@@ -369,12 +365,17 @@ def overheads_before(tmp: Path, before: str) -> dict:
         res = json.loads(out.read_text())["overheads"]["after"]
         res["commit"] = _commit(before)
         return res
+
+
+@contextlib.contextmanager
+def _worktree(commit: str, tree: Path) -> Iterator[Path]:
+    """``commit`` checked out (detached) at ``tree`` as a temporary git worktree."""
+    git = ["git", "-C", str(ROOT), "worktree"]
+    subprocess.run([*git, "add", "--detach", str(tree), commit], check=True, capture_output=True)
+    try:
+        yield tree
     finally:
-        subprocess.run(
-            ["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)],
-            check=True,
-            capture_output=True,
-        )
+        subprocess.run([*git, "remove", "--force", str(tree)], check=True, capture_output=True)
 
 
 def setup_vs_stepping(repeats: int = 9) -> dict:
@@ -445,21 +446,9 @@ def fig4(tmp: Path, before: str | None) -> dict:
 
     out = {"after_s": timed(ROOT, "after"), "after_commit": _commit("HEAD")}
     if before:
-        tree = tmp / "before"
-        subprocess.run(
-            ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(tree), before],
-            check=True,
-            capture_output=True,
-        )
-        try:
+        with _worktree(before, tmp / "before") as tree:
             out["before_s"] = timed(tree, "before")
             out["before_commit"] = _commit(before)
-        finally:
-            subprocess.run(
-                ["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)],
-                check=True,
-                capture_output=True,
-            )
     return out
 
 
