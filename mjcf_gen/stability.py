@@ -68,6 +68,16 @@ LIMIT = {
     "RK4": 2.0 * math.sqrt(2.0),
     "mujoco-RK4": 2.0 * math.sqrt(2.0),
 }
+# A timestep counts as above the limit past this relative margin (a limit computed twice agrees
+# to rounding, ~1e-16).
+ABOVE_RTOL = 1e-12
+
+
+def is_above(dt: float, limit: float) -> bool:
+    """Whether the timestep ``dt`` is above the stability ``limit`` (same units)."""
+    return dt > limit * (1 + ABOVE_RTOL)
+
+
 # Below this many free dofs the eigenvalue comes from a dense eigh.
 DENSE_EIGH_BELOW = 200
 # Lanczos stops when the top Ritz pair's residual |A x - theta x| is below this times theta; the

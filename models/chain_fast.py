@@ -42,7 +42,7 @@ import numba
 import numpy as np
 
 from evs.mjcf_gen.params import normalized_preset
-from evs.mjcf_gen.stability import LIMIT
+from evs.mjcf_gen.stability import LIMIT, is_above
 from evs.models.chain import _NONCONSERVATIVE, Chain, ChainSolution
 from evs.models.dispersion import max_frequency as band_max_frequency
 from evs.models.drives import Drive
@@ -50,9 +50,6 @@ from evs.models.jit import compile_time
 from evs.models.sincos import sincos_into
 
 METHOD = "RK4"
-# a step counts as above the limit past this relative margin (evs.models.divergence.ABOVE_RTOL;
-# that module imports the scene reader, which the chain maps' code digest leaves out)
-ABOVE_RTOL = 1e-12
 
 
 class UnstableTimestepError(ValueError):
@@ -388,7 +385,7 @@ def simulate(
         )
     omega = max_frequency(chain)
     limit = LIMIT[METHOD] / omega
-    if check_timestep and timestep > limit * (1.0 + ABOVE_RTOL):
+    if check_timestep and is_above(timestep, limit):
         raise UnstableTimestepError(
             f"timestep {timestep!r} is above the RK4 stability limit {limit:.4g} "
             f"({LIMIT[METHOD]:.3g}/omega_max, omega_max = {omega:.5g}): allowed timestep <= "

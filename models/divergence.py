@@ -17,11 +17,7 @@ import math
 from evs.mjcf_gen.build import auto_timestep
 from evs.mjcf_gen.limits import describe_limits, physical_limits
 from evs.mjcf_gen.scene import Scene
-from evs.mjcf_gen.stability import LIMIT
-
-# A timestep counts as above the limit past this relative margin (a limit computed twice agrees
-# to rounding, ~1e-16).
-ABOVE_RTOL = 1e-12
+from evs.mjcf_gen.stability import LIMIT, is_above  # is_above: re-exported here
 
 
 class DivergenceError(RuntimeError):
@@ -43,11 +39,6 @@ def stability_limit(method: str, omega_max: float) -> float:
     """The largest stable timestep, s: ``LIMIT[method] / omega_max`` (infinite without a free
     dof, omega_max = 0)."""
     return LIMIT[method] / omega_max if omega_max > 0 else math.inf
-
-
-def is_above(dt: float, limit: float) -> bool:
-    """Whether the timestep ``dt`` is above the stability ``limit`` (both s)."""
-    return dt > limit * (1 + ABOVE_RTOL)
 
 
 def stable_suggestion(limit: float, record_rate_hz: float) -> str:
