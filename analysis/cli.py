@@ -16,6 +16,7 @@ from typing import Any
 from evs.analysis import verbs
 from evs.mjcf_gen.params import PRESETS
 from evs.models.chain import VARIANTS
+from evs.models.continuum import SOLITON_VARIANTS
 
 EXIT_USER_ERROR = 2
 
@@ -147,7 +148,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--discrete", action="store_true", help="also drive the chain with it (Fig. 3a)")
     p.add_argument(
         "--soliton-variant",
-        choices=list(VARIANTS),
+        choices=list(SOLITON_VARIANTS),
         help="with --discrete: drive the --variant chain with this variant's soliton "
         "(default: its own)",
     )
@@ -162,8 +163,14 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     p.set_defaults(func=verbs.cmd_dispersion)
 
-    p = sub.add_parser("gen", help="write models/mjcf/<scene>.xml for every shipped scene")
-    p.add_argument("--check", action="store_true", help="exit 1 if any shipped MJCF is stale")
+    p = sub.add_parser(
+        "gen", help="write models/mjcf/<scene>.xml for every shipped scene, or DIR/<scene>.xml"
+    )
+    p.add_argument(
+        "scenes", nargs="*", help="scene TOML files or shipped names (default: every shipped one)"
+    )
+    p.add_argument("--out", help="directory of the MJCF files (default: models/mjcf)")
+    p.add_argument("--check", action="store_true", help="exit 1 if any MJCF is stale")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=verbs.cmd_gen)
 

@@ -112,7 +112,7 @@ def lead_widths(A: float) -> float:
 def soliton_drive(A: float) -> SolitonMatched:
     """The chain's soliton drive of amplitude A (normalised), peak at :func:`launch_time`."""
     s = continuum.soliton(A, normalized_preset("prl2017"), "energy")
-    return s.drive(T_peak=launch_time())
+    return SolitonMatched.of(s, T_peak=launch_time())
 
 
 def measure_time(a_left: float | None, a_right: float | None, n: int) -> float:

@@ -18,6 +18,7 @@ from evs.analysis.profiles import PulseFit, fit_front, fit_sech2, speed_from_cen
 from evs.mjcf_gen.params import Normalized
 from evs.models.chain import ATOL, RTOL, Chain, ChainSolution
 from evs.models.continuum import Soliton, soliton
+from evs.models.drives import SolitonMatched
 
 # The drive starts at rest: its peak is this many widths (in time, W/c) after T = 0, where the
 # soliton's rotation is A sech^2(8) = 4.5e-7 A.
@@ -95,7 +96,11 @@ def run(
     T_peak = LEAD_WIDTHS * sol.W / sol.c
     chain = Chain(n=n, norm=norm, variant=variant)
     res = chain.simulate(
-        T_peak + times.max(), drive=sol.drive(T_peak), T_eval=T_peak + times, rtol=rtol, atol=atol
+        T_peak + times.max(),
+        drive=SolitonMatched.of(sol, T_peak),
+        T_eval=T_peak + times,
+        rtol=rtol,
+        atol=atol,
     )
     X = np.arange(n, dtype=float)
     th_fits = tuple(fit_sech2(X, res.theta[k], width_guess=sol.W) for k in range(len(times)))

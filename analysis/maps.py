@@ -71,14 +71,14 @@ from evs.mjcf_gen.digest import digest
 from evs.mjcf_gen.files import atomic_write_text, check_writable_dir
 from evs.mjcf_gen.params import Normalized, normalized_preset
 from evs.models import chain_fast, continuum, dispersion
-from evs.models.chain import VARIANTS as CHAIN_VARIANTS
-from evs.models.chain import Chain
+from evs.models.chain import COMPARED, Chain
+from evs.models.drives import SolitonMatched
 from evs.models.progress import bar as progress_bar
 from evs.models.runs import load_scene, simulate
 
 VERSION = 2  # bump when the method changes: every cached map is then recomputed
 AXES = ("K", "theta0", "alpha")
-VARIANTS = CHAIN_VARIANTS[::-1]  # the chain's variants, printed first (the paper's maps)
+VARIANTS = COMPARED  # the chain's variants compared, printed first (the paper's maps)
 A_RANGE = (0.005, 0.33)  # the amplitudes of fig3_continuum.contour_data
 N_GRID = 20  # points per axis of the chain maps
 SAMPLE_GRID = 6  # points per axis of the sample's (A, K) map
@@ -342,7 +342,7 @@ def chain_point(
     T_peak = LEAD_WIDTHS * sol.W / sol.c
     n = chain_length(sol, norm, times[-1])
     chain = Chain(n=n, norm=norm, variant=variant)
-    run = {"drive": sol.drive(T_peak), "T_eval": T_peak + times}
+    run = {"drive": SolitonMatched.of(sol, T_peak), "T_eval": T_peak + times}
     if method == chain_fast.METHOD:
         res = chain_fast.simulate(
             chain, T_peak + times[-1], timestep=chain_timestep(chain, step_fraction), **run

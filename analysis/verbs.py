@@ -105,11 +105,19 @@ def cmd_dispersion(args: argparse.Namespace) -> None:
 
 
 def cmd_gen(args: argparse.Namespace) -> int:
-    from evs.mjcf_gen.__main__ import generate
-    from evs.models.runs import MJCF_DIR, shipped_scenes
+    from evs.mjcf_gen.build import generate
+    from evs.models.runs import MJCF_DIR, scene_path, shipped_scenes
 
-    changed = generate(shipped_scenes(), MJCF_DIR, check=args.check)
-    names = [f"models/mjcf/{p.name}" for p in changed]
+    if args.scenes:
+        if args.out is None:
+            raise ValueError("evs gen SCENE ...: --out DIR is required with scene files")
+        check_writable_dir(args.out, "--out")
+        scenes, out = [scene_path(s) for s in args.scenes], Path(args.out)
+    else:
+        scenes, out = shipped_scenes(), MJCF_DIR if args.out is None else Path(args.out)
+    changed = generate(scenes, out, check=args.check)
+    shipped = out == MJCF_DIR
+    names = [f"models/mjcf/{p.name}" if shipped else str(p) for p in changed]
     if args.json:
         print(json.dumps({"check": args.check, "stale" if args.check else "written": names}))
     for name in names:

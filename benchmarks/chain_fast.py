@@ -40,6 +40,7 @@ import numpy as np
 from evs.analysis import maps
 from evs.models import chain_fast, continuum
 from evs.models.chain import Chain
+from evs.models.drives import SolitonMatched
 from evs.models.trajectory import versions
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -114,7 +115,7 @@ def rhs_costs(repeats: int) -> dict:
     times = maps._times(sol.c)
     n = maps.chain_length(sol, norm, times[-1])
     ch = Chain(n=n, norm=norm, variant="printed")
-    drive = sol.drive(maps.LEAD_WIDTHS * sol.W / sol.c)
+    drive = SolitonMatched.of(sol, maps.LEAD_WIDTHS * sol.W / sol.c)
     rng = np.random.default_rng(0)
     ys = rng.normal(0.0, 0.05, (RHS_CALLS, 4 * (n - 1)))
     out: dict = {"n": n}

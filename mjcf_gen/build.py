@@ -4,7 +4,8 @@ Each square ``[i, j]`` is a child body of the world at ``(j a, i a, 0)`` with an
 (mass m, rotational inertia J about z, centred), slide joints ``square_i_j_x`` (and ``_y`` if the
 scene's dofs include y) and a hinge ``square_i_j_rz`` about z, and its four vertex sites
 ``square_i_j_v0..v3``. Column 0 is driven: it has the x joint (its position is prescribed), no
-y joint (held at 0), and an rz joint only if the drive prescribes a rotation (the soliton drive).
+y joint (held at 0), and an rz joint only if the drive prescribes a rotation (its kind's
+``rotates``, :mod:`evs.mjcf_gen.drive_kinds`: the soliton drive's).
 A scene with ``[drive_right]`` drives the last column the same way.
 
 Every hinge has a spatial tendon ``spring_{h|v}_i_j`` between its two vertex sites, stiffness k
@@ -13,7 +14,8 @@ and spring length 0 (an exact linear vector spring, ``F = -k (p_b - p_a)``), and
 is a driven square with its rotation held, that joint is left out of the torsion tendon.
 ``h`` hinges join ``[i, j]`` to ``[i, j+1]``; ``v`` hinges join ``[i, j]`` to ``[i+1, j]``.
 
-Effects: no gravity; contacts disabled; no damping; autoreset disabled (a divergence must be
+Effects: no gravity; contacts and the damper only if the scene calls for them (the damper's flag
+is decided in one place, :func:`set_effect_flags`); autoreset disabled (a divergence must be
 seen, not silently reset); energy computed only if the scene records it; visual geoms (a PDMS
 square of edge l sqrt 2 and a copper cylinder) only if asked, in groups 1 and 2, with no
 collision and no mass.
@@ -50,12 +52,15 @@ import hashlib
 import json
 import math
 import xml.etree.ElementTree as ET
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, ClassVar
 
 import mujoco
 import numpy as np
 
+from evs.mjcf_gen.files import atomic_write_text
 from evs.mjcf_gen.scene import Scene
 from evs.mjcf_gen.stability import free_dof_indices, stable_timestep
 
@@ -141,8 +146,8 @@ def has_rz(scene: Scene, j: int) -> bool:
     if scene.physics.right == "fixed" and last:
         return False
     if last and scene.right_driven:  # the right-end drive's column, as column 0
-        return scene.drive_right.kind == "soliton"
-    return j > 0 or scene.drive.kind == "soliton"
+        return scene.drive_right.rotates
+    return j > 0 or scene.drive.rotates
 
 
 def has_y(scene: Scene, j: int) -> bool:
@@ -209,10 +214,18 @@ def _set_options(spec: mujoco.MjSpec, scene: Scene, timestep: float | None, exac
     opt.disableflags |= dis.mjDSBL_AUTORESET
     if not scene.physics.contact:
         opt.disableflags |= dis.mjDSBL_CONTACT
-    if scene.physics.damping == 0.0:
-        opt.disableflags |= dis.mjDSBL_DAMPER
-    if "energy" in scene.run.fields:
-        opt.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
+    set_effect_flags(opt, scene.physics.damping, "energy" in scene.run.fields)
+
+
+def set_effect_flags(opt: Any, damping: float, energy: bool) -> None:
+    """The option flags that a scene's damping and recorded fields decide, on an ``MjSpec``'s
+    ``option`` or a compiled model's ``opt``: the damper disabled without damping, the energy
+    computed only if recorded. The one place either is decided (:func:`build_spec` and
+    :func:`set_fields`)."""
+    dis = int(mujoco.mjtDisableBit.mjDSBL_DAMPER)
+    en = int(mujoco.mjtEnableBit.mjENBL_ENERGY)
+    opt.disableflags = (opt.disableflags | dis) if damping == 0.0 else (opt.disableflags & ~dis)
+    opt.enableflags = (opt.enableflags | en) if energy else (opt.enableflags & ~en)
 
 
 def _add_squares(spec: mujoco.MjSpec, scene: Scene, exact: _Exact) -> None:
@@ -474,6 +487,27 @@ def to_xml(scene: Scene) -> str:
     return ET.tostring(root, encoding="unicode") + "\n"
 
 
+def generate(scenes: Iterable[Path], out_dir: Path, *, check: bool = False) -> list[Path]:
+    """Write (or, with ``check``, compare) the MJCF of every scene file in ``scenes``: each
+    ``NAME.toml`` gets ``out_dir/NAME.xml``, the full-precision MJCF of :func:`to_xml`, written
+    atomically (``evs gen``).
+
+    Returns:
+        The files that were stale or missing (all written ones if not ``check``).
+    """
+    changed = []
+    if not check:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    for path in scenes:
+        xml = to_xml(Scene.load(path))
+        target = out_dir / f"{Path(path).stem}.xml"
+        if not target.exists() or target.read_text(encoding="utf-8") != xml:
+            changed.append(target)
+            if not check:
+                atomic_write_text(target, xml)
+    return changed
+
+
 def joint_addresses(model: mujoco.MjModel, rows: int, cols: int) -> dict[str, np.ndarray]:
     """qpos address of each square's ``x``, ``y`` and ``rz`` joint: (rows, cols) int arrays,
     -1 where the square has no such joint (a held dof)."""
@@ -653,16 +687,7 @@ def set_fields(model: mujoco.MjModel, scene: Scene, fields: FieldMap) -> bool:
     has_t = fields.torsion >= 0
     model.tendon_stiffness[fields.torsion[has_t]] = v.k_theta * w[has_t]
     model.tendon_damping[fields.torsion[has_t]] = v.damping * w[has_t]
-    dis = int(mujoco.mjtDisableBit.mjDSBL_DAMPER)
-    en = int(mujoco.mjtEnableBit.mjENBL_ENERGY)
-    if v.damping == 0.0:
-        model.opt.disableflags |= dis
-    else:
-        model.opt.disableflags &= ~dis
-    if v.energy:
-        model.opt.enableflags |= en
-    else:
-        model.opt.enableflags &= ~en
+    set_effect_flags(model.opt, v.damping, v.energy)
     model.opt.integrator = INTEGRATOR_ENUM[v.integrator]
     changed = not (
         np.array_equal(model.body_mass[b], mass) and np.array_equal(model.body_inertia[b], inertia)

@@ -40,22 +40,6 @@ def _check_positive(name: str, value: float, unit: str) -> None:
         raise ValueError(f"{name} = {value!r} {unit} is out of range: allowed {name} > 0")
 
 
-# The variants of the chain (S8) and its continuum limit: of the energy, or as printed
-# (docs/physics.md E2, E3); a scene's soliton drive names one (drive.variant).
-VARIANTS = ("energy", "printed")
-
-
-def check_variant(variant: str, allowed: tuple[str, ...] = VARIANTS) -> str:
-    """Return ``variant`` or raise ValueError naming the allowed ones.
-
-    Raises:
-        ValueError: ``variant`` is not one of ``allowed``.
-    """
-    if variant not in allowed:
-        raise ValueError(f"unknown variant {variant!r}: allowed {', '.join(allowed)}")
-    return variant
-
-
 @dataclass(frozen=True)
 class Normalized:
     """Dimensionless parameters of the chain and continuum models, (S8).

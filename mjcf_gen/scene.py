@@ -14,9 +14,10 @@ Sections::
                "periodic"; right = "free" | "fixed"; contact (bool); damping_N_m_s_rad (or
                damping = 0: none); visual (bool); k_s_over_k (the hinges' transverse
                stiffness over k; absent: the isotropic vertex spring)
-    [drive]    kind = "impact" | "soliton" | "sech" | "table" | "none", and its parameters
-               (impact: u_max, v_max and t0, the time of peak velocity, "auto" by default:
-               3 tau, which starts from rest)
+    [drive]    kind, a row of the table of drive kinds (evs.mjcf_gen.drive_kinds: "impact",
+               "soliton", "sech", "table", "none", each defined in evs.models.drives), and
+               that kind's keys (impact: u_max, v_max and t0, the time of peak velocity,
+               "auto" by default: 3 tau, which starts from rest)
     [drive_right]  the drive of the last column, pushing toward -x: the keys of [drive]
                (no table: the last column is not driven); not with right = "fixed"
     [run]      duration_ms, integrator, timestep ("auto" or seconds), record_rate_hz, fields
@@ -56,39 +57,45 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from evs.mjcf_gen import drive_kinds
 from evs.mjcf_gen.digest import digest
+from evs.mjcf_gen.drive_kinds import Key
 from evs.mjcf_gen.lattice import Hinges, Lattice
-from evs.mjcf_gen.params import PRESETS, VARIANTS, Params, preset
+from evs.mjcf_gen.params import PRESETS, Params, preset
+from evs.mjcf_gen.units import (
+    ANGLE,
+    DAMPING,
+    FREQ,
+    INERTIA,
+    LENGTH,
+    MASS,
+    STIFFNESS,
+    TIME,
+    TORSION,
+    base_of,
+)
 
 DOFS = (("x", "y", "rz"), ("x", "rz"))
 LATERAL = ("free", "chain", "mirror", "periodic")
 RIGHT = ("free", "fixed")
-DRIVES = ("impact", "soliton", "sech", "table", "none")
 INTEGRATORS = ("RK4", "Euler", "implicitfast", "mujoco-RK4")
-FIELDS = ("u", "v", "theta", "energy")
+# what a run may record: displacements and rotation, energy, and the velocities (u_t, v_t m/s,
+# theta_t rad/s), which every model has in its state
+FIELDS = ("u", "v", "theta", "energy", "u_t", "v_t", "theta_t")
 
 
 class SceneError(ValueError):
     """A scene that cannot be used, with the file and key that make it so."""
 
 
-# unit suffixes -> factor to SI, per quantity
-_LENGTH = {"m": 1.0, "mm": 1e-3}
-_TIME = {"s": 1.0, "ms": 1e-3}
-_SPEED = {"m_s": 1.0, "mm_s": 1e-3}
-_ANGLE = {"rad": 1.0, "deg": math.pi / 180}
-_MASS = {"kg": 1.0, "g": 1e-3}
-_INERTIA = {"kg_m2": 1.0, "g_mm2": 1e-9}
-_FREQ = {"hz": 1.0}
-
 # [lattice] parameter overrides: base name -> (units, Params field)
 _PARAM_KEYS = {
-    "theta0": (_ANGLE, "theta0"),
-    "l": (_LENGTH, "l"),
-    "m": (_MASS, "m"),
-    "J": (_INERTIA, "J"),
-    "k": ({"N_m": 1.0}, "k"),
-    "k_theta": ({"N_m_rad": 1.0}, "k_theta"),
+    "theta0": (ANGLE, "theta0"),
+    "l": (LENGTH, "l"),
+    "m": (MASS, "m"),
+    "J": (INERTIA, "J"),
+    "k": (STIFFNESS, "k"),
+    "k_theta": (TORSION, "k_theta"),
 }
 
 
@@ -102,10 +109,6 @@ _USUAL_UNIT = {
     "k": "N_m",
     "k_theta": "N_m_rad",
     "damping": "N_m_s_rad",
-    "u_max": "mm",
-    "v_max": "mm_s",
-    "t0": "ms",
-    "amplitude": "rad",
     "duration": "ms",
     "record_rate": "hz",
 }
@@ -129,17 +132,24 @@ def _kind_name(kind: type | tuple[type, ...]) -> str:
     return " or ".join(_KIND_NAMES.get(k, k.__name__) for k in kinds)
 
 
-def suggest(key: str, accepted: list[str], quantities: dict[str, dict[str, float]]) -> str:
+def suggest(
+    key: str,
+    accepted: list[str],
+    quantities: Mapping[str, Mapping[str, float]],
+    usual: Mapping[str, str] | None = None,
+) -> str:
     """What to say about a ``key`` that is not in ``accepted``: ``did you mean X?``, X the
     closest accepted key (``difflib``), or, where the key is a quantity with an unknown unit
     suffix (``u_max_inch``, closest to a spelling of ``u_max`` or to nothing), the quantity's
-    usual spelling (``u_max_mm``); else the accepted keys."""
+    usual spelling (``u_max_mm``: ``usual``, base -> unit, else the shipped scenes' units);
+    else the accepted keys."""
+    usual = {**_USUAL_UNIT, **(usual or {})}
     close = difflib.get_close_matches(key, accepted, n=1, cutoff=0.6)
     for base in sorted(quantities, key=len, reverse=True):
         spellings = [f"{base}_{u}" for u in quantities[base]]
         if key.startswith(f"{base}_") and (not close or close[0] in spellings):
-            usual = f"{base}_{_USUAL_UNIT[base]}"
-            return f"did you mean {usual}? ({base} is written {', '.join(spellings)})"
+            spelled = f"{base}_{usual[base]}"
+            return f"did you mean {spelled}? ({base} is written {', '.join(spellings)})"
     if close:
         return f"did you mean {close[0]}?"
     return f"allowed {', '.join(accepted)}"
@@ -170,19 +180,21 @@ class _Reader:
     def expect(
         self,
         plain: tuple[str, ...],
-        quantities: dict[str, dict[str, float]],
+        quantities: Mapping[str, Mapping[str, float]],
         elsewhere: Callable[[str], str] = lambda key: "",
+        usual: Mapping[str, str] | None = None,
     ) -> None:
         """Refuse, before anything is read, a key that is neither one of ``plain`` nor a
         spelling of one of ``quantities`` (base -> units; a bare base is left to
-        :meth:`quantity`, which asks for the unit), with a suggestion (:func:`suggest`);
-        ``elsewhere(key)`` says where the key would belong (another drive kind's)."""
+        :meth:`quantity`, which asks for the unit), with a suggestion (:func:`suggest`, with
+        ``usual`` units); ``elsewhere(key)`` says where the key would belong (another drive
+        kind's)."""
         accepted = [*plain, *(f"{b}_{u}" for b, units in quantities.items() for u in units)]
         for key in self.table:
             if key not in accepted and key not in quantities:
                 raise SceneError(
                     f"{self.source}: {self.section}.{key} is not a key{elsewhere(key)}: "
-                    f"{suggest(key, accepted, quantities)}"
+                    f"{suggest(key, accepted, quantities, usual)}"
                 )
 
     def take(self, key: str, kind: type | tuple[type, ...], default: Any = ...) -> Any:
@@ -256,10 +268,19 @@ class Physics:
 @dataclass(frozen=True)
 class DriveSpec:
     """A drive, as data (SI): ``[drive]``'s of the first column, ``[drive_right]``'s of the last
-    one; ``evs.models.scene_drive.from_spec`` builds it."""
+    one, read by its kind's keys (:mod:`evs.mjcf_gen.drive_kinds`); its kind's ``signal``
+    builds it (``evs.models.scene_drive.from_spec``).
+
+    Attributes:
+        kind: the drive kind's name (a row of :data:`evs.mjcf_gen.drive_kinds.DRIVE_KINDS`).
+        values: its keys' values, SI, by the keys' names.
+        rotates: whether it prescribes its column's rotation (the kind's ``rotates`` of
+            ``values``): the one answer every model reads.
+    """
 
     kind: str = "none"
     values: dict[str, Any] = field(default_factory=dict)
+    rotates: bool = False
 
 
 @dataclass(frozen=True)
@@ -462,8 +483,8 @@ class Scene:
                 )
             table = raw.setdefault(section, {})
             # a new unit suffix replaces the old spelling of the same quantity
-            base = _quantity_base(key)
-            for old in [k for k in table if _quantity_base(k) == base and k != key]:
+            base = base_of(key)
+            for old in [k for k in table if base_of(k) == base and k != key]:
                 del table[old]
             table[key] = value
         source = (
@@ -533,24 +554,6 @@ def _split_setting(text: str) -> tuple[str, Any]:
     except tomllib.TOMLDecodeError:
         parsed = value  # a bare word: take it as a string
     return key.strip(), parsed
-
-
-def _quantity_base(key: str) -> str:
-    """``u_max_mm`` -> ``u_max``; the longest matching unit suffix wins (``_m_s`` over ``_s``)."""
-    groups = (
-        _LENGTH,
-        _TIME,
-        _SPEED,
-        _ANGLE,
-        _MASS,
-        _INERTIA,
-        _FREQ,
-        {"N_m": 1, "N_m_rad": 1, "N_m_s_rad": 1},
-    )
-    for u in sorted({u for g in groups for u in g}, key=len, reverse=True):
-        if key.endswith(f"_{u}"):
-            return key[: -len(u) - 1]
-    return key
 
 
 SECTIONS = ("lattice", "physics", "drive", "drive_right", "run")
@@ -628,7 +631,7 @@ def _read_lattice(lat: _Reader) -> _LatticeSection:
     l_min = math.sqrt(2.0) * preset(preset_name).copper_radius
     if overrides.get("l", math.inf) <= l_min:
         key = lat.written["l"][0]
-        unit = _LENGTH[key.rsplit("_", 1)[1]]
+        unit = LENGTH[key.rsplit("_", 1)[1]]
         raise lat.err_value(
             "l",
             f"is out of range: allowed {key} > {l_min / unit:.4g} (the copper insert, radius "
@@ -651,7 +654,7 @@ def _read_physics(phy: _Reader, rows: int) -> Physics:
     ``rows = 2`` and its own dofs, a ``periodic`` one an even number of rows."""
     phy.expect(
         ("dofs", "lateral", "right", "contact", "visual", "k_s_over_k"),
-        {"damping": {"N_m_s_rad": 1.0}},
+        {"damping": DAMPING},
     )
     dofs = tuple(phy.take("dofs", list, ["x", "y", "rz"]))
     if dofs not in DOFS:
@@ -663,9 +666,7 @@ def _read_physics(phy: _Reader, rows: int) -> Physics:
     # a bare `damping = 0` means none and needs no unit
     if "damping" in phy.table and phy.table["damping"] == 0:
         phy.table.pop("damping")
-    damping = phy.positive(
-        "damping", phy.quantity("damping", {"N_m_s_rad": 1.0}, 0.0), allow_zero=True
-    )
+    damping = phy.positive("damping", phy.quantity("damping", DAMPING, 0.0), allow_zero=True)
     visual = phy.take("visual", bool, False)
     k_s_over_k = phy.take("k_s_over_k", float, None)
     if k_s_over_k is not None and not (math.isfinite(k_s_over_k) and k_s_over_k >= 0):
@@ -703,11 +704,11 @@ def _read_physics(phy: _Reader, rows: int) -> Physics:
 def _read_run(run: _Reader) -> RunSpec:
     """``[run]``: duration, integrator, timestep, record rate and fields; the record rate must
     not exceed 1/timestep, and the duration must hold one record period."""
-    run.expect(("integrator", "timestep", "fields"), {"duration": _TIME, "record_rate": _FREQ})
-    duration = run.positive("duration", run.quantity("duration", _TIME))
+    run.expect(("integrator", "timestep", "fields"), {"duration": TIME, "record_rate": FREQ})
+    duration = run.positive("duration", run.quantity("duration", TIME))
     integrator = run.choice("integrator", INTEGRATORS, "RK4")
     timestep = _read_timestep(run)
-    rate = run.positive("record_rate_hz", run.quantity("record_rate", _FREQ, 3000.0))
+    rate = run.positive("record_rate_hz", run.quantity("record_rate", FREQ, 3000.0))
     fields = tuple(run.take("fields", list, ["u", "v", "theta"]))
     bad = [f for f in fields if f not in FIELDS]
     if bad or not fields:
@@ -726,7 +727,7 @@ def _read_run(run: _Reader) -> RunSpec:
         raise run.err_value(
             "duration",
             f"is shorter than one record period: allowed {key} >= 1/record_rate_hz = "
-            f"{1 / rate / _TIME[unit]:.6g} {unit}",
+            f"{1 / rate / TIME[unit]:.6g} {unit}",
         )
     return RunSpec(duration, integrator, timestep, rate, fields)
 
@@ -761,58 +762,52 @@ def _read_defects(lat: _Reader, rows: int, cols: int):
         yield (i, j, float(f))
 
 
-# [drive] keys per kind: (plain keys, quantities)
-_DRIVE_KEYS: dict[str, tuple[tuple[str, ...], dict[str, dict[str, float]]]] = {
-    "impact": (("kind",), {"u_max": _LENGTH, "v_max": _SPEED, "t0": _TIME}),
-    "soliton": (("kind", "variant", "lead_widths"), {"amplitude": {"rad": 1.0}}),
-    "sech": (("kind", "B", "T_peak", "amplitude_a"), {}),
-    "table": (("kind", "file"), {}),
-    "none": (("kind",), {}),
-}
-
-
 def _read_drive(r: _Reader, source: str) -> DriveSpec:
-    kind = r.choice("kind", DRIVES)
+    """``[drive]`` or ``[drive_right]``: its kind, a row of the table of drive kinds
+    (:func:`evs.mjcf_gen.drive_kinds.table`), and that kind's keys (:func:`_read_key`)."""
+    kinds = drive_kinds.table()
+    name = r.choice("kind", tuple(kinds))
+    kind = kinds[name]
 
     def elsewhere(key: str) -> str:
-        kinds = [
-            k
-            for k, (plain, qs) in _DRIVE_KEYS.items()
-            if key in plain or key in qs or _quantity_base(key) in qs
+        owners = [
+            k.name
+            for k in kinds.values()
+            if any(key in x.spellings or base_of(key) == x.name for x in k.keys)
         ]
-        return f" for kind = {kind!r} (it is for kind = {kinds[0]!r})" if kinds else ""
+        return f" for kind = {name!r} (it is for kind = {owners[0]!r})" if owners else ""
 
-    r.expect(*_DRIVE_KEYS[kind], elsewhere)
-    v: dict[str, Any] = {}
-    if kind == "impact":
-        v["u_max"] = r.positive("u_max", r.quantity("u_max", _LENGTH))
-        v["v_max"] = r.positive("v_max", r.quantity("v_max", _SPEED))
-        v["t0"] = _read_t0(r)
-    elif kind == "soliton":
-        v["amplitude"] = r.positive("amplitude", r.quantity("amplitude", {"rad": 1.0}))
-        v["variant"] = r.choice("variant", VARIANTS, "energy")
-        v["lead_widths"] = r.positive("lead_widths", r.take("lead_widths", float, 8.0))
-    elif kind == "sech":
-        # (S28) is normalised: U_1(T) = amplitude * sech((T - T_peak)/B), U in units of a
-        v["B"] = r.positive("B", r.take("B", float))
-        v["T_peak"] = r.positive("T_peak", r.take("T_peak", float), allow_zero=True)
-        v["amplitude"] = r.positive("amplitude_a", r.take("amplitude_a", float, 1.0))
-    elif kind == "table":
-        rel = r.take("file", str)
+    plain = ("kind", *(k.name for k in kind.keys if k.units is None))
+    quantities = {k.name: k.units for k in kind.keys if k.units is not None}
+    r.expect(plain, quantities, elsewhere, {k.name: k.usual for k in kind.keys if k.units})
+    values = {k.name: _read_key(r, k, source) for k in kind.keys}
+    r.done()
+    return DriveSpec(kind=name, values=values, rotates=bool(kind.rotates(values)))
+
+
+def _read_key(r: _Reader, key: Key, source: str) -> Any:
+    """One key of a drive kind (:class:`evs.mjcf_gen.drive_kinds.Key`), as declared: a
+    quantity in its units, a plain number, a choice or a file; ``"auto"`` where the key allows
+    it (None); its default when left out."""
+    default = ... if key.default is drive_kinds.REQUIRED else key.default
+    if key.auto and any(r.table.get(s) == "auto" for s in key.spellings):
+        r.table.pop(next(s for s in key.spellings if r.table.get(s) == "auto"))
+        return None
+    if key.choices:
+        return r.choice(key.name, key.choices, default)
+    if key.file:
+        rel = r.take(key.name, str, default)
         path = (Path(source).parent / rel) if source != "<scene>" else Path(rel)
         if not path.is_file():
-            raise r.err("file", f"{str(path)!r} does not exist (a CSV of t_s,u_m)")
-        v["file"] = str(path)
-    r.done()
-    return DriveSpec(kind=kind, values=v)
-
-
-def _read_t0(r: _Reader) -> float | None:
-    """The impact's time of peak velocity, s, or None for ``"auto"``, the default (no t0
-    given): 3 tau, tau = u_max/(2 v_max), so that the drive starts from rest (u_1(0) = 0.25%
-    of u_max); ``evs.models.drives.start_from_rest`` computes it."""
-    auto = [k for k in ("t0_ms", "t0_s") if r.table.get(k) == "auto"]
-    if auto:
-        r.table.pop(auto[0])
-        return None
-    return r.positive("t0", r.quantity("t0", _TIME, None))
+            raise r.err(key.name, f"{str(path)!r} does not exist ({key.doc})")
+        return str(path)
+    if key.units is not None:
+        value = r.quantity(key.name, key.units, default)
+    else:
+        value = r.take(key.name, float, default)
+        if value is not None and not math.isfinite(value):
+            r.written.setdefault(key.name, (key.name, value))
+            raise r.err_value(key.name, "is not finite")
+    if value is None or not key.bound:
+        return value
+    return r.positive(key.name, value, allow_zero=key.bound == ">= 0")

@@ -73,6 +73,12 @@ LIMIT = {
 ABOVE_RTOL = 1e-12
 
 
+class UnstableTimestepError(ValueError):
+    """A requested fixed timestep is above its integrator's stability limit (the one class of
+    every model: the engine, the lattice ODE and the chain; re-exported by
+    :mod:`evs.models.divergence`)."""
+
+
 def is_above(dt: float, limit: float) -> bool:
     """Whether the timestep ``dt`` is above the stability ``limit`` (same units)."""
     return dt > limit * (1 + ABOVE_RTOL)

@@ -1,4 +1,4 @@
-"""The chain model (S8) of Deng et al. (2017), in normalised units, in two variants.
+"""The chain model (S8) of Deng et al. (2017), in normalised units, in three variants.
 
 A row of ``n`` squares with displacement ``U_j`` (units of ``a``) and rotation ``theta_j``
 (paper's alternating convention), in time ``T = t sqrt(k/m)``. Rows above and below are tied as
@@ -19,7 +19,7 @@ Potential (normalised by ``k a^2``)::
 
 and kinetic energy ``1/2 U'^2 + theta'^2 / (8 cos^2 theta0 alpha^2)``.
 
-Variants (docs/physics.md E2, E3):
+Variants (:data:`VARIANTS`, docs/physics.md E2, E3):
 
 - ``energy``: Lagrange's equations of ``V``; conservative. This is what a spring network (and
   MuJoCo) realises.
@@ -28,8 +28,8 @@ Variants (docs/physics.md E2, E3):
   force ``k_theta dtheta / l^2 (e_z x r_p)`` in (S6); per hinge it is ``-K S_L dtheta/(2 cos)``
   on the left square and ``+K S_R dtheta/(2 cos)`` on the right one, so it breaks Newton's third
   law and derives from no potential.
-- ``eq1``: the sign of that term as printed in the main text's Eq. (1). Kept only to show E2:
-  its linearisation disagrees with (S29).
+- ``eq1``: the sign of that term as printed in the main text's Eq. (1). It shows E2: its
+  linearisation disagrees with (S29).
 
 A new hinge law goes in :meth:`Chain._energy_hinges` (V and its forces, which the ``printed``
 variant reuses); the ``printed`` variant's own term is :meth:`Chain._printed_hinges`.
@@ -45,17 +45,34 @@ from typing import Any
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from evs.mjcf_gen.params import VARIANTS, Normalized, check_variant
+from evs.mjcf_gen.params import Normalized
 from evs.models.drives import Drive, Scaled
 from evs.models.trajectory import Trajectory, model_meta
 
-# VARIANTS and check_variant (evs.mjcf_gen.params) are re-exported: evs.models.chain.VARIANTS
 # solve_ivp's defaults for the chain (its state is normalised: U in a, theta in rad)
 DEFAULT_METHOD = "DOP853"
 RTOL, ATOL = 1e-10, 1e-12
-# Coefficient of the non-conservative k_theta term in the U equation, per variant (E2, E3):
-# the energy variant has none, printed and eq1 are Chain._printed_hinges with this sign.
-_NONCONSERVATIVE = {"energy": 0.0, "printed": 1.0, "eq1": -1.0}
+# The chain's variants, its force laws (docs/physics.md E2, E3), each with the sign of the
+# non-conservative k_theta term in the U equation: the energy variant has none; printed and
+# eq1 add Chain._printed_hinges with this sign. Their continuum limits are
+# evs.models.continuum.SOLITON_VARIANTS.
+VARIANTS: dict[str, float] = {"energy": 0.0, "printed": 1.0, "eq1": -1.0}
+# the two the project compares throughout (E3), (S8) as printed first as in the paper's
+# figures: eq1 only shows E2 (its linearisation disagrees with (S29))
+COMPARED = ("printed", "energy")
+
+
+def check_variant(variant: str) -> str:
+    """Return ``variant`` if it is one of the chain's :data:`VARIANTS`.
+
+    Raises:
+        ValueError: it is not (the message lists them).
+    """
+    if variant not in VARIANTS:
+        raise ValueError(f"unknown chain variant {variant!r}: allowed {', '.join(VARIANTS)}")
+    return variant
+
+
 METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
 
 
@@ -66,7 +83,7 @@ class Chain:
     Attributes:
         n: number of squares, the driven one (index 0) included.
         norm: dimensionless parameters.
-        variant: ``energy`` or ``printed`` (or ``eq1``, see the module docstring).
+        variant: one of :data:`VARIANTS`: ``energy``, ``printed`` or ``eq1``.
         periodic: add the hinge ``(n-1, 0)`` (a ring; n must be even so signs alternate).
     """
 
@@ -82,7 +99,7 @@ class Chain:
             raise ValueError(f"n = {self.n!r} squares is out of range: allowed integer >= 2")
         if self.periodic and self.n % 2:
             raise ValueError(f"n = {self.n} is odd: a ring needs an even number of squares")
-        check_variant(self.variant, (*VARIANTS, "eq1"))
+        check_variant(self.variant)
         left = np.arange(self.n - 1)
         right = left + 1
         if self.periodic:
@@ -212,7 +229,7 @@ class Chain:
         Returns:
             ``(U'', theta'')``, each (..., n). Entries of prescribed squares are to be ignored.
         """
-        extra = _NONCONSERVATIVE[self.variant]
+        extra = VARIANTS[self.variant]
         if extra:
             FU, G = self._printed_hinges(U, th, extra)
         else:

@@ -42,18 +42,14 @@ import numba
 import numpy as np
 
 from evs.mjcf_gen.params import normalized_preset
-from evs.mjcf_gen.stability import LIMIT, is_above
-from evs.models.chain import _NONCONSERVATIVE, Chain, ChainSolution
+from evs.mjcf_gen.stability import LIMIT, UnstableTimestepError, is_above
+from evs.models.chain import VARIANTS, Chain, ChainSolution
 from evs.models.dispersion import max_frequency as band_max_frequency
 from evs.models.drives import Drive
 from evs.models.jit import compile_time
 from evs.models.sincos import sincos_into
 
 METHOD = "RK4"
-
-
-class UnstableTimestepError(ValueError):
-    """The requested RK4 step is above the chain's stability limit."""
 
 
 # ---- the kernels -----------------------------------------------------------------------------
@@ -195,7 +191,7 @@ def _params(chain: Chain) -> np.ndarray:
     """``(cos theta0, theta0, K, inv_theta_mass, extra)``, each computed as
     :meth:`Chain.accelerations` computes it."""
     norm = chain.norm
-    extra = _NONCONSERVATIVE[chain.variant]
+    extra = VARIANTS[chain.variant]
     return np.array([np.cos(norm.theta0), norm.theta0, norm.K, chain.inv_theta_mass, extra])
 
 
@@ -366,8 +362,8 @@ def simulate(
 
     Raises:
         ValueError: T_end, timestep or T_eval out of range, a state of the wrong shape;
-            an :class:`UnstableTimestepError` for a timestep above the stability limit
-            (``check_timestep``).
+            an :class:`evs.models.divergence.UnstableTimestepError` for a timestep above the
+            stability limit (``check_timestep``).
         RuntimeError: the run diverged (the module docstring).
     """
     if not (np.isfinite(T_end) and T_end > 0):

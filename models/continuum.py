@@ -30,16 +30,39 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from evs.mjcf_gen.params import Normalized, check_variant
-from evs.models.drives import SolitonMatched
+from evs.mjcf_gen.params import Normalized
 
 ArrayLike = float | np.ndarray
 
+# The continuum soliton's variants, each the long-wave limit of a chain force law
+# (evs.models.chain.VARIANTS), by its coupling f = 1 - s K in the U equation, s the sign of the
+# non-conservative k_theta term (docs/physics.md E2, E3): energy f = 1 (the energy-consistent
+# chain), printed f = 1 - K ((S13) as printed), eq1 f = 1 + K (the sign of Eq. (1), E2).
+SOLITON_VARIANTS: dict[str, float] = {"energy": 0.0, "printed": 1.0, "eq1": -1.0}
+
+
+def check_variant(variant: str) -> str:
+    """Return ``variant`` if it is one of :data:`SOLITON_VARIANTS`.
+
+    Raises:
+        ValueError: it is not (the message lists them).
+    """
+    if variant not in SOLITON_VARIANTS:
+        allowed = ", ".join(SOLITON_VARIANTS)
+        raise ValueError(f"unknown soliton variant {variant!r}: allowed {allowed}")
+    return variant
+
 
 def coupling(variant: str, K: ArrayLike) -> ArrayLike:
-    """Coupling factor f of the U equation: ``1 - K`` (printed (S13)) or ``1`` (energy)."""
-    check_variant(variant)
-    return 1.0 - np.asarray(K) if variant == "printed" else np.ones_like(np.asarray(K, float))
+    """Coupling factor f of the U equation: ``1 - s K`` (:data:`SOLITON_VARIANTS`): ``1 - K``
+    (printed (S13)), ``1`` (energy), ``1 + K`` (eq1).
+
+    Raises:
+        ValueError: an unknown variant.
+    """
+    s = SOLITON_VARIANTS[check_variant(variant)]
+    K = np.asarray(K, dtype=float)
+    return np.ones_like(K) if s == 0.0 else 1.0 - s * K
 
 
 def amplitude_limit(theta0: float) -> float:
@@ -140,12 +163,6 @@ class Soliton:
     def U(self, zeta: np.ndarray) -> np.ndarray:
         """Displacement profile (11), ``g A W (1 - tanh(zeta/W))``: (n,) units of a."""
         return self.g * self.A * self.W * (1.0 - np.tanh(np.asarray(zeta) / self.W))
-
-    def drive(self, T_peak: float) -> SolitonMatched:
-        """The soliton at X = 0 as a drive, its peak passing at ``T_peak``."""
-        if not self.exists:
-            raise ValueError(f"no soliton exists for A = {self.A} ({self.variant}): (S25) fails")
-        return SolitonMatched(A=self.A, c=self.c, W=self.W, g=self.g, T_peak=T_peak)
 
     def as_dict(self) -> dict[str, float | bool | str]:
         return {

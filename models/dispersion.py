@@ -25,8 +25,8 @@ import numpy as np
 from scipy.linalg import eigh
 from scipy.optimize import minimize_scalar
 
-from evs.mjcf_gen.params import Normalized, Params, check_variant
-from evs.models.chain import Chain
+from evs.mjcf_gen.params import Normalized, Params
+from evs.models.chain import Chain, check_variant
 from evs.models.continuum import coupling
 
 ArrayLike = float | np.ndarray
@@ -103,15 +103,14 @@ _MU_GRID = 2049
 
 def max_frequency(norm: Normalized, variant: str = "printed") -> float:
     """omega_max, the largest linear frequency of the chain (S33), units of sqrt(k/m): the
-    upper band's maximum over ``mu in [0, pi]`` (largest of a fine grid). ``variant`` may also
-    be the chain's ``eq1`` (docs/physics.md E2): its U equation's k_theta term has the printed
-    one's opposite sign, so its coupling is ``f = 1 + K``.
+    upper band's maximum over ``mu in [0, pi]`` (largest of a fine grid), for any chain variant
+    (``eq1``'s U equation has the printed k_theta term's opposite sign, so its coupling is
+    ``f = 1 + K``, docs/physics.md E2).
 
     Every finite chain's frequencies lie below it (a ring's are the bands at its wavenumbers;
     an open or driven chain's Hessian is the ring's less a hinge, and fewer dofs), so it sets
     RK4's stable step ``2 sqrt 2 / omega_max`` (:mod:`evs.models.chain_fast`)."""
-    check_variant(variant, ("energy", "printed", "eq1"))
-    f = 1.0 + norm.K if variant == "eq1" else float(coupling(variant, norm.K))
+    f = float(coupling(check_variant(variant), norm.K))
     mu = np.linspace(0.0, math.pi, _MU_GRID)
     a, d, bc, *_ = _entries(mu, norm, f)
     upper = 0.5 * (a + d) + np.sqrt(0.25 * (a - d) ** 2 + bc)

@@ -17,15 +17,15 @@ import math
 from evs.mjcf_gen.build import auto_timestep
 from evs.mjcf_gen.limits import describe_limits, physical_limits
 from evs.mjcf_gen.scene import Scene
-from evs.mjcf_gen.stability import LIMIT, is_above  # is_above: re-exported here
+from evs.mjcf_gen.stability import (  # is_above, UnstableTimestepError: re-exported here
+    LIMIT,
+    UnstableTimestepError,
+    is_above,
+)
 
 
 class DivergenceError(RuntimeError):
     """The integration blew up; the message names time, timestep and the likely cause."""
-
-
-class UnstableTimestepError(ValueError):
-    """The requested timestep is above the integrator's stability limit."""
 
 
 def energy_bound(scene: Scene) -> float:

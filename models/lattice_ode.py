@@ -280,11 +280,9 @@ class LatticeODE:
         # the last column's drive ([drive_right]), pushing toward -x; None: not driven
         self.drive_right = Mirrored(from_spec(scene.drive_right, p)) if scene.right_driven else None
         self._omega_max: float | None = None
-        # the base class's rotation is identically 0: skip evaluating it per RHS call
-        self._rotates = type(self.drive).rotation is not Drive.rotation or (
-            self.drive_right is not None
-            and type(self.drive_right.drive).rotation is not Drive.rotation
-        )
+        # whether either drive prescribes its column's rotation (the drive kind's predicate,
+        # the engine's too): else the driven rz is held at 0 and not evaluated per RHS call
+        self._rotates = scene.drive.rotates or scene.drive_right.rotates
 
     def _structure(self, scene: Scene) -> dict:
         """The attributes that do not depend on the drives (the lattice, its hinges, masses

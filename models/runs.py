@@ -10,7 +10,7 @@ This module owns:
   :func:`evs.models.trajectory.model_meta`), build_s, wall_s, versions, scene, settings,
   limits (how far the run went against the contact and strain limits of rigid squares on
   hinges, :func:`evs.mjcf_gen.limits.physical_limits`; a run past them says so on stderr) and
-  drive_reach (the drive's peak against the record's end,
+  drive_reach and drive_right_reach (each end's drive's peak against the record's end,
   :func:`evs.models.scene_drive.drive_reach`; a drive that has barely started says so);
 - what a scene and settings may ask before anything runs (:func:`check`): effects and
   boundaries the model does not describe, a timestep that does not divide the record period,
@@ -64,6 +64,7 @@ META_KEYS = (
     "settings",
     "limits",  # evs.mjcf_gen.limits.physical_limits of the records
     "drive_reach",  # evs.models.scene_drive.drive_reach: the drive's peak against the record
+    "drive_right_reach",  # the same of [drive_right] (None where the last column is not driven)
 )
 
 
@@ -688,9 +689,10 @@ def simulate(
     estimate = check(scene, settings)
     if progress is not False:  # one line, if over PROGRESS_ABOVE_S (the engine's build included)
         announce(estimate)
-    reach = drive_reach(scene)
-    if reach is not None and reach.barely_started:  # said before the run, which may be long
-        _warn(scene, settings, f"{reach.describe()} (meta['drive_reach'])")
+    reaches = {end: drive_reach(scene, end) for end in ("drive", "drive_right")}
+    for end, reach in reaches.items():  # said before the run, which may be long
+        if reach is not None and reach.barely_started:
+            _warn(scene, settings, f"{reach.describe()} (meta['{end}_reach'])")
     traj = MODELS[settings.model].run(scene, settings, progress)
     raw = traj.meta
     meta = {k: raw.get(k) for k in META_KEYS}
@@ -702,7 +704,7 @@ def simulate(
         "scene": scene.as_dict(),
         "settings": settings.as_dict(),
         "limits": limits,
-        "drive_reach": None if reach is None else reach.as_dict(),
+        **{f"{end}_reach": None if r is None else r.as_dict() for end, r in reaches.items()},
     }
     meta |= {k: v for k, v in raw.items() if k not in meta}  # model-specific extras
     traj.meta = meta

@@ -1,8 +1,8 @@
-"""A scene's ``[drive]`` spec turned into a :class:`evs.models.drives.Drive`.
+"""A scene's drives: ``[drive]`` and ``[drive_right]`` turned into
+:class:`evs.models.drives.Drive` signals, and how far each gets within the record.
 
-This is the one place that reads a :class:`evs.mjcf_gen.scene.DriveSpec`. It lives apart from
-``models/drives.py`` so that the drives depend on nothing else in ``models/``: the soliton drive
-needs the continuum soliton (9)-(11), and the continuum needs the chain's variants.
+Nothing here knows a drive kind: each kind's entry in the table of drive kinds
+(:data:`evs.models.drives.DRIVE_KINDS`) builds its signal and says when it peaks.
 """
 
 from __future__ import annotations
@@ -14,30 +14,26 @@ import numpy as np
 
 from evs.mjcf_gen.params import Params
 from evs.mjcf_gen.scene import DriveSpec, Scene
-from evs.models.continuum import soliton
-from evs.models.drives import Drive, Impact, Mirrored, Scaled, Sech, SolitonMatched, Table
+from evs.models.drives import Drive, Mirrored, kind
+from evs.models.drives.base import Unrotated
 
 
 def from_spec(spec: DriveSpec, params: Params) -> Drive:
-    """The SI drive of a scene's ``[drive]`` for ``params``.
+    """The SI drive of a scene's ``[drive]`` (or ``[drive_right]``, before it is mirrored) for
+    ``params``: its kind's ``signal`` (normalised drives, soliton and sech, are scaled with the
+    scene's own ``a`` and ``sqrt(m/k)``; the soliton uses the scene's derived
+    ``params.normalized()``, docs: "Rounding"). A drive whose kind does not rotate its column
+    (``spec.rotates`` false) has its rotation held at 0 whatever its signal's
+    (:class:`evs.models.drives.base.Unrotated`, where the signal has a rotation of its own), so
+    that every model reads the one predicate.
 
-    Normalised drives (soliton, sech) are scaled with the scene's own ``a`` and ``sqrt(m/k)``;
-    the soliton uses the scene's derived ``params.normalized()`` (docs: "Rounding")."""
-    v = spec.values
-    to_si = {"length": 1.0 / params.a, "time": 1.0 / params.time_scale}
-    if spec.kind == "none":
-        return Drive()
-    if spec.kind == "impact":
-        # t0 None ("auto", the default): models.drives.start_from_rest, 3 tau
-        return Impact(u_max=v["u_max"], v_max=v["v_max"], t0=v["t0"])
-    if spec.kind == "soliton":
-        sol = soliton(v["amplitude"], params.normalized(), v["variant"])
-        return Scaled(sol.drive(T_peak=v["lead_widths"] * sol.W / sol.c), **to_si)
-    if spec.kind == "sech":
-        return Scaled(Sech(B=v["B"], T_peak=v["T_peak"], amplitude=v["amplitude"]), **to_si)
-    if spec.kind == "table":
-        return Table.from_csv(v["file"])
-    raise ValueError(f"unknown drive kind {spec.kind!r}")
+    Raises:
+        ValueError: an unknown kind, or values its signal refuses.
+    """
+    drive = kind(spec.kind).signal(spec.values, params)
+    if not spec.rotates and type(drive).rotation is not Drive.rotation:
+        drive = Unrotated(drive)
+    return drive
 
 
 def drive_of(scene: Scene) -> Drive:
@@ -66,10 +62,10 @@ class DriveReach:
     """How far a scene's drive gets within its record (:func:`drive_reach`).
 
     Attributes:
-        kind: the drive's kind (``scene.drive.kind``).
-        peak_s: when the drive peaks, s: impact and soliton, its peak velocity (the impact's
-            t0, the soliton's rotation peak), where the displacement is half its final value;
-            sech and table, the largest ``|u_1|``.
+        kind: the drive's kind (``scene.drive.kind``, or ``scene.drive_right.kind``).
+        peak_s: when the drive peaks, s (its kind's ``reach``): impact and soliton, its peak
+            velocity (the impact's t0, the soliton's rotation peak), where the displacement is
+            half its final value; sech and table, the largest ``|u_1|``.
         record_s: the record's length, s (its last record time).
         u_max_m: the drive's largest ``|u_1|``, m (the impact's and soliton's final value).
         reached: the largest ``|u_1|`` within the record over ``u_max_m``.
@@ -80,6 +76,7 @@ class DriveReach:
     record_s: float
     u_max_m: float
     reached: float
+    end: str = "drive"  # the scene section: "drive" (column 0) or "drive_right" (the last)
 
     @property
     def barely_started(self) -> bool:
@@ -91,35 +88,40 @@ class DriveReach:
 
     def describe(self) -> str:
         """One clause: the drive's peak against the record's end, and how far it got."""
+        which = "" if self.end == "drive" else "right-end ([drive_right]) "
         return (
-            f"the {self.kind} drive peaks at t = {self.peak_s * 1e3:.4g} ms, past the record's "
-            f"end at {self.record_s * 1e3:.4g} ms: within the record the driven column reaches "
-            f"{self.reached:.2%} of its largest displacement ({self.u_max_m * 1e3:.4g} mm)"
+            f"the {which}{self.kind} drive peaks at t = {self.peak_s * 1e3:.4g} ms, past the "
+            f"record's end at {self.record_s * 1e3:.4g} ms: within the record the driven column "
+            f"reaches {self.reached:.2%} of its largest displacement ({self.u_max_m * 1e3:.4g} mm)"
         )
 
 
-def drive_reach(scene: Scene) -> DriveReach | None:
-    """The scene's drive against its record (:class:`DriveReach`); None for ``kind = "none"``.
+def reach_of(
+    spec: DriveSpec, params: Params, record: np.ndarray, end: str = "drive"
+) -> DriveReach | None:
+    """The drive ``spec`` (of the scene section ``end``) against the record times ``record``
+    (:class:`DriveReach`); None for a kind without a ``reach`` (``none``). The last column's
+    drive is the mirror image of its spec's, of the same ``|u_1|``.
 
     The largest ``|u_1|`` within the record is taken over the record times and 4097 even
     times from 0 to the last record (a peak between two records counts)."""
-    drive = drive_of(scene)
-    record = scene.run.record_times()
-    end = float(record[-1])
-    if isinstance(drive, Impact):
-        peak, u_max = float(drive.t0), drive.u_max
-    elif isinstance(drive, Scaled) and isinstance(drive.drive, SolitonMatched):
-        d = drive.drive
-        peak, u_max = d.T_peak / drive.time, 2.0 * d.g * d.A * d.W / drive.length
-    elif isinstance(drive, Scaled) and isinstance(drive.drive, Sech):
-        peak, u_max = drive.drive.T_peak / drive.time, drive.drive.amplitude / drive.length
-    elif isinstance(drive, Table):
-        t = np.linspace(drive.t[0], drive.t[-1], 16 * len(drive.t))
-        u = np.abs(drive.displacement(t)[0])
-        peak, u_max = float(t[np.argmax(u)]), float(u.max())
-    else:
+    entry = kind(spec.kind)
+    if entry.reach is None:
         return None
-    times = np.concatenate([record, np.linspace(0.0, end, 4097)])  # (the max: no sort needed)
+    drive = entry.signal(spec.values, params)
+    peak, u_max = entry.reach(drive)
+    last = float(record[-1])
+    times = np.concatenate([record, np.linspace(0.0, last, 4097)])  # (the max: no sort needed)
     within = float(np.abs(drive.displacement(times)[0]).max())
     reached = within / u_max if u_max > 0 else 1.0
-    return DriveReach(scene.drive.kind, peak, end, u_max, min(reached, 1.0))
+    return DriveReach(spec.kind, float(peak), last, float(u_max), min(reached, 1.0), end)
+
+
+def drive_reach(scene: Scene, end: str = "drive") -> DriveReach | None:
+    """The scene's ``[drive]`` (``end = "drive"``) or ``[drive_right]`` (``"drive_right"``)
+    against its record (:func:`reach_of`); None for a kind that does not move its column
+    (``none``, or a last column that is not driven)."""
+    if end not in ("drive", "drive_right"):
+        raise ValueError(f"end {end!r}: allowed drive, drive_right")
+    spec = scene.drive if end == "drive" else scene.drive_right
+    return reach_of(spec, scene.params, scene.run.record_times(), end)

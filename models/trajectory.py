@@ -2,8 +2,13 @@
 
 Arrays (SI): ``t`` (nt,) s; ``u``, ``v`` (nt, rows, cols) m, x and y displacement of each square's
 centre; ``theta`` (nt, rows, cols) rad in the paper's convention ``theta = (-1)^(i+j) rz``;
-optionally ``energy`` (nt,) J. ``meta`` holds the scene, parameters, model, variant, integrator,
-timestep, wall time and package versions. Files are written atomically.
+optionally ``energy`` (nt,) J, and, where the scene records them (``run.fields``), the
+velocities ``u_t``, ``v_t`` (nt, rows, cols) m/s and ``theta_t`` rad/s. ``state`` is the
+model's full state at the last record (:class:`evs.models.state.State`,
+:meth:`Trajectory.final_state`), to continue the run from. ``meta`` holds the scene,
+parameters, model, variant, integrator, timestep, wall time and package versions. Files are
+written atomically; a file keeps the state as the arrays ``state_q``, ``state_v`` and
+``meta["state"]`` (its time, model and layout).
 
 A file's meta also holds :data:`CHECKSUM_KEY`, the SHA-256 of its arrays
 (:func:`arrays_checksum`), written by :meth:`Trajectory.save`; :meth:`Trajectory.load` checks
@@ -29,9 +34,11 @@ from typing import Any
 import numpy as np
 
 from evs.mjcf_gen.files import atomic_write
+from evs.models.state import State, StateError
 
-ARRAYS = ("t", "u", "v", "theta", "energy")
+ARRAYS = ("t", "u", "v", "theta", "energy", "u_t", "v_t", "theta_t", "state_q", "state_v")
 REQUIRED = ("t", "u", "v", "theta")
+VELOCITIES = ("u_t", "v_t", "theta_t")  # the recorded velocities, where the scene asks for them
 # The meta keys that describe a model's own run, in the order of ``evs.models.runs.META_KEYS``
 # (which adds build_s, wall_s, versions, scene and settings).
 MODEL_META_KEYS = ("model", "method", "variant", "timestep", "rtol", "atol", "steps", "nfev")
@@ -45,7 +52,8 @@ UNVERIFIED = ("warn", "refuse")  # what Trajectory.load does with a file without
 
 def arrays_checksum(arrays: dict[str, np.ndarray | None]) -> str:
     """SHA-256 (64 hex digits) of a trajectory's arrays: for each of :data:`ARRAYS` present
-    (not None), in that order (t, u, v, theta, energy), the line ``"<name> <dtype> <shape>\n"``
+    (not None), in that order (t, u, v, theta, energy, u_t, v_t, theta_t, state_q, state_v), the
+    line ``"<name> <dtype> <shape>\n"``
     (numpy's ``dtype.str``, e.g. ``<f8``, and the shape as a Python tuple, e.g. ``(61, 6, 40)``),
     then the array's bytes in C order."""
     h = hashlib.sha256()
@@ -114,17 +122,26 @@ class Trajectory:
     theta: np.ndarray
     meta: dict[str, Any] = field(default_factory=dict)
     energy: np.ndarray | None = None
+    u_t: np.ndarray | None = None
+    v_t: np.ndarray | None = None
+    theta_t: np.ndarray | None = None
+    state: State | None = None
 
     def __post_init__(self) -> None:
         nt = len(self.t)
-        for name in ("u", "v", "theta"):
+        for name in ("u", "v", "theta", *VELOCITIES):
             a = getattr(self, name)
+            if a is None:
+                continue
             if a.ndim != 3 or a.shape[0] != nt:
                 raise ValueError(
                     f"Trajectory.{name} has shape {a.shape}: expected ({nt}, rows, cols)"
                 )
         if not (self.u.shape == self.v.shape == self.theta.shape):
             raise ValueError("Trajectory.u, v and theta must have the same shape")
+        for name in VELOCITIES:
+            if getattr(self, name) is not None and getattr(self, name).shape != self.u.shape:
+                raise ValueError(f"Trajectory.{name} must have u's shape {self.u.shape}")
         if self.energy is not None and self.energy.shape != (nt,):
             raise ValueError(f"Trajectory.energy has shape {self.energy.shape}: expected ({nt},)")
 
@@ -133,11 +150,35 @@ class Trajectory:
         """(rows, cols)."""
         return self.u.shape[1], self.u.shape[2]
 
+    def final_state(self) -> State:
+        """The model's state at the last record: run the same scene from it
+        (``simulate(scene, ..., initial_state=traj.final_state())``) to continue this run.
+
+        Raises:
+            StateError: the trajectory holds none (made by hand, or saved before states were
+                kept).
+        """
+        if self.state is None:
+            raise StateError(
+                "this trajectory holds no final state (made without a model, or saved before "
+                "states were kept): rerun it with evs.models.runs.simulate"
+            )
+        return self.state
+
+    def _arrays(self) -> dict[str, np.ndarray]:
+        """The arrays a file holds (:data:`ARRAYS`), the state's included."""
+        arrays = {k: getattr(self, k) for k in ARRAYS[:-2] if getattr(self, k) is not None}
+        if self.state is not None:
+            arrays |= {"state_q": self.state.q, "state_v": self.state.v}
+        return arrays
+
     def save(self, path: str | Path) -> Path:
         """Write an NPZ (arrays plus ``meta`` as JSON, with the arrays' checksum
-        :data:`CHECKSUM_KEY`) atomically."""
-        arrays = {k: getattr(self, k) for k in ARRAYS if getattr(self, k) is not None}
+        :data:`CHECKSUM_KEY`, and the final state's time, model and layout) atomically."""
+        arrays = self._arrays()
         meta = self.meta | {CHECKSUM_KEY: arrays_checksum(arrays)}
+        if self.state is not None:
+            meta |= {"state": self.state.as_meta()}
         meta = json.dumps(meta, sort_keys=True, default=_jsonable)
 
         def write(fh) -> None:
@@ -204,8 +245,10 @@ class Trajectory:
             raise bad(f"damaged or truncated ({type(exc).__name__}: {exc})") from None
         stored = meta.pop(CHECKSUM_KEY, None) if isinstance(meta, dict) else None
         try:
-            traj = cls(meta=meta, **arrays)
-        except (TypeError, ValueError) as exc:
+            state = _state(meta.pop("state", None) if isinstance(meta, dict) else None, arrays)
+            fields = {k: a for k, a in arrays.items() if k not in ("state_q", "state_v")}
+            traj = cls(meta=meta, state=state, **fields)
+        except (TypeError, ValueError, KeyError) as exc:
             raise bad(f"not a trajectory: {exc}") from None
         if stored is None:
             why = (
@@ -222,6 +265,13 @@ class Trajectory:
                 "or a damaged file"
             )
         return traj
+
+
+def _state(info: dict[str, Any] | None, arrays: dict[str, np.ndarray]) -> State | None:
+    """The State a file keeps (``meta["state"]`` and the arrays ``state_q``, ``state_v``)."""
+    if info is None and "state_q" not in arrays:
+        return None
+    return State(info["t"], arrays["state_q"], arrays["state_v"], info["model"], info["layout"])
 
 
 class TrajectoryFileError(ValueError):

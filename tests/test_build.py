@@ -7,8 +7,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evs.mjcf_gen.__main__ import generate
-from evs.mjcf_gen.build import compile_model, joint_addresses, to_xml
+from evs.mjcf_gen.build import compile_model, generate, joint_addresses, to_xml
 from evs.mjcf_gen.scene import Scene
 from evs.mjcf_gen.stability import free_dof_indices, max_frequency
 from evs.models.lattice_ode import LatticeODE

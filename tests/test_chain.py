@@ -153,7 +153,7 @@ def test_driven_chain_follows_drive_and_starts_at_rest(norm):
 
 
 def test_chain_validation(norm):
-    with pytest.raises(ValueError, match="unknown variant 'x': allowed energy, printed"):
+    with pytest.raises(ValueError, match="unknown chain variant 'x': allowed energy, printed, eq1"):
         Chain(4, norm, "x")
     with pytest.raises(ValueError, match="n = 1 squares"):
         Chain(1, norm)

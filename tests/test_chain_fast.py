@@ -13,8 +13,8 @@ import pytest
 from evs.mjcf_gen.params import normalized_preset
 from evs.models import chain_fast, continuum, dispersion
 from evs.models.chain import Chain
-from evs.models.chain_fast import UnstableTimestepError
-from evs.models.drives import Mirrored
+from evs.models.divergence import UnstableTimestepError
+from evs.models.drives import Mirrored, SolitonMatched
 
 NORM = normalized_preset("prl2017")
 VARIANTS = ("energy", "printed", "eq1")
@@ -30,7 +30,7 @@ RK4_VS_DOP853 = 1.5e-5
 
 def _soliton_drive(A: float = 0.05, variant: str = "printed"):
     sol = continuum.soliton(A, NORM, variant)
-    return sol.drive(8.0 * sol.W / sol.c)
+    return SolitonMatched.of(sol, 8.0 * sol.W / sol.c)
 
 
 @pytest.mark.parametrize("variant", VARIANTS)

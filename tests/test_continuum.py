@@ -117,5 +117,19 @@ def test_bad_amplitude(norm):
         soliton(-0.1, norm)
     with pytest.raises(ValueError, match="pi/4 - theta0"):
         soliton(math.pi / 4 - norm.theta0, norm)
-    with pytest.raises(ValueError, match="unknown variant"):
-        soliton(0.05, norm, "eq1")
+    with pytest.raises(ValueError, match="unknown soliton variant 'x': allowed energy, printed"):
+        soliton(0.05, norm, "x")
+
+
+def test_every_soliton_variant_has_its_coupling_and_an_unknown_one_is_refused(norm):
+    """f = 1 - s K, s the sign of the chain variant's non-conservative term: energy 1,
+    printed 1 - K ((S13)), eq1 1 + K (E2); no name falls back to f = 1 silently."""
+    from evs.models.continuum import SOLITON_VARIANTS, coupling
+
+    expected = {"energy": 1.0, "printed": 1.0 - norm.K, "eq1": 1.0 + norm.K}
+    assert set(SOLITON_VARIANTS) == set(expected)
+    for variant, f in expected.items():
+        assert float(coupling(variant, norm.K)) == f, variant  # exact: one operation each
+    for bad in ("x", "Energy", ""):
+        with pytest.raises(ValueError, match="unknown soliton variant"):
+            coupling(bad, norm.K)

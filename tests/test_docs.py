@@ -24,7 +24,7 @@ from evs.mjcf_gen.params import PRESETS, Normalized, normalized_preset, preset, 
 from evs.mjcf_gen.scene import Scene, SceneError
 from evs.models import dispersion
 from evs.models.continuum import soliton
-from evs.models.drives import Impact, start_from_rest
+from evs.models.drives import DRIVE_KINDS, Impact, start_from_rest
 
 from . import docs_blocks
 
@@ -433,7 +433,7 @@ def _watch_the_readers(monkeypatch) -> tuple[dict[str, set[str]], dict[tuple[str
 
 def _read_every_kind(monkeypatch, where):
     seen, choices = _watch_the_readers(monkeypatch)
-    for kind in scene_module.DRIVES:
+    for kind in DRIVE_KINDS:
         _load(_base(kind), where)
     seen["scene"] -= set(scene_module.SECTIONS)
     return seen, choices
@@ -456,7 +456,7 @@ def test_drive_right_reads_the_keys_of_drive_kind_by_kind(monkeypatch, where):
     its reader, on a scene of every drive kind given as ``[drive_right]``, looks for exactly
     the keys that ``[drive]``'s reader looks for, with the same choices."""
     seen, choices = _watch_the_readers(monkeypatch)
-    for kind in scene_module.DRIVES:
+    for kind in DRIVE_KINDS:
         raw = _base(kind)
         raw["drive_right"] = raw.pop("drive")
         seen["drive"].clear()
@@ -472,7 +472,9 @@ def test_drive_right_reads_the_keys_of_drive_kind_by_kind(monkeypatch, where):
 def test_every_key_named_in_scene_py_is_in_the_table():
     """A second net, for keys on paths no scene above reaches: every literal key that
     ``mjcf_gen/scene.py`` passes to ``take``, ``choice`` or ``quantity`` (a base name: one of
-    its spellings), or looks up in a reader's ``table``, is in the table."""
+    its spellings), or looks up in a reader's ``table``, is in the table; and so is every key
+    of every drive kind (its ``Key`` rows in the table of drive kinds), in ``[drive]``'s rows,
+    with its kind."""
     tree = ast.parse((ROOT / "mjcf_gen" / "scene.py").read_text(encoding="utf-8"))
     keys, bases = set(), set()
     for node in ast.walk(tree):
@@ -494,10 +496,17 @@ def test_every_key_named_in_scene_py_is_in_the_table():
             and isinstance(node.slice, ast.Constant)
         ):
             keys.add(node.slice.value)
-    assert len(keys) > 15 and len(bases) > 3  # the scan works
+    assert len(keys) > 10 and len(bases) >= 3  # the scan works
     spellings = {s for k in _key_table() for s in k.spellings}
     assert keys <= spellings, sorted(keys - spellings)
     assert all(any(s.startswith(f"{b}_") for s in spellings) for b in bases), bases
+    drive_rows = {(s, k.when) for k in _key_table() if k.section == "drive" for s in k.spellings}
+    declared = {
+        (s, kind.name) for kind in DRIVE_KINDS.values() for x in kind.keys
+        for s in x.spellings
+    }  # fmt: skip
+    assert len(declared) > 10  # the table of drive kinds is read
+    assert declared <= drive_rows, sorted(declared - drive_rows)
 
 
 @pytest.mark.parametrize(

@@ -8,7 +8,7 @@ from numpy.testing import assert_allclose
 
 from evs.mjcf_gen.params import preset
 from evs.models.continuum import soliton
-from evs.models.drives import Impact, Scaled, Sech, Table, start_from_rest
+from evs.models.drives import Impact, Scaled, Sech, SolitonMatched, Table, start_from_rest
 
 
 def _check_derivatives(fn, t, scale):
@@ -35,7 +35,7 @@ def test_impact_maxima_and_derivatives():
 
 def test_sech_and_soliton_derivatives(norm):
     _check_derivatives(Sech(B=5.0, T_peak=20.0).displacement, np.linspace(0, 40, 50), 1.0)
-    drv = soliton(0.05, norm, "printed").drive(T_peak=30.0)
+    drv = SolitonMatched.of(soliton(0.05, norm, "printed"), T_peak=30.0)
     T = np.linspace(0, 60, 61)
     _check_derivatives(drv.displacement, T, 1.0)
     _check_derivatives(drv.rotation, T, 1.0)

@@ -78,9 +78,9 @@ def test_installed_package_runs_from_another_directory(installed, tmp_path):
     cli = subprocess.run([installed / "bin" / "evs", "params", "--json"], capture_output=True,
                          text=True, cwd=tmp_path)  # fmt: skip
     assert cli.returncode == 0 and json.loads(cli.stdout)["preset"] == "prl2017"
-    gen = subprocess.run([installed / "bin" / "python", "-m", "evs.mjcf_gen", "--help"],
+    gen = subprocess.run([installed / "bin" / "evs", "gen", "sample_6x40", "--out", tmp_path / "x"],
                          capture_output=True, text=True, cwd=tmp_path)  # fmt: skip
-    assert gen.returncode == 0 and "python -m evs.mjcf_gen" in gen.stdout
+    assert gen.returncode == 0 and (tmp_path / "x" / "sample_6x40.xml").is_file(), gen.stderr
     code = "from evs.analysis import sweep; print(sweep.load_spec('impacts_lattice').source)"
     res = subprocess.run([py, "-c", code], capture_output=True, text=True, cwd=tmp_path)
     assert res.returncode == 0 and res.stdout.strip().startswith(str(installed)), res.stderr

@@ -170,20 +170,29 @@ def _imports(path: Path) -> set[str]:
 
 
 def test_drives_and_chain_import_nothing_that_imports_them_back():
-    """drives depends on nothing else in models/, and chain only on drives and trajectory (its
-    scene adapter, run_scene, is given the scene's drive): the old circle chain -> drives ->
-    continuum -> chain is gone, and continuum and dispersion take check_variant from
-    mjcf_gen/params.py (tests/test_architecture.py checks that no circle remains anywhere)."""
+    """The drive kinds (models/drives/) depend on nothing else in models/ but the continuum
+    (the soliton drive's signal), which depends on nothing in models/; chain only on drives
+    and trajectory (its scene adapter, run_scene, is given the scene's drive): the old circle
+    chain -> drives -> continuum -> chain is gone (tests/test_architecture.py checks that no
+    circle remains anywhere)."""
     models = ROOT / "models"
-    assert not {m for m in _imports(models / "drives.py") if m.startswith("evs.models")}
+    for path in (models / "drives").glob("*.py"):
+        used = {m for m in _imports(path) if m.startswith("evs.models")}
+        allowed = ("evs.models.drives", "evs.models.continuum")
+        assert all(m == "evs.models" or m.startswith(allowed) for m in used), (path, used)
+    assert not {m for m in _imports(models / "continuum.py") if m.startswith("evs.models")}
     assert {m for m in _imports(models / "chain.py") if m.startswith("evs.models")} == {
         "evs.models.drives",
         "evs.models.trajectory",  # model_meta; trajectory imports nothing from models/
     }
-    assert "evs.mjcf_gen.scene" not in _imports(models / "chain.py")  # the chain maps' digest
-    for user in ("continuum.py", "scene_drive.py", "drives.py"):
+    assert "evs.mjcf_gen.scene" not in _imports(models / "chain.py")
+    for user in ("continuum.py", "scene_drive.py"):
         assert "evs.models.chain" not in _imports(models / user), user
-    assert not {m for m in _imports(models / "trajectory.py") if m.startswith("evs.models")}
+    # trajectory imports only the state it keeps, which imports nothing from models/
+    assert {m for m in _imports(models / "trajectory.py") if m.startswith("evs.models")} == {
+        "evs.models.state"
+    }
+    assert not {m for m in _imports(models / "state.py") if m.startswith("evs.models")}
     # no module outside runs.py branches on the model's name
     for path in [*ROOT.glob("analysis/*.py"), *ROOT.glob("benchmarks/*.py")]:
         assert 'model == "' not in path.read_text(), path

@@ -116,14 +116,27 @@ def _sources(*packages: str) -> list[tuple[Path, ast.AST]]:
     ]
 
 
-def test_one_variants_tuple_and_no_record_period_by_hand():
-    """The chain's variants are spelled once (mjcf_gen/params.py, VARIANTS; the others derive
-    it), and no module writes the record period 1/3000 s by hand (it is the scene's)."""
+def test_one_variants_table_each_and_no_record_period_by_hand():
+    """The variants are spelled once per concept: the chain's force laws in models/chain.py
+    (VARIANTS, and COMPARED, the two the project compares) and the continuum soliton's in
+    models/continuum.py (SOLITON_VARIANTS); every other module takes them from there. No
+    module writes the record period 1/3000 s by hand (it is the scene's)."""
     spelled, by_hand = [], []
     for path, tree in _sources("mjcf_gen", "models", "analysis"):
         for n in ast.walk(tree):
-            if isinstance(n, ast.Assign) and isinstance(n.value, ast.Tuple):
-                values = {e.value for e in n.value.elts if isinstance(e, ast.Constant)}
+            if isinstance(n, ast.Assign | ast.AnnAssign) and isinstance(
+                n.value, ast.Tuple | ast.Dict
+            ):
+                if isinstance(n.value, ast.Tuple):
+                    elts = n.value.elts
+                else:  # a table of variants: name -> a number (not a mapping per variant)
+                    numbers = all(
+                        isinstance(v, ast.UnaryOp)
+                        or (isinstance(v, ast.Constant) and isinstance(v.value, float))
+                        for v in n.value.values
+                    )
+                    elts = n.value.keys if numbers else []
+                values = {e.value for e in elts if isinstance(e, ast.Constant)}
                 if {"energy", "printed"} <= values:
                     spelled.append(path.name)
             if (
@@ -133,7 +146,7 @@ def test_one_variants_tuple_and_no_record_period_by_hand():
                 and n.right.value == 3000
             ):
                 by_hand.append(f"{path.name}:{n.lineno}")
-    assert spelled == ["params.py"]
+    assert sorted(spelled) == ["chain.py", "chain.py", "continuum.py"]
     assert not by_hand
 
 

@@ -76,7 +76,7 @@ from evs.analysis.paper import TRACKED_ROW
 from evs.mjcf_gen.params import normalized_preset
 from evs.models import continuum
 from evs.models.chain import Chain
-from evs.models.drives import Drive, Mirrored
+from evs.models.drives import Drive, Mirrored, SolitonMatched
 from evs.models.runs import load_scene, simulate
 
 
@@ -141,7 +141,7 @@ def attempt(how: str, theta0_deg: float, su: float, sth: float, n: int = 160) ->
     s = continuum.soliton(OPPOSITE_A, norm, "energy")
     T_peak = LEAD_WIDTHS * s.W / s.c
     T_end = T_peak + (DISTANCES[-1] + 10) / s.c
-    drive = Signed(s.drive(T_peak=T_peak), su, sth)
+    drive = Signed(SolitonMatched.of(s, T_peak=T_peak), su, sth)
     sol = Chain(n, norm, "energy").simulate(
         T_end, drive=drive, T_eval=np.arange(0.0, T_end, 0.5), rtol=CHAIN_RTOL, atol=CHAIN_ATOL
     )

@@ -10,11 +10,11 @@ import numpy as np
 
 from evs.analysis import discrete_soliton
 from evs.analysis.experiments.result import Result as _Result
-from evs.mjcf_gen.params import VARIANTS as PARAM_VARIANTS
 from evs.mjcf_gen.params import normalized_preset
+from evs.models.chain import COMPARED
 
 A = 0.05
-VARIANTS = PARAM_VARIANTS[::-1]  # the printed (S8) first, as the paper's figures
+VARIANTS = COMPARED  # the printed (S8) first, as the paper's figures
 N_FINE = 2000  # points of the continuum's curves
 
 

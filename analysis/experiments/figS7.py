@@ -14,7 +14,7 @@ from evs.analysis.paper import paper_value
 from evs.mjcf_gen.params import normalized_preset
 from evs.models import continuum
 from evs.models.chain import Chain, ChainSolution
-from evs.models.drives import Sech
+from evs.models.drives import Sech, SolitonMatched
 from evs.models.trajectory import Trajectory
 
 SOLITON_A = 0.05
@@ -41,7 +41,7 @@ def soliton_response(
     T_peak = 8.0 * s.W / s.c
     T_end = T_peak + 140.0
     sol = Chain(n, norm, variant).simulate(
-        T_end, drive=s.drive(T_peak), T_eval=np.arange(0.0, T_end, 1.0)
+        T_end, drive=SolitonMatched.of(s, T_peak), T_eval=np.arange(0.0, T_end, 1.0)
     )
     return track_solution(sol)
 

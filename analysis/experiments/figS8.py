@@ -8,11 +8,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from evs.analysis.experiments.result import Result as _Result
-from evs.mjcf_gen.params import VARIANTS as PARAM_VARIANTS
 from evs.mjcf_gen.params import Normalized, normalized_preset
 from evs.models import dispersion
+from evs.models.chain import COMPARED
 
-VARIANTS = PARAM_VARIANTS[::-1]  # the printed (S8) first, as the paper's figures
+VARIANTS = COMPARED  # the printed (S8) first, as the paper's figures
 
 
 @dataclass(frozen=True)

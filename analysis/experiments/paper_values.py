@@ -20,7 +20,9 @@ from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.paper import PaperValue, k_from_s34, paper_value
 from evs.mjcf_gen.params import normalized_preset, preset
 from evs.models import continuum, dispersion
-from evs.models.chain import VARIANTS
+from evs.models.chain import COMPARED
+
+VARIANTS = COMPARED[::-1]  # the energy chain, then (S8) as printed
 
 
 @dataclass(frozen=True)

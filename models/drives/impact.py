@@ -1,0 +1,77 @@
+"""The drive kind ``impact``: ``u_1(t) = u_max/2 (1 + tanh((t - t0)/tau))`` (docs/physics.md,
+"Drives"; the measured impacts of Fig. 1, 2 and S2 are "close to tanh")."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from evs.mjcf_gen.drive_kinds import DriveKind, Key, never
+from evs.mjcf_gen.units import LENGTH, SPEED, TIME
+from evs.models.drives.base import ArrayLike, Drive, Triple, check_positive
+
+# The impact's peak velocity, in units of tau, that makes it start from rest: at t = 0,
+# u_1 = u_max/2 (1 - tanh 3) = 0.25% of u_max and du_1/dt = v_max sech^2 3 = 1% of v_max.
+START_FROM_REST_TAUS = 3.0
+
+
+def start_from_rest(u_max: float, v_max: float) -> float:
+    """The impact's time of peak velocity ``t0 = 3 tau``, ``tau = u_max/(2 v_max)``: the drive
+    then starts from rest (``u_1(0)`` = 0.25% of u_max). The one rule for the impact's start:
+    a scene's ``t0_ms = "auto"`` (and no t0) and :class:`Impact` without ``t0`` use it."""
+    return START_FROM_REST_TAUS * (u_max / (2.0 * v_max))
+
+
+@dataclass(frozen=True)
+class Impact(Drive):
+    """Impact-like drive ``u_1(t) = u_max/2 (1 + tanh((t - t0)/tau))``, ``tau = u_max/(2 v_max)``.
+
+    The tanh profile has maximum ``u_max`` and maximum velocity ``v_max`` (docs/physics.md,
+    "Drives"; Fig. S2 profiles are "close to tanh").
+
+    Attributes:
+        u_max: final displacement (m, or units of a).
+        v_max: peak velocity (m/s, or normalised).
+        t0: time of the peak velocity (s, or normalised); default (None)
+            :func:`start_from_rest`, 3 tau.
+    """
+
+    u_max: float
+    v_max: float
+    t0: float | None = None
+
+    def __post_init__(self) -> None:
+        check_positive(self, "u_max", "v_max")
+        if self.t0 is None:
+            object.__setattr__(self, "t0", start_from_rest(self.u_max, self.v_max))
+        check_positive(self, "t0")
+
+    @property
+    def tau(self) -> float:
+        return self.u_max / (2.0 * self.v_max)
+
+    def displacement(self, t: ArrayLike) -> Triple:
+        x = (np.asarray(t, dtype=float) - self.t0) / self.tau
+        th = np.tanh(x)
+        sech2 = 1.0 - th**2
+        u = 0.5 * self.u_max * (1.0 + th)
+        v = self.v_max * sech2  # u_max/(2 tau) = v_max
+        a = -2.0 * self.v_max / self.tau * sech2 * th
+        return u, v, a
+
+
+KIND = DriveKind(
+    "impact",
+    "the tanh impact u_1(t) = u_max/2 (1 + tanh((t - t0)/tau)), tau = u_max/(2 v_max)",
+    keys=(
+        Key("u_max", "final displacement u_max of the tanh impact", LENGTH, "mm"),
+        Key("v_max", "peak velocity v_max of the impact", SPEED, "mm_s"),
+        # None ("auto", the default): start_from_rest, 3 tau
+        Key("t0", "time t0 of the peak velocity", TIME, "ms", default=None, auto=True),
+    ),
+    rotates=never,
+    signal=lambda v, params: Impact(u_max=v["u_max"], v_max=v["v_max"], t0=v["t0"]),
+    # the displacement rises monotonically, by half at the peak velocity t0, to u_max
+    reach=lambda drive: (float(drive.t0), float(drive.u_max)),
+)
