@@ -40,7 +40,6 @@ shared with other work the wall-time ratios move by tens of percent.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import json
 import os
 import resource
@@ -49,7 +48,6 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Iterator
 from pathlib import Path
 
 import mujoco
@@ -63,6 +61,8 @@ from evs.models.runs import load_scene, simulate
 from evs.models.trajectory import versions
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))  # the temporary-worktree helper is the tests' (tests/worktree.py)
+from tests.worktree import importable, worktree  # noqa: E402
 
 SPECS = ROOT / "analysis" / "sweeps"
 OUT = ROOT / "benchmarks" / "results" / "sweep.json"
@@ -356,8 +356,8 @@ def overheads(tmp: Path) -> dict:
 def overheads_before(tmp: Path, before: str) -> dict:
     """:func:`overheads` with ``before``'s code (a temporary git worktree on PYTHONPATH), in a
     subprocess."""
-    with _worktree(before, tmp / "before-overheads") as tree:
-        _, pythonpath = _importable(tree, tmp)
+    with worktree(before, tmp / "before-overheads") as tree:
+        _, pythonpath = importable(tree, tmp)
         out = tmp / "before-overheads.json"
         env = os.environ | {"PYTHONPATH": str(pythonpath)}
         cmd = [sys.executable, __file__, "--only", "overheads", "--out", str(out)]
@@ -365,17 +365,6 @@ def overheads_before(tmp: Path, before: str) -> dict:
         res = json.loads(out.read_text())["overheads"]["after"]
         res["commit"] = _commit(before)
         return res
-
-
-@contextlib.contextmanager
-def _worktree(commit: str, tree: Path) -> Iterator[Path]:
-    """``commit`` checked out (detached) at ``tree`` as a temporary git worktree."""
-    git = ["git", "-C", str(ROOT), "worktree"]
-    subprocess.run([*git, "add", "--detach", str(tree), commit], check=True, capture_output=True)
-    try:
-        yield tree
-    finally:
-        subprocess.run([*git, "remove", "--force", str(tree)], check=True, capture_output=True)
 
 
 def setup_vs_stepping(repeats: int = 9) -> dict:
@@ -422,31 +411,16 @@ def whole_process(tmp: Path) -> dict:
     }
 
 
-def _importable(tree: Path, tmp: Path) -> tuple[str, Path]:
-    """The CLI module of a source tree and the PYTHONPATH that imports it from that tree, not
-    from the installed package: trees from before the ``evs`` install name import their three
-    folders at the top level; later ones get an ``evs`` folder of links to them (PYTHONPATH
-    comes before the editable install's finder)."""
-    if '"evs.analysis"' not in (tree / "pyproject.toml").read_text():
-        return "analysis.cli", tree
-    path = tmp / f"path-{tree.name}" / "evs"
-    path.mkdir(parents=True, exist_ok=True)
-    for pkg in ("mjcf_gen", "models", "analysis"):
-        if not (path / pkg).exists():
-            (path / pkg).symlink_to(tree / pkg)
-    return "evs.analysis.cli", path.parent
-
-
 def fig4(tmp: Path, before: str | None) -> dict:
     def timed(tree: Path, tag: str) -> float:
-        module, pythonpath = _importable(tree, tmp)
+        module, pythonpath = importable(tree, tmp)
         env = os.environ | {"PYTHONPATH": str(pythonpath), "EVS_CACHE": str(tmp / f"cache-{tag}")}
         cmd = [sys.executable, "-m", module, "figure", "fig4", "--out", str(tmp / tag)]
         return _process(cmd, env=env, cwd=tree)
 
     out = {"after_s": timed(ROOT, "after"), "after_commit": _commit("HEAD")}
     if before:
-        with _worktree(before, tmp / "before") as tree:
+        with worktree(before, tmp / "before") as tree:
             out["before_s"] = timed(tree, "before")
             out["before_commit"] = _commit(before)
     return out

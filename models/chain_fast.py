@@ -11,11 +11,13 @@ optionally at square n-1:
   sin/cos (:func:`evs.models.sincos.sincos_into`, 1.1e-16 from numpy's; libm's scalar calls
   were most of the kernel's time); they differ from it by rounding
   (tests/test_chain_fast.py).
-* :func:`simulate`: classical RK4 whose whole time loop runs in numba, as the lattice's
-  (:mod:`evs.models.lattice_ode`). The steps go from record to record: each interval between
-  consecutive output times (and from T = 0 to the first) is cut into the fewest equal steps
-  of at most ``timestep``, so every record is at an exact step end, whatever the output times
-  (the step varies a little from interval to interval; the method stays fourth order). Before
+* :func:`simulate`: classical RK4 whose whole time loop runs in numba, the lattice's
+  (:func:`evs.models.integrators.rk4`, with :func:`_accel`, the integrators' signature:
+  (S8)'s forces read neither the velocities nor the time). The steps go from record to
+  record: each interval between consecutive output times (and from T = 0 to the first) is
+  cut into the fewest equal steps of at most ``timestep``, so every record is at an exact
+  step end, whatever the output times (the step varies a little from interval to interval;
+  the method stays fourth order). Before
   the loop the drives are evaluated, vectorised, at every stage time ``t_n``, ``t_n + h_n/2``,
   ``t_n + h_n`` (the forces need only the driven squares' positions; their velocities enter
   the records, filled in from the drives afterwards).
@@ -34,7 +36,6 @@ apart from the stepping (``meta["compile_s"]``; ``meta["wall_s"]`` is the steppi
 from __future__ import annotations
 
 import functools
-import math
 import time
 from collections.abc import Callable
 
@@ -43,6 +44,7 @@ import numpy as np
 
 from evs.mjcf_gen.params import normalized_preset
 from evs.mjcf_gen.stability import LIMIT, UnstableTimestepError, is_above
+from evs.models import integrators
 from evs.models.chain import VARIANTS, Chain, ChainSolution
 from evs.models.dispersion import max_frequency as band_max_frequency
 from evs.models.drives import Drive
@@ -104,24 +106,27 @@ def _forces(U, th, L, R, c0, t0, K, extra, FU, G, ws):  # pragma: no cover - com
 
 
 @numba.njit(cache=True)
-def _rhs_kernel(y, drv, first, stop, n, p, L, R, full):  # pragma: no cover - compiled
-    """``f(y) = (velocities, accelerations)`` as a new array (what ``solve_ivp`` wants)."""
+def _rhs_kernel(t, y, drv, ctx):  # pragma: no cover - compiled
+    """``f(t, y) = (velocities, accelerations)`` as a new array (what ``solve_ivp`` wants)."""
     m = y.shape[0]
     nq = m // 2
     out = np.empty(m)
     for k in range(nq):
         out[k] = y[nq + k]
-    _accel(y, drv, first, stop, n, p, L, R, out, nq, full)
+    _accel(y[:nq], y[nq:], t, drv, out[nq:], ctx)
     return out
 
 
 @numba.njit(cache=True)
-def _accel(q, drv, first, stop, n, p, L, R, out, off, full):  # pragma: no cover - compiled
-    """``out[off:off + 2 nf]`` = the accelerations ``(U'', theta'')`` of the free squares
-    ``first .. stop - 1`` of a chain of ``n`` at their positions ``q[:2 nf] = (U, theta)``, the
-    driven squares at ``drv = (U_0, theta_0, U_{n-1}, theta_{n-1})`` (only the driven ones are
-    read). ``p = (cos theta0, theta0, K, inv_theta_mass, extra)``; ``full`` (9, max(n, nh))
-    scratch."""
+def _accel(q, v, t, drv, out, ctx):  # pragma: no cover - compiled
+    """``out`` (2 nf,) = the accelerations ``(U'', theta'')`` of the free squares ``first ..
+    stop - 1`` of a chain of ``n`` at their positions ``q = (U, theta)`` (2 nf,), the driven
+    squares at ``drv = (U_0, theta_0, U_{n-1}, theta_{n-1})`` (only the driven ones are read);
+    the integrators' signature (:mod:`evs.models.integrators`): (S8)'s forces read neither the
+    velocities ``v`` nor the time ``t``. ``ctx = (first, stop, n, p, L, R, full)``
+    (:func:`_layout`): ``p = (cos theta0, theta0, K, inv_theta_mass, extra)``, ``full``
+    (9, max(n, nh)) scratch."""
+    first, stop, n, p, L, R, full = ctx
     nf = stop - first
     U, th, FU, G = full[0, :n], full[1, :n], full[2, :n], full[3, :n]
     for k in range(nf):
@@ -136,54 +141,15 @@ def _accel(q, drv, first, stop, n, p, L, R, out, off, full):  # pragma: no cover
     _forces(U, th, L, R, p[0], p[1], p[2], p[4], FU, G, full[4:9])
     inv = p[3]
     for k in range(nf):
-        out[off + k] = FU[first + k]
-        out[off + nf + k] = inv * G[first + k]
+        out[k] = FU[first + k]
+        out[nf + k] = inv * G[first + k]
 
 
 @numba.njit(cache=True)
-def _rk4_kernel(y0, hs, rec, drv, first, stop, n, p, L, R, full, yrec):  # pragma: no cover
-    """Classical RK4 from ``y0 = (q, v)`` over the steps ``hs`` (nsteps,); after step ``k``
-    the state goes to ``yrec[r]`` (r counting up from ``yrec``'s first free row) where
-    ``rec[k]``. ``drv[i]`` (4,): the drives at stage time ``i`` (``t_k``, ``t_k + hs[k]/2``,
-    ``t_{k+1}`` at ``2k``, ``2k + 1``, ``2k + 2``). Returns the number of steps done: all, or
-    up to the first whose state is not finite.
-
-    Written for ``q' = v, v' = a(q)`` as the lattice's kernel: the stage values ``y + c h k``
-    are ``(q + c h V, v + c h A)``, the same operations as RK4 on the first-order state."""
-    nq = y0.shape[0] // 2
-    q, v = y0[:nq].copy(), y0[nq:].copy()
-    a1, a2, a3, a4 = np.empty(nq), np.empty(nq), np.empty(nq), np.empty(nq)
-    v2, v3, v4, qs = np.empty(nq), np.empty(nq), np.empty(nq), np.empty(nq)
-    r = yrec.shape[0] - int(rec.sum())
-    for k in range(hs.shape[0]):
-        h = hs[k]
-        half, sixth = 0.5 * h, h / 6.0
-        i = 2 * k
-        _accel(q, drv[i], first, stop, n, p, L, R, a1, 0, full)
-        for j in range(nq):
-            qs[j] = q[j] + half * v[j]
-            v2[j] = v[j] + half * a1[j]
-        _accel(qs, drv[i + 1], first, stop, n, p, L, R, a2, 0, full)
-        for j in range(nq):
-            qs[j] = q[j] + half * v2[j]
-            v3[j] = v[j] + half * a2[j]
-        _accel(qs, drv[i + 1], first, stop, n, p, L, R, a3, 0, full)
-        for j in range(nq):
-            qs[j] = q[j] + h * v3[j]
-            v4[j] = v[j] + h * a3[j]
-        _accel(qs, drv[i + 2], first, stop, n, p, L, R, a4, 0, full)
-        finite = True
-        for j in range(nq):
-            q[j] += sixth * (v[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j])
-            v[j] += sixth * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j])
-            finite = finite and math.isfinite(q[j]) and math.isfinite(v[j])
-        if not finite:
-            return k
-        if rec[k]:
-            yrec[r, :nq] = q
-            yrec[r, nq:] = v
-            r += 1
-    return hs.shape[0]
+def _rk4_kernel(ctx, q0, v0, hs, rec, ts, drv, out):  # pragma: no cover - compiled
+    """:func:`evs.models.integrators.rk4` with :func:`_accel` (its arguments and return),
+    compiled and cached as one kernel."""
+    return integrators.rk4(_accel, ctx, q0, v0, hs, rec, ts, drv, out)
 
 
 # ---- the chain as the kernels see it ---------------------------------------------------------
@@ -197,7 +163,7 @@ def _params(chain: Chain) -> np.ndarray:
 
 def _layout(chain: Chain, drive: Drive | None, drive_right: Drive | None):
     """``(first, stop, n, p, L, R, scratch)``: the free squares ``first .. stop - 1`` (as
-    :meth:`Chain.rhs` orders them) and the kernels' arguments."""
+    :meth:`Chain.rhs` orders them) and the kernels' arguments: the ``ctx`` of :func:`_accel`."""
     if drive_right is not None and drive is None:
         raise ValueError("drive_right needs a drive of square 0 too (a Drive() holds it)")
     n = chain.n
@@ -224,12 +190,13 @@ def _drives_at(T: float | np.ndarray, drive: Drive | None, drive_right: Drive | 
 def accelerations(chain: Chain, U: np.ndarray, th: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """:meth:`Chain.accelerations` of one state ``U``, ``th`` (n,) by the compiled kernel:
     ``(U'', theta'')``, each (n,), the same to rounding."""
-    first, stop, n, p, L, R, scratch = _layout(chain, None, None)
+    ctx = _layout(chain, None, None)
+    n = chain.n
     q = np.ascontiguousarray(np.concatenate([U, th]), dtype=np.float64)
     if q.shape != (2 * n,):
         raise ValueError(f"U and th have shapes {np.shape(U)}, {np.shape(th)}: expected ({n},)")
     out = np.empty(2 * n)
-    _accel(q, np.zeros(4), first, stop, n, p, L, R, out, 0, scratch)
+    _accel(q, np.zeros(2 * n), 0.0, np.zeros(4), out, ctx)
     return out[:n], out[n:]
 
 
@@ -238,12 +205,12 @@ def rhs(
 ) -> Callable[[float, np.ndarray], np.ndarray]:
     """:meth:`Chain.rhs` computed by the compiled kernel: ``y' = f(T, y)``, ``y`` the free
     squares' ``(U, theta, U', theta')`` in the same order; the same values to rounding."""
-    first, stop, n, p, L, R, scratch = _layout(chain, drive, drive_right)
+    ctx = _layout(chain, drive, drive_right)
 
     def f(T: float, y: np.ndarray) -> np.ndarray:
         drv = _drives_at(T, drive, drive_right)
         y = np.ascontiguousarray(y, dtype=np.float64)
-        return _rhs_kernel(y, drv, first, stop, n, p, L, R, scratch)
+        return _rhs_kernel(float(T), y, drv, ctx)
 
     return f
 
@@ -301,28 +268,17 @@ def _tiny():
 def compile() -> dict[str, float]:
     """Compile (or load from numba's cache) both kernels; seconds each took, 0 when they were
     already compiled in this process."""
-    first, stop, n, p, L, R, scratch = _tiny()
+    ctx = _tiny()
+    first, stop = ctx[0], ctx[1]
     y = np.zeros(4 * (stop - first))
+    q, v = y[: len(y) // 2], y[len(y) // 2 :]
     one = np.ones(1)
     return {
-        "rhs": compile_time(
-            _rhs_kernel, lambda: _rhs_kernel(y, np.zeros(4), first, stop, n, p, L, R, scratch)
-        ),
+        "rhs": compile_time(_rhs_kernel, lambda: _rhs_kernel(0.0, y, np.zeros(4), ctx)),
         "rk4": compile_time(
             _rk4_kernel,
             lambda: _rk4_kernel(
-                y,
-                one,
-                one > 0,
-                np.zeros((3, 4)),
-                first,
-                stop,
-                n,
-                p,
-                L,
-                R,
-                scratch,
-                np.empty((1, len(y))),
+                ctx, q, v, one, one > 0, np.zeros(3), np.zeros((3, 4)), np.empty((1, len(y)))
             ),
         ),
     }
@@ -387,7 +343,8 @@ def simulate(
             f"({LIMIT[METHOD]:.3g}/omega_max, omega_max = {omega:.5g}): allowed timestep <= "
             f"{limit:.4g}"
         )
-    first, stop, n, p, L, R, scratch = _layout(chain, drive, drive_right)
+    ctx = _layout(chain, drive, drive_right)
+    first, stop, n = ctx[0], ctx[1], ctx[2]
     y0 = np.ascontiguousarray(
         chain.initial_state(U0, theta0, V0, omega0, first=first, stop=stop), dtype=np.float64
     )
@@ -398,7 +355,9 @@ def simulate(
     yrec = np.empty((len(T_eval), len(y0)))
     if T_eval[0] == 0:
         yrec[0] = y0
-    done = _rk4_kernel(y0, hs, rec, drv, first, stop, n, p, L, R, scratch, yrec)
+    nq = len(y0) // 2
+    q0, v0 = y0[:nq], y0[nq:]
+    done = _rk4_kernel(ctx, q0, v0, hs, rec, stages, drv, yrec[len(yrec) - int(rec.sum()) :])
     wall = time.perf_counter() - wall
     nf = stop - first
     kinetic = (

@@ -10,7 +10,10 @@ of convergence:
   order (tests/test_engine.py measures the slope). A run's loop takes the drive from tables
   evaluated once at every stage time (:meth:`Engine.drive_table`) and computes the stages in
   place in two small compiled loops (:class:`_RK4`): :meth:`Engine.rk4_step`, step by step,
-  to the bit, with little Python between the ``mj_forward`` calls.
+  to the bit, with little Python between the ``mj_forward`` calls. Their arithmetic is the
+  lattice's and the chain's compiled RK4's (:func:`evs.models.integrators.stage` and
+  :func:`evs.models.integrators.update`); the loop itself cannot be theirs, since MuJoCo
+  computes each stage's accelerations.
 - ``Euler`` and ``implicitfast``: MuJoCo's own ``mj_step``, with the drive set at the start of
   each step. Both are first order.
 - ``mujoco-RK4``: MuJoCo's built-in RK4, which holds the driven qpos and qvel constant across its
@@ -69,6 +72,7 @@ from evs.mjcf_gen.scene import (
     parse_timestep,
 )
 from evs.mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
+from evs.models import integrators
 from evs.models.divergence import (
     DivergenceError,  # noqa: F401 (re-exported: evs.models.engine.DivergenceError)
     UnstableTimestepError,  # noqa: F401 (re-exported)
@@ -498,15 +502,13 @@ def simulate(
 
 @numba.njit(cache=True)
 def _rk4_stage(qpos, qvel, q0, v0, v, a, c, adr, dq, dv, v_out, a_out):  # pragma: no cover
-    """One RK4 stage's state: ``qpos = q0 + c v``, ``qvel = v0 + c a`` (the same two
-    operations per element as numpy's ``q0 + c * v``), ``v_out = qvel``, ``a_out = a`` (the
-    previous stage's qacc, kept), then the driven joints ``adr`` at ``(dq, dv)``."""
+    """One RK4 stage's state: ``qpos = q0 + c v``, ``qvel = v0 + c a``
+    (:func:`evs.models.integrators.stage`), ``v_out = qvel``, ``a_out = a`` (the previous
+    stage's qacc, kept), then the driven joints ``adr`` at ``(dq, dv)``."""
+    integrators.stage(q0, v0, c, v, a, qpos, qvel)
     for i in range(qpos.shape[0]):
-        ai = a[i]
-        qpos[i] = q0[i] + c * v[i]
-        qvel[i] = v0[i] + c * ai
         v_out[i] = qvel[i]
-        a_out[i] = ai
+        a_out[i] = a[i]
     for j in range(adr.shape[0]):
         qpos[adr[j]] = dq[j]
         qvel[adr[j]] = dv[j]
@@ -516,12 +518,11 @@ def _rk4_stage(qpos, qvel, q0, v0, v, a, c, adr, dq, dv, v_out, a_out):  # pragm
 def _rk4_update(
     qpos, qvel, q0, v0, v2, v3, v4, a1, a2, a3, a4, h6, adr, dq, dv
 ):  # pragma: no cover
-    """RK4's update in :meth:`Engine.rk4_step`'s order of operations, ``q0 + h/6 (v0 + 2 v2 +
-    2 v3 + v4)`` and ``v0 + h/6 (a1 + 2 a2 + 2 a3 + a4)``, then the driven joints at
-    ``(dq, dv)``."""
-    for i in range(qpos.shape[0]):
-        qpos[i] = q0[i] + h6 * (((v0[i] + 2.0 * v2[i]) + 2.0 * v3[i]) + v4[i])
-        qvel[i] = v0[i] + h6 * (((a1[i] + 2.0 * a2[i]) + 2.0 * a3[i]) + a4[i])
+    """RK4's update (:func:`evs.models.integrators.update`), in :meth:`Engine.rk4_step`'s order
+    of operations, ``q0 + h/6 (v0 + 2 v2 + 2 v3 + v4)`` and ``v0 + h/6 (a1 + 2 a2 + 2 a3 +
+    a4)``, then the driven joints at ``(dq, dv)`` (a state that is not finite is the
+    divergence check's, at the records)."""
+    integrators.update(q0, v0, h6, v0, v2, v3, v4, a1, a2, a3, a4, qpos, qvel)
     for j in range(adr.shape[0]):
         qpos[adr[j]] = dq[j]
         qvel[adr[j]] = dv[j]

@@ -1,4 +1,4 @@
-"""The vertex-spring lattice without MuJoCo: the engine's independent reference, and a fast path.
+"""The vertex-spring lattice without MuJoCo: the engine's independent reference (numpy).
 
 The same energy as the MJCF, written directly:
 
@@ -11,9 +11,10 @@ forces are ``-k w g`` on vertex b and ``+k w g`` on vertex a, and their torques 
 A periodic lattice's wrap hinges take vertex b on the image of square b one period up
 (``Hinges.shift``: its rest centre is ``c_b + (0, rows a)``).
 A new hinge law goes in :meth:`LatticeODE._vertex_hinge` (numpy: forces and energy) and
-:func:`_vertex_hinge_force` (the compiled kernel's forces), the two places it is written.
-The anisotropic law of a scene with ``physics.k_s_over_k`` is the second such pair,
-:meth:`LatticeODE._anisotropic_hinge` and :func:`_anisotropic_hinge_force`:
+:func:`evs.models.lattice_fast._vertex_hinge_force` (the compiled kernel's forces), the two
+places it is written. The anisotropic law of a scene with ``physics.k_s_over_k`` is the second
+such pair, :meth:`LatticeODE._anisotropic_hinge` and
+:func:`evs.models.lattice_fast._anisotropic_hinge_force`:
 ``V_h = w [k (n.g)^2 + k_s (t.g)^2] / 2``, n the hinge's rest ligament axis
 (``Hinges.axes``), t = (-n_y, n_x).
 Column 0 follows the drive exactly: its x and rz (and their rates) are known functions of time;
@@ -24,23 +25,25 @@ Two right-hand sides compute the same forces:
 * ``rhs="numpy"`` (:meth:`LatticeODE.rhs`): vectorised over hinges (``np.bincount`` gathers per
   square). It stays the reference: the compiled path is tested against it (to 1e-12; they
   differ by rounding, ~4e-16).
-* ``rhs="numba"`` (:meth:`LatticeODE.rhs_numba`, the default): ``@numba.njit(cache=True)``
-  kernels with plain loops over squares and hinges, the same arithmetic hinge by hinge, with a
-  vectorisable sin/cos (:func:`evs.models.sincos.sincos_into`) and reciprocal masses. The drive
-  is a Python object, so the wrapper evaluates it at ``t`` with numpy and hands the kernel the
-  driven column's ``u`` and ``theta``.
+* ``rhs="numba"`` (:meth:`LatticeODE.rhs_numba`, the default): the compiled kernels of
+  :mod:`evs.models.lattice_fast`, plain loops over squares and hinges, the same arithmetic
+  hinge by hinge. The drive is a Python object, so the wrapper evaluates it at ``t`` with numpy
+  and hands the kernel the driven columns' ``u`` and ``theta`` (:meth:`LatticeODE._drives_at`).
 
 Integrators: the ``solve_ivp`` methods (:data:`METHODS`) with either right-hand side, and
 ``method="RK4"`` (compiled only): classical fixed-step Runge-Kutta whose whole time loop runs
-in numba. Before the loop the drive is evaluated, vectorised, at every stage time ``t_n``,
-``t_n + h/2``, ``t_n + h`` (the forces need only the driven column's position; its velocity
-enters the energy, computed afterwards from the records). The timestep must divide the record
-period (:func:`evs.mjcf_gen.scene.grid_timestep`), and the state is recorded at the scene's
-record times. It must also be stable: at most ``2 sqrt 2 / omega_max``, omega_max the lattice's
-own largest linear frequency (:meth:`LatticeODE.max_frequency`: the engine's coloured stiffness
-of this lattice's forces, k_s included), else it is refused before stepping
-(:func:`evs.models.divergence.unstable_timestep`); with the check off, a state that diverges as
-the engine counts it stops the run with the engine's DivergenceError and cause.
+in numba (:func:`evs.models.lattice_fast.rk4`, the project's one compiled RK4,
+:func:`evs.models.integrators.rk4`). Before the loop the drive is evaluated, vectorised, at
+every stage time ``t_n``, ``t_n + h/2``, ``t_n + h`` (the forces need only the driven column's
+position; its velocity enters the energy, computed afterwards from the records). The timestep
+must divide the record period (:func:`evs.mjcf_gen.scene.grid_timestep`), and the state is
+recorded at the scene's record times. It must also be stable: at most ``2 sqrt 2 / omega_max``,
+omega_max the lattice's own largest linear frequency (:meth:`LatticeODE.max_frequency`: the
+engine's coloured stiffness of this lattice's forces, k_s included), else it is refused before
+stepping (:func:`evs.models.divergence.unstable_timestep`); with the check off, a state that
+diverges as the engine counts it stops the run with the engine's DivergenceError and cause
+(the compiled loop stops at the first state that is not finite; the records from there on are
+NaN).
 Compilation, or loading numba's on-disk cache, happens once per process in a warm-up call timed
 apart from the stepping (``meta["compile_s"]``; ``meta["wall_s"]`` is the stepping alone).
 """
@@ -50,15 +53,14 @@ from __future__ import annotations
 import json
 import threading
 import time
-from collections import namedtuple
 
-import numba
 import numpy as np
 import scipy.sparse as sp
 from scipy.integrate import solve_ivp
 
 from evs.mjcf_gen import stability
 from evs.mjcf_gen.scene import Scene, grid_timestep
+from evs.models import lattice_fast
 from evs.models.divergence import (
     divergence,
     energy_bound,
@@ -67,9 +69,7 @@ from evs.models.divergence import (
     unstable_timestep,
 )
 from evs.models.drives import Drive, Mirrored
-from evs.models.jit import compile_time
 from evs.models.scene_drive import from_spec
-from evs.models.sincos import sincos_into
 from evs.models.trajectory import Trajectory, model_meta, versions
 
 METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
@@ -78,155 +78,6 @@ DEFAULT_METHOD = "DOP853"
 RTOL, ATOL = 1e-10, 1e-14
 FIXED_STEP = ("RK4",)
 RHS = ("numba", "numpy")
-
-# The lattice as the compiled kernels see it (every field a contiguous array):
-#   a, b (nh,) uint64: flat square index of each hinge's vertex a and b; ra, rb, gap (nh, 2):
-#   rest vertex vectors and rest gap; kw, ktw (nh,): k w and k_theta w; sx, sy, srz (nx,),
-#   (ny,), (nrz,) uint64: the square of each free x, y, rz dof in state order; imx, imy, ijz:
-#   the reciprocals of their mass or inertia; drv (ndrv,) uint64: the driven squares (column
-#   0's, then the last column's with [drive_right]), sdrv their orientation sign, dside (ndrv,)
-#   uint64 which drive moves each (0: column 0's, 1: the last column's); ws (8, n): scratch
-#   (X, Y, RZ, cos, sin, Fx, Fy, Tz); aniso (bool): the anisotropic hinge law, with ksw (nh,)
-#   k_s w and nax (nh, 2) the rest ligament axes.
-_Lattice = namedtuple(
-    "_Lattice", "a b ra rb gap kw ktw sx sy srz imx imy ijz drv sdrv dside ws aniso ksw nax"
-)
-
-
-@numba.njit(cache=True, inline="always")
-def _vertex_hinge_force(kw, gx, gy):  # pragma: no cover - compiled
-    """The vertex-spring hinge law in the compiled kernel, one hinge: ``F_a = k w g = -F_b``,
-    the force ``(fx, fy)`` on vertex a of a zero-length linear spring of stiffness ``kw``
-    stretched by the gap ``g = (gx, gy)``. The same law as :meth:`LatticeODE._vertex_hinge`."""
-    return kw * gx, kw * gy
-
-
-@numba.njit(cache=True, inline="always")
-def _anisotropic_hinge_force(kw, ksw, nx, ny, gx, gy):  # pragma: no cover - compiled
-    """The anisotropic hinge law in the compiled kernel, one hinge: ``F_a = (k w n n^T +
-    k_s w t t^T) g = -F_b``, n = ``(nx, ny)`` the rest ligament axis, t = ``(-ny, nx)``,
-    ``kw`` = k w and ``ksw`` = k_s w. The same law as :meth:`LatticeODE._anisotropic_hinge`;
-    with ``ksw == kw`` it is :func:`_vertex_hinge_force` to the bit (n and t are unit axes)."""
-    tx, ty = -ny, nx
-    gn = kw * (nx * gx + ny * gy)
-    gt = ksw * (tx * gx + ty * gy)
-    return gn * nx + gt * tx, gn * ny + gt * ty
-
-
-@numba.njit(cache=True)
-def _accelerations(q, u, th, acc, off, lat):  # pragma: no cover - compiled
-    """``acc[off:off + nq]`` = the accelerations of the free dofs at positions ``q[:nq]``, the
-    driven columns at displacements ``u`` (2,) m and paper-convention rotations ``th`` (2,)
-    rad: ``u[0]``, ``th[0]`` column 0's, ``u[1]``, ``th[1]`` the last column's (``lat.dside``).
-
-    The same arithmetic as :meth:`LatticeODE.forces`, hinge by hinge; multiplying by the
-    reciprocal mass instead of dividing differs from it by at most an ulp."""
-    nx, ny, nrz = lat.sx.shape[0], lat.sy.shape[0], lat.srz.shape[0]
-    ws = lat.ws
-    X, Y, RZ, C, S, Fx, Fy, Tz = ws[0], ws[1], ws[2], ws[3], ws[4], ws[5], ws[6], ws[7]
-    n = X.shape[0]
-    for s in range(n):
-        X[s] = 0.0
-        Y[s] = 0.0
-        RZ[s] = 0.0
-        Fx[s] = 0.0
-        Fy[s] = 0.0
-        Tz[s] = 0.0
-    for i in range(lat.drv.shape[0]):
-        s = lat.drv[i]
-        side = lat.dside[i]
-        X[s] = u[side]
-        RZ[s] = lat.sdrv[i] * th[side]
-    for k in range(nx):
-        X[lat.sx[k]] = q[k]
-    for k in range(ny):
-        Y[lat.sy[k]] = q[nx + k]
-    for k in range(nrz):
-        RZ[lat.srz[k]] = q[nx + ny + k]
-    sincos_into(RZ, C, S)
-    ra, rb, gap, kw, ktw = lat.ra, lat.rb, lat.gap, lat.kw, lat.ktw
-    for h in range(lat.a.shape[0]):
-        a = lat.a[h]
-        b = lat.b[h]
-        ra0, ra1, rb0, rb1 = ra[h, 0], ra[h, 1], rb[h, 0], rb[h, 1]
-        rax = C[a] * ra0 - S[a] * ra1
-        ray = S[a] * ra0 + C[a] * ra1
-        rbx = C[b] * rb0 - S[b] * rb1
-        rby = S[b] * rb0 + C[b] * rb1
-        gx = gap[h, 0] + (X[b] - X[a]) + (rbx - rb0) - (rax - ra0)
-        gy = gap[h, 1] + (Y[b] - Y[a]) + (rby - rb1) - (ray - ra1)
-        if lat.aniso:  # on vertex a; minus that on vertex b
-            fx, fy = _anisotropic_hinge_force(
-                kw[h], lat.ksw[h], lat.nax[h, 0], lat.nax[h, 1], gx, gy
-            )
-        else:
-            fx, fy = _vertex_hinge_force(kw[h], gx, gy)
-        tors = ktw[h] * (RZ[b] - RZ[a])
-        Fx[a] += fx
-        Fx[b] -= fx
-        Fy[a] += fy
-        Fy[b] -= fy
-        Tz[a] += rax * fy - ray * fx + tors
-        Tz[b] -= rbx * fy - rby * fx + tors
-    for k in range(nx):
-        acc[off + k] = Fx[lat.sx[k]] * lat.imx[k]
-    for k in range(ny):
-        acc[off + nx + k] = Fy[lat.sy[k]] * lat.imy[k]
-    for k in range(nrz):
-        acc[off + nx + ny + k] = Tz[lat.srz[k]] * lat.ijz[k]
-
-
-@numba.njit(cache=True)
-def _rhs_kernel(y, u, th, lat):  # pragma: no cover - compiled
-    """``f(y) = (velocities, accelerations)`` as a new array (what ``solve_ivp`` wants)."""
-    m = y.shape[0]
-    nq = m // 2
-    out = np.empty(m)
-    for k in range(nq):
-        out[k] = y[nq + k]
-    _accelerations(y, u, th, out, nq, lat)
-    return out
-
-
-@numba.njit(cache=True)
-def _rk4_kernel(y0, h, nsteps, rec_every, u_half, th_half, lat, yrec):  # pragma: no cover
-    """Classical RK4 from ``y0 = (q, v)`` over ``nsteps`` steps of ``h``; ``yrec[r]`` is the
-    state after ``r * rec_every`` steps. ``u_half[i]``, ``th_half[i]`` (2,): the drives
-    (column 0's, the last column's) at ``t = i h / 2``.
-
-    Written for ``q' = v, v' = a(q)``: the stage values ``y + c h k`` are ``(q + c h V,
-    v + c h A)``, the same operations as RK4 on the first-order state, without copying the
-    velocity half of each ``k``."""
-    nq = y0.shape[0] // 2
-    q, v = y0[:nq].copy(), y0[nq:].copy()
-    a1, a2, a3, a4 = np.empty(nq), np.empty(nq), np.empty(nq), np.empty(nq)
-    v2, v3, v4, qs = np.empty(nq), np.empty(nq), np.empty(nq), np.empty(nq)
-    half, sixth = 0.5 * h, h / 6.0
-    yrec[0, :] = y0
-    r = 1
-    for n in range(nsteps):
-        i = 2 * n
-        _accelerations(q, u_half[i], th_half[i], a1, 0, lat)
-        for j in range(nq):
-            qs[j] = q[j] + half * v[j]
-            v2[j] = v[j] + half * a1[j]
-        _accelerations(qs, u_half[i + 1], th_half[i + 1], a2, 0, lat)
-        for j in range(nq):
-            qs[j] = q[j] + half * v2[j]
-            v3[j] = v[j] + half * a2[j]
-        _accelerations(qs, u_half[i + 1], th_half[i + 1], a3, 0, lat)
-        for j in range(nq):
-            qs[j] = q[j] + h * v3[j]
-            v4[j] = v[j] + h * a3[j]
-        _accelerations(qs, u_half[i + 2], th_half[i + 2], a4, 0, lat)
-        for j in range(nq):
-            q[j] += sixth * (v[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j])
-            v[j] += sixth * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j])
-        if (n + 1) % rec_every == 0:
-            yrec[r, :nq] = q
-            yrec[r, nq:] = v
-            r += 1
-
 
 # omega_max of the lattices analysed in this process, by _omega_key (oldest dropped first)
 _OMEGA: dict[str, float] = {}
@@ -343,39 +194,27 @@ class LatticeODE:
         self._energy_bound = energy_bound(scene)
         return dict(self.__dict__)
 
-    def _compiled_lattice(self) -> _Lattice:
-        """The arrays the compiled kernels read (see :data:`_Lattice`)."""
-
-        def idx(x) -> np.ndarray:  # unsigned: numba then skips the negative-index wraparound
-            return np.ascontiguousarray(x, dtype=np.uint64)
-
-        def f64(x) -> np.ndarray:
-            return np.ascontiguousarray(x, dtype=np.float64)
-
-        sx, sy, srz = np.flatnonzero(self.fx), np.flatnonzero(self.fy), np.flatnonzero(self.frz)
-        drv = np.concatenate([np.flatnonzero(self.driven_left), np.flatnonzero(self.driven_right)])
-        dside = np.repeat([0, 1], [int(self.driven_left.sum()), int(self.driven_right.sum())])
-        return _Lattice(
-            a=idx(self.a_idx),
-            b=idx(self.b_idx),
-            ra=f64(self.ra),
-            rb=f64(self.rb),
-            gap=f64(self.rest_gap),
-            kw=f64(self.kw),
-            ktw=f64(self.ktw),
-            sx=idx(sx),
-            sy=idx(sy),
-            srz=idx(srz),
-            imx=f64(1.0 / self.mass[sx]),
-            imy=f64(1.0 / self.mass[sy]),
-            ijz=f64(1.0 / self.inertia[srz]),
-            drv=idx(drv),
-            sdrv=f64(self.sign.ravel()[drv]),
-            dside=idx(dside),
-            ws=np.zeros((8, self.n)),
-            aniso=bool(self.anisotropic),
-            ksw=f64(self.ksw),
-            nax=f64(self.axis),
+    def _compiled_lattice(self) -> lattice_fast.CompiledLattice:
+        """The arrays the compiled kernels read (:func:`evs.models.lattice_fast.arrays`)."""
+        return lattice_fast.arrays(
+            a_idx=self.a_idx,
+            b_idx=self.b_idx,
+            ra=self.ra,
+            rb=self.rb,
+            rest_gap=self.rest_gap,
+            kw=self.kw,
+            ktw=self.ktw,
+            ksw=self.ksw,
+            axis=self.axis,
+            anisotropic=self.anisotropic,
+            fx=self.fx,
+            fy=self.fy,
+            frz=self.frz,
+            mass=self.mass,
+            inertia=self.inertia,
+            driven_left=self.driven_left,
+            driven_right=self.driven_right,
+            sign=self.sign.ravel(),
         )
 
     # ---- mechanics -------------------------------------------------------------------------
@@ -615,46 +454,40 @@ class LatticeODE:
             )
         return out
 
-    # ---- the compiled right-hand side ------------------------------------------------------
-    def _drive_at(self, t: float | np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The driven columns' displacements (m) and paper-convention rotations (rad) at
-        ``t`` (a time, or (nt,) times): ``(u, th)``, each (2,) or (nt, 2), column 0's then the
-        last column's (0 where it is not driven)."""
+    # ---- the compiled path (evs.models.lattice_fast) -------------------------------------
+    def _drives_at(self, t: float | np.ndarray) -> np.ndarray:
+        """The driven columns as the compiled kernels read them at ``t`` (a time, or (nt,)
+        times): (4,) or (nt, 4), column 0's displacement (m) and paper-convention rotation
+        (rad), then the last column's (0 where it is not driven)."""
         tt = np.asarray(t, dtype=np.float64)
-        u = np.zeros((*tt.shape, 2))
-        th = np.zeros((*tt.shape, 2))
+        out = np.zeros((*tt.shape, 4))
         for side, drive in enumerate((self.drive, self.drive_right)):
             if drive is None:
                 continue
-            u[..., side] = np.broadcast_to(drive.displacement(tt)[0], tt.shape)
+            out[..., 2 * side] = np.broadcast_to(drive.displacement(tt)[0], tt.shape)
             if self._rotates:
-                th[..., side] = np.broadcast_to(drive.rotation(tt)[0], tt.shape)
-        return u, th
+                out[..., 2 * side + 1] = np.broadcast_to(drive.rotation(tt)[0], tt.shape)
+        return out
 
     def rhs_numba(self, t: float, y: np.ndarray) -> np.ndarray:
-        """:meth:`rhs` computed by the compiled kernel (the same forces, to rounding)."""
-        u, th = self._drive_at(t)
-        return _rhs_kernel(np.ascontiguousarray(y, dtype=np.float64), u, th, self._lat)
+        """:meth:`rhs` computed by the compiled kernel (:func:`evs.models.lattice_fast.rhs`:
+        the same forces, to rounding)."""
+        return lattice_fast.rhs(self._lat, t, y, self._drives_at(t))
 
     def compile(self) -> dict[str, float]:
         """Compile (or load from numba's cache) both kernels; seconds each took, 0 when they
-        were already compiled in this process."""
-        y = np.zeros(2 * self.nq)
-        return {
-            "rhs": compile_time(_rhs_kernel, lambda: self.rhs_numba(0.0, y)),
-            "rk4": compile_time(_rk4_kernel, lambda: self._rk4_run(y, 1e-9, 1, 1)),
-        }
+        were already compiled in this process (:func:`evs.models.lattice_fast.compile`)."""
+        return lattice_fast.compile(self._lat)
 
     def _rk4_run(self, y0: np.ndarray, h: float, nsteps: int, rec_every: int) -> np.ndarray:
-        """The compiled RK4 loop: states (nsteps // rec_every + 1, 2 nq) every ``rec_every``
-        steps of ``h`` from ``t = 0``. The drive is evaluated here, vectorised, at all the
-        stage times ``i h / 2``, i = 0 .. 2 nsteps."""
+        """The compiled RK4 loop (:func:`evs.models.lattice_fast.rk4`): states
+        (nsteps // rec_every + 1, 2 nq) every ``rec_every`` steps of ``h`` from ``t = 0``. The
+        drive is evaluated here, vectorised, at all the stage times ``i h / 2``,
+        i = 0 .. 2 nsteps."""
         times = np.arange(2 * nsteps + 1) * (0.5 * h)
-        u, th = self._drive_at(times)
-        yrec = np.empty((nsteps // rec_every + 1, len(y0)))
-        y0 = np.ascontiguousarray(y0, dtype=np.float64)
-        _rk4_kernel(y0, float(h), int(nsteps), int(rec_every), u, th, self._lat, yrec)
-        return yrec
+        return lattice_fast.rk4(
+            self._lat, y0, float(h), int(nsteps), int(rec_every), times, self._drives_at(times)
+        )
 
     # ---- integration -----------------------------------------------------------------------
     def simulate(
@@ -765,7 +598,7 @@ class LatticeODE:
                     record_rate_hz=run.record_rate_hz,
                     offer_auto=False,
                 )
-            compile_s = compile_time(_rk4_kernel, lambda: self._rk4_run(y0, h, 1, 1))
+            compile_s = lattice_fast.compile_rk4(self._lat)
             wall = time.perf_counter()
             states = self._rk4_run(y0, h, steps, sub)
             wall = time.perf_counter() - wall
@@ -800,7 +633,7 @@ class LatticeODE:
             compile_s = 0.0
             if rhs == "numba":
                 fun = self.rhs_numba
-                compile_s = compile_time(_rhs_kernel, lambda: fun(0.0, y0))
+                compile_s = lattice_fast.compile_rhs(self._lat)
             wall = time.perf_counter()
             sol = solve_ivp(
                 fun,
