@@ -1,4 +1,4 @@
-"""sin and cos for compiled kernels, vectorisable: the lattice's (:mod:`evs.models.lattice_ode`)
+"""sin and cos for compiled kernels, vectorisable: the lattice's (:mod:`evs.models.lattice_fast`)
 and the chain's (:mod:`evs.models.chain_fast`).
 
 A module of its own, importing nothing of the project, so that the chain maps' cache digest

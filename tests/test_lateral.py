@@ -35,7 +35,7 @@ from evs.mjcf_gen.stability import (
     stiffness_matrix,
     stiffness_matrix_sparse,
 )
-from evs.models import lattice_ode
+from evs.models import lattice_fast
 from evs.models.lattice_ode import LatticeODE
 from evs.models.runs import load_scene, simulate
 
@@ -255,7 +255,7 @@ def test_anisotropic_law_in_numpy_and_numba_is_one_law():
     ode = LatticeODE(_small({"physics.k_s_over_k": 5.0}))
     gx, gy = np.random.default_rng(1).normal(size=(2, len(ode.kw))) * 1e-4
     fx, fy = ode._anisotropic_hinge(gx, gy)
-    law = lattice_ode._anisotropic_hinge_force.py_func
+    law = lattice_fast._anisotropic_hinge_force.py_func
     got = np.array(
         [
             law(k, ks, n[0], n[1], x, y)

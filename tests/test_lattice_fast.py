@@ -1,6 +1,6 @@
-"""The compiled lattice path (models/lattice_ode.py): the numba right-hand side is the numpy
-one, the compiled RK4 is fourth order and converges to the solve_ivp reference, and a free
-lattice keeps its energy."""
+"""The compiled lattice path (models/lattice_fast.py, through models/lattice_ode.py): the numba
+right-hand side is the numpy one, the compiled RK4 is fourth order and converges to the
+solve_ivp reference, and a free lattice keeps its energy."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from evs.mjcf_gen.scene import Scene, record_substeps
-from evs.models import lattice_ode, sincos
+from evs.models import lattice_fast, lattice_ode, sincos
 from evs.models.engine import DivergenceError, UnstableTimestepError  # (evs.models.divergence)
 from evs.models.lattice_ode import LatticeODE
 from evs.models.runs import load_scene
@@ -168,7 +168,7 @@ def test_rk4_meta_and_compile_once():
     # another lattice and drive reuse the compiled kernel: one signature, no recompilation
     other = LatticeODE(_small(2, 5, dofs=("x", "rz"), drive={"kind": "none"}, duration_ms=1.0))
     assert other.simulate(method="RK4", timestep=PERIOD / 2).meta["compile_s"] == 0.0
-    assert len(lattice_ode._rk4_kernel.signatures) == 1
+    assert len(lattice_fast._rk4_kernel.signatures) == 1
 
 
 def test_rk4_timestep_must_divide_the_record_period():

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from evs.mjcf_gen.params import preset
-from evs.models import lattice_ode
+from evs.models import lattice_fast, lattice_ode
 from evs.models.chain import Chain
 from evs.models.drives import Impact, start_from_rest
 from evs.models.runs import META_KEYS, load_scene
@@ -55,7 +55,7 @@ def test_lattice_hinge_law_is_the_same_in_numpy_and_numba():
     rng = np.random.default_rng(1)
     gx, gy = rng.normal(size=(2, len(ode.kw))) * 1e-4
     fx, fy = ode._vertex_hinge(gx, gy)
-    law = lattice_ode._vertex_hinge_force.py_func
+    law = lattice_fast._vertex_hinge_force.py_func
     got = np.array([law(k, x, y) for k, x, y in zip(ode.kw, gx, gy, strict=True)])
     assert np.array_equal(got, np.stack([fx, fy], axis=1))
     energy = ode._vertex_hinge(gx, gy, energy=True)
