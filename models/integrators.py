@@ -32,10 +32,12 @@ project imports) stays the chain's.
 
 from __future__ import annotations
 
-import math
+import sys
 
 import numba
 import numpy as np
+
+_MAX = sys.float_info.max  # the largest finite float
 
 
 @numba.njit(cache=True, inline="always")
@@ -55,15 +57,19 @@ def update(q0, v0, h6, v1, v2, v3, v4, a1, a2, a3, a4, q, v):  # pragma: no cove
     ``a1..a4``; all (nq,). ``q``, ``v`` may be ``q0``, ``v0`` (in place; ``v1`` may be ``v0``:
     each element of ``v0`` is read for ``q`` before it is written). Returns whether the new
     state is finite."""
-    finite = True
     for j in range(q.shape[0]):
         qj = q0[j] + h6 * (((v1[j] + 2.0 * v2[j]) + 2.0 * v3[j]) + v4[j])
         vj = v0[j] + h6 * (((a1[j] + 2.0 * a2[j]) + 2.0 * a3[j]) + a4[j])
         q[j] = qj
         v[j] = vj
-        # & (not and): no branch, so that the loop vectorises
-        finite = finite & math.isfinite(qj) & math.isfinite(vj)
-    return finite
+    # in a loop of its own, counted in an integer and branch-free (not abs(x) <= max is inf
+    # or NaN): it vectorises, ~0.1 us a step on the 6 x 40 sample; the same test inside the
+    # loop above (a bool and math.isfinite) made the lattice's step 3% slower
+    bad = 0
+    for j in range(q.shape[0]):
+        bad += not abs(q[j]) <= _MAX
+        bad += not abs(v[j]) <= _MAX
+    return bad == 0
 
 
 @numba.njit(cache=True, inline="always")
