@@ -60,8 +60,8 @@ def _run(w: np.ndarray, t0: float, h: float, nsteps: int, every: int):
 def test_rk4_is_fourth_order_on_a_forced_damped_oscillator_from_any_start():
     """Started at t0 = 1.7 on the steady state, to t0 + 8: the error against the exact solution
     falls 16-fold per halving of the step; measured log2 ratios 4.01 to 4.14 (the larger of
-    q's and v's errors) from h = 0.2 to 0.025; the bound is 3.8. Ignoring the velocity or the time would leave an O(1)
-    error (G, F are not small)."""
+    q's and v's errors) from h = 0.2 to 0.025; the bound is 3.8. Ignoring the velocity or the
+    time would leave an O(1) error (G, F are not small)."""
     w = np.array([0.5, 1.0, 2.0])
     errs = []
     for n in (40, 80, 160, 320):
