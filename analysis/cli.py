@@ -186,6 +186,13 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="KEY=VALUE",
         help="override a scene key by its dotted name, e.g. drive.u_max_mm=3.11",
     )
+    p.add_argument(
+        "--from",
+        dest="from_",
+        metavar="TRAJ.npz",
+        help="run from the final state of this saved run (same model and scene: it continues "
+        "it, from its last record to the scene's duration)",
+    )
     p.add_argument("--out", required=True, help="output .npz")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--json", action="store_true")

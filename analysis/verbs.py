@@ -147,12 +147,16 @@ def _settings(args: argparse.Namespace):
 def cmd_run(args: argparse.Namespace) -> None:
     from evs.models import runs
 
+    from evs.models.trajectory import Trajectory
+
     out = check_writable_file(args.out, (".npz",))
     settings = _settings(args)
     scene = runs.load_scene(args.scene)
     if args.set:
         scene = scene.with_overrides(args.set)
-    traj = runs.simulate(scene, settings=settings, progress=None if not args.quiet else False)
+    start = None if args.from_ is None else Trajectory.load(args.from_).final_state()
+    progress = None if not args.quiet else False
+    traj = runs.simulate(scene, settings=settings, progress=progress, initial_state=start)
     traj.save(out)
     m = traj.meta
     res = {k: m[k] for k in ("model", "method", "variant", "timestep", "rtol", "steps", "nfev")}

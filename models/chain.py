@@ -37,7 +37,6 @@ variant reuses); the ``printed`` variant's own term is :meth:`Chain._printed_hin
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -46,8 +45,8 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from evs.mjcf_gen.params import Normalized
-from evs.models.drives import Drive, Scaled
-from evs.models.trajectory import Trajectory, model_meta
+from evs.models.drives import Drive
+from evs.models.trajectory import model_meta
 
 # solve_ivp's defaults for the chain (its state is normalised: U in a, theta in rad)
 DEFAULT_METHOD = "DOP853"
@@ -298,8 +297,10 @@ class Chain:
         rtol: float = RTOL,
         atol: float = ATOL,
         max_step: float = np.inf,
+        T0: float = 0.0,
     ) -> ChainSolution:
-        """Integrate (S8) from T = 0 to ``T_end`` with ``scipy.integrate.solve_ivp``.
+        """Integrate (S8) from ``T0`` (default 0) to ``T_end`` with
+        ``scipy.integrate.solve_ivp``.
 
         Args:
             T_end: normalised end time, > 0.
@@ -307,13 +308,16 @@ class Chain:
                 ``drive.rotation`` in rad, both in normalised time); None leaves it free.
             drive_right: prescribes square n-1 likewise (already pointing toward -x:
                 ``evs.models.drives.Mirrored``); needs ``drive``.
-            U0, theta0, V0, omega0: (n,) initial state (default at rest); entries of a
+            U0, theta0, V0, omega0: (n,) the state at ``T0`` (default at rest); entries of a
                 driven square are replaced by the drive.
-            T_eval: (nt,) output times; default 201 equally spaced.
+            T_eval: (nt,) output times in [T0, T_end]; default 201 equally spaced.
             method, rtol, atol, max_step: passed to ``solve_ivp``.
+            T0: the start, normalised time.
         """
         if not (np.isfinite(T_end) and T_end > 0):
             raise ValueError(f"T_end = {T_end!r} is out of range: allowed T_end > 0")
+        if not (np.isfinite(T0) and 0 <= T0 <= T_end):
+            raise ValueError(f"T0 = {T0!r} is out of range: allowed 0 <= T0 <= T_end = {T_end!r}")
         if method not in METHODS:
             raise ValueError(f"unknown method {method!r}: allowed {', '.join(METHODS)}")
         for name, tol in (("rtol", rtol), ("atol", atol)):
@@ -324,10 +328,10 @@ class Chain:
         stop = n - 1 if drive_right is not None else n
         y0 = self.initial_state(U0, theta0, V0, omega0, first=first, stop=stop)
         if T_eval is None:
-            T_eval = np.linspace(0.0, T_end, 201)
+            T_eval = np.linspace(T0, T_end, 201)
         sol = solve_ivp(
             self.rhs(drive, drive_right),
-            (0.0, T_end),
+            (T0, T_end),
             y0,
             method=method,
             t_eval=T_eval,
@@ -443,54 +447,3 @@ def _scatter(out: np.ndarray, idx: np.ndarray, values: np.ndarray) -> None:
     """``out[..., idx] += values``. Each of ``left`` and ``right`` holds every square at most
     once, so plain fancy indexing accumulates correctly (and is much faster than ``np.add.at``)."""
     out[..., idx] += values
-
-
-def run_scene(
-    scene: Any,
-    drive: Drive,
-    *,
-    drive_right: Drive | None = None,
-    variant: str | None = None,
-    method: str | None = None,
-    rtol: float | None = None,
-    atol: float | None = None,
-) -> Trajectory:
-    """The chain model (S8) for a scene (``evs.models.runs``' adapter): one row of
-    ``scene.columns`` squares driven by ``drive`` (the scene's, in SI:
-    ``evs.models.scene_drive.drive_of(scene)``), and its last square by ``drive_right`` where
-    given (``evs.models.scene_drive.drive_right_of(scene)``), in the scene's own derived
-    ``params.normalized()``. Every row of the Trajectory is the chain's row, as (S2) ties them;
-    ``v`` is 0 (no y motion). None takes the default (``energy``, :data:`DEFAULT_METHOD`,
-    :data:`RTOL`, :data:`ATOL`).
-
-    ``scene`` is a validated ``evs.mjcf_gen.scene.Scene``; this module does not import the
-    scene reader, so that the chain's code fingerprint (the chain maps' cache,
-    ``evs.analysis.maps.CHAIN_CODE``) leaves it out."""
-    t0 = time.perf_counter()
-    p = scene.params
-    t_eval = scene.run.record_times()
-    ch = Chain(n=scene.columns, norm=p.normalized(), variant=variant or "energy")
-    drive = Scaled(drive, length=p.a, time=p.time_scale)
-    if drive_right is not None:
-        drive_right = Scaled(drive_right, length=p.a, time=p.time_scale)
-    T = t_eval / p.time_scale
-    build_s = time.perf_counter() - t0
-    wall = time.perf_counter()
-    sol = ch.simulate(
-        float(T[-1]),
-        drive=drive,
-        drive_right=drive_right,
-        T_eval=T,
-        method=method or DEFAULT_METHOD,
-        rtol=rtol if rtol is not None else RTOL,
-        atol=atol if atol is not None else ATOL,
-    )
-    wall = time.perf_counter() - wall
-    rows = scene.rows
-    u = np.repeat(sol.U[:, None, :] * p.a, rows, axis=1)
-    theta = np.repeat(sol.theta[:, None, :], rows, axis=1)
-    energy = None
-    if "energy" in scene.run.fields and sol.energy is not None:
-        energy = sol.energy * p.k * p.a**2 * rows  # per row (k a^2 units) times rows
-    meta = sol.meta | {"build_s": build_s, "wall_s": wall}
-    return Trajectory(t=t_eval, u=u, v=np.zeros_like(u), theta=theta, meta=meta, energy=energy)

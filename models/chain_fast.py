@@ -232,17 +232,20 @@ def stable_timestep(chain: Chain) -> float:
     return LIMIT[METHOD] / max_frequency(chain)
 
 
-def step_grid(T_eval: np.ndarray, timestep: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """RK4's steps from T = 0 through the output times ``T_eval`` (increasing, >= 0): each
-    interval between consecutive times (and from 0 to the first) in the fewest equal steps of
-    at most ``timestep``.
+def step_grid(
+    T_eval: np.ndarray, timestep: float, T0: float = 0.0
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """RK4's steps from ``T0`` through the output times ``T_eval`` (increasing, >= T0): each
+    interval between consecutive times (and from T0 to the first) in the fewest equal steps of
+    at most ``timestep``. The steps of an interval depend on its two ends only, so a run from
+    an output time takes the very steps of a run from T = 0 through it.
 
     Returns:
         ``(hs, rec, stages)``: the steps (nsteps,), whether a record follows each (nsteps,),
         and the stage times (2 nsteps + 1,): ``t_k``, ``t_k + hs[k]/2`` at ``2k``, ``2k + 1``,
         the last output time at the end.
     """
-    bounds = np.concatenate([[0.0], T_eval[T_eval > 0]])
+    bounds = np.concatenate([[T0], T_eval[T_eval > T0]])
     d = np.diff(bounds)
     # the fewest steps of at most timestep; a ratio within 1e-9 of an integer counts as it,
     # so that a step count does not hang on the last bit of the times
@@ -298,19 +301,23 @@ def simulate(
     omega0: np.ndarray | None = None,
     T_eval: np.ndarray | None = None,
     check_timestep: bool = True,
+    T0: float = 0.0,
 ) -> ChainSolution:
-    """:meth:`Chain.simulate` by the compiled RK4 (module docstring): (S8) from T = 0, recorded
-    at ``T_eval`` (each an exact step end).
+    """:meth:`Chain.simulate` by the compiled RK4 (module docstring): (S8) from ``T0``
+    (default 0), recorded at ``T_eval`` (each an exact step end).
 
     Args:
         chain: the chain (any variant, open or ring).
         T_end: normalised end time, > 0.
         timestep: the largest step, normalised time (each interval between output times is cut
             into the fewest equal steps of at most this).
-        drive, drive_right, U0, theta0, V0, omega0: as :meth:`Chain.simulate`.
-        T_eval: (nt,) output times, increasing, in [0, T_end]; default 201 equally spaced.
+        drive, drive_right, U0, theta0, V0, omega0: as :meth:`Chain.simulate` (the state at
+            ``T0``).
+        T_eval: (nt,) output times, increasing, in [T0, T_end]; default 201 equally spaced.
             The run stops at the last of them.
         check_timestep: refuse a timestep above :func:`stable_timestep` before running.
+        T0: the start, normalised time (:func:`step_grid`: a run from an output time of
+            another run takes its steps).
 
     Returns:
         The :class:`ChainSolution`; its meta has ``timestep`` (the given one), ``steps``,
@@ -324,16 +331,19 @@ def simulate(
     """
     if not (np.isfinite(T_end) and T_end > 0):
         raise ValueError(f"T_end = {T_end!r} is out of range: allowed T_end > 0")
+    if not (np.isfinite(T0) and 0 <= T0 <= T_end):
+        raise ValueError(f"T0 = {T0!r} is out of range: allowed 0 <= T0 <= T_end = {T_end!r}")
     if not (np.isfinite(timestep) and timestep > 0):
         raise ValueError(f"timestep = {timestep!r} is out of range: allowed timestep > 0")
-    T_eval = np.linspace(0.0, T_end, 201) if T_eval is None else np.asarray(T_eval, float)
+    T_eval = np.linspace(T0, T_end, 201) if T_eval is None else np.asarray(T_eval, float)
     if T_eval.ndim != 1 or len(T_eval) == 0:
         raise ValueError(f"T_eval has shape {T_eval.shape}: expected (nt,) with nt >= 1")
-    bad = ~np.isfinite(T_eval) | (T_eval < 0) | (T_eval > T_end)
+    bad = ~np.isfinite(T_eval) | (T_eval < T0) | (T_eval > T_end)
     if bad.any() or np.any(np.diff(T_eval) <= 0):
         what = float(T_eval[bad][0]) if bad.any() else "not increasing"
         raise ValueError(
-            f"T_eval = {what!r} is out of range: allowed increasing times in [0, T_end = {T_end!r}]"
+            f"T_eval = {what!r} is out of range: allowed increasing times in [T0 = {T0!r}, "
+            f"T_end = {T_end!r}]"
         )
     omega = max_frequency(chain)
     limit = LIMIT[METHOD] / omega
@@ -350,10 +360,10 @@ def simulate(
     )
     compile_s = compile()["rk4"] if not _rk4_kernel.overloads else 0.0
     wall = time.perf_counter()
-    hs, rec, stages = step_grid(T_eval, float(timestep))
+    hs, rec, stages = step_grid(T_eval, float(timestep), float(T0))
     drv = _drives_at(stages, drive, drive_right)
     yrec = np.empty((len(T_eval), len(y0)))
-    if T_eval[0] == 0:
+    if T_eval[0] == T0:
         yrec[0] = y0
     nq = len(y0) // 2
     q0, v0 = y0[:nq], y0[nq:]

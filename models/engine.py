@@ -42,6 +42,7 @@ estimated above ``evs.mjcf_gen.cost.PROGRESS_ABOVE_S`` says so on stderr first.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import math
@@ -55,22 +56,20 @@ import numba
 import numpy as np
 
 from evs.mjcf_gen.build import (
+    NO_TRANSVERSE_STIFFNESS,
     FieldMap,
     FieldValues,
     auto_timestep,
     build_spec,
     check_buildable,
     driven_last,
+    has_rz,
     joint_addresses,
     set_fields,
     structure_key,
 )
-from evs.mjcf_gen.cost import announce, build_cost
-from evs.mjcf_gen.scene import (
-    Scene,
-    grid_timestep,
-    parse_timestep,
-)
+from evs.mjcf_gen.cost import Cost, announce, build_cost
+from evs.mjcf_gen.scene import INTEGRATORS, Scene, grid_timestep, parse_timestep
 from evs.mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
 from evs.models import integrators
 from evs.models.divergence import (
@@ -82,9 +81,19 @@ from evs.models.divergence import (
     unstable_timestep,
 )
 from evs.models.drives import Drive
+from evs.models.model import (
+    CostLaws,
+    Model,
+    check_record_grid,
+    record_values,
+    records,
+    run_cost,
+    start_record,
+)
 from evs.models.progress import bar as progress_bar
 from evs.models.scene_drive import drive_of, drive_right_of
-from evs.models.trajectory import Trajectory, model_meta
+from evs.models.state import State
+from evs.models.trajectory import VELOCITIES, Trajectory, model_meta
 
 # compiled structures kept per process (a sweep worker keeps the few it meets)
 CACHE_SIZE = 8
@@ -377,6 +386,7 @@ def simulate(
     check_timestep: bool = True,
     progress: bool | None = None,
     announce: bool = True,
+    initial_state: State | None = None,
 ) -> Trajectory:
     """Run the scene in MuJoCo and record its fields at its record rate.
 
@@ -390,16 +400,25 @@ def simulate(
             :class:`UnstableTimestepError`); if False, run and let divergence detection stop it.
         progress: show a progress bar (default: when stderr is a terminal).
         announce: say so on stderr before a build estimated over ``PROGRESS_ABOVE_S``.
+        initial_state: run from this state (:class:`evs.models.state.State` of this scene's
+            engine model: ``qpos``, ``qvel``, :func:`state_layout`) at its time, a record time,
+            to the scene's duration, the drives continued on the scene's clock; default from
+            rest at t = 0. Fixed-step runs continue to the bit: the steps are counted from
+            t = 0 (``n dt``) as in a run from rest.
 
     Returns:
         Trajectory with ``meta`` holding the integrator, timestep (as used), timestep_given,
-        steps, build and wall times (the common schema is written by ``evs.models.runs``).
+        steps, build and wall times (the common schema is written by ``evs.models.runs``),
+        its ``state`` the state at the last record, and the velocities where the scene
+        records them (``run.fields``).
 
     Raises:
         TypeError: a timestep that is not a number, "auto" or "T_rec/N" (``"1e-4"``).
         ValueError: a timestep that does not divide the record period;
             :class:`UnstableTimestepError` (a ValueError), one above the stability limit.
         DivergenceError: (a RuntimeError) the run blew up.
+        StateError: (a ValueError) ``initial_state`` is not a state of this scene's engine
+            model, or not at a record time.
     """
     if integrator is not None and integrator != scene.run.integrator:
         scene = scene.with_overrides({"run.integrator": integrator})
@@ -422,37 +441,53 @@ def simulate(
         )
     run = scene.run
     nsteps = round(run.duration / dt)
-    # record at the step nearest each record time (exact if dt divides the record period)
-    rec_steps = np.minimum(np.round(run.record_times() / dt).astype(int), nsteps)
+    # record at the step nearest each record time (exact if dt divides the record period);
+    # from a state, from its record on (step n0)
+    k0 = start_record(scene, initial_state)
+    rec_steps = np.minimum(np.round(run.record_times() / dt).astype(int), nsteps)[k0:]
+    n0 = int(rec_steps[0])
     nrec = len(rec_steps)
     T = rec_steps * dt
     E = np.zeros(nrec) if "energy" in run.fields else None
     e_bound = energy_bound(scene)
     model, d = eng.model, eng.data
     mujoco.mj_resetData(model, d)
-    eng.set_drive(0.0)
+    layout = state_layout(scene, model)
+    if initial_state is not None:
+        initial_state.check("engine", layout, model.nq)
+        d.qpos[:] = initial_state.q
+        d.qvel[:] = initial_state.v
+    eng.set_drive(n0 * dt)
     build_s = time.perf_counter() - wall0
-    bar = progress_bar(nsteps, scene.name, "step", progress, leave=False)
+    bar = progress_bar(nsteps - n0, scene.name, "step", progress, leave=False)
     step_wall = time.perf_counter()
     # the drives at every time a step sets them (:meth:`Engine.drive_table`), evaluated once:
-    # t_n = n dt (records, stage 1, mj_step), and RK4's t_n + dt/2 and t_n + dt
-    tn = np.arange(nsteps + 1) * dt
+    # t_n = n dt (records, stage 1, mj_step), and RK4's t_n + dt/2 and t_n + dt, n from n0
+    tn = np.arange(n0, nsteps + 1) * dt
     adr, at_q, at_v = eng.drive_table(tn)
     stepper = _RK4(eng, adr, tn[:-1], dt) if integ == "RK4" else None
     qpos, qvel = d.qpos, d.qvel
     states = np.empty((nrec, model.nq))  # qpos at each record
+    velocities = any(f in run.fields for f in VELOCITIES)
+    vstates = np.empty((nrec, model.nv)) if velocities else None  # qvel at each record
+    final_v = np.empty(model.nv)
     m0 = model.dof_M0
     k = 0
-    for n in range(nsteps + 1):
+    for n in range(n0, nsteps + 1):
         t = n * dt
+        i = n - n0  # the tables' row of step n
         while k < nrec and rec_steps[k] == n:
             d.time = t
-            qpos[adr] = at_q[n]
-            qvel[adr] = at_v[n]
+            qpos[adr] = at_q[i]
+            qvel[adr] = at_v[i]
             if E is not None:
                 mujoco.mj_forward(model, d)
                 E[k] = d.energy[0] + d.energy[1]
             states[k] = qpos
+            if vstates is not None:
+                vstates[k] = qvel
+            if k == nrec - 1:
+                final_v[:] = qvel
             # a cheap test first (the kinetic energy as Engine.kinetic_energy computes it); the
             # reference check, which says why, where it fails
             kin = 0.5 * (m0 * qvel**2).sum()
@@ -475,21 +510,22 @@ def simulate(
         if n == nsteps:
             break
         if stepper is not None:
-            stepper.step(n, t, at_q[n], at_v[n])
+            stepper.step(i, t, at_q[i], at_v[i])
         else:
             d.time = t
-            qpos[adr] = at_q[n]
-            qvel[adr] = at_v[n]
+            qpos[adr] = at_q[i]
+            qvel[adr] = at_v[i]
             mujoco.mj_step(model, d)
         bar.update(1)
     U, V, TH = eng.records(states)
+    rates = dict(zip(VELOCITIES, eng.records(vstates), strict=True)) if velocities else {}
     step_s = time.perf_counter() - step_wall
     bar.close()
     meta = model_meta(
         "engine",
         integ,
         timestep=dt,
-        steps=nsteps,
+        steps=nsteps - n0,
         stages=4 if integ == "RK4" else 1,
         build_s=build_s,
         wall_s=step_s,
@@ -497,7 +533,24 @@ def simulate(
         omega_max=eng.omega_max,
         timestep_given=given,  # as given (a number, T_rec/N or auto); timestep: as used
     )
-    return Trajectory(t=T, u=U, v=V, theta=TH, energy=E, meta=meta)
+    final = State(float(T[-1]), states[-1], final_v, "engine", layout)
+    return Trajectory(t=T, u=U, v=V, theta=TH, energy=E, meta=meta, state=final, **rates)
+
+
+def state_layout(scene: Scene, model: mujoco.MjModel) -> str:
+    """What orders an engine state of ``scene`` (:class:`evs.models.state.State`): the
+    lattice, its dofs and boundaries, which columns are driven and which rotate, and the
+    compiled model's ``qpos`` length (its joints in body order, ``square_{i}_{j}_x, _y,
+    _rz`` as they exist)."""
+    last = scene.columns - 1
+    ends = [f"column 0 (x{', rz' if has_rz(scene, 0) else ''})"]
+    if scene.right_driven:
+        ends.append(f"column {last} (x{', rz' if has_rz(scene, last) else ''})")
+    ph = scene.physics
+    return (
+        f"engine {scene.rows}x{scene.columns}, dofs {', '.join(ph.dofs)}, lateral {ph.lateral}, "
+        f"right {ph.right}, driven {' and '.join(ends)}: qpos of {model.nq} joints"
+    )
 
 
 @numba.njit(cache=True)
@@ -598,3 +651,105 @@ def _diverged(eng: Engine, e_bound: float) -> str | None:
     if eng.kinetic_energy() > e_bound:
         return f"kinetic energy {eng.kinetic_energy():.3g} J exceeds the bound {e_bound:.3g} J"
     return None
+
+
+# ---- the engine's row in the table of models (evs.models.registry) -------------------------
+# Its cost laws (CostLaws: seconds = a + b n, (a, b), n the squares), fitted to
+# benchmarks/results/model_cost.json (benchmarks/model_cost.py: medians of 5 on this 2-core
+# machine, one BLAS thread; each law the line through the smallest and the largest size
+# measured, 240 and 3840 squares): the engine's RK4 0.69 and 8.9 ms a step at those sizes.
+ENGINE_RK4 = (0.000138, 2.29e-06)  # per step
+ENGINE_MUJOCO_RK4 = (2.8e-05, 2.3e-06)
+ENGINE_EULER = (5.99e-05, 5.36e-07)
+ENGINE_IMPLICITFAST = (3.39e-05, 5.71e-07)
+ENGINE_RECORD = (0.0, 5.01e-08)  # per record
+
+
+def _run(scene: Scene, s, progress: bool | None, initial_state: State | None) -> Trajectory:
+    """The row's ``run``: :func:`simulate` with the settings ``s``."""
+    return simulate(
+        scene,
+        timestep=s.timestep,
+        integrator=s.method,
+        check_timestep=s.check_timestep,
+        progress=progress,
+        announce=progress is False,  # else simulate announced the whole run, build included
+        initial_state=initial_state,
+    )
+
+
+def _timestep(scene: Scene, settings, integrator: str) -> float:
+    """The timestep the engine will take, s; for "auto", from the estimate
+    ``omega_max ~ l sqrt(8 k w / (J f))`` (w the largest hinge weight, f the lightest
+    square's mass factor: 14577 rad/s for the sample, whose measured omega_max is 13094)."""
+    given = settings.timestep if settings.timestep is not None else scene.run.timestep
+    period = 1.0 / scene.run.record_rate_hz
+    if given != "auto":
+        return grid_timestep(given, period)[0]
+    p = scene.params
+    weight = 2.0 if scene.physics.lateral in ("chain", "mirror") else 1.0
+    lightest = float(scene.mass_factors().min()) if scene.defects else 1.0
+    omega = p.l * math.sqrt(8.0 * p.k * weight / (p.J * lightest))
+    return auto_timestep(LIMIT[integrator] / omega, scene.run.record_rate_hz)
+
+
+def _estimate(scene: Scene, settings) -> Cost:
+    """The row's ``estimate``: the build (unless compiled in this thread), the steps and the
+    records (:func:`evs.models.model.run_cost`)."""
+    n, nrec = scene.rows * scene.columns, records(scene)
+    integ = settings.method or scene.run.integrator
+    steps = round(scene.run.duration / _timestep(scene, settings, integ))
+    stepping = steps * CostLaws.seconds(MODEL.laws.step[integ], n)
+    values = 8.0 * nrec * record_values(scene)
+    build = None if is_compiled(scene) else build_cost(scene)
+    return run_cost(scene, "engine", MODEL.laws, stepping, stepping, values, values, build=build)
+
+
+def _check(scene: Scene, settings) -> None:
+    """The engine's timestep, given or else the scene's, must divide the record period."""
+    if settings.timestep is None and scene.run.timestep != "auto":
+        settings = dataclasses.replace(settings, timestep=scene.run.timestep)
+        check_record_grid(scene, settings, "run.timestep")
+    else:
+        check_record_grid(scene, settings)
+
+
+def _refusal(scene: Scene) -> tuple[str, str] | None:
+    """What the engine's MJCF cannot express: the transverse hinge stiffness
+    (``physics.k_s_over_k``, :data:`evs.mjcf_gen.build.NO_TRANSVERSE_STIFFNESS`), and the
+    energy of a periodic lattice (MuJoCo's potential energy has its wrap tendons' tension but
+    not the work of the constant wrap forces that balance it, ``evs.mjcf_gen.build``)."""
+    if scene.physics.k_s_over_k is not None:
+        return f": {NO_TRANSVERSE_STIFFNESS}", ""
+    if scene.physics.lateral == "periodic" and "energy" in scene.run.fields:
+        return (
+            " has lateral = 'periodic' and records energy, which the engine does not give for "
+            "it (MuJoCo's potential energy leaves out the constant wrap forces that balance the "
+            "wrap tendons' tension)",
+            ", or run.fields without 'energy'",
+        )
+    return None
+
+
+MODEL = Model(
+    "engine",
+    INTEGRATORS,
+    frozenset({"method", "timestep"}),
+    _run,
+    "MuJoCo: the scene's MJCF with the prescribed drive",
+    __name__,
+    effects=frozenset({"damping", "contact"}),
+    auto_timestep=True,
+    refusal=_refusal,
+    check=_check,
+    estimate=_estimate,
+    laws=CostLaws(
+        step={
+            "RK4": ENGINE_RK4,
+            "mujoco-RK4": ENGINE_MUJOCO_RK4,
+            "Euler": ENGINE_EULER,
+            "implicitfast": ENGINE_IMPLICITFAST,
+        },
+        record=ENGINE_RECORD,
+    ),
+)

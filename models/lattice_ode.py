@@ -59,6 +59,7 @@ import scipy.sparse as sp
 from scipy.integrate import solve_ivp
 
 from evs.mjcf_gen import stability
+from evs.mjcf_gen.cost import Cost
 from evs.mjcf_gen.scene import Scene, grid_timestep
 from evs.models import lattice_fast
 from evs.models.divergence import (
@@ -69,8 +70,19 @@ from evs.models.divergence import (
     unstable_timestep,
 )
 from evs.models.drives import Drive, Mirrored
+from evs.models.model import (
+    CostLaws,
+    Model,
+    check_record_grid,
+    record_values,
+    records,
+    run_cost,
+    runs_everything,
+    start_record,
+)
 from evs.models.scene_drive import from_spec
-from evs.models.trajectory import Trajectory, model_meta, versions
+from evs.models.state import State
+from evs.models.trajectory import VELOCITIES, Trajectory, model_meta, versions
 
 METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
 # solve_ivp's defaults for the lattice (SI state: 1e-14 m is far below the ~1e-3 m pulse)
@@ -479,12 +491,16 @@ class LatticeODE:
         were already compiled in this process (:func:`evs.models.lattice_fast.compile`)."""
         return lattice_fast.compile(self._lat)
 
-    def _rk4_run(self, y0: np.ndarray, h: float, nsteps: int, rec_every: int) -> np.ndarray:
+    def _rk4_run(
+        self, y0: np.ndarray, h: float, nsteps: int, rec_every: int, first: int = 0
+    ) -> np.ndarray:
         """The compiled RK4 loop (:func:`evs.models.lattice_fast.rk4`): states
-        (nsteps // rec_every + 1, 2 nq) every ``rec_every`` steps of ``h`` from ``t = 0``. The
-        drive is evaluated here, vectorised, at all the stage times ``i h / 2``,
-        i = 0 .. 2 nsteps."""
-        times = np.arange(2 * nsteps + 1) * (0.5 * h)
+        (nsteps // rec_every + 1, 2 nq) every ``rec_every`` steps of ``h`` from step ``first``
+        (``t = first h``, ``y0`` the state there). The drive is evaluated here, vectorised, at
+        all the stage times ``i h / 2``, i = 2 first .. 2 (first + nsteps): counted from
+        ``t = 0``, so that a run continued from a state takes the very steps of one run from
+        rest."""
+        times = np.arange(2 * first, 2 * (first + nsteps) + 1) * (0.5 * h)
         return lattice_fast.rk4(
             self._lat, y0, float(h), int(nsteps), int(rec_every), times, self._drives_at(times)
         )
@@ -501,6 +517,7 @@ class LatticeODE:
         rhs: str = "numba",
         timestep: float | str | None = None,
         check_timestep: bool = True,
+        initial_state: State | None = None,
     ) -> Trajectory:
         """Integrate the scene and record at the scene's rate: :meth:`integrate` (its
         arguments, returns and errors) with the states turned into a Trajectory."""
@@ -514,6 +531,7 @@ class LatticeODE:
                 rhs=rhs,
                 timestep=timestep,
                 check_timestep=check_timestep,
+                initial_state=initial_state,
             )
         )
 
@@ -528,6 +546,7 @@ class LatticeODE:
         rhs: str = "numba",
         timestep: float | str | None = None,
         check_timestep: bool = True,
+        initial_state: State | None = None,
     ) -> tuple[np.ndarray, np.ndarray, dict]:
         """Integrate the scene and record the free states at the scene's rate: ``(t (nt,) s,
         states (nt, 2 nq), meta)``, which :meth:`trajectory` turns into a Trajectory and
@@ -540,7 +559,11 @@ class LatticeODE:
                 rad/s), so 1e-14 is far below the ~1e-3 m pulse. Unused by RK4.
             t_eval: (nt,) s; default every record period from 0 to the duration. ``solve_ivp``
                 methods only: RK4 records at the scene's record times.
-            y0: initial free state (default at rest).
+            y0: initial free state at t = 0 (default at rest).
+            initial_state: run from this state instead (:class:`evs.models.state.State` of
+                this lattice: its free dofs, :meth:`state_layout`), at its time, a record
+                time, to the scene's duration, the drives continued on the scene's clock; RK4
+                counts its steps from t = 0, so a continued run is the whole run to the bit.
             rhs: ``"numba"`` (compiled) or ``"numpy"`` (the reference); RK4 is compiled only.
             timestep: RK4's step (required there, not allowed otherwise): seconds that divide
                 the record period to ``evs.mjcf_gen.scene.DIVIDES_RTOL`` (the step used is exactly
@@ -559,7 +582,9 @@ class LatticeODE:
 
         Raises:
             ValueError: an unknown method or rhs, options that do not go together, a y0 of
-                the wrong shape, an RK4 timestep that does not divide the record period; an
+                the wrong shape, an RK4 timestep that does not divide the record period, an
+                initial_state that is not this lattice's or not at a record time (StateError);
+                an
                 :class:`evs.models.divergence.UnstableTimestepError` for one above the
                 stability limit (``check_timestep``).
             DivergenceError: RK4 diverged (:func:`evs.models.divergence.divergence`: the
@@ -572,6 +597,12 @@ class LatticeODE:
         if rhs not in RHS:
             raise ValueError(f"unknown rhs {rhs!r}: allowed {', '.join(RHS)}")
         run = self.scene.run
+        start = start_record(self.scene, initial_state)
+        if initial_state is not None:
+            if y0 is not None:
+                raise ValueError("give y0 or initial_state, not both")
+            initial_state.check("lattice", self.state_layout(), self.nq)
+            y0 = np.concatenate([initial_state.q, initial_state.v])
         if y0 is None:
             y0 = np.zeros(2 * self.nq)
         y0 = np.asarray(y0, dtype=float)
@@ -588,7 +619,7 @@ class LatticeODE:
             if t_eval is not None:
                 raise ValueError("method 'RK4' records at the scene's record times: no t_eval")
             h, sub = grid_timestep(timestep, period)  # T_rec/sub: snapped, or T_rec/N
-            steps = nrec * sub
+            steps = (nrec - start) * sub
             omega = self.max_frequency()
             if check_timestep and is_above(h, self.stable_timestep("RK4")):
                 raise unstable_timestep(
@@ -600,9 +631,9 @@ class LatticeODE:
                 )
             compile_s = lattice_fast.compile_rk4(self._lat)
             wall = time.perf_counter()
-            states = self._rk4_run(y0, h, steps, sub)
+            states = self._rk4_run(y0, h, steps, sub, start * sub)
             wall = time.perf_counter() - wall
-            t = record_t
+            t = record_t[start:]
             diverged = self._diverged(t, states)
             if diverged is not None:
                 k, why = diverged
@@ -628,7 +659,7 @@ class LatticeODE:
             if timestep is not None:
                 raise ValueError(f"timestep is for method 'RK4', not {method!r}")
             if t_eval is None:
-                t_eval = record_t
+                t_eval = record_t[start:]
             fun = self.rhs
             compile_s = 0.0
             if rhs == "numba":
@@ -637,7 +668,7 @@ class LatticeODE:
             wall = time.perf_counter()
             sol = solve_ivp(
                 fun,
-                (0.0, float(t_eval[-1])),
+                (float(record_t[start]), float(t_eval[-1])),
                 y0,
                 method=method,
                 t_eval=t_eval,
@@ -668,11 +699,23 @@ class LatticeODE:
         once (:meth:`full_records`, :meth:`energies`): the values of :meth:`_full` and
         :meth:`energy` record by record, to rounding."""
         t = np.asarray(t, dtype=float)
-        want_energy = "energy" in self.scene.run.fields
-        pos, vel = self.full_records(t, states, velocities=want_energy)
+        fields = self.scene.run.fields
+        want_energy = "energy" in fields
+        want_rates = any(f in fields for f in VELOCITIES)
+        pos, vel = self.full_records(t, states, velocities=want_energy or want_rates)
         E = self.energies(pos, vel) if want_energy else None
         shape = (len(t), self.rows, self.cols)
-        pos[2] *= self.sign.ravel()  # theta, paper convention
+        sign = self.sign.ravel()
+        pos[2] *= sign  # theta, paper convention
+        rates = {}
+        if want_rates:
+            rates = dict(zip(VELOCITIES, (vel[0], vel[1], vel[2] * sign), strict=True))
+        nq = self.nq
+        final = None
+        if len(t):
+            final = State(
+                float(t[-1]), states[-1, :nq], states[-1, nq:], "lattice", self.state_layout()
+            )
         return Trajectory(
             t=t,
             u=pos[0].reshape(shape),
@@ -680,6 +723,19 @@ class LatticeODE:
             theta=pos[2].reshape(shape),
             energy=E,
             meta=meta,
+            state=final,
+            **{k: a.reshape(shape) for k, a in rates.items()},
+        )
+
+    def state_layout(self) -> str:
+        """What orders a state of this lattice (:class:`evs.models.state.State`): its size,
+        dofs, boundaries and driven ends, and its free dofs (x, y, rz of the free squares, row
+        by row, then their rates)."""
+        ph = self.scene.physics
+        ends = "columns 0 and the last" if self.scene.right_driven else "column 0"
+        return (
+            f"lattice {self.rows}x{self.cols}, dofs {', '.join(ph.dofs)}, lateral {ph.lateral}, "
+            f"right {ph.right}, driven {ends}: free {self.nx} x, {self.ny} y, {self.nrz} rz"
         )
 
     def full_records(
@@ -732,3 +788,84 @@ class LatticeODE:
 def simulate(scene: Scene, **kwargs) -> Trajectory:
     """``LatticeODE(scene).simulate(**kwargs)``."""
     return LatticeODE(scene).simulate(**kwargs)
+
+
+# ---- the lattice ODE's row in the table of models (evs.models.registry) --------------------
+# Its cost laws (CostLaws: seconds = a + b n, (a, b), n the squares), fitted to
+# benchmarks/results/model_cost.json (benchmarks/model_cost.py: medians of 5 on this 2-core
+# machine, one BLAS thread; each law the line through the smallest and the largest size
+# measured, 240 and 400000 squares, the 200x2000 lattice): the compiled RK4 0.022 and 66 ms a
+# step, a DOP853 evaluation 0.031 and 35 ms (0.18 ms at 3840), with 91 evaluations per unit T
+# for the sample's drive.
+LATTICE_RK4 = (0.0, 1.66e-07)  # per step of the compiled RK4
+LATTICE_EVALUATION = (1.44e-05, 8.84e-08)  # per right-hand side evaluation of a solve_ivp method
+LATTICE_RECORD = (1.3e-05, 1.15e-07)
+LATTICE_EVALUATIONS_PER_T = {"DOP853": 90.7, "RK45": 317.0, "RK23": 3490.0}
+
+
+def _run(scene: Scene, s, progress: bool | None, initial_state: State | None) -> Trajectory:
+    """The row's ``run``: :meth:`LatticeODE.simulate` with the settings ``s`` (its build, the
+    drive-free arrays and numba's compile, in ``meta["build_s"]``)."""
+    t0 = time.perf_counter()
+    ode = LatticeODE(scene)
+    build_s = time.perf_counter() - t0
+    kw: dict = {"method": s.method or DEFAULT_METHOD, "rhs": s.rhs or "numba"}
+    if s.method == "RK4":  # records on the scene's grid itself
+        kw["timestep"] = s.timestep
+        kw["check_timestep"] = s.check_timestep
+    else:
+        kw["rtol"] = s.rtol if s.rtol is not None else RTOL
+        kw["atol"] = s.atol if s.atol is not None else ATOL
+    traj = ode.simulate(**kw, initial_state=initial_state)
+    traj.meta["build_s"] = build_s + float(traj.meta.get("compile_s", 0.0))
+    return traj
+
+
+def _estimate(scene: Scene, settings) -> Cost:
+    """The row's ``estimate`` (:func:`evs.models.model.run_cost`): the records, the solver's
+    state (at most 6 values a square) at each record twice (solve_ivp's list and its array;
+    the RK4's records), the RK4's drive at every stage time, a solve_ivp method's stages (16
+    states) and an implicit method's dense Jacobian and its factors (32 bytes an entry)."""
+    n, nrec = scene.rows * scene.columns, records(scene)
+    laws = MODEL.laws
+    state = 2 * len(scene.physics.dofs) * n  # values, at most
+    values = 8.0 * nrec * (record_values(scene) + state)
+    method = settings.method or DEFAULT_METHOD
+    if method in FIXED_STEP:
+        sub = grid_timestep(settings.timestep, 1.0 / scene.run.record_rate_hz)[1]
+        steps = (nrec - 1) * sub
+        drive = 8.0 * 5 * (2 * steps + 1)  # the stage times and the drives' 4 values
+        stepping = steps * CostLaws.seconds(laws.step["RK4"], n)
+        total = values + drive
+        return run_cost(scene, "lattice", laws, stepping, stepping, total, total)
+    values_ivp = values + 8.0 * nrec * state  # solve_ivp's list of states, then its array
+    work = 8.0 * 16 * state
+    if method in ("LSODA", "Radau", "BDF"):
+        work += 32.0 * state**2
+    T = scene.run.duration / scene.params.time_scale
+    stepping = None
+    if method in laws.evaluations_per_T:
+        evals = laws.evaluations_per_T[method] * T
+        stepping = evals * CostLaws.seconds(laws.step["evaluation"], n)
+    return run_cost(scene, "lattice", laws, stepping, stepping or 0.0, values_ivp + work, values)
+
+
+MODEL = Model(
+    "lattice",
+    (*METHODS, *FIXED_STEP),
+    frozenset({"method", "timestep", "rtol", "atol", "rhs"}),
+    _run,
+    "the same vertex-spring lattice in numpy/numba (the engine's reference)",
+    __name__,
+    default_method=DEFAULT_METHOD,
+    method_options={"timestep": FIXED_STEP, "rtol": METHODS, "atol": METHODS},
+    needs_timestep=FIXED_STEP,
+    refusal=runs_everything,  # every scene (k_s_over_k, periodic, energy included)
+    check=check_record_grid,
+    estimate=_estimate,
+    laws=CostLaws(
+        step={"RK4": LATTICE_RK4, "evaluation": LATTICE_EVALUATION},
+        record=LATTICE_RECORD,
+        evaluations_per_T=LATTICE_EVALUATIONS_PER_T,
+    ),
+)

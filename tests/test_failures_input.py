@@ -25,6 +25,7 @@ from evs.mjcf_gen.limits import STRAIN_LIMIT, contact_limits, hinge_strain
 from evs.mjcf_gen.scene import Scene, SceneError, record_substeps
 from evs.models import engine, runs
 from evs.models.engine import Engine
+from evs.models.model import META_BYTES, CostLaws
 from evs.models.runs import Settings, load_scene
 from evs.models.trajectory import Trajectory
 
@@ -364,7 +365,7 @@ def test_a_run_laws_are_the_measured_ones():
         a, b = _two_point_law(n, y)
         assert law == pytest.approx((a, b), rel=5e-3, abs=1e-12)
         for ni, yi in zip(n, y, strict=True):
-            assert 0.5 <= runs.CostLaws.seconds(law, ni) / yi <= 2.0, (law, ni)
+            assert 0.5 <= CostLaws.seconds(law, ni) / yi <= 2.0, (law, ni)
         checked.append(len(points))
 
     def sel(model, method, rtol=None):  # the runs at 3 kHz (20 ms, and the large ones' 1 ms)
@@ -404,7 +405,7 @@ def test_a_run_laws_are_the_measured_ones():
         if r["rtol"] not in (None, 1e-10):
             method["rtol"] = r["rtol"]
         est = runs.cost(scene, Settings(model=r["model"], **method))
-        assert r["file_bytes"] <= est.output_bytes <= r["file_bytes"] + runs.META_BYTES
+        assert r["file_bytes"] <= est.output_bytes <= r["file_bytes"] + META_BYTES
         if "peak_traced_bytes" in r:
             assert 0.9 <= est.nbytes / r["peak_traced_bytes"] <= 1.6, r
 

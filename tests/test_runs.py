@@ -15,6 +15,7 @@ import pytest
 from evs.mjcf_gen.build import FieldMap, build_spec, set_fields, structure_key
 from evs.mjcf_gen.scene import SceneError
 from evs.models import engine, runs
+from evs.models.model import Model
 from evs.models.runs import META_KEYS, Settings, load_scene, simulate
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -248,10 +249,10 @@ def test_a_model_row_must_give_its_cost_refusal_and_check():
     full = minimal | dict(
         estimate=row.estimate, laws=row.laws, refusal=row.refusal, check=row.check
     )
-    runs.Model(**full)
+    Model(**full)
     for left_out in ("estimate", "laws", "refusal", "check"):
         with pytest.raises(TypeError, match=left_out):
-            runs.Model(**{k: v for k, v in full.items() if k != left_out})
+            Model(**{k: v for k, v in full.items() if k != left_out})
 
 
 def test_default_tolerances_are_written_once():
