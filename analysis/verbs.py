@@ -146,7 +146,6 @@ def _settings(args: argparse.Namespace):
 
 def cmd_run(args: argparse.Namespace) -> None:
     from evs.models import runs
-
     from evs.models.trajectory import Trajectory
 
     out = check_writable_file(args.out, (".npz",))

@@ -136,3 +136,21 @@ def test_a_new_kind_runs_alike_in_the_lattice_and_the_engine(toy, spin):
     else:
         assert np.all(theta0 == 0) and np.all(lat.theta[:, :, 0] == 0)
     assert np.abs(eng.theta[-1, :, 5]).max() > 1e-4  # the pulse has left the driven column
+
+
+def test_a_new_kind_drives_the_right_end_alike_in_the_lattice_and_the_engine(toy):
+    """``[drive_right]`` reads the new kind's keys and predicate too: the engine gives the last
+    column rz joints, and both models agree as at the left end (the same bound; measured
+    here: u 8.8e-12, v 8.3e-12, theta 1.0e-11 relative to the largest)."""
+    raw = copy.deepcopy(_scene("yes").raw)
+    raw["drive_right"], raw["drive"] = raw.pop("drive"), {"kind": "none"}
+    scene = Scene.from_dict(raw, name="toy_right")
+    assert scene.drive_right.rotates and has_rz(scene, scene.columns - 1)
+    eng = simulate(scene, timestep="T_rec/8")
+    lat = simulate(scene, model="lattice", method="RK4", timestep="T_rec/8")
+    for f in ("u", "v", "theta"):
+        a, b = getattr(eng, f), getattr(lat, f)
+        assert_allclose(a, b, rtol=0, atol=2.5e-10 * np.abs(b).max(), err_msg=f)
+    assert eng.u[-1, 0, -1] == pytest.approx(-5e-4, rel=1e-12)  # pushing toward -x
+    assert eng.theta[-1, 0, -1] == pytest.approx(0.02, rel=1e-12)
+    assert drive_reach(scene, "drive_right").kind == "toy"
