@@ -44,10 +44,8 @@ takes a number of steps that grows with n (120 steps at 6x40, 580 at 40x200, 880
 2480 at 100x1000), each a product with the matrix. ``benchmarks/stability.py`` measures every
 part: 0.02 s at 6x40 (dense: 0.2 s), 1.8 s at 60x300; at 100x1000 Lanczos alone takes ~15 s.
 
-Stability limits on ``h omega_max`` for an undamped oscillator: semi-implicit (symplectic)
-Euler 2; classical RK4 2 sqrt 2 = 2.83 (where its stability region meets the imaginary axis).
-implicitfast is treated like Euler here: without damping its update of positions is the same
-semi-implicit one.
+The stability limits on ``h omega_max`` of each integrator are :data:`LIMIT` in
+:mod:`evs.mjcf_gen.step_limits` (re-exported here), which imports no MuJoCo.
 """
 
 from __future__ import annotations
@@ -62,27 +60,12 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.linalg import eigh, eigh_tridiagonal
 
-LIMIT = {
-    "Euler": 2.0,
-    "implicitfast": 2.0,
-    "RK4": 2.0 * math.sqrt(2.0),
-    "mujoco-RK4": 2.0 * math.sqrt(2.0),
-}
-# A timestep counts as above the limit past this relative margin (a limit computed twice agrees
-# to rounding, ~1e-16).
-ABOVE_RTOL = 1e-12
-
-
-class UnstableTimestepError(ValueError):
-    """A requested fixed timestep is above its integrator's stability limit (the one class of
-    every model: the engine, the lattice ODE and the chain; re-exported by
-    :mod:`evs.models.divergence`)."""
-
-
-def is_above(dt: float, limit: float) -> bool:
-    """Whether the timestep ``dt`` is above the stability ``limit`` (same units)."""
-    return dt > limit * (1 + ABOVE_RTOL)
-
+from evs.mjcf_gen.step_limits import (  # noqa: F401 (re-exported: evs.mjcf_gen.stability.LIMIT)
+    ABOVE_RTOL,
+    LIMIT,
+    UnstableTimestepError,
+    is_above,
+)
 
 # Below this many free dofs the eigenvalue comes from a dense eigh.
 DENSE_EIGH_BELOW = 200

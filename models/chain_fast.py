@@ -43,7 +43,7 @@ import numba
 import numpy as np
 
 from evs.mjcf_gen.params import normalized_preset
-from evs.mjcf_gen.stability import LIMIT, UnstableTimestepError, is_above
+from evs.mjcf_gen.step_limits import LIMIT, UnstableTimestepError, is_above
 from evs.models import integrators
 from evs.models.chain import VARIANTS, Chain, ChainSolution
 from evs.models.dispersion import max_frequency as band_max_frequency

@@ -114,7 +114,7 @@ def test_a_large_movie_is_refused_before_simulating(tmp_path, capsys, no_build, 
     assert "--force" in line and not out.exists()
     seen = []
 
-    def captured(scene, *, settings, progress):
+    def captured(scene, *, settings, progress, **kw):
         seen.append(settings)
         raise ValueError("stopped after the checks")
 
@@ -138,7 +138,7 @@ def test_a_force_skips_only_the_refusal(tmp_path, capsys, monkeypatch, no_build)
         Settings(force="yes")
     seen = []
 
-    def captured(scene, *, settings, progress):
+    def captured(scene, *, settings, progress, **kw):
         seen.append(settings)
         raise ValueError("stopped after the checks")
 
@@ -194,8 +194,10 @@ def no_run(monkeypatch):
     def refuse(*a, **k):
         raise AssertionError("ran a model before refusing it")
 
-    monkeypatch.setattr(runs.lattice_ode, "LatticeODE", refuse)
-    monkeypatch.setattr(runs.chain, "Chain", refuse)
+    from evs.models import chain_scene, lattice_ode
+
+    monkeypatch.setattr(lattice_ode, "LatticeODE", refuse)
+    monkeypatch.setattr(chain_scene, "Chain", refuse)
 
 
 @pytest.mark.parametrize(
@@ -1056,6 +1058,6 @@ def test_f_grammar_of_model_messages(tmp_path, capsys):
     assert rc == 2 and _one_error_line(err, "run").endswith(
         "method 'RK45' is not an engine method: allowed RK4, Euler, implicitfast, mujoco-RK4"
     )
-    with pytest.raises(ValueError, match="method 'RK4' is not a chain method"):
-        Settings(model="chain", method="RK4")
+    with pytest.raises(ValueError, match="method 'Euler' is not a chain method"):
+        Settings(model="chain", method="Euler")
     assert not out.exists()

@@ -51,7 +51,8 @@ def test_every_model_has_one_meta_schema_and_one_record_grid(scene_name, setting
     [
         ({"model": "engine", "variant": "printed"}, "variant = 'printed' does not apply"),
         ({"model": "engine", "rtol": 1e-6}, "rtol = 1e-06 does not apply to the engine"),
-        ({"model": "chain", "method": "RK4"}, "method 'RK4' is not a chain method"),
+        ({"model": "chain", "method": "Euler"}, "method 'Euler' is not a chain method"),
+        ({"model": "chain", "method": "RK4"}, "the chain model's method 'RK4' needs a timestep"),
         ({"model": "lattice", "method": "RK4"}, "the lattice model's method 'RK4' needs a"),
         ({"model": "nope"}, "unknown model 'nope': allowed engine, lattice, chain"),
         ({"model": "lattice", "rtol": -1.0}, "rtol = -1.0 is out of range"),
