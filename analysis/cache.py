@@ -1,11 +1,14 @@
-"""Trajectory cache: simulate once, replot many times, and never trust a file blindly.
+"""The cache, and how it decides: a model's run by its code's fingerprint, a procedure's
+result by its VERSION.
 
-A trajectory is stored as NPZ under the cache directory, keyed by the scene's content hash,
-the model settings (:class:`evs.models.runs.Settings`) and a fingerprint of the code that produced
-it (:func:`code_fingerprint`: the model's source files and the versions of the packages they
-import). The
-directory is ``$EVS_CACHE`` if set, else the one :func:`use` sets (``OUT/cache`` under the
-``--out`` of ``evs figure`` and ``evs reproduce``), else ``out/cache``.
+**Trajectories.** A trajectory is stored as NPZ under the cache directory, keyed by the scene's
+content hash, the model settings (:class:`evs.models.runs.Settings`) and a fingerprint of the
+code that produced it (:func:`code_fingerprint`: the model's source files and the versions of
+the packages they import): any change in a model's code is a new key, and the run is done
+again. A model's run is its output to the bit (the tests compare runs to the bit, a run is
+seconds), and a model has no version of its own. The directory is ``$EVS_CACHE`` if set, else
+the one :func:`use` sets (``OUT/cache`` under the ``--out`` of ``evs figure`` and ``evs
+reproduce``), else ``out/cache``.
 
 On load the file's own meta must match the key: the scene hash, the settings and the code
 fingerprint it was written with, and its arrays the checksum in its meta
@@ -14,6 +17,17 @@ another's key, another run's arrays under the right meta, written before checksu
 or cannot be read (truncated, damaged) is a miss: one line on stderr names the file and why, the
 run is recomputed and the file replaced atomically. Every run goes through
 :func:`evs.models.runs.simulate`.
+
+**Procedures' results.** A procedure (a module of :mod:`evs.analysis.procedures`) has a
+``VERSION``, an int bumped by hand when a change to it changes its results. What it keeps is
+keyed by its inputs and the VERSION of the procedure and of every procedure it imports
+(:func:`procedure_key`, :func:`procedure_versions`): a new VERSION is a new key, and the result
+is computed again. The code digest of the procedure and all it imports (:func:`code_digest`) is
+stored with the result (:func:`procedure_stamp`) as a second check: on load, a digest that
+differs from the current code's is one line on stderr (:func:`check_procedure`) naming the
+procedure and its entry, and the result is used. A digest is broad (the procedure's module and
+every project module it imports, and the versions of the packages they import), so that it
+sees every change; whether a change changed the method is the VERSION's to say.
 """
 
 from __future__ import annotations
@@ -21,9 +35,11 @@ from __future__ import annotations
 import ast
 import functools
 import hashlib
+import importlib
 import json
 import os
 import sys
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -123,6 +139,80 @@ def code_digest(modules: tuple[str, ...], alone: tuple[str, ...] = ()) -> str:
         h.update(mod.encode() + b"\0" + files[mod].read_bytes() + b"\0")
     h.update(json.dumps(code_versions(files), sort_keys=True).encode())
     return h.hexdigest()[:16]
+
+
+PROCEDURES = "evs.analysis.procedures"  # the package of the procedures (their VERSION)
+
+
+@functools.cache
+def _procedures_run(module: str) -> tuple[str, ...]:
+    """The procedure modules that ``module`` is or imports, transitively, sorted."""
+    return tuple(sorted(m for m in code_modules((module,)) if m.startswith(PROCEDURES + ".")))
+
+
+def procedure_versions(module: str) -> dict[str, int]:
+    """The ``VERSION`` of the procedure ``module`` (``evs.analysis.procedures.<name>``) and of
+    every procedure it imports, transitively, by name (``{"maps": 1, "map_points": 2, ...}``).
+
+    Raises:
+        TypeError: one of them has no int ``VERSION`` (bool is not one).
+    """
+    out = {}
+    for m in _procedures_run(module):
+        version = getattr(importlib.import_module(m), "VERSION", None)
+        if type(version) is not int:
+            raise TypeError(f"{m}: a procedure needs an int VERSION, got {version!r}")
+        out[m.removeprefix(PROCEDURES + ".")] = version
+    return out
+
+
+def procedure_key(module: str, inputs: Any, *, length: int = 16) -> str:
+    """The key of a result of the procedure ``module``: its name, :func:`procedure_versions`
+    and ``inputs`` (JSON-like), the floats rounded (:func:`evs.mjcf_gen.digest.digest`). The
+    code is not in it: see :func:`procedure_stamp`."""
+    name = module.removeprefix(PROCEDURES + ".")
+    return digest([name, procedure_versions(module), inputs], length=length)
+
+
+def procedure_stamp(module: str) -> dict[str, Any]:
+    """What a result of the procedure ``module`` is stored with: its name (``procedure``), the
+    versions its key holds (``versions``) and the code digest of the procedure and all it
+    imports (``code``: :func:`code_digest`), the second check of :func:`check_procedure`."""
+    return {
+        "procedure": module.removeprefix(PROCEDURES + "."),
+        "versions": procedure_versions(module),
+        "code": code_digest((module,)),
+    }
+
+
+_warned: set[str] = set()  # the procedures whose changed code this process has reported
+
+
+def check_procedure(stored: Any, module: str, entry: str | Path) -> bool:
+    """The second check of a kept result of the procedure ``module``: whether the code digest it
+    was stored with (``stored["code"]``, of :func:`procedure_stamp`; ``stored`` None or not a
+    mapping: not recorded) is the current code's. If not, one line on stderr, once per
+    procedure in a process, names the procedure and ``entry`` and says what to do; the result
+    is used either way (its key, with the VERSIONs, decides)."""
+    current = code_digest((module,))
+    was = stored.get("code") if isinstance(stored, Mapping) else None
+    if was == current:
+        return True
+    if module not in _warned:
+        _warned.add(module)
+        name = module.removeprefix(PROCEDURES + ".")
+        versions = ", ".join(f"{n} {v}" for n, v in procedure_versions(module).items())
+        if was is None:
+            why = f"holds no code digest (the procedure {name}'s is {current})"
+        else:
+            why = f"was computed by other code than the procedure {name}'s ({was}, now {current})"
+        print(
+            f"cache: {entry}: {why}; it is used, since its VERSIONs ({versions}) are the current "
+            f"ones: if the method changed, bump the VERSION of the procedure that changed "
+            f"(analysis/procedures/) to compute it again",
+            file=sys.stderr,
+        )
+    return False
 
 
 def code_fingerprint(model: str) -> str:

@@ -66,7 +66,7 @@ def cmd_soliton(args: argparse.Namespace) -> None:
     if args.soliton_variant is not None and not args.discrete:
         raise ValueError(f"--soliton-variant {args.soliton_variant}: only with --discrete")
     if args.discrete:
-        from evs.analysis.discrete_soliton import run
+        from evs.analysis.procedures.discrete_soliton import run
 
         res = run(args.amplitude, norm, args.variant, soliton_variant=args.soliton_variant)
         out |= {

@@ -5,15 +5,14 @@ In one run:
 - the RHS cost per call at the paper's point (printed, A = 0.05, the map's chain of 224
   squares driven at square 0): numpy (``Chain.rhs``) and numba (``chain_fast.rhs``, through its
   Python wrapper), median of the repeats, and their largest difference on random states;
-- the accuracy study that sets ``evs.analysis.maps.STEP_FRACTION``: points across the maps
-  (per 20x20 map, the smallest and largest simulated A of its first and last simulated rows
-  and the points of smallest and largest W; the cuts' first, middle and last points; the
-  sample-grid chain's corners; both variants, all three axes), each computed by
-  ``maps.chain_point`` with RK4 at several fractions of the stable step ``2 sqrt 2 /
-  omega_max``, against the committed values (benchmarks/results/maps/*.csv, DOP853 at rtol
-  1e-7 up to maps.VERSION 1): c, W, c_U, W_U, amplitude relative, drift_A, drift_W absolute;
-  the largest over the points per fraction, and the largest fraction whose worst c and W are
-  within TARGET (1e-4, ten times inside the issue's 1e-3);
+- the accuracy study that sets ``evs.analysis.procedures.map_points.STEP_FRACTION``: points across
+  the maps (per 20x20 map, the smallest and largest simulated A of its first and last simulated rows
+  and the points of smallest and largest W; the cuts' first, middle and last points; the sample-grid
+  chain's corners; both variants, all three axes), each computed by ``map_points.chain_point`` with
+  RK4 at several fractions of the stable step ``2 sqrt 2 / omega_max``, against the committed values
+  (benchmarks/results/maps/*.csv, DOP853 at rtol 1e-7 up to map_points.VERSION 1): c, W, c_U, W_U,
+  amplitude relative, drift_A, drift_W absolute; the largest over the points per fraction, and the
+  largest fraction whose worst c and W are within TARGET (1e-4, ten times inside the issue's 1e-3);
 - the time per point, before (DOP853, rtol 1e-7) and after (RK4 at the chosen fraction), at
   the paper's point and three hard ones (median of the repeats; compile time excluded).
 
@@ -37,7 +36,8 @@ from pathlib import Path
 
 import numpy as np
 
-from evs.analysis import maps
+from evs.analysis.procedures import map_points, maps
+from evs.analysis.procedures.discrete_soliton import LEAD_WIDTHS
 from evs.models import chain_fast, continuum
 from evs.models.chain import Chain
 from evs.models.drives import SolitonMatched
@@ -57,7 +57,9 @@ TIMED = (  # (map, A, y): the paper's point and hard ones
 )
 
 
-REFERENCE_REV = "dbe0b81"  # the last commit whose committed maps are DOP853's (maps.VERSION 1)
+REFERENCE_REV = (
+    "dbe0b81"  # the last commit whose committed maps are DOP853's (map_points.VERSION 1)
+)
 
 
 def _reference_dir(given: str | None) -> Path:
@@ -110,12 +112,12 @@ def deviations(row: dict, m: maps.Map, i: int, j: int) -> dict[str, float]:
 
 
 def rhs_costs(repeats: int) -> dict:
-    norm = maps.norm_at("K", maps.cut_spec("printed").Y[0])
+    norm = map_points.norm_at("K", maps.cut_spec("printed").Y[0])
     sol = continuum.soliton(0.05, norm, "printed")
-    times = maps._times(sol.c)
-    n = maps.chain_length(sol, norm, times[-1])
+    times = map_points._times(sol.c)
+    n = map_points.chain_length(sol, norm, times[-1])
     ch = Chain(n=n, norm=norm, variant="printed")
-    drive = SolitonMatched.of(sol, maps.LEAD_WIDTHS * sol.W / sol.c)
+    drive = SolitonMatched.of(sol, LEAD_WIDTHS * sol.W / sol.c)
     rng = np.random.default_rng(0)
     ys = rng.normal(0.0, 0.05, (RHS_CALLS, 4 * (n - 1)))
     out: dict = {"n": n}
@@ -148,7 +150,7 @@ def point_times(repeats: int, fraction: float, ref: Path) -> list[dict]:
         dist = np.where(m.ok, np.abs(AA - A) + (0.0 if y is None else np.abs(YY - y)), np.inf)
         i, j = np.unravel_index(np.argmin(dist), dist.shape)
         a, yy = spec.A[j], spec.Y[i]
-        norm = maps.norm_at(spec.axis, yy)
+        norm = map_points.norm_at(spec.axis, yy)
         rec: dict = {"map": name, "A": a, "y": yy}
         for label, kw in (
             ("dop853", {"method": "DOP853"}),
@@ -157,7 +159,7 @@ def point_times(repeats: int, fraction: float, ref: Path) -> list[dict]:
             per = []
             for _ in range(repeats):
                 t = time.perf_counter()
-                maps.chain_point(a, norm, spec.variant, **kw)
+                map_points.chain_point(a, norm, spec.variant, **kw)
                 per.append(time.perf_counter() - t)
             rec[f"{label}_s"] = statistics.median(per)
         rec["speedup"] = rec["dop853_s"] / rec["rk4_s"]
@@ -220,7 +222,7 @@ def main() -> int:
     rows = []
     for spec, i, j, m in points:
         A, y = spec.A[j], spec.Y[i]
-        norm = maps.norm_at(spec.axis, y)
+        norm = map_points.norm_at(spec.axis, y)
         ch = Chain(n=2, norm=norm, variant=spec.variant)
         rec = {
             "map": spec.name,
@@ -234,7 +236,7 @@ def main() -> int:
         for frac in FRACTIONS:
             t = time.perf_counter()
             try:
-                row = maps.chain_point(A, norm, spec.variant, step_fraction=frac)
+                row = map_points.chain_point(A, norm, spec.variant, step_fraction=frac)
                 dev = deviations(row, m, i, j)
             except (ValueError, RuntimeError) as exc:
                 dev = {"error": f"{type(exc).__name__}: {exc}"}
@@ -261,12 +263,12 @@ def main() -> int:
         "fractions_of_stable_step": FRACTIONS,
         "target_c_W_relative": TARGET,
         "chosen_fraction": chosen,
-        "maps_step_fraction": maps.STEP_FRACTION,
+        "maps_step_fraction": map_points.STEP_FRACTION,
         "worst_per_fraction": worst,
         "points": rows,
         "rhs": rhs_costs(args.repeats),
         "compile_s": compile_s,
-        "point_time_s": point_times(args.repeats, chosen or maps.STEP_FRACTION, ref),
+        "point_time_s": point_times(args.repeats, chosen or map_points.STEP_FRACTION, ref),
         "repeats": args.repeats,
         "load_average": os.getloadavg(),
         "command": "python benchmarks/chain_fast.py",

@@ -2,18 +2,18 @@
 
     python benchmarks/rekey_results.py [--results benchmarks/results]
 
-A results row's key names the point or run it holds (``evs.analysis.maps._point_key``,
-``evs.analysis.sweep.run_key``); the readers find rows by key, so results written under an
-earlier key scheme read as incomplete. This script gives every row of
+A results row's key names the point or run it holds (``evs.analysis.procedures.maps._point_key``,
+``evs.analysis.sweep.run_key``); the readers find rows by key, so results written under an earlier
+key scheme read as incomplete. This script gives every row of
 
-- ``maps/<map>.csv`` (the maps of ``evs.analysis.maps.all_specs``, by their name) and
+- ``maps/<map>.csv`` (the maps of ``evs.analysis.procedures.maps.all_specs``, by their name) and
 - ``fig4/<study>/results.csv`` and ``sweep_impacts_<model>.csv`` (the sweeps of
   ``analysis/sweeps/<study>.toml`` and ``analysis/sweeps/impacts_<model>.toml``)
 
-the key of the point or run its ``index`` names, after checking that the row's grid values (A
-and y of a map; the varied keys of a sweep) are that point's or run's
-(``evs.analysis.maps.rekey``, ``evs.analysis.sweep.rekey``). No data cell changes. It was run
-once when the keys stopped depending on the last bit of a float (``evs.mjcf_gen.digest``).
+the key of the point or run its ``index`` names, after checking that the row's grid values (A and y
+of a map; the varied keys of a sweep) are that point's or run's
+(``evs.analysis.procedures.maps.rekey``, ``evs.analysis.sweep.rekey``). No data cell changes. It was
+run once when the keys stopped depending on the last bit of a float (``evs.mjcf_gen.digest``).
 """
 
 from __future__ import annotations
@@ -22,7 +22,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from evs.analysis import maps, sweep
+from evs.analysis import sweep
+from evs.analysis.procedures import maps
 
 ROOT = Path(__file__).resolve().parents[1]
 SPECS = ROOT / "analysis" / "sweeps"

@@ -1,7 +1,6 @@
 """What the compiled (numba) kernels of the lattice ODE and the chain share besides their sin/cos
 (:mod:`evs.models.sincos`) and their RK4 (:mod:`evs.models.integrators`): timing a kernel's
-compile. Imports nothing of the project, so that the chain maps' cache digest, which follows a
-module's project imports, stays the chain's."""
+compile."""
 
 from __future__ import annotations
 

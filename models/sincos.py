@@ -1,9 +1,5 @@
 """sin and cos for compiled kernels, vectorisable: the lattice's (:mod:`evs.models.lattice_fast`)
-and the chain's (:mod:`evs.models.chain_fast`).
-
-A module of its own, importing nothing of the project, so that the chain maps' cache digest
-(which follows a module's project imports) does not follow the lattice or the scene reader.
-"""
+and the chain's (:mod:`evs.models.chain_fast`), which share it."""
 
 from __future__ import annotations
 

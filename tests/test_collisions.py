@@ -15,8 +15,8 @@ import json
 import numpy as np
 import pytest
 
-from evs.analysis import collision_runs
 from evs.analysis.experiments import EXPERIMENTS, collisions
+from evs.analysis.procedures import collisions as collision_runs
 from evs.mjcf_gen.params import normalized_preset
 from evs.models.chain import Chain
 

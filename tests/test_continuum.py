@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evs.analysis import discrete_soliton
 from evs.analysis.experiments.crosscheck import tolerance
+from evs.analysis.procedures import discrete_soliton
 from evs.mjcf_gen.params import Normalized
 from evs.models import continuum
 from evs.models.continuum import soliton

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evs.analysis import discrete_soliton
+from evs.analysis.procedures import discrete_soliton
 
 
 @pytest.fixture(scope="module")

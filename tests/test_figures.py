@@ -23,7 +23,7 @@ from evs.analysis.experiments import (
     with_figures,
 )
 from evs.analysis.figures.style import save
-from evs.analysis.impacts import RowHistory
+from evs.analysis.procedures.impacts import RowHistory
 from evs.mjcf_gen.params import normalized_preset, preset
 
 

@@ -21,8 +21,9 @@ from typing import Any
 import numpy as np
 import pytest
 
-from evs.analysis import cache, maps, results_file, sweep
+from evs.analysis import cache, results_file, sweep
 from evs.analysis.experiments import fig4
+from evs.analysis.procedures import map_points, maps
 from evs.mjcf_gen.digest import SIGNIFICANT_DIGITS, canonical, digest, round_float
 from evs.models.runs import Settings, load_scene
 
@@ -265,7 +266,10 @@ def test_committed_map_is_complete(spec):
     AA, YY = np.meshgrid(spec.A, spec.Y)
     assert canonical(m["A"]) == canonical(AA) and canonical(m["y"]) == canonical(YY)
     exists = [
-        [maps.continuum_point(a, maps.norm_at(spec.axis, y), spec.variant)[2] for a in spec.A]
+        [
+            map_points.continuum_point(a, map_points.norm_at(spec.axis, y), spec.variant)[2]
+            for a in spec.A
+        ]
         for y in spec.Y
     ]
     np.testing.assert_array_equal(m.exists, exists)

@@ -1,4 +1,4 @@
-"""Fig. 3(b)-(d) and S5 from the discrete model (analysis/maps.py, and the experiments
+"""Fig. 3(b)-(d) and S5 from the discrete model (analysis/procedures/maps.py, and the experiments
 fig3_discrete, fig3_discrete_cut, fig3_sample): the grid, the cache, the method, the figures,
 and every claim of results.md's "Fig. 3(b)-(d) and S5 from the discrete model".
 
@@ -11,15 +11,17 @@ results.md's tables.
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from evs.analysis import cache, maps
+from evs.analysis import cache
 from evs.analysis.experiments import fig3_discrete
 from evs.analysis.experiments.fig3_continuum import contour_data
+from evs.analysis.procedures import discrete_soliton, map_points, maps
 from evs.analysis.profiles import PulseFit
 
 from .docs_blocks import block
@@ -45,7 +47,9 @@ def results() -> dict[str, maps.Map]:
 def cut_point(variant: str, k: int) -> tuple[float, dict]:
     """Point k of the paper's cut, recomputed."""
     A = maps.cut_spec(variant).A[k]
-    return A, maps.chain_point(A, maps.norm_at("K", maps.cut_spec(variant).Y[0]), variant)
+    return A, map_points.chain_point(
+        A, map_points.norm_at("K", maps.cut_spec(variant).Y[0]), variant
+    )
 
 
 # ---- the grid and the marks ---------------------------------------------------------------
@@ -61,7 +65,7 @@ def test_grid_and_continuum_are_contour_datas(axis, variant):
     np.testing.assert_array_equal(YY[:, 0], Y)
     for i, y in enumerate(Y):
         for j, a in enumerate(A):
-            cc, ww, ex = maps.continuum_point(a, maps.norm_at(axis, y), variant)
+            cc, ww, ex = map_points.continuum_point(a, map_points.norm_at(axis, y), variant)
             assert ex == ok[i, j]
             if ex:
                 assert cc == pytest.approx(c[i, j], rel=1e-14)
@@ -74,8 +78,8 @@ def test_points_without_a_soliton_are_marked_and_not_simulated(monkeypatch):
     def boom(*a, **k):
         raise AssertionError("simulated a point without a soliton")
 
-    monkeypatch.setattr(maps, "chain_point", boom)
-    monkeypatch.setattr(maps, "sample_point", boom)
+    monkeypatch.setattr(map_points, "chain_point", boom)
+    monkeypatch.setattr(map_points, "sample_point", boom)
     cases = [
         (maps.chain_spec("K", "printed"), 0.05, 0.0),
         (maps.chain_spec("alpha", "energy"), 0.05, 0.5),
@@ -100,7 +104,7 @@ def test_results_resume_after_a_torn_line(tmp_path, monkeypatch):
     """A kill mid-row leaves a torn last line: the rerun cuts it and computes only the rows
     that are missing; the map reads back the same."""
     calls: list[float] = []
-    monkeypatch.setattr(maps, "chain_point", _fake_point(calls))
+    monkeypatch.setattr(map_points, "chain_point", _fake_point(calls))
     spec = maps.MapSpec("tiny", maps.CHAIN, "energy", "K", (0.05, 0.1), (0.0, 0.073, 0.1))
     first = maps.compute(spec, tmp_path)
     n = int(first.exists.sum())
@@ -129,7 +133,7 @@ def test_a_damaged_row_is_an_error_and_repair_recomputes_it(tmp_path, monkeypatc
     the file, the line and the column; ``repair=True`` drops that row, recomputes only it, and
     the map reads back the same."""
     calls: list[float] = []
-    monkeypatch.setattr(maps, "chain_point", _fake_point(calls))
+    monkeypatch.setattr(map_points, "chain_point", _fake_point(calls))
     spec = maps.MapSpec("tiny", maps.CHAIN, "energy", "K", (0.05, 0.1), (0.0, 0.073, 0.1))
     first = maps.compute(spec, tmp_path)
     csv = maps.map_dir(spec, tmp_path) / "results.csv"
@@ -159,7 +163,7 @@ def test_a_damaged_row_is_an_error_and_repair_recomputes_it(tmp_path, monkeypatc
 
 
 def test_a_missing_point_is_not_a_map(tmp_path, monkeypatch):
-    monkeypatch.setattr(maps, "chain_point", _fake_point([]))
+    monkeypatch.setattr(map_points, "chain_point", _fake_point([]))
     spec = dataclasses.replace(maps.chain_spec("K", "energy", 3), name="tiny")
     maps.compute(spec, tmp_path)
     bigger = dataclasses.replace(spec, A=(*spec.A, 0.3))
@@ -167,17 +171,58 @@ def test_a_missing_point_is_not_a_map(tmp_path, monkeypatch):
     assert maps.read_map(bigger, maps.map_dir(spec, tmp_path) / "results.csv") is None
 
 
-def test_digest_follows_grid_version_and_code(monkeypatch):
+def test_digest_follows_grid_and_versions_not_code(monkeypatch):
+    """A map's folder is named by its grid, its settings and the VERSIONs of the procedures it
+    runs (maps, map_points, discrete_soliton); the code is not in it (the second check is)."""
     spec = maps.chain_spec("K", "energy", 3)
     d = spec.digest()
     assert dataclasses.replace(spec, A=spec.A[:2]).digest() != d
     assert maps.chain_spec("K", "printed", 3).digest() != d
-    monkeypatch.setattr(maps, "VERSION", maps.VERSION + 1)
-    assert spec.digest() != d
-    # the chain maps follow the chain's code, not the scene reader's (the sample's do)
-    chain, sample = cache.code_modules(maps.CHAIN_CODE), cache.code_modules(maps.SAMPLE_CODE)
-    assert {"evs.models.chain", "evs.analysis.profiles", "evs.mjcf_gen.params"} <= set(chain)
-    assert "evs.mjcf_gen.scene" not in chain and "evs.mjcf_gen.scene" in sample
+    assert cache.procedure_versions(maps.__name__) == {
+        "discrete_soliton": discrete_soliton.VERSION,
+        "map_points": map_points.VERSION,
+        "maps": maps.VERSION,
+    }
+    for module in (maps, map_points, discrete_soliton):
+        with monkeypatch.context() as m:
+            m.setattr(module, "VERSION", module.VERSION + 1)
+            assert spec.digest() != d, module.__name__
+    assert spec.digest() == d
+    monkeypatch.setattr(cache, "code_digest", lambda *a, **k: "0" * 16)
+    assert spec.digest() == d
+
+
+def test_a_map_of_other_code_is_used_with_one_line(tmp_path, monkeypatch, capsys):
+    """The second check: a map whose map.json holds another code digest (or none) is used as it
+    is, nothing recomputed, with one line on stderr naming the procedure and its folder, once
+    per process; compute() then stamps it with the current code."""
+    calls: list[float] = []
+    monkeypatch.setattr(map_points, "chain_point", _fake_point(calls))
+    monkeypatch.setattr(cache, "_warned", set())
+    spec = dataclasses.replace(maps.chain_spec("K", "energy", 3), name="tiny")
+    first = maps.compute(spec, tmp_path)
+    n = len(calls)
+    assert capsys.readouterr().err == ""
+    d = maps.map_dir(spec, tmp_path)
+    stamp = json.loads((d / "map.json").read_text())
+    assert stamp["procedure"] == "maps" and stamp["code"] == cache.code_digest((maps.__name__,))
+    assert stamp["versions"] == cache.procedure_versions(maps.__name__)
+    (d / "map.json").write_text(json.dumps(stamp | {"code": "0123456789abcdef"}))
+    again = maps.load(spec, tmp_path)
+    assert again is not None
+    np.testing.assert_array_equal(again["c"], first["c"])
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "procedure maps" in err and str(d) in err
+    assert "0123456789abcdef" in err and "bump the VERSION" in err
+    assert maps.load(spec, tmp_path) is not None and capsys.readouterr().err == ""  # once
+    monkeypatch.setattr(cache, "_warned", set())
+    (d / "map.json").unlink()  # none recorded
+    maps.compute(spec, tmp_path)
+    assert len(calls) == n  # used, not recomputed
+    assert "holds no code digest" in capsys.readouterr().err
+    assert json.loads((d / "map.json").read_text())["code"] == stamp["code"]
+    monkeypatch.setattr(cache, "_warned", set())
+    assert maps.load(spec, tmp_path) is not None and capsys.readouterr().err == ""
 
 
 # ---- the method ---------------------------------------------------------------------------
@@ -190,22 +235,22 @@ def test_drift_is_taken_at_100_squares_past_the_fit_at_T30():
     squares (interpolated), the fits before T = 30 do not count; short of 100 it is scaled."""
     fits = [_fit(5.0, 9.0, 1.0), _fit(12.0, 9.0, 1.0)]  # T = 10, 20: ignored
     fits += [_fit(20.0 + d, 1.0 + 0.001 * d, 4.0 - 0.002 * d) for d in (0, 90, 105, 118)]
-    out = maps._drift(fits)
+    out = map_points._drift(fits)
     assert out["drift_A"] == pytest.approx(0.1, rel=1e-12)
     assert out["drift_W"] == pytest.approx(-0.05, rel=1e-12)
     assert out["distance"] == 118.0
     short = [*fits[:2], _fit(20.0, 1.0, 4.0), _fit(70.0, 1.1, 4.0)]
-    assert maps._drift(short)["drift_A"] == pytest.approx(0.2, rel=1e-12)
+    assert map_points._drift(short)["drift_A"] == pytest.approx(0.2, rel=1e-12)
 
 
 def test_rk4_gives_the_numbers_of_dop853():
-    """The maps' compiled RK4 (maps.STEP_FRACTION of the stable step) against DOP853 at rtol
+    """The maps' compiled RK4 (map_points.STEP_FRACTION of the stable step) against DOP853 at rtol
     1e-10 (the maps' method up to VERSION 1 ran it at 1e-7) at a hard point (A = 0.3,
     theta0 = 5 deg): measured |dc/c| 5.9e-7, |dW/W| 3.0e-6, c_U 2.5e-8, W_U 8.2e-7, amplitude
     2.2e-6, drifts 1.5e-5 and 3.4e-5 absolute; tolerances ~20x (the amplitude's 25x)."""
-    norm = maps.norm_at("theta0", math.radians(5.0))
-    rk4 = maps.chain_point(0.3, norm, "printed")
-    ref = maps.chain_point(0.3, norm, "printed", method="DOP853", rtol=1e-10, atol=1e-12)
+    norm = map_points.norm_at("theta0", math.radians(5.0))
+    rk4 = map_points.chain_point(0.3, norm, "printed")
+    ref = map_points.chain_point(0.3, norm, "printed", method="DOP853", rtol=1e-10, atol=1e-12)
     for k, rel in (("c", 1.2e-5), ("W", 6e-5), ("c_U", 5e-7), ("W_U", 1.6e-5), ("amplitude", 5e-5)):
         assert rk4[k] == pytest.approx(ref[k], rel=rel), k
     assert rk4["drift_A"] == pytest.approx(ref["drift_A"], abs=3e-4)
@@ -219,7 +264,9 @@ def test_nothing_reaches_the_free_end(results):
     worst = max(float(np.nanmax(m["end_ratio"])) for m in results.values())
     assert worst < 3e-5
     drifted = [m["distance"][m.ok] for m in results.values() if not m.spec.is_sample]
-    assert min(float(d.min()) for d in drifted) >= maps.DRIFT_SQUARES  # interpolated, not scaled
+    assert (
+        min(float(d.min()) for d in drifted) >= map_points.DRIFT_SQUARES
+    )  # interpolated, not scaled
 
 
 # ---- the committed results are this code's, and the results.md shows them ----------------------
@@ -246,7 +293,7 @@ def test_committed_results_are_this_codes(results, name):
     adaptive steps differing): c, W, c_U, W_U and the amplitude within 9.9e-9 relative (the
     sample's W; the chain's 1.1e-9), the drifts (themselves relative changes, judged against
     maps.TOL = 1e-2) within 1.4e-8 absolute. Hence rel 2e-7 and abs 3e-7 (about 20x), kept for
-    the chain's fixed-step RK4 (maps.VERSION 2), which has no adaptive step to part."""
+    the chain's fixed-step RK4 (map_points.VERSION 2), which has no adaptive step to part."""
     m = results[name]
     a, y = SPOT[name]
     j = int(np.argmin(np.abs(m.A - a)))
@@ -274,7 +321,7 @@ def test_paper_point_c_holds_to_1pct_up_to_A_033(variant):
     """c of the discrete chain is within 1% of (10) at every A up to 0.33 (measured largest
     0.98% printed, 0.93% energy, at A = 0.33; the deviation grows with A)."""
     A, p = cut_point(variant, -1)
-    c = maps.continuum_point(A, maps.norm_at("K", 0.073), variant)[0]
+    c = map_points.continuum_point(A, map_points.norm_at("K", 0.073), variant)[0]
     assert abs(p["c"] / c - 1) < maps.TOL
     assert abs(p["c"] / c - 1) > 0.009  # ... and only just
 
@@ -283,13 +330,13 @@ def test_paper_point_c_holds_to_1pct_up_to_A_033(variant):
 def test_paper_point_width_from_theta_leaves_1pct_near_A_0026(variant):
     """W of the theta fit crosses 1% between A = 0.0208 and 0.0257 (measured 0.83% / 1.00%
     printed, 0.82% / 0.99% energy) while W of the U fit stays within 0.5% (0.07%, 0.11%)."""
-    norm = maps.norm_at("K", 0.073)
+    norm = map_points.norm_at("K", 0.073)
     spec = maps.cut_spec(variant)
     k_lo = int(np.argmin(np.abs(np.asarray(spec.A) - 0.0208)))
     devs = []
     for k in (k_lo, k_lo + 2):
         A, p = cut_point(variant, k)
-        _, W, _ = maps.continuum_point(A, norm, variant)
+        _, W, _ = map_points.continuum_point(A, norm, variant)
         devs.append((p["W"] / W - 1, p["W_U"] / W - 1))
     assert devs[0][0] < maps.TOL < devs[1][0]
     assert all(abs(u) < 0.005 for _, u in devs)
@@ -370,9 +417,11 @@ def _tiny(monkeypatch, tmp_path) -> list[float]:
     from evs.analysis.experiments import fig3_discrete_cut, fig3_sample
 
     calls: list[float] = []
-    monkeypatch.setattr(maps, "chain_point", _fake_point(calls))
+    monkeypatch.setattr(map_points, "chain_point", _fake_point(calls))
     monkeypatch.setattr(
-        maps, "sample_point", lambda A, K: calls.append(A) or {c: A for c in maps.RESULT_COLUMNS}
+        map_points,
+        "sample_point",
+        lambda A, K: calls.append(A) or {c: A for c in maps.RESULT_COLUMNS},
     )
     cut = [dataclasses.replace(maps.cut_spec(v), A=(0.01, 0.1)) for v in maps.VARIANTS]
     chain = [maps.chain_spec(ax, v, 4) for v in maps.VARIANTS for ax in maps.AXES]

@@ -1,4 +1,5 @@
-"""The free strip's solitary-wave iteration (evs.analysis.strip_wave, experiment strip_wave)."""
+"""The free strip's solitary-wave iteration (evs.analysis.procedures.strip_wave; the experiment
+strip_wave)."""
 
 from __future__ import annotations
 
@@ -7,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from evs.analysis import strip_wave as sw
 from evs.analysis.experiments import strip_wave as experiment
+from evs.analysis.procedures import strip_wave as sw
 from evs.models.lattice_ode import LatticeODE
 
 from .docs_blocks import block

@@ -5,7 +5,7 @@ the same direction emerge unaltered from a head-on collision, and that solitons 
 rotations repel. This module tests the first claim in this project's models, and asks whether
 the second can be set up at all in this lattice (theta0 = 25 deg).
 
-- **Same direction** (:mod:`evs.analysis.collision_runs`: ``chain_collision``,
+- **Same direction** (:mod:`evs.analysis.procedures.collisions`: ``chain_collision``,
   ``lattice_collision``): the continuum
   soliton (9)-(11) (energy variant) launched from both ends (``[drive]`` and
   ``[drive_right]``, kind soliton), both drives peaking at :func:`launch_time`, of
@@ -46,7 +46,9 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from evs.analysis.collision_runs import (
+from evs.analysis.experiments.result import Result as _Result
+from evs.analysis.paper import TRACKED_ROW
+from evs.analysis.procedures.collisions import (
     AMPLITUDES,
     CHAIN_ATOL,
     CHAIN_RTOL,
@@ -71,8 +73,6 @@ from evs.analysis.collision_runs import (
     soliton_drive,
     with_drives,
 )
-from evs.analysis.experiments.result import Result as _Result
-from evs.analysis.paper import TRACKED_ROW
 from evs.mjcf_gen.params import normalized_preset
 from evs.models import continuum
 from evs.models.chain import Chain

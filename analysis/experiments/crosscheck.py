@@ -16,9 +16,9 @@ from functools import cache, partial
 
 import numpy as np
 
-from evs.analysis import discrete_soliton
 from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.metrics import relative
+from evs.analysis.procedures import discrete_soliton
 from evs.mjcf_gen.params import normalized_preset
 from evs.models import dispersion
 from evs.models.progress import bar as progress_bar

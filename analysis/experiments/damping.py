@@ -3,8 +3,8 @@
 The impact (4.10 mm, 1166 mm/s) on the 6x40 sample without damping (``sample_6x40``) and with
 the hinges' viscous damping of ``sample_6x40_damped`` (c in N m s/rad: this project's choice,
 the paper gives none): the maxima U^max and V^max of the incoming pulse in row 3
-(:func:`evs.analysis.metrics.maxima`), engine, recorded at :data:`~evs.analysis.impacts.FINE_HZ`
-(cached).
+(:func:`evs.analysis.metrics.maxima`), engine, recorded at
+:data:`~evs.analysis.procedures.impacts.FINE_HZ` (cached).
 """
 
 from __future__ import annotations
@@ -15,9 +15,9 @@ import numpy as np
 
 from evs.analysis import cache
 from evs.analysis.experiments.result import Result as _Result
-from evs.analysis.impacts import FINE_HZ
 from evs.analysis.metrics import maxima
 from evs.analysis.paper import TRACKED_ROW, paper_value
+from evs.analysis.procedures.impacts import FINE_HZ
 from evs.models.runs import load_scene
 
 SQUARES = (5, 10, 20)

@@ -39,9 +39,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from evs.analysis.experiments.result import Result as _Result
-from evs.analysis.impacts import impact_scene
 from evs.analysis.metrics import relative
 from evs.analysis.paper import TRACKED_ROW
+from evs.analysis.procedures.impacts import impact_scene
 from evs.mjcf_gen.scene import Scene
 from evs.models.runs import load_scene, simulate
 from evs.models.trajectory import Trajectory

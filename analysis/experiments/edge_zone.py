@@ -40,7 +40,7 @@ import numpy as np
 
 from evs.analysis import cache
 from evs.analysis.experiments.result import Result as _Result
-from evs.analysis.impacts import impact_scene
+from evs.analysis.procedures.impacts import impact_scene
 from evs.mjcf_gen.scene import Scene
 from evs.models import lattice_bands
 from evs.models.runs import Settings

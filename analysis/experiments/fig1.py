@@ -7,8 +7,8 @@ from dataclasses import dataclass
 
 from evs.analysis import cache
 from evs.analysis.experiments.result import Result as _Result
-from evs.analysis.impacts import RowHistory, impact_scene
 from evs.analysis.paper import TRACKED_ROW, paper_value
+from evs.analysis.procedures.impacts import RowHistory, impact_scene
 
 SCENE = "sample_6x40"
 

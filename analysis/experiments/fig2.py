@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 from evs.analysis import cache
 from evs.analysis.experiments.result import Result as _Result
-from evs.analysis.impacts import RowHistory, impact_scene
 from evs.analysis.paper import TRACKED_ROW, paper_value
+from evs.analysis.procedures.impacts import RowHistory, impact_scene
 
 IMPACTS = ((2.5, 400.0), (3.11, 524.0), (3.5, 800.0), (4.10, 1166.0), (4.6, 1400.0))
 PANEL_C = (4.10, 1166.0)  # the impact of panel (c)

@@ -1,5 +1,7 @@
 """Fig. 3(b)-(d) and Fig. S5: the continuum soliton's speed c and width W, (9)-(11), over
-(A, theta0), (A, K) and (A, alpha), the other two parameters at the paper's values.
+(A, theta0), (A, K) and (A, alpha), the other two parameters at the paper's values, on the
+maps' grid (:data:`~evs.analysis.procedures.maps.CONTOUR_RANGES`,
+:data:`~evs.analysis.procedures.maps.A_RANGE`: the discrete maps' too).
 
 Each map is NaN where no soliton exists: (S25) fails, or the squares would touch
 (A >= pi/4 - theta0).
@@ -12,15 +14,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from evs.analysis.experiments.result import Result as _Result
+from evs.analysis.procedures.maps import A_RANGE, CONTOUR_RANGES, ContourMap
 from evs.mjcf_gen.params import normalized_preset
 from evs.models import continuum
 
-CONTOUR_RANGES = {
-    "theta0": (np.radians(5.0), np.radians(40.0)),
-    "K": (0.0, 0.4),
-    "alpha": (0.5, 3.0),
-}
-A_RANGE = (0.005, 0.33)
 N_GRID = 160
 VARIANT = "printed"  # the paper's maps are the printed (9)-(11)
 
@@ -40,19 +37,6 @@ PANELS = {
         ("alpha", "c", "(f) c(A, α)"),
     ),
 }
-
-
-@dataclass(frozen=True)
-class ContourMap:
-    """c and W of (9)-(11) on the (A, axis) grid (``A``, ``Y``: meshgrids; ``Y`` in rad for
-    theta0); ``exists`` is False where no soliton exists (c and W NaN there)."""
-
-    axis: str
-    A: np.ndarray
-    Y: np.ndarray
-    c: np.ndarray
-    W: np.ndarray
-    exists: np.ndarray
 
 
 def contour_data(axis: str, variant: str = VARIANT, n: int = N_GRID) -> ContourMap:

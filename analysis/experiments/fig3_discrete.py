@@ -1,13 +1,13 @@
 """Fig. 3(b)-(d) and S5 from the discrete model: c and W of the chain (S8), both variants,
 over (A, K), (A, theta0) and (A, alpha) by direct simulation (the 20x20 maps
-``chain-<variant>-<axis>-20`` of :mod:`evs.analysis.maps`), against the continuum formulas
-(9)-(11): per map, the points within 1% and the range over its rows of the amplitude up to
-which each quantity holds.
+``chain-<variant>-<axis>-20`` of :mod:`evs.analysis.procedures.maps`), against the continuum
+formulas (9)-(11): per map, the points within 1% and the range over its rows of the amplitude
+up to which each quantity holds.
 
 :func:`markdown` is docs/results.md's ``maps`` block: the tables of this experiment, of
 ``fig3_discrete_cut`` and of ``fig3_sample``, from every map of
-:func:`evs.analysis.maps.all_specs` (``python -m evs.analysis.experiments.fig3_discrete``
-prints it).
+:func:`evs.analysis.procedures.maps.all_specs` (``python -m
+evs.analysis.experiments.fig3_discrete`` prints it).
 """
 
 from __future__ import annotations
@@ -18,11 +18,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from evs.analysis import maps
 from evs.analysis.experiments import fig3_discrete_cut, fig3_sample
 from evs.analysis.experiments.fig3_discrete_cut import QUANTITIES, threshold
 from evs.analysis.experiments.result import Result as _Result
-from evs.analysis.maps import TOL, Map, MapSpec
+from evs.analysis.procedures import maps
+from evs.analysis.procedures.maps import TOL, Map, MapSpec
 from evs.mjcf_gen.files import check_writable_dir
 
 AXIS_LABEL = {"K": "K", "theta0": "θ0", "alpha": "α"}
@@ -93,8 +93,8 @@ def table(chain: list[Map]) -> str:
 
 def markdown(loaded: dict[str, Map]) -> str:
     """docs/results.md's tables of the discrete maps (name -> map, as from
-    :func:`evs.analysis.maps.compute_all`): the paper's cut, the 2-D maps, and the free sample
-    against the continuum and the chain; then the computing time of them all."""
+    :func:`evs.analysis.procedures.maps.compute_all`): the paper's cut, the 2-D maps, and the
+    free sample against the continuum and the chain; then the computing time of them all."""
     ms = list(loaded.values())
     cuts = [m for m in ms if m.spec.name.startswith("cut-")]
     chain = [m for m in ms if not (m.spec.name.startswith("cut-") or "sample" in m.spec.name)]
@@ -112,7 +112,8 @@ def markdown(loaded: dict[str, Map]) -> str:
 
 @dataclass(frozen=True)
 class Result(_Result):
-    """The chain's maps: (variant, axis) -> :class:`evs.analysis.maps.Map`, printed first."""
+    """The chain's maps: (variant, axis) -> :class:`evs.analysis.procedures.maps.Map`, printed
+    first."""
 
     figures = ("fig3_discrete", "fig3_discrete_dev_printed", "fig3_discrete_dev_energy")
 
@@ -135,21 +136,20 @@ def result(loaded: dict[str, Map]) -> Result:
 def compute() -> Result:
     """The six maps, computed into the cache where missing, one worker per core (about a
     minute on 2 cores: docs/performance.md; a damaged row of a results.csv is dropped, one line
-    on stderr, and computed again)."""
-    return result(maps.compute_all(specs(), workers=None, repair=True))
+    on stderr, and computed again: :func:`evs.analysis.procedures.maps.result_of`)."""
+    return maps.result_of(specs(), result, compute=True)
 
 
 def cached() -> Result | None:
     """The six maps if all are in the cache, else None (nothing computed)."""
-    loaded = maps.load_all(specs())
-    return None if loaded is None else result(loaded)
+    return maps.result_of(specs(), result, compute=False)
 
 
 # ---- command line ----------------------------------------------------------------------------
 def main(argv: list[str] | None = None) -> int:
     """``python -m evs.analysis.experiments.fig3_discrete``: compute (or resume) every map
-    (:func:`evs.analysis.maps.all_specs`) into the cache and print docs/results.md's tables of
-    them (:func:`markdown`); ``--export DIR`` also copies each map's results to
+    (:func:`evs.analysis.procedures.maps.all_specs`) into the cache and print docs/results.md's
+    tables of them (:func:`markdown`); ``--export DIR`` also copies each map's results to
     ``DIR/<name>.csv``."""
     import argparse
     import shutil

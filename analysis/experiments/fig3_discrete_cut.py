@@ -1,7 +1,7 @@
 """Along A at the paper's (theta0, K, alpha): the discrete chain's c, W (theta and U fits) and
 fitted amplitude A' against the continuum's (9)-(11), and the drift over 100 squares, for both
-variants (the maps ``cut-<variant>-25`` of :mod:`evs.analysis.maps`, 25 amplitudes from 0.002
-to 0.33, geometrically spaced).
+variants (the maps ``cut-<variant>-25`` of :mod:`evs.analysis.procedures.maps`, 25 amplitudes
+from 0.002 to 0.33, geometrically spaced).
 
 Also what the tables of all the discrete maps compare (:data:`QUANTITIES`) and how far along a
 row each holds (:func:`threshold`): the amplitude up to which its deviation stays within
@@ -15,9 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from evs.analysis import maps
 from evs.analysis.experiments.result import Result as _Result
-from evs.analysis.maps import TOL, Map, MapSpec
+from evs.analysis.procedures import maps
+from evs.analysis.procedures.maps import TOL, Map, MapSpec
 
 QUANTITIES = {  # what the tables compare: (label, the Map attribute)
     "c": ("c", "dev_c"),
@@ -84,7 +84,8 @@ def table(cuts: list[Map]) -> str:
 
 @dataclass(frozen=True)
 class Result(_Result):
-    """The cut of each variant (variant -> :class:`evs.analysis.maps.Map`, one row over A)."""
+    """The cut of each variant (variant -> :class:`evs.analysis.procedures.maps.Map`, one row
+    over A)."""
 
     figures = ("fig3_discrete_cut",)
 
@@ -106,11 +107,11 @@ def result(loaded: dict[str, Map]) -> Result:
 
 def compute() -> Result:
     """The cuts, computed into the cache where missing (a damaged row of its results.csv is
-    dropped, one line on stderr, and computed again), one worker per core."""
-    return result(maps.compute_all(specs(), workers=None, repair=True))
+    dropped, one line on stderr, and computed again), one worker per core
+    (:func:`evs.analysis.procedures.maps.result_of`)."""
+    return maps.result_of(specs(), result, compute=True)
 
 
 def cached() -> Result | None:
     """The cuts if both are in the cache, else None (nothing computed)."""
-    loaded = maps.load_all(specs())
-    return None if loaded is None else result(loaded)
+    return maps.result_of(specs(), result, compute=False)

@@ -1,7 +1,7 @@
 """The free 6-row sample's (A, K) map (lattice ODE, RK4, fitted in row 3) against the
 continuum's (9)-(11) and against the energy chain on the same 6x6 grid: is the chain's soliton
 the sample's? (The maps ``sample-K-6`` and ``chain-energy-K-sample-6`` of
-:mod:`evs.analysis.maps`.)
+:mod:`evs.analysis.procedures.maps`.)
 """
 
 from __future__ import annotations
@@ -10,9 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from evs.analysis import maps
 from evs.analysis.experiments.result import Result as _Result
-from evs.analysis.maps import Map, MapSpec
+from evs.analysis.procedures import maps
+from evs.analysis.procedures.maps import Map, MapSpec
 
 
 def _pct(x: float) -> str:
@@ -55,7 +55,7 @@ def table(s: Map, ch: Map | None) -> str:
 @dataclass(frozen=True)
 class Result(_Result):
     """The sample's map and the energy chain's on the same grid
-    (:class:`evs.analysis.maps.Map` both)."""
+    (:class:`evs.analysis.procedures.maps.Map` both)."""
 
     figures = ("fig3_sample",)
 
@@ -79,11 +79,11 @@ def result(loaded: dict[str, Map]) -> Result:
 
 def compute() -> Result:
     """Both maps, computed into the cache where missing (a damaged row of a results.csv is
-    dropped, one line on stderr, and computed again), one worker per core."""
-    return result(maps.compute_all(specs(), workers=None, repair=True))
+    dropped, one line on stderr, and computed again), one worker per core
+    (:func:`evs.analysis.procedures.maps.result_of`)."""
+    return maps.result_of(specs(), result, compute=True)
 
 
 def cached() -> Result | None:
     """Both maps if they are in the cache, else None (nothing computed)."""
-    loaded = maps.load_all(specs())
-    return None if loaded is None else result(loaded)
+    return maps.result_of(specs(), result, compute=False)

@@ -1,6 +1,6 @@
 """Fig. 3(a): the chain (S8) driven at its first square by the continuum soliton (9)-(11) of
 amplitude A = 0.05, its U and theta profiles at T = 10, 20, 30 against the continuum's, with the
-fitted c and W (:mod:`evs.analysis.discrete_soliton`), for both variants."""
+fitted c and W (:mod:`evs.analysis.procedures.discrete_soliton`), for both variants."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from evs.analysis import discrete_soliton
 from evs.analysis.experiments.result import Result as _Result
+from evs.analysis.procedures import discrete_soliton
 from evs.mjcf_gen.params import normalized_preset
 from evs.models.chain import COMPARED
 

@@ -36,8 +36,8 @@ import numpy as np
 
 from evs.analysis import cache, sweep
 from evs.analysis.experiments.result import Result as _Result
-from evs.analysis.impacts import FINE_HZ  # velocities are differentiated from u
 from evs.analysis.paper import TRACKED_ROW, paper_value
+from evs.analysis.procedures.impacts import FINE_HZ  # velocities are differentiated from u
 from evs.mjcf_gen.digest import digest
 from evs.mjcf_gen.params import Normalized, Params, preset
 from evs.models import continuum, dispersion

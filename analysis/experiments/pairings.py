@@ -1,7 +1,7 @@
 """Which chain did the paper integrate? Each chain (S8), printed and energy, driven by each
 continuum soliton (9)-(11), printed and energy, at A = 0.05 and fitted as Fig. 3(a) is
-(:func:`evs.analysis.discrete_soliton.run`), against the paper's c ~ 0.8030 and W ~ 5.8824
-(p. 3). The paper says it drove its chain with the printed (9) and (11).
+(:func:`evs.analysis.procedures.discrete_soliton.run`), against the paper's c ~ 0.8030 and
+W ~ 5.8824 (p. 3). The paper says it drove its chain with the printed (9) and (11).
 
 W has two estimators, and the verdict depends on which: the sech^2 fit of the rotation pulse
 with its amplitude free (as Fig. 3(a) is fitted; the chain settles at A' ~ 0.048), and the
@@ -15,9 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from evs.analysis import discrete_soliton
 from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.paper import paper_value
+from evs.analysis.procedures import discrete_soliton
 from evs.analysis.profiles import fit_sech2
 from evs.mjcf_gen.params import normalized_preset
 
@@ -40,8 +40,8 @@ class Pairing:
 
 def held_width(r: discrete_soliton.DiscreteSoliton, A: float) -> float:
     """The mean width of the rotation pulse's sech^2 fits (9) at the profile times with the
-    amplitude held at A (the drive's), as :func:`evs.analysis.discrete_soliton.run` fits it
-    with the amplitude free."""
+    amplitude held at A (the drive's), as :func:`evs.analysis.procedures.discrete_soliton.run`
+    fits it with the amplitude free."""
     X = np.arange(r.solution.theta.shape[1], dtype=float)
     fits = [fit_sech2(X, th, width_guess=r.continuum.W, amplitude=A) for th in r.solution.theta]
     return float(np.mean([f.width for f in fits]))

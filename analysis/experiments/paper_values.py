@@ -15,9 +15,9 @@ from operator import attrgetter
 from types import SimpleNamespace
 from typing import Any
 
-from evs.analysis import discrete_soliton
 from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.paper import PaperValue, k_from_s34, paper_value
+from evs.analysis.procedures import discrete_soliton
 from evs.mjcf_gen.params import normalized_preset, preset
 from evs.models import continuum, dispersion
 from evs.models.chain import COMPARED

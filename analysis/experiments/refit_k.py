@@ -41,9 +41,9 @@ import numpy as np
 
 from evs.analysis import cache
 from evs.analysis.experiments.result import Result as _Result
-from evs.analysis.impacts import impact_scene
 from evs.analysis.metrics import relative
 from evs.analysis.paper import TRACKED_ROW, paper_value
+from evs.analysis.procedures.impacts import impact_scene
 from evs.mjcf_gen.scene import Scene
 from evs.models.trajectory import Trajectory
 

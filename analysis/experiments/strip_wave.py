@@ -2,14 +2,14 @@
 
 At each of :data:`AMPLITUDES` (over Fig. 3's axis, the paper's 0.05 included) the energy-chain
 soliton of amplitude A drives the free 6-row strip and its pulse is cut out and relaunched
-:data:`ITERATIONS` times on a fresh strip (:mod:`evs.analysis.strip_wave`: the method, why, and
-the definitions of the profile change and of the residual). Per amplitude it reports, at the
-last iteration, the strip pulse's c (a sqrt(k/m)), W (a) and fitted amplitude, whether the
-iteration converged (profile change below :data:`evs.analysis.strip_wave.TOL` and the
-amplitude changing by less than TOL/10 per iteration), and the residual; against the chain's
-soliton (the discrete chain (S8), energy variant, driven by the same continuum soliton,
-:mod:`evs.analysis.discrete_soliton`) and the paper's printed theory (continuum (9)-(11),
-printed variant) and numerics at A = 0.05.
+:data:`ITERATIONS` times on a fresh strip (:mod:`evs.analysis.procedures.strip_wave`: the
+method, why, and the definitions of the profile change and of the residual). Per amplitude it
+reports, at the last iteration, the strip pulse's c (a sqrt(k/m)), W (a) and fitted amplitude,
+whether the iteration converged (profile change below
+:data:`evs.analysis.procedures.strip_wave.TOL` and the amplitude changing by less than TOL/10
+per iteration), and the residual; against the chain's soliton (the discrete chain (S8), energy
+variant, driven by the same continuum soliton, :mod:`evs.analysis.procedures.discrete_soliton`)
+and the paper's printed theory (continuum (9)-(11), printed variant) and numerics at A = 0.05.
 """
 
 from __future__ import annotations
@@ -20,9 +20,9 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from evs.analysis import discrete_soliton, strip_wave
 from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.paper import paper_value
+from evs.analysis.procedures import discrete_soliton, strip_wave
 from evs.models import continuum
 
 AMPLITUDES = (0.005, 0.01, 0.02, 0.05, 0.08, 0.12, 0.16, 0.2, 0.25, 0.3)  # rad, Fig. 3's axis
@@ -90,7 +90,7 @@ class Result(_Result):
             "over the six rows; decay p: A ~ s^-p over the second half of the relaunches "
             "(s the distance travelled; 0 for a solitary wave, 1/3 for a linear pulse's Airy "
             "spreading); profile change and residual (relative, chain units) as defined in "
-            "`analysis/strip_wave.py`; the chain's residual is the same measure for the "
+            "`analysis/procedures/strip_wave.py`; the chain's residual is the same measure for the "
             "mirrored chain's soliton on the lattice ODE, 100 squares (or 12 W) from its "
             "drive.\n\n"
             + self.markdown()

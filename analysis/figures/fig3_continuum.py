@@ -7,7 +7,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from evs.analysis.experiments.fig3_continuum import ContourMap, Result
+from evs.analysis.experiments.fig3_continuum import Result
+from evs.analysis.procedures.maps import ContourMap
 
 AXIS_LABEL = {"theta0": "θ0 (deg)", "K": "K", "alpha": "α"}
 

@@ -19,7 +19,7 @@ from evs.analysis.experiments.fig3_discrete import Result
 from evs.analysis.figures.fig3_continuum import AXIS_LABEL, contour_panel
 
 if TYPE_CHECKING:
-    from evs.analysis.maps import Map
+    from evs.analysis.procedures.maps import Map
 
 AXES = ("theta0", "K", "alpha")  # the panels' columns
 DEV_ROWS = (  # the deviation figures' rows: (the Map attribute, its label)

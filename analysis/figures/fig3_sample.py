@@ -13,7 +13,7 @@ from evs.analysis.experiments.fig3_sample import Result
 from evs.analysis.figures.fig3_discrete import percent_panel, plotted_y
 
 if TYPE_CHECKING:
-    from evs.analysis.maps import Map
+    from evs.analysis.procedures.maps import Map
 
 
 CAPTIONS = {  # one line under each figure in the report

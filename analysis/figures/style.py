@@ -12,8 +12,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from evs.analysis.impacts import RowHistory
 from evs.analysis.paper import TRACKED_ROW
+from evs.analysis.procedures.impacts import RowHistory
 from evs.mjcf_gen.files import atomic_write, check_writable_dir
 
 MODEL_STYLE = {

@@ -23,6 +23,9 @@ from evs.models.drives import Drive, Mirrored, SolitonMatched
 from evs.models.lattice_ode import LatticeODE
 from evs.models.runs import load_scene
 
+# This procedure's version (evs.analysis.cache, "procedures"): bump it when a change here changes
+# its results; a kept result of a procedure that runs this one is then computed again.
+VERSION = 1
 AMPLITUDES = (0.02, 0.05, 0.08)  # rad, the issue's
 N_CHAIN = 200  # squares of the chain
 N_LATTICE = 160  # columns of the 6-row lattice

@@ -20,6 +20,9 @@ from evs.models.chain import ATOL, RTOL, Chain, ChainSolution
 from evs.models.continuum import Soliton, soliton
 from evs.models.drives import SolitonMatched
 
+# This procedure's version (evs.analysis.cache, "procedures"): bump it when a change here changes
+# its results; a kept result of a procedure that runs this one is then computed again.
+VERSION = 1
 # The drive starts at rest: its peak is this many widths (in time, W/c) after T = 0, where the
 # soliton's rotation is A sech^2(8) = 4.5e-7 A.
 LEAD_WIDTHS = 8.0

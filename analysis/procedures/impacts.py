@@ -11,6 +11,9 @@ from evs.mjcf_gen.scene import Scene
 from evs.models.runs import load_scene
 from evs.models.trajectory import Trajectory
 
+# This procedure's version (evs.analysis.cache, "procedures"): bump it when a change here changes
+# its results; a kept result of a procedure that runs this one is then computed again.
+VERSION = 1
 FINE_HZ = 30000.0  # record rate where velocities are differentiated from u
 
 

@@ -8,8 +8,9 @@ squares' rest rotations alternate), so it is a fixed point of the map "propagate
 the pulse in its co-moving window". The iteration is that map:
 
 1. launch: the chain's energy soliton (9)-(11) of amplitude ``A_drive`` drives column 0
-   (``drive.kind = "soliton"``, :func:`evs.analysis.maps.sample_scene`) and the pulse runs
-   ``LAUNCH_SQUARES`` squares, or ``LAUNCH_WIDTHS`` of the soliton's widths if more;
+   (``drive.kind = "soliton"``, :func:`evs.analysis.procedures.map_points.sample_scene`) and
+   the pulse runs ``LAUNCH_SQUARES`` squares, or ``LAUNCH_WIDTHS`` of the soliton's widths if
+   more;
 2. cut: the state (positions and velocities of all six rows) in ``[X_c - BACK, X_c + FRONT]``
    widths around the fitted centre is kept; behind it the strip is set at rest at the window's
    back-edge positions, ahead at its front-edge positions, translated so that the back is at
@@ -55,13 +56,16 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from evs.analysis.maps import SAMPLE_TIMESTEP, sample_scene
+from evs.analysis.procedures.map_points import SAMPLE_TIMESTEP, sample_scene
 from evs.analysis.profiles import fit_sech2
 from evs.mjcf_gen.scene import Scene
 from evs.models import continuum
 from evs.models.lattice_ode import LatticeODE
 from evs.models.runs import load_scene
 
+# This procedure's version (evs.analysis.cache, "procedures"): bump it when a change here changes
+# its results; a kept result of a procedure that runs this one is then computed again.
+VERSION = 1
 LAUNCH_SQUARES = 60.0  # the launched pulse's travel before the first cut (squares), at least
 LAUNCH_WIDTHS = 10.0  # ... and this many continuum widths (the window behind must fit)
 TRAVEL = 60.0  # squares per relaunch
