@@ -4,6 +4,19 @@ Dependencies flow one way, ``analysis -> models -> mjcf_gen`` (installed as ``ev
 ``evs.models``, ``evs.mjcf_gen``); no package imports one above it
 (function-level imports count too), no import circle exists inside a package, and only
 :mod:`evs.analysis.figures` and :mod:`evs.analysis.movie` draw (matplotlib / MuJoCo's renderer).
+
+Inside analysis/ the modules stand on floors (:data:`FLOORS`, bottom to top): the general
+modules (profiles, metrics, cache, sweep, paper, ...), the procedures (analysis/procedures/),
+the experiments (analysis/experiments/), what draws (analysis/figures/, movie) and the front
+door (report, cli, verbs, viewer, bench: what the ``evs`` verbs run). A module imports its own
+floor and those below it, never one above. In particular nothing below the experiments
+imports them: no procedure and no general module imports ``evs.analysis.experiments`` or any
+module in it (the front door imports the package, the EXPERIMENTS table, and no experiment by
+name). The procedures reach the models through their public API only: no name starting with
+``_`` of a model's module or class (an attribute ``x._name`` of anything but ``self`` or
+``cls``, or ``from evs.models... import _name``), but for the calls in :data:`PRIVATE_ALLOWED`.
+Every procedure has an int ``VERSION`` (the cache's key, :mod:`evs.analysis.cache`), and no
+analysis module is over :data:`MAX_LINES` lines.
 """
 
 from __future__ import annotations
@@ -147,3 +160,166 @@ def test_report_names_no_experiment():
             and m.split(".")[3] in experiments - {"result"}
         }
         assert not named, (path.name, sorted(named))
+
+
+# ---- the floors of analysis/ ----------------------------------------------------------------
+# Bottom to top; a module not named by a floor below is general (floor 0).
+FLOORS = ("general", "procedures", "experiments", "drawing", "front door")
+DRAWING = ("evs.analysis.figures", "evs.analysis.movie")
+FRONT_DOOR = (
+    "evs.analysis.report",
+    "evs.analysis.cli",
+    "evs.analysis.verbs",
+    "evs.analysis.viewer",
+    "evs.analysis.bench",  # evs bench: the work-precision study, drawn by figures.bench
+)
+MAX_LINES = 600
+
+
+def _under(module: str, packages: tuple[str, ...]) -> bool:
+    return any(module == p or module.startswith(p + ".") for p in packages)
+
+
+def floor(module: str) -> int:
+    """The floor (an index of :data:`FLOORS`) of an ``evs.analysis`` module."""
+    if _under(module, FRONT_DOOR):
+        return 4
+    if _under(module, DRAWING):
+        return 3
+    if _under(module, ("evs.analysis.experiments",)):
+        return 2
+    if _under(module, ("evs.analysis.procedures",)):
+        return 1
+    return 0
+
+
+def test_no_analysis_module_imports_one_above_it():
+    bad = sorted(
+        f"{m} ({FLOORS[floor(m)]}) imports {n} ({FLOORS[floor(n)]})"
+        for m, deps in _graph("analysis").items()
+        for n in deps
+        if floor(n) > floor(m)
+    )
+    assert not bad, bad
+
+
+def test_nothing_below_the_experiments_imports_them():
+    """The floors' rule where the issue named it: no procedure and no general module imports
+    evs.analysis.experiments or a module in it (maps once took its grid from fig3_continuum)."""
+    bad = sorted(
+        f"{m} imports {n}"
+        for m, deps in _graph("analysis").items()
+        if floor(m) < floor("evs.analysis.experiments")
+        for n in deps
+        if _under(n, ("evs.analysis.experiments",))
+    )
+    assert not bad, bad
+
+
+def test_the_floors_are_filled():
+    """Each floor holds modules, and the graph sees edges down through them."""
+    graph = _graph("analysis")
+    assert {floor(m) for m in graph} == set(range(len(FLOORS)))
+    assert all(m in graph for m in FRONT_DOOR)
+    assert "evs.analysis.procedures.map_points" in graph["evs.analysis.procedures.maps"]
+    assert "evs.analysis.procedures.maps" in graph["evs.analysis.experiments.fig3_discrete"]
+    assert "evs.analysis.profiles" in graph["evs.analysis.procedures.discrete_soliton"]
+
+
+# ---- the procedures reach the models through their public API ---------------------------
+# (module, private name) pairs a procedure may still use, each with why and until when.
+PRIVATE_ALLOWED = {
+    # strip_wave runs the lattice from a cut-out state (positions and velocities) with
+    # LatticeODE._rk4_run: the public run from a state (evs.models.state.State,
+    # simulate(..., initial_state=), issue 25 section 2) replaces it, and this entry goes.
+    ("evs.analysis.procedures.strip_wave", "_rk4_run"),
+}
+
+
+def _private_uses(path: Path) -> set[str]:
+    """The private names ``path`` uses of other objects and modules: ``x._name`` (x not
+    ``self`` or ``cls``; dunders are not private) and ``from evs.models... import _name`` or a
+    private module of evs.models imported."""
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Attribute) and node.attr.startswith("_"):
+            dunder = node.attr.startswith("__") and node.attr.endswith("__")
+            own = isinstance(node.value, ast.Name) and node.value.id in ("self", "cls")
+            if not (dunder or own):
+                out.add(node.attr)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            if _package(node.module) == "models":
+                out.update(n for n in node.module.split(".") if n.startswith("_"))
+                out.update(a.name for a in node.names if a.name.startswith("_"))
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                if _package(a.name) == "models":
+                    out.update(n for n in a.name.split(".") if n.startswith("_"))
+    return out
+
+
+def _procedures() -> dict[str, Path]:
+    return {
+        m: p for m, p in _modules("analysis").items() if m.startswith("evs.analysis.procedures.")
+    }
+
+
+def test_procedures_use_no_private_name_of_a_model():
+    bad = sorted(
+        f"{p.relative_to(ROOT)} uses {name}"
+        for m, p in _procedures().items()
+        for name in _private_uses(p)
+        if (m, name) not in PRIVATE_ALLOWED
+    )
+    assert not bad, bad
+
+
+def test_the_private_allowances_are_still_needed():
+    """An entry of PRIVATE_ALLOWED whose use has gone is removed with it."""
+    procedures = _procedures()
+    stale = sorted(
+        f"{m}: {name}"
+        for m, name in PRIVATE_ALLOWED
+        if m not in procedures or name not in _private_uses(procedures[m])
+    )
+    assert not stale, stale
+
+
+def test_the_private_check_sees_private_uses(tmp_path):
+    src = tmp_path / "p.py"
+    src.write_text(
+        "from evs.models.chain import _NONCONSERVATIVE, Chain\n"
+        "import evs.models._hidden\n"
+        "def f(ode, self):\n"
+        "    self._own(); ode.__class__; return ode._rk4_run(), ode.public\n"
+    )
+    assert _private_uses(src) == {"_NONCONSERVATIVE", "_hidden", "_rk4_run"}
+
+
+def test_every_procedure_has_an_int_version():
+    """The cache keys a procedure's results by its VERSION (evs.analysis.cache): each module of
+    analysis/procedures/ assigns an int literal to VERSION at its top level."""
+    missing = []
+    for m, p in _procedures().items():
+        tree = ast.parse(p.read_text())
+        versions = [
+            n.value.value
+            for n in tree.body
+            if isinstance(n, ast.Assign)
+            and [t.id for t in n.targets if isinstance(t, ast.Name)] == ["VERSION"]
+            and isinstance(n.value, ast.Constant)
+        ]
+        if len(versions) != 1 or type(versions[0]) is not int or versions[0] < 1:
+            missing.append(m)
+    assert len(_procedures()) >= 6
+    assert not missing, missing
+
+
+def test_no_analysis_module_is_over_max_lines():
+    """Over MAX_LINES a module holds more than one concept: split it (as maps and map_points)."""
+    lines = {
+        str(p.relative_to(ROOT)): len(p.read_text().splitlines())
+        for p in _modules("analysis").values()
+    }
+    long = {name: n for name, n in lines.items() if n > MAX_LINES}
+    assert not long, long

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from evs.analysis.experiments import EXPERIMENTS, collisions
-from evs.analysis.procedures import collisions as collision_runs
+from evs.analysis.procedures import collisions as runs
 from evs.mjcf_gen.params import normalized_preset
 from evs.models.chain import Chain
 
@@ -43,7 +43,7 @@ LATTICE_FLOOR_TOL = 5e-12
 
 @pytest.fixture(scope="module")
 def equal100():
-    return collision_runs.chain_collision(0.05, 0.05, n=100)
+    return runs.chain_collision(0.05, 0.05, n=100)
 
 
 def test_energy_density_sums_to_the_chain_energy():
@@ -73,7 +73,7 @@ def test_equal_solitons_emerge_unaltered_in_the_chain(equal100):
 
 
 def test_unequal_pulses_in_the_chain():
-    c = collision_runs.chain_collision(0.02, 0.08, n=100)
+    c = runs.chain_collision(0.02, 0.08, n=100)
     small, big = c.row("left"), c.row("right")
     # measured 1.0001358, -0.153847 (the small pulse), 0.9997593, -0.065066 (the big one)
     assert small["amplitude_ratio"] == pytest.approx(1.0001358, abs=CHAIN_RATIO_TOL * 10)
@@ -85,7 +85,7 @@ def test_unequal_pulses_in_the_chain():
 
 
 def test_equal_solitons_in_the_6_row_lattice():
-    c = collision_runs.lattice_collision(0.05, n=80)
+    c = runs.lattice_collision(0.05, n=80)
     r = c.row("left")
     assert r["amplitude_ratio"] == pytest.approx(1.0005479, abs=LATTICE_RATIO_TOL)
     assert r["phase_shift_squares"] == pytest.approx(-0.158912, abs=LATTICE_SHIFT_TOL)
@@ -149,6 +149,6 @@ def test_a_pulse_on_a_slope_is_not_extrapolated():
     parabola's vertex tens of squares away (the free-flight stubs of an earlier figure)."""
     X = np.arange(60.0)
     entering = 0.05 * np.exp(-X / 4.0)
-    assert collision_runs.pulse_in(entering, 3, 57).position == 3.0
-    peak = collision_runs.pulse_in(0.05 / np.cosh((X - 20.3) / 5.0) ** 2, 3, 57)
+    assert runs.pulse_in(entering, 3, 57).position == 3.0
+    peak = runs.pulse_in(0.05 / np.cosh((X - 20.3) / 5.0) ** 2, 3, 57)
     assert abs(peak.position - 20.3) < 0.05  # a real peak is still refined between squares
