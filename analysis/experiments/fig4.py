@@ -180,8 +180,9 @@ def fig4_spec(model: str, impacts=FIG4_IMPACTS) -> dict:
 
 
 def sweep_dir(spec: dict, name: str) -> Path:
-    """A sweep's folder under the cache directory, named by the spec and the code that runs it
-    (new code: a new sweep)."""
+    """A sweep's folder under the cache directory, named by the spec and the model's code
+    fingerprint, as a trajectory is (:mod:`evs.analysis.cache`: the model's new code, a new
+    sweep)."""
     code = cache.code_fingerprint(spec["model"]["model"])
     return cache.cache_dir() / "sweeps" / f"{name}-{digest([spec, code], length=12)}"
 
