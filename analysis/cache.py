@@ -202,14 +202,12 @@ def check_procedure(stored: Any, module: str, entry: str | Path) -> bool:
         _warned.add(module)
         name = module.removeprefix(PROCEDURES + ".")
         versions = ", ".join(f"{n} {v}" for n, v in procedure_versions(module).items())
-        if was is None:
-            why = f"holds no code digest (the procedure {name}'s is {current})"
-        else:
-            why = f"was computed by other code than the procedure {name}'s ({was}, now {current})"
+        what = "holds no code digest" if was is None else "was computed by other code"
         print(
-            f"cache: {entry}: {why}; it is used, since its VERSIONs ({versions}) are the current "
-            f"ones: if the method changed, bump the VERSION of the procedure that changed "
-            f"(analysis/procedures/) to compute it again",
+            f"cache: {entry}: {what} (procedure {name}: code digest {was}, now {current}); it is "
+            f"used, since its VERSIONs ({versions}) are the current ones: if the method "
+            "changed, bump the VERSION of the procedure that changed (analysis/procedures/) to "
+            "compute it again",
             file=sys.stderr,
         )
     return False

@@ -11,6 +11,7 @@ results.md's tables.
 from __future__ import annotations
 
 import dataclasses
+import importlib.util
 import json
 import math
 from pathlib import Path
@@ -488,3 +489,37 @@ def test_report_computes_these_figures(monkeypatch, tmp_path):
         assert text is not None and f"![{EXPERIMENTS[name].figures[0]}]" in text
     assert calls and step.ran == list(MAP_EXPERIMENTS) and step.skipped == []
     assert WORKERS and set(WORKERS) == {None}  # one worker per core
+
+
+def _rekey_script():
+    spec = importlib.util.spec_from_file_location(
+        "rekey_maps_cache", ROOT / "benchmarks" / "rekey_maps_cache.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_a_cache_of_before_the_versions_is_moved_not_recomputed(tmp_path, monkeypatch, capsys):
+    """benchmarks/rekey_maps_cache.py: a map folder named the way of before (grid, settings,
+    method version and code digest; its map.json with "version" and no stamp) is moved to its
+    folder of now and used, nothing recomputed; one of another method's version is left."""
+    calls: list[float] = []
+    monkeypatch.setattr(map_points, "chain_point", _fake_point(calls))
+    monkeypatch.setattr(cache, "_warned", set())
+    spec = dataclasses.replace(maps.chain_spec("K", "energy", 3), name="tiny")
+    other = dataclasses.replace(spec, name="tiny-v1")
+    root = tmp_path / "maps"
+    for s, version in ((spec, map_points.VERSION), (other, 1)):
+        maps.compute(s, root)
+        old = root / f"{s.name}-0123456789ab"  # as the digest of before named it
+        maps.map_dir(s, root).rename(old)
+        (old / "map.json").write_text(json.dumps(s.as_dict() | {"version": version}))
+    n = len(calls)
+    moved = _rekey_script().adopt(root, [spec, other])
+    assert [(o.name, d) for o, d in moved] == [("tiny-0123456789ab", maps.map_dir(spec, root))]
+    assert (root / "tiny-v1-0123456789ab").is_dir()  # another method: left, computed again
+    capsys.readouterr()
+    assert maps.load(spec, root) is not None and len(calls) == n
+    assert "holds no code digest" in capsys.readouterr().err
+    assert maps.load(other, root) is None
