@@ -1,6 +1,6 @@
-"""Fig. 3(b)-(d) and S5 from the discrete model (analysis/procedures/maps.py, and the experiments
-fig3_discrete, fig3_discrete_cut, fig3_sample): the grid, the cache, the method, the figures,
-and every claim of results.md's "Fig. 3(b)-(d) and S5 from the discrete model".
+"""Fig. 3(b)-(d) and S5 from the discrete model (analysis/procedures/maps.py and map_points.py, the
+experiments fig3_discrete, fig3_discrete_cut, fig3_sample): the grid, the cache, the method, the
+figures, and every claim of results.md's "Fig. 3(b)-(d) and S5 from the discrete model".
 
 The full maps take a few minutes (docs/performance.md); the tests recompute a few of their
 points, and read the committed results (benchmarks/results/maps/*.csv, written by

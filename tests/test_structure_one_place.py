@@ -99,7 +99,7 @@ def test_one_resumable_row_runner_for_the_sweeps_and_the_maps():
     other analysis module keeps its own row writer or ordered result loop."""
     analysis = ROOT / "analysis"
     sweep = _functions(analysis / "sweep.py")
-    maps = _functions(analysis / "maps.py")
+    maps = _functions(analysis / "procedures" / "maps.py")
     assert "append_rows" in _calls(sweep["run_sweep"])
     assert "append_rows" in _calls(maps["compute"])
     private = {"_write_row", "_csv_line", "_ordered", "_results"}
