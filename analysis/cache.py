@@ -6,7 +6,8 @@ content hash, the model settings (:class:`evs.models.runs.Settings`) and a finge
 code that produced it (:func:`code_fingerprint`: the model's source files and the versions of
 the packages they import): any change in a model's code is a new key, and the run is done
 again. A model's run is its output to the bit (the tests compare runs to the bit, a run is
-seconds), and a model has no version of its own. The directory is ``$EVS_CACHE`` if set, else
+seconds), and a model has no version of its own; Fig. 4's sweeps of runs are named the same
+way (:func:`evs.analysis.experiments.fig4.sweep_dir`). The directory is ``$EVS_CACHE`` if set, else
 the one :func:`use` sets (``OUT/cache`` under the ``--out`` of ``evs figure`` and ``evs
 reproduce``), else ``out/cache``.
 
