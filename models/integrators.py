@@ -25,9 +25,6 @@ small cached kernel that calls ``rk4(_its_accel, ...)``; :func:`rk4` is inlined 
 cached on disk as any other (``models/lattice_fast.py``, ``models/chain_fast.py``). A change to
 this module is not seen by numba's on-disk cache of those kernels (numba keys a cache on its
 own source file); clear the ``__pycache__`` ``*.nbi``/``*.nbc`` files after editing it.
-
-Imports nothing of the project, so that the chain maps' cache digest (which follows a module's
-project imports) stays the chain's.
 """
 
 from __future__ import annotations
