@@ -14,7 +14,7 @@ imports them: no procedure and no general module imports ``evs.analysis.experime
 module in it (the front door imports the package, the EXPERIMENTS table, and no experiment by
 name). The procedures reach the models through their public API only: no name starting with
 ``_`` of a model's module or class (an attribute ``x._name`` of anything but ``self`` or
-``cls``, or ``from evs.models... import _name``), but for the calls in :data:`PRIVATE_ALLOWED`.
+``cls``, or ``from evs.models... import _name``).
 Every procedure has an int ``VERSION`` (the cache's key, :mod:`evs.analysis.cache`), and no
 analysis module is over :data:`MAX_LINES` lines.
 """
@@ -227,13 +227,6 @@ def test_the_floors_are_filled():
 
 
 # ---- the procedures reach the models through their public API ---------------------------
-# (module, private name) pairs a procedure may still use, each with why and until when.
-PRIVATE_ALLOWED = {
-    # strip_wave runs the lattice from a cut-out state (positions and velocities) with
-    # LatticeODE._rk4_run: the public run from a state (evs.models.state.State,
-    # simulate(..., initial_state=), issue 25 section 2) replaces it, and this entry goes.
-    ("evs.analysis.procedures.strip_wave", "_rk4_run"),
-}
 
 
 def _private_uses(path: Path) -> set[str]:
@@ -269,20 +262,8 @@ def test_procedures_use_no_private_name_of_a_model():
         f"{p.relative_to(ROOT)} uses {name}"
         for m, p in _procedures().items()
         for name in _private_uses(p)
-        if (m, name) not in PRIVATE_ALLOWED
     )
     assert not bad, bad
-
-
-def test_the_private_allowances_are_still_needed():
-    """An entry of PRIVATE_ALLOWED whose use has gone is removed with it."""
-    procedures = _procedures()
-    stale = sorted(
-        f"{m}: {name}"
-        for m, name in PRIVATE_ALLOWED
-        if m not in procedures or name not in _private_uses(procedures[m])
-    )
-    assert not stale, stale
 
 
 def test_the_private_check_sees_private_uses(tmp_path):

@@ -65,14 +65,15 @@ def test_cutting_does_not_change_what_the_pulse_does():
     sol = sw.continuum.soliton(A, p.normalized(), "energy")
     D = 8.0 * sol.W / sol.c + 100
     ode = LatticeODE(sw._strip(A, K, 260, D + 100, "soliton"))
-    T, st = sw._run(ode, np.zeros(2 * ode.nq), D + 100)
+    T, theta, _ = sw._run(ode, np.zeros(2 * ode.nq), D + 100)
     i = int(np.argmin(abs(T - D)))
-    prof = sw.cut(ode, st[i], 6.0)
+    _, _, at_cut = sw._run(ode, np.zeros(2 * ode.nq), T[i])  # the same run, to the cut
+    prof = sw.cut(ode, at_cut, 6.0)
     lo = round(prof.xi[0] + prof.Xc)
     free = LatticeODE(sw._strip(A, K, 260, 100, "none"))
-    _, st2 = sw._run(free, sw.place(free, prof, lo), T[-1] - T[i] + 1e-9)
-    a = sw._centre(ode, sw._fields(ode, st[-1])[2], prof.W)
-    b = sw._centre(free, sw._fields(free, st2[-1])[2], prof.W)
+    _, theta2, _ = sw._run(free, sw.place(free, prof, lo), T[-1] - T[i] + 1e-9)
+    a = sw._centre(ode, theta[-1], prof.W)
+    b = sw._centre(free, theta2[-1], prof.W)
     assert abs(b[0] - a[0]) < 3e-3 * a[0]
     assert abs(b[1] - a[1]) < 0.03
 

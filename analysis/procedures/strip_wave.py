@@ -61,7 +61,8 @@ from evs.analysis.profiles import fit_sech2
 from evs.mjcf_gen.scene import Scene
 from evs.models import continuum
 from evs.models.lattice_ode import LatticeODE
-from evs.models.runs import load_scene
+from evs.models.runs import load_scene, simulate
+from evs.models.state import State
 
 # This procedure's version (evs.analysis.cache, "procedures"): bump it when a change here changes
 # its results; a kept result of a procedure that runs this one is then computed again.
@@ -111,20 +112,26 @@ def _strip(A: float, K: float, columns: int, duration_T: float, drive: str):
     return scene
 
 
-def _run(ode: LatticeODE, y0: np.ndarray, duration_T: float) -> tuple[np.ndarray, np.ndarray]:
-    """RK4 states (nrec, 2 nq) at the scene's record times (T), from ``y0``: the lattice ODE's
-    compiled RK4 loop itself (``LatticeODE.simulate`` keeps positions only, and a cut needs the
-    velocities too), at the sample maps' step, checked against the stability limit."""
+def _run(ode: LatticeODE, y0: np.ndarray, duration_T: float):
+    """The strip run from the free state ``y0`` (positions then velocities, at t = 0) for
+    ``duration_T`` (units of T): the front door's lattice RK4 at the sample maps' step, from
+    that state (:class:`evs.models.state.State`), checked against the stability limit.
+
+    Returns:
+        ``(T, theta, final)``: the record times (nrec,) in T, theta (nrec, rows, cols) in the
+        paper's convention, and the free state at the last record (positions then
+        velocities), which a cut needs.
+    """
     p = ode.p
     period = 1.0 / ode.scene.run.record_rate_hz
-    sub = max(1, round(period / SAMPLE_TIMESTEP))
-    h = period / sub
-    if h > ode.stable_timestep("RK4"):
-        raise ValueError(f"timestep {h:.3g} s is above the RK4 limit {ode.stable_timestep():.3g}")
-    nrec = math.floor(duration_T * p.time_scale / period + 1e-9)
-    with contextlib.redirect_stderr(io.StringIO()):
-        states = ode._rk4_run(y0, h, nrec * sub, sub)
-    return np.arange(nrec + 1) * period / p.time_scale, states
+    scene = ode.scene.with_overrides({"run.duration_s": duration_T * p.time_scale})
+    start = State(0.0, y0[: ode.nq], y0[ode.nq :], "lattice", ode.state_layout())
+    step = f"T_rec/{max(1, round(period / SAMPLE_TIMESTEP))}"  # at most the maps' step
+    with contextlib.redirect_stderr(io.StringIO()):  # the runs' notes on their limits
+        traj = simulate(scene, model="lattice", method="RK4", timestep=step, initial_state=start)
+    final = traj.final_state()
+    T = np.arange(len(traj.t)) * period / p.time_scale
+    return T, traj.theta, np.concatenate([final.q, final.v])
 
 
 def _fields(ode: LatticeODE, state: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -151,12 +158,12 @@ def _pack(ode: LatticeODE, fields: tuple[np.ndarray, ...]) -> np.ndarray:
     return np.concatenate(parts)
 
 
-def _centre(ode: LatticeODE, RZ: np.ndarray, W_guess: float, X_guess: float | None = None):
-    """The sech^2 fit of the row-mean theta (paper convention) around its largest positive
-    value (the pulse; the dispersive tail's negative lobes are left out), looked for within
-    2 W_guess of ``X_guess`` where given (the faster precursor ahead is not the pulse):
-    (A, X_c, W)."""
-    theta = (ode.sign * RZ).mean(axis=0)
+def _centre(ode: LatticeODE, theta: np.ndarray, W_guess: float, X_guess: float | None = None):
+    """The sech^2 fit of the row-mean of ``theta`` (rows, cols), paper convention, around its
+    largest positive value (the pulse; the dispersive tail's negative lobes are left out),
+    looked for within 2 W_guess of ``X_guess`` where given (the faster precursor ahead is not
+    the pulse): (A, X_c, W)."""
+    theta = theta.mean(axis=0)
     X = np.arange(ode.cols, dtype=float)
     look = theta if X_guess is None else np.where(np.abs(X - X_guess) < 2 * W_guess, theta, 0)
     near = np.abs(X - X[int(np.argmax(look))]) < 3.0 * W_guess
@@ -171,7 +178,7 @@ def cut(
 ) -> Profile:
     """The pulse's window of ``state`` (see the module docstring, step 2), as a Profile."""
     X, Y, RZ, VX, VY, VRZ = _fields(ode, state)
-    A, Xc, W = _centre(ode, RZ, W_guess, X_guess)
+    A, Xc, W = _centre(ode, ode.sign * RZ, W_guess, X_guess)
     lo = math.floor(Xc - BACK * W)
     hi = math.ceil(Xc + FRONT * W)
     if lo < 1 or hi >= ode.cols:
@@ -298,16 +305,17 @@ class Iteration:
 
 
 def _speed(
-    ode: LatticeODE, T: np.ndarray, states: np.ndarray, W: float, X0: float | None, c0: float
+    ode: LatticeODE, T: np.ndarray, theta: np.ndarray, W: float, X0: float | None, c0: float
 ):
-    """(c, A, W, X_c at the end) from the centre fits over the second half of a run, the pulse
-    looked for near ``X0 + c0 T`` (anywhere if ``X0`` is None)."""
+    """(c, A, W, X_c at the end) from the centre fits over the second half of a run (theta
+    (nrec, rows, cols), paper convention), the pulse looked for near ``X0 + c0 T`` (anywhere if
+    ``X0`` is None)."""
     half = len(T) // 2
     pick = np.linspace(half, len(T) - 1, 8).astype(int)
     fits = []
     for i in pick:
         guess = None if X0 is None else X0 + c0 * T[i]
-        fits.append(_centre(ode, _fields(ode, states[i])[2], W, guess))
+        fits.append(_centre(ode, theta[i], W, guess))
     Xc = np.array([f[1] for f in fits])
     c = float(np.polyfit(T[pick], Xc, 1)[0])
     return c, float(np.mean([f[0] for f in fits])), float(np.mean([f[2] for f in fits])), Xc[-1]
@@ -336,9 +344,9 @@ def iterate(
     cols = int(launch + 8 * sol.W + MARGIN)
     duration = T_peak + launch / (0.8 * sol.c)
     ode = LatticeODE(_strip(A_drive, K, cols, duration, "soliton"))
-    T, states = _run_driven(ode, duration)
-    c, A, W, Xe = _speed(ode, T, states, sol.W, None, 0.0)
-    prof = cut(ode, states[-1], W, Xe)
+    T, theta, final = _run_driven(ode, duration)
+    c, A, W, Xe = _speed(ode, T, theta, sol.W, None, 0.0)
+    prof = cut(ode, final, W, Xe)
     out: list[Iteration] = []
     travelled = prof.Xc
     for n in range(iterations + 1):
@@ -346,13 +354,13 @@ def iterate(
         cols = int(start + len(prof.xi) + travel + FRONT * prof.W + MARGIN)
         ode = LatticeODE(_strip(A_drive, K, cols + (cols % 2), travel / c + 2.0, "none"))
         if n:
-            T, states = _run(ode, place(ode, prof, start), travel / c)
+            T, theta, final = _run(ode, place(ode, prof, start), travel / c)
             try:
                 c_prev = c
-                c, A, W, Xe = _speed(ode, T, states, prof.W, start - prof.xi[0], c)
+                c, A, W, Xe = _speed(ode, T, theta, prof.W, start - prof.xi[0], c)
                 if not 0.8 * c_prev < c < 1.25 * c_prev:
                     raise ValueError(f"the fitted speed jumps from {c_prev:.3g} to {c:.3g}")
-                new = cut(ode, states[-1], W, Xe)
+                new = cut(ode, final, W, Xe)
             except (ValueError, RuntimeError) as err:  # the pulse is gone: no wave to cut
                 if verbose:
                     print(f"iteration {n}: {err}", file=sys.stderr)
@@ -409,9 +417,9 @@ def chain_residual(
     ode = LatticeODE(
         load_scene("soliton_chain", over | {"run.duration_s": duration * p.time_scale})
     )
-    T, states = _run_driven(ode, duration)
-    c, _, W, Xe = _speed(ode, T, states, sol.W, None, 0.0)
-    prof = cut(ode, states[-1], W, Xe)
+    T, theta, final = _run_driven(ode, duration)
+    c, _, W, Xe = _speed(ode, T, theta, sol.W, None, 0.0)
+    prof = cut(ode, final, W, Xe)
     start = OFFSET + (prof.parity[0] % 2)
     n = int(start + len(prof.xi) + MARGIN)
     rest = LatticeODE(
