@@ -337,7 +337,7 @@ def orthographic_fovy(extent: float, distance: float = 1.0) -> float:
     ``distance`` m from its look-at point shows ``extent`` m vertically. MuJoCo 4.1 sizes an
     orthographic view as a perspective one's at the look-at point, 2 distance tan(fovy / 2);
     4.0 read fovy as the extent in m itself (with 4.1 that value zoomed the movies in on one
-    square, tests/test_movie.py)."""
+    square, tests/analysis/test_movie.py)."""
     return math.degrees(2.0 * math.atan(extent / (2.0 * distance)))
 
 

@@ -3,7 +3,7 @@
 The values live in ``paper_values.toml`` beside this module: each with its unit, where the
 paper prints it and the tolerance this project holds (its comments name the reference notes
 of the team that wrote it; the project's own notes are ``docs/physics.md``).
-``tests/test_paper_values.py`` checks the lookups (and, where the team's reference checkout
+``tests/analysis/test_paper_values.py`` checks the lookups (and, where the team's reference checkout
 sits beside the repository, that this copy is unchanged from it).
 """
 

@@ -1,4 +1,4 @@
-"""The chain's compiled fast path (evs.models.chain_fast) for the discrete maps (issue 20 §3).
+"""The chain's compiled fast path (evs.models.chain_fast) for the discrete maps.
 
 In one run:
 

@@ -1,4 +1,4 @@
-"""How long `make demo` (`evs reproduce`) takes from a cold cache (issue 20 §3).
+"""How long `make demo` (`evs reproduce`) takes from a cold cache.
 
 Runs ``EVS reproduce --out TMP/out`` with ``EVS_CACHE`` an empty temporary directory and
 ``MPLBACKEND=Agg``, and records its wall time, its CPU time (user + system of the process and

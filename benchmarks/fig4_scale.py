@@ -5,8 +5,9 @@
     python benchmarks/fig4_scale.py --write-specs      # regenerate analysis/sweeps/fig4_*.toml
 
 Each study is the sweep spec ``analysis/sweeps/NAME.toml``, written from
-``evs.analysis.experiments.fig4.scale_spec`` (``tests/test_fig4.py`` checks the files are
-current); running it here (``evs.analysis.experiments.fig4_scale.run_study``) is the same as
+``evs.analysis.experiments.fig4.scale_spec`` (``tests/analysis/experiments/test_fig4.py``
+checks the files are current); running it here
+(``evs.analysis.experiments.fig4_scale.run_study``) is the same as
 ``evs sweep analysis/sweeps/NAME.toml --out OUT/NAME``, and is resumed if ``OUT/NAME`` has
 results. Then the script draws ``OUT/fig4_ratio_map.png`` and ``OUT/fig4_ratio_distance.png``
 (the experiment ``fig4_scale``'s figures; ``--readme``: also into ``analysis/readme_figures/``)

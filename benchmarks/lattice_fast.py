@@ -1,4 +1,4 @@
-"""The compiled lattice path against the numpy one, on the full 6x40 sample (issue 9).
+"""The compiled lattice path against the numpy one, on the full 6x40 sample.
 
 In one run, on ``sample_6x40`` (20 ms, recorded at the scene's 3000 Hz):
 

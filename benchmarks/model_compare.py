@@ -44,7 +44,7 @@ SOURCES = ("xml", "text", "spec")
 SEED = 20
 STEPS = 20
 # Engine runs whose records are compared (``--runs``): label, shipped scene, overrides. The
-# last two are tests/test_effects.py's contact scene (pushed past the contact limit, squares
+# last two are tests/models/test_effects.py's contact scene (pushed past the contact limit, squares
 # touch and the lattice buckles), the second with the drive 1 ulp larger: how far rounding alone
 # moves that run within one version (``compare``: ``within_a``).
 _CONTACT = {"drive.v_max_mm_s": 60.0, "physics.contact": True}

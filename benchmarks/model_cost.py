@@ -31,7 +31,7 @@ what is measured):
 Each time is the median of ``--repeats`` calls, with one BLAS thread (below). Every law is
 ``a + b n`` seconds (a cost per call and one per square; :func:`fit`: the line through the
 smallest and the largest size measured). Writes
-``benchmarks/results/model_cost.json`` with the fitted laws; ``tests/test_failures_input.py``
+``benchmarks/results/model_cost.json`` with the fitted laws; ``tests/system/test_failures_input.py``
 fits them again from its measurements. Run::
 
     .venv/bin/python benchmarks/model_cost.py [--repeats 5]

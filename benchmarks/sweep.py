@@ -17,7 +17,7 @@ writes ``benchmarks/results/sweep.json``. In one run, on this machine:
 
 ``--quick`` runs 100 impacts instead of 1000 (a smoke test of the script).
 
-``--only overheads [--before COMMIT]`` measures the three ratios of issue 20 section 4 alone, into
+``--only overheads [--before COMMIT]`` measures the three overhead ratios (below) alone, into
 the existing JSON's ``overheads`` (``--before``: also with that commit's code, in a temporary git
 worktree, in the same run; about 2 minutes for each tree on this 2-core machine):
 
@@ -136,7 +136,7 @@ def floor(name: str) -> dict:
     return {"mj_forward_s": fwd, "stages": 4, "steps": steps, "floor_s": fwd * 4 * steps}
 
 
-# ---- issue 20, section 4: the Python around the compiled loops and the sweeps ---------------
+# ---- the Python around the compiled loops and the sweeps ---------------------------------------
 WARM_LATTICE = {"model": "lattice", "method": "RK4", "timestep": "T_rec/8"}
 
 
@@ -345,7 +345,7 @@ def engine_floor_ratio(tmp: Path, single: int = 20) -> dict:
 
 
 def overheads(tmp: Path) -> dict:
-    """The three ratios of issue 20 section 4, in one run."""
+    """The three overhead ratios (the module docstring), in one run."""
     res = {"machine": {"cpus": os.cpu_count()}, "commit": _commit("HEAD")}
     res["warm_lattice"] = warm_lattice() | {"load": _load()}
     res["lattice_sweep"] = lattice_scaling(tmp)
@@ -465,7 +465,7 @@ def main() -> None:
         "machine": {"cpus": os.cpu_count()},
         "versions": versions(),
     }
-    if args.only == "overheads":  # issue 20 section 4's ratios, into the existing results
+    if args.only == "overheads":  # the three ratios, into the existing results
         path = Path(args.out)
         res = json.loads(path.read_text()) if path.exists() else res
         with tempfile.TemporaryDirectory() as d:

@@ -17,9 +17,10 @@ from evs.mjcf_gen.scene import Scene
 # What building a scene's model costs, as laws in the number of squares n = rows x columns,
 # fitted to benchmarks/results/stability.json (benchmarks/stability.py: the 6-row sample resized,
 # dofs x, y, rz, no geoms; 2 cores shared with other processes, load average 3 to 4.5, one BLAS
-# thread, MuJoCo 4.1.0); tests/test_failures_input.py fits them again from that file. Each law
-# is least squares in log-log over n = 1000, 2000, 8000, 18000, 33000 (10x100 ... 100x330) of the
-# CPU time (time.process_time), which the machine's load changes far less than the wall time:
+# thread, MuJoCo 4.1.0); tests/system/test_failures_input.py fits them again from that file.
+# Each law is least squares in log-log over n = 1000, 2000, 8000, 18000, 33000 (10x100 ...
+# 100x330) of the CPU time (time.process_time), which the machine's load changes far less than
+# the wall time:
 #   build_spec: 0.639, 0.667, 2.80, 6.69, 11.9 s -> 1.02e-3 s n^0.892 (MuJoCo 4.0's MjSpec grew
 #     ~n^2: each add re-serialised the whole spec; 4.1's adds are O(1))
 #   compile: 0.117, 0.668, 5.83, 36.3, 119 s -> 2.20e-7 s n^1.928 (MuJoCo's compile is still
@@ -28,7 +29,7 @@ from evs.mjcf_gen.scene import Scene
 #     -> 4.14e-5 s n^1.081 (each within 26%)
 #   peak resident memory of the build, all six sizes (n = 240 too): 237, 276, 290, 583, 1204,
 #     1452 MiB -> 261 MiB + 0.0397 MiB n (least squares, each within 19%)
-# MuJoCo 4.0.1's laws (stability.json before issue 20, wall times on a quieter machine): build
+# MuJoCo 4.0.1's laws (stability.json before the 4.1 refit, wall times on a quieter machine): build
 # + compile 1.50e-7 s n^2.126, stability 7.34e-6 s n^1.257, 169 MiB + 0.0394 MiB n. MuJoCo also
 # reserves an arena that grows ~48 nv^2 bytes (1.7 GB at 20x100) but touches little of it; from
 # 60x300 on it could not be allocated (the benchmark's compile failed, and passed with a 512 MiB

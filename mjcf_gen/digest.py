@@ -16,8 +16,8 @@ two values that a user writes or a grid spaces apart (relative steps far above 1
 key differently. Rounding alone cannot be perfect: a value within an ulp of a rounding midpoint
 of the 12th digit (a chance of 2e-5 to 4e-4 per value and ulp) can still round two ways; that
 is why the grids themselves are computed the same on every machine
-(:func:`evs.analysis.sweep.spaced`) and ``tests/test_keys.py`` nudges every shipped key's input
-floats by one ulp.
+(:func:`evs.analysis.sweep.spaced`) and ``tests/system/test_keys.py`` nudges every shipped
+key's input floats by one ulp.
 
 In-memory keys that never leave the process (:func:`evs.mjcf_gen.build.structure_key`,
 ``evs.models.engine._stability_key``) stay exact: there reuse must be bit-exact, and the

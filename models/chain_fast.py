@@ -10,7 +10,7 @@ optionally at square n-1:
   the scatters onto the left and the right squares), with the lattice kernel's vectorisable
   sin/cos (:func:`evs.models.sincos.sincos_into`, 1.1e-16 from numpy's; libm's scalar calls
   were most of the kernel's time); they differ from it by rounding
-  (tests/test_chain_fast.py).
+  (tests/models/test_chain_fast.py).
 * :func:`simulate`: classical RK4 whose whole time loop runs in numba, the lattice's
   (:func:`evs.models.integrators.rk4`, with :func:`_accel`, the integrators' signature:
   (S8)'s forces read neither the velocities nor the time). The steps go from record to

@@ -97,7 +97,7 @@ def phase_velocity(mu: ArrayLike, norm: Normalized, variant: str = "printed") ->
 
 
 # omega_max's grid over [0, pi]: the upper band is smooth, so its largest sample is within
-# ~1e-7 relative of the maximum (tests/test_chain_fast.py checks it against the ring's own)
+# ~1e-7 relative of the maximum (tests/models/test_chain_fast.py checks it against the ring's own)
 _MU_GRID = 2049
 
 

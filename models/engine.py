@@ -7,7 +7,7 @@ of convergence:
 - ``RK4`` (default): a stage-timed classical RK4 built on ``mj_forward``. At each of the four
   stages the driven joints are set to the drive's position and velocity *at that stage's time*
   and MuJoCo computes the free dofs' accelerations; the update is RK4's. It converges at 4th
-  order (tests/test_engine.py measures the slope). A run's loop takes the drive from tables
+  order (tests/models/test_engine.py measures the slope). A run's loop takes the drive from tables
   evaluated once at every stage time (:meth:`Engine.drive_table`) and computes the stages in
   place in two small compiled loops (:class:`_RK4`): :meth:`Engine.rk4_step`, step by step,
   to the bit, with little Python between the ``mj_forward`` calls. Their arithmetic is the
@@ -587,7 +587,7 @@ class _RK4:
     qpos and qvel in place by two small compiled loops (every dof that is not free is driven:
     the drive overwrites what they wrote there), in buffers allocated once. The same operations
     on the free dofs, in the same order, as :meth:`Engine.rk4_step`: the same state to the bit
-    (``tests/test_overheads.py``)."""
+    (``tests/system/test_overheads.py``)."""
 
     def __init__(self, eng: Engine, adr: np.ndarray, tn: np.ndarray, h: float):
         self.model, self.data = eng.model, eng.data

@@ -7,7 +7,7 @@ The same forces as :class:`evs.models.lattice_ode.LatticeODE`, which stays the n
 * :func:`accelerations`: ``@numba.njit(cache=True)``, plain loops over squares and hinges, the
   arithmetic of :meth:`LatticeODE.forces` hinge by hinge, with a vectorisable sin/cos
   (:func:`evs.models.sincos.sincos_into`) and reciprocal masses (they differ from numpy's by
-  rounding, ~4e-16; tests/test_lattice_fast.py holds them to 1e-12). Its signature is the
+  rounding, ~4e-16; tests/models/test_lattice_fast.py holds them to 1e-12). Its signature is the
   integrators' (:mod:`evs.models.integrators`): ``accelerations(q, v, t, drv, out, lat)``;
   the spring forces read neither ``v`` nor ``t``, which are there for a force that does.
   The hinge laws are :func:`_vertex_hinge_force` and :func:`_anisotropic_hinge_force`, each

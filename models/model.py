@@ -28,7 +28,7 @@ class CostLaws:
     square), n the squares (the chain's evaluations: its columns), fitted to
     ``benchmarks/results/model_cost.json`` (``benchmarks/model_cost.py``: medians on this
     2-core machine, each law the line through the smallest and the largest size measured;
-    ``tests/test_failures_input.py`` fits them again from that file).
+    ``tests/system/test_failures_input.py`` fits them again from that file).
 
     Attributes:
         step: per step of a fixed-step method (by name), or per right-hand side evaluation of

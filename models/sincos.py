@@ -11,7 +11,7 @@ import numba
 # of pi/2: k pi/2 is exact for |k| < 2**20, here |k| < 7e4) and its minimax polynomials on
 # [-pi/4, pi/4], branch-free so that the loop over squares vectorises (libm's scalar calls took
 # 1.4 of the ~5 us of the 6x40 sample's RHS; this takes 0.45). Within SINCOS_MAX it agrees with
-# numpy to 1.1e-16 (tests/test_lattice_fast.py); beyond it, or on a NaN, libm is used.
+# numpy to 1.1e-16 (tests/models/test_lattice_fast.py); beyond it, or on a NaN, libm is used.
 SINCOS_MAX = 1e5
 _TWO_OVER_PI = 6.36619772367581382433e-01
 _PIO2_1 = 1.57079632673412561417e00

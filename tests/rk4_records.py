@@ -1,4 +1,4 @@
-"""The records of fixed-step RK4 runs, for ``tests/test_rk4_unchanged.py``: run in the test's
+"""The records of fixed-step RK4 runs, for ``tests/models/test_rk4_unchanged.py``: run in the test's
 process with this tree's code and, as a script, in a subprocess with an earlier commit's.
 
     python tests/rk4_records.py JOBS.json OUT_DIR

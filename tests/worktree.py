@@ -1,6 +1,6 @@
 """An earlier commit of this repository checked out beside it and imported as ``evs``: for the
 tests and benchmarks that compare this tree's code with an earlier commit's on the same
-machine (``tests/test_rk4_unchanged.py``, ``benchmarks/sweep.py --before``).
+machine (``tests/models/test_rk4_unchanged.py``, ``benchmarks/sweep.py --before``).
 
 Nothing here imports the project, so a benchmark can use it without importing a test.
 """

@@ -1,4 +1,4 @@
-"""Head-on collisions of vector solitons (issue 19): two pulses launched from both ends.
+"""Head-on collisions of vector solitons: two pulses launched from both ends.
 
 Deng, Tournat, Wang & Bertoldi, PRL 122, 044101 (2019) report that solitons exciting rotations of
 the same direction emerge unaltered from a head-on collision, and that solitons of opposite
@@ -418,7 +418,7 @@ class Result(_Result):
         everyone = [*chains, *lattice]
         below = sum(abs(c.radiated_energy_fraction) < c.window_floor for c in everyone)
         return (
-            "Head-on collisions (issue 19): the continuum soliton (9)-(11) launched from both "
+            "Head-on collisions: the continuum soliton (9)-(11) launched from both "
             f"ends of the chain (S8, energy variant, {N_CHAIN} squares) and of the 6-row lattice "
             f"(dofs x, rz, {N_LATTICE} columns), each pulse compared with the same pulse alone "
             "when both are a quarter of the chain past its middle; the phase shift is counted "

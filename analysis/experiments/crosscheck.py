@@ -84,22 +84,22 @@ CHECKS: tuple[CrossCheck, ...] = (
         "engine RK4 (dt 10.4 us) vs lattice ODE (DOP853, rtol 1e-11)",
         "6x40 sample, u over 10 ms",
         _engine_vs_lattice,
-        4e-8,  # measured 1.9e-9: RK4's dt^4 error (tests/test_engine.py says why 20x)
-        "pytest tests/test_engine.py::test_engine_matches_lattice_ode_full_sample",
+        4e-8,  # measured 1.9e-9: RK4's dt^4 error (tests/models/test_engine.py says why 20x)
+        "pytest tests/models/test_engine.py::test_engine_matches_lattice_ode_full_sample",
     ),
     CrossCheck(
         "engine RK4 (mirrored chain) vs chain model, energy",
         "u over 20 ms",
         partial(_engine_vs_chain, "energy"),
         4e-8,  # measured 1.9e-9, as above
-        "pytest tests/test_engine.py::test_engine_chain_matches_energy_chain",
+        "pytest tests/models/test_engine.py::test_engine_chain_matches_energy_chain",
     ),
     CrossCheck(
         "lattice ODE (mirrored chain) vs chain model, energy",
         "u over 10 ms",
         _lattice_vs_chain,
         5e-12,  # measured 2.0e-13: two DOP853 runs at rtol 1e-11 on the same equations
-        "pytest tests/test_lattice_ode.py::test_lattice_on_chain_scene_is_the_energy_chain",
+        "pytest tests/models/test_lattice_ode.py::test_lattice_on_chain_scene_is_the_energy_chain",
     ),
     CrossCheck(
         "engine RK4 (mirrored chain) vs chain model, printed",
@@ -113,14 +113,14 @@ CHECKS: tuple[CrossCheck, ...] = (
         "soliton speed c, A = 0.05",
         _continuum_vs_chain,
         1e-2,  # measured 2.3e-3: the continuum's truncation, O(A^2) and O(1/W^2), ~2.5e-3
-        "pytest tests/test_continuum.py::test_energy_speed_matches_energy_chain",
+        "pytest tests/models/test_continuum.py::test_energy_speed_matches_energy_chain",
     ),
     CrossCheck(
         "bands (S33), energy vs Hessian of the chain energy",
         "omega, sqrt(k/m)",
         _bands_vs_hessian,
         1e-11,  # measured 4.6e-13: the Hessian's finite differences (h^4 and rounding)
-        "pytest tests/test_dispersion.py::test_hessian_bands_equal_energy_bands",
+        "pytest tests/models/test_dispersion.py::test_hessian_bands_equal_energy_bands",
     ),
 )
 

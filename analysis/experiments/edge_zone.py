@@ -19,9 +19,9 @@ its 2 x 2 cell: ``omega^2 M v = D(q) v``, ``D(q)_ab = sum_s K_a,s exp(i q . (x_s
 Along y (q = (0, q_y)) the two acoustic bands start as ``omega = c q``: a longitudinal wave
 (v), c_L, and a transverse one (u, polarised along the pulse), c_T, both from the slope at
 q_y a = 1e-3 (the same slopes along x, and c_L equal to the chain's long-wave speed (S33), are
-checked in tests/test_edge_zone.py). The edge zone is a difference in u carried inwards from
-the edge, so a transverse wave along y is the candidate carrier; the largest group velocity of
-any band along y bounds how fast a linear signal crosses the rows.
+checked in tests/analysis/experiments/test_edge_zone.py). The edge zone is a difference in u
+carried inwards from the edge, so a transverse wave along y is the candidate carrier; the
+largest group velocity of any band along y bounds how fast a linear signal crosses the rows.
 
 The wake: the edge row's lateral hump behind the pulse (:func:`hump`: the edge row's largest v,
 its column and height per record) against the bulk pulse (the middle row's largest |theta|).

@@ -66,7 +66,8 @@ MARGIN_T = 10.0  # T: kept free after the pulse's plateau has passed the last tr
 SLOW_FACTOR = 0.95  # the plateau is taken to move at 0.95 x the slowest soliton's speed
 # A free-edged sample's pulse is slower than the chain's (its squares move in y too): the
 # fitted c of row 3 is 0.594 for Fig. 1's pulse on 6 x 40 and 0.628-0.631 over 150 squares for
-# the impacts of SCALE (tests/test_fig4.py::test_sample_pulses_are_faster_than_the_bound).
+# the impacts of SCALE
+# (tests/analysis/experiments/test_fig4.py::test_sample_pulses_are_faster_than_the_bound).
 # No band structure of the free sample is computed here, so its bound is that measurement, less
 # 7.5%.
 FREE_SAMPLE_SLOW = 0.55
@@ -339,7 +340,7 @@ MAP_V_MM_S = tuple(float(x) for x in np.round(sweep.spaced(100.0, 1600.0, 20, "l
 # in the committed benchmarks/results/fig4/NAME/sweep.json. The map's still names
 # evs.analysis.fig4.record_for (now in this module): rewording it means running its 400 impacts
 # again (368 s) for nothing else; the chain's and the sample's were reworded when they came to
-# track every square (issue 18 §4), which changed their specs anyway.
+# track every square, which changed their specs anyway.
 SCALE = {
     s.name: s
     for s in (

@@ -82,7 +82,8 @@ def spec_toml(spec: dict[str, Any], name: str) -> str:
     """A sweep spec as TOML (``tomllib.loads`` of it gives ``spec`` back)."""
     lines = [
         f"# {name}: written by `python benchmarks/fig4_scale.py --write-specs` from",
-        "# evs.analysis.experiments.fig4.scale_spec; tests/test_fig4.py checks that it is current.",
+        "# evs.analysis.experiments.fig4.scale_spec;",
+        "# tests/analysis/experiments/test_fig4.py checks that it is current.",
         f"description = {_toml_value(spec['description'])}",
         f"base = {_toml_value(spec['base'])}",
         "runs = [",

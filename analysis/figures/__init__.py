@@ -3,7 +3,7 @@
 
 A figure module draws from its experiment's
 :class:`~evs.analysis.experiments.result.Result` only: it imports no model and runs no
-simulation (``tests/test_architecture.py``), so a test can draw it from a small result. What
+simulation (``tests/system/test_architecture.py``), so a test can draw it from a small result. What
 the figures share is in :mod:`evs.analysis.figures.style`.
 """
 

@@ -13,7 +13,7 @@
   against the same pulse alone.
 
 A procedure imports the models through their public API only, and nothing of
-:mod:`evs.analysis.experiments` or above (``tests/test_architecture.py``). Each has a
+:mod:`evs.analysis.experiments` or above (``tests/system/test_architecture.py``). Each has a
 ``VERSION``, an int bumped by hand when a change to it changes its results: a result it keeps
 is keyed by its inputs and the VERSIONs, with the code digest stored as a second check
 (:mod:`evs.analysis.cache`, "Procedures' results").
