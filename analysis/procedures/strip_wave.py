@@ -315,7 +315,9 @@ def _speed(
     fits = []
     for i in pick:
         guess = None if X0 is None else X0 + c0 * T[i]
-        fits.append(_centre(ode, theta[i], W, guess))
+        held = theta[i].copy()
+        held[:, 0] = 0.0  # column 0 is the drive's (its prescribed rotation), not the pulse's
+        fits.append(_centre(ode, held, W, guess))
     Xc = np.array([f[1] for f in fits])
     c = float(np.polyfit(T[pick], Xc, 1)[0])
     return c, float(np.mean([f[0] for f in fits])), float(np.mean([f[2] for f in fits])), Xc[-1]
