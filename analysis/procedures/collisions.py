@@ -17,11 +17,12 @@ import numpy as np
 from evs.analysis.paper import TRACKED_ROW
 from evs.mjcf_gen.params import normalized_preset
 from evs.mjcf_gen.scene import Scene
-from evs.models import continuum
+from evs.models import chain_scene, continuum
 from evs.models.chain import Chain
 from evs.models.drives import Drive, Mirrored, SolitonMatched
 from evs.models.lattice_ode import LatticeODE
 from evs.models.runs import load_scene
+from evs.models.state import State
 
 # This procedure's version (evs.analysis.cache, "procedures"): bump it when a change here changes
 # its results; a kept result of a procedure that runs this one is then computed again.
@@ -360,4 +361,55 @@ def lattice_collision(a: float, n: int = N_LATTICE, timestep: str = LATTICE_TIME
         right_alone,
         rad,
         alone / e_total,
+    )
+
+
+# ---- a collision seeded from states ----------------------------------------------------------
+def seed(left: State, right: State, scene: Scene, *, right_rotation: int = 1) -> State:
+    """The state of a head-on collision on the chain ``scene`` (driven at both ends), seeded
+    at ``left.t`` from two lone pulses: ``left``, a chain state of a chain of the same length
+    driven at square 0 only (its pulse travelling toward +x), as it is; and ``right``, another
+    such state, mirrored (x -> -x: square j -> n-1-j, U -> -U, U' -> -U', theta and theta'
+    kept in the paper's convention, as :class:`evs.models.drives.Mirrored` keeps a drive's
+    rotation; times ``right_rotation`` = -1 to seed the pulse of the other rotation, which at
+    theta0 = 0 is the mirror image theta -> -theta of the chain). Each lone state holds squares
+    1..n-1; the collision's holds 1..n-2. The fields are summed: where one pulse is, the other's
+    strain and rotation are nil (its displacement a constant: a rigid shift, which no force
+    sees), so the sum is either pulse to within their tails' overlap.
+
+    Raises:
+        ValueError: the two states are not of one time, or not chain states of a chain of the
+            scene's length driven at square 0 only; ``right_rotation`` not +-1.
+    """
+    n = scene.columns
+    lone = chain_scene.state_layout(with_drives(scene, scene.raw["drive"], None))
+    for name, s in (("left", left), ("right", right)):
+        if s.model != "chain" or s.layout != lone:
+            raise ValueError(f"{name}: a state of {s.layout} ({s.model}): allowed {lone}")
+    if left.t != right.t:
+        raise ValueError(f"left.t = {left.t!r} s and right.t = {right.t!r} s: allowed one time")
+    if right_rotation not in (1, -1):
+        raise ValueError(f"right_rotation = {right_rotation!r}: allowed 1 or -1")
+    nf = n - 1  # the lone states' free squares 1..n-1, at index j - 1
+
+    def fields(s: State) -> tuple[np.ndarray, ...]:
+        return s.q[:nf], s.q[nf:], s.v[:nf], s.v[nf:]
+
+    U, th, V, om = fields(left)
+    Ur, thr, Vr, omr = fields(right)
+    # square j (1..n-2) of the collision: the left pulse's j, the right pulse's n-1-j (1..n-2)
+    j = np.arange(1, n - 1)
+    k = (n - 1 - j) - 1
+    out = (
+        U[j - 1] - Ur[k],
+        th[j - 1] + right_rotation * thr[k],
+        V[j - 1] - Vr[k],
+        om[j - 1] + right_rotation * omr[k],
+    )
+    return State(
+        left.t,
+        np.concatenate(out[:2]),
+        np.concatenate(out[2:]),
+        "chain",
+        chain_scene.state_layout(scene),
     )

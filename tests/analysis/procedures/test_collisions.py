@@ -151,3 +151,34 @@ def test_a_pulse_on_a_slope_is_not_extrapolated():
     assert runs.pulse_in(entering, 3, 57).position == 3.0
     peak = runs.pulse_in(0.05 / np.cosh((X - 20.3) / 5.0) ** 2, 3, 57)
     assert abs(peak.position - 20.3) < 0.05  # a real peak is still refined between squares
+
+
+def test_a_collision_seeded_from_a_lone_pulse_is_the_driven_collision():
+    """Run from a state: the lone pulse's state (the chain driven at square 0 only), and its
+    mirror image, seed the collision of two drives (:func:`collisions.seed`) once the pulse is
+    ~40 squares in; run on from there (the chain's RK4, T_rec/8) it is the collision launched
+    from rest, to rounding (the pulses' tails overlap by e^-8 there). Measured, relative to
+    the largest: theta 2.5e-14, u 4.7e-15; bounds 20x."""
+    from evs.models.runs import load_scene, simulate
+
+    n, A = 200, 0.05
+    tab = runs.soliton_table(A)
+    base = load_scene("chain_40", {"lattice.columns": n})
+    ms = base.params.time_scale * 1e3  # one unit of T, in ms
+    t1 = round((runs.launch_time() + 50.0) * ms * 3) / 3  # a record time of the 3 kHz grid
+    t_end = (runs.measure_time(A, A, n) + 20.0) * ms
+    lone = runs.with_drives(base, tab, None, **{"run.duration_ms": t1})
+    both = runs.with_drives(base, tab, tab, **{"run.duration_ms": t_end})
+    kw = {"model": "chain", "method": "RK4", "timestep": "T_rec/8"}
+    state = simulate(lone, **kw).final_state()
+    seeded = simulate(both, **kw, initial_state=runs.seed(state, state, both))
+    driven = simulate(both, **kw)
+    k = len(driven.t) - len(seeded.t)
+    assert seeded.t[0] == driven.t[k] == pytest.approx(t1 * 1e-3, rel=1e-12)
+    for f, bound in (("theta", 5e-13), ("u", 1e-13)):
+        ref = getattr(driven, f)[k:]
+        assert np.abs(getattr(seeded, f) - ref).max() <= bound * np.abs(ref).max(), f
+    with pytest.raises(ValueError, match="right_rotation = 0"):
+        runs.seed(state, state, both, right_rotation=0)
+    with pytest.raises(ValueError, match="right: a state of"):
+        runs.seed(state, seeded.final_state(), both)
