@@ -31,8 +31,8 @@ from typing import Any
 # a key with no default: the scene must give it
 REQUIRED: Any = type("Required", (), {"__repr__": lambda self: "REQUIRED"})()
 
-# the ranges a number may be restricted to (Key.bound)
-BOUNDS = ("> 0", ">= 0", "")
+# the ranges a number may be restricted to (Key.bound): "" any finite number
+BOUNDS = ("> 0", ">= 0", "!= 0", "")
 
 
 @dataclass(frozen=True)
@@ -47,7 +47,8 @@ class Key:
             or string.
         usual: the unit an unknown suffix is pointed to (``u_max_inch`` -> ``u_max_mm``).
         default: the value when the key is left out (SI); :data:`REQUIRED`: it must be given.
-        bound: the range of a number: ``"> 0"``, ``">= 0"`` or ``""`` (any finite number).
+        bound: the range of a number: ``"> 0"``, ``">= 0"``, ``"!= 0"`` (a sign) or ``""``
+            (any finite number).
         choices: a string key's allowed values (empty: the key is a number or a file).
         auto: the string ``"auto"`` is allowed too, read as None (the kind's own rule).
         file: a path, relative to the scene file's folder, that must exist.

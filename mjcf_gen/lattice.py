@@ -82,9 +82,9 @@ class Lattice:
             value = getattr(self, name)
             if not (isinstance(value, int | np.integer) and value >= 1):
                 raise ValueError(f"{name} = {value!r} is out of range: allowed integer >= 1")
-        if not (0.0 < self.theta0 < np.pi / 4):
+        if not (0.0 <= self.theta0 < np.pi / 4):
             raise ValueError(
-                f"theta0 = {self.theta0!r} rad is out of range: allowed 0 < theta0 < pi/4"
+                f"theta0 = {self.theta0!r} rad is out of range: allowed 0 <= theta0 < pi/4"
             )
         if not self.l > 0:
             raise ValueError(f"l = {self.l!r} m is out of range: allowed l > 0")

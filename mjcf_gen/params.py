@@ -24,11 +24,11 @@ import dataclasses
 import math
 from dataclasses import dataclass
 
-_THETA0_RANGE = "0 < theta0 < pi/4 rad (0 to 45 deg)"
+_THETA0_RANGE = "0 <= theta0 < pi/4 rad (0 to 45 deg; 0: the open, symmetric lattice)"
 
 
 def _check_theta0(theta0: float) -> None:
-    if not (0.0 < theta0 < math.pi / 4):
+    if not (0.0 <= theta0 < math.pi / 4):
         raise ValueError(
             f"theta0 = {theta0!r} rad ({math.degrees(theta0):.4g} deg) is out of range: "
             f"allowed {_THETA0_RANGE}"
@@ -45,7 +45,7 @@ class Normalized:
     """Dimensionless parameters of the chain and continuum models, (S8).
 
     Attributes:
-        theta0: rad, rest angle of the square diagonals, 0 < theta0 < pi/4.
+        theta0: rad, rest angle of the square diagonals, 0 <= theta0 < pi/4.
         K: 1, ``k_theta / (k l^2)``, K >= 0.
         alpha: 1, ``l sqrt(m / J)``, alpha > 0.
     """

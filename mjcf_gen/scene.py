@@ -621,10 +621,10 @@ def _read_lattice(lat: _Reader) -> _LatticeSection:
         if value is None:
             continue
         if base == "theta0":
-            if not 0 < value < math.pi / 4:
+            if not 0 <= value < math.pi / 4:
                 key = lat.written[base][0]
                 top = "45" if key.endswith("_deg") else f"{math.pi / 4:.6g} (pi/4)"
-                raise lat.err_value(base, f"is out of range: allowed 0 < {key} < {top}")
+                raise lat.err_value(base, f"is out of range: allowed 0 <= {key} < {top}")
         else:
             lat.positive(base, value)
         overrides[fname] = value
@@ -809,5 +809,10 @@ def _read_key(r: _Reader, key: Key, source: str) -> Any:
             r.written.setdefault(key.name, (key.name, value))
             raise r.err_value(key.name, "is not finite")
     if value is None or not key.bound:
+        return value
+    if key.bound == "!= 0":
+        if value == 0:
+            r.written.setdefault(key.name, (key.name, value))
+            raise r.err_value(key.name, "is out of range: allowed != 0 (its sign matters)")
         return value
     return r.positive(key.name, value, allow_zero=key.bound == ">= 0")

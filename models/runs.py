@@ -34,6 +34,7 @@ Example::
 from __future__ import annotations
 
 import dataclasses
+import math
 import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -70,6 +71,7 @@ META_KEYS = (
     "drive_reach",  # evs.models.scene_drive.drive_reach: the drive's peak against the record
     "drive_right_reach",  # the same of [drive_right] (None where the last column is not driven)
     "initial_state",  # the state the run started from (its t, model, layout), None from rest
+    "launched",  # the sign of theta each driven end launched (launched_signs)
 )
 
 
@@ -355,6 +357,7 @@ def simulate(
         "settings": settings.as_dict(),
         "limits": limits,
         "initial_state": None if initial_state is None else initial_state.as_meta(),
+        "launched": launched_signs(scene, traj),
         **{f"{end}_reach": None if r is None else r.as_dict() for end, r in reaches.items()},
     }
     meta |= {k: v for k, v in raw.items() if k not in meta}  # model-specific extras
@@ -362,6 +365,43 @@ def simulate(
     if limits["exceeded"]:
         _warn_limits(scene, settings, meta)
     return traj
+
+
+# a rotation below this (rad) counts as none launched: rounding of a symmetric run (theta0 = 0,
+# no rotation prescribed) stays many orders below it, any pulse far above
+LAUNCHED_MIN_RAD = 1e-9
+
+
+def launched_signs(scene: Scene, traj: Trajectory) -> dict[str, int | None]:
+    """The sign of the rotation (paper convention) that each driven end launched: +1, -1, or
+    0 where none above :data:`LAUNCHED_MIN_RAD` (None where that end is not driven). An end's
+    pulse is read on its side of the lattice (its half, with both ends driven), past the
+    driven column and its neighbour: the sign of theta where ``|theta|`` first reaches half
+    of its largest there, over the records."""
+    n = scene.columns
+    ends = {"drive": scene.drive.kind != "none", "drive_right": scene.right_driven}
+    both = all(ends.values())
+    cols = {
+        "drive": slice(2, n // 2 if both else n),
+        "drive_right": slice(n // 2 if both else 0, n - 2),
+    }
+    out: dict[str, int | None] = {}
+    for end, driven in ends.items():
+        if not driven:
+            out[end] = None
+            continue
+        th = traj.theta[:, :, cols[end]].reshape(len(traj.t), -1)
+        if th.size == 0:
+            out[end] = 0
+            continue
+        peak = np.abs(th).max(axis=1)
+        top = float(peak.max()) if np.isfinite(peak).all() else math.nan
+        if not top > LAUNCHED_MIN_RAD:
+            out[end] = 0
+            continue
+        k = int(np.argmax(peak >= 0.5 * top))
+        out[end] = 1 if th[k, int(np.argmax(np.abs(th[k])))] > 0 else -1
+    return out
 
 
 def _warn(scene: Scene, settings: Settings, what: str) -> None:

@@ -1002,7 +1002,7 @@ def test_e_plot_of_a_column_that_is_not_numeric(tmp_path, capsys, axis):
         (
             'preset = "prl2017"',
             'preset = "prl2017"\ntheta0_deg = 50',
-            "lattice.theta0_deg = 50 is out of range: allowed 0 < theta0_deg < 45",
+            "lattice.theta0_deg = 50 is out of range: allowed 0 <= theta0_deg < 45",
         ),
         (
             'preset = "prl2017"',
