@@ -107,14 +107,9 @@ def _forces(U, th, L, R, c0, t0, K, extra, FU, G, ws):  # pragma: no cover - com
 
 @numba.njit(cache=True)
 def _rhs_kernel(t, y, drv, ctx):  # pragma: no cover - compiled
-    """``f(t, y) = (velocities, accelerations)`` as a new array (what ``solve_ivp`` wants)."""
-    m = y.shape[0]
-    nq = m // 2
-    out = np.empty(m)
-    for k in range(nq):
-        out[k] = y[nq + k]
-    _accel(y[:nq], y[nq:], t, drv, out[nq:], ctx)
-    return out
+    """``f(t, y) = (velocities, accelerations)`` as a new array (what ``solve_ivp`` wants):
+    :func:`evs.models.integrators.first_order` with :func:`_accel`."""
+    return integrators.first_order(_accel, ctx, t, y, drv)
 
 
 @numba.njit(cache=True)

@@ -70,6 +70,19 @@ def update(q0, v0, h6, v1, v2, v3, v4, a1, a2, a3, a4, q, v):  # pragma: no cove
 
 
 @numba.njit(cache=True, inline="always")
+def first_order(accel, ctx, t, y, drv):  # pragma: no cover - compiled
+    """``f(t, y) = (v, a(q, v, t))`` of the first-order state ``y = (q, v)`` (2 nq,), as a new
+    array (what ``solve_ivp`` wants), with the model's ``accel`` at the drives ``drv``."""
+    m = y.shape[0]
+    nq = m // 2
+    out = np.empty(m)
+    for k in range(nq):
+        out[k] = y[nq + k]
+    accel(y[:nq], y[nq:], t, drv, out[nq:], ctx)
+    return out
+
+
+@numba.njit(cache=True, inline="always")
 def rk4(accel, ctx, q0, v0, hs, rec, ts, drv, out):  # pragma: no cover - compiled
     """Classical RK4 of ``q' = v, v' = accel(q, v, t)`` from ``(q0, v0)`` over the steps ``hs``.
 

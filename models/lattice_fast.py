@@ -206,14 +206,9 @@ def accelerations(q, v, t, drv, out, lat):  # pragma: no cover - compiled
 
 @numba.njit(cache=True)
 def _rhs_kernel(t, y, drv, lat):  # pragma: no cover - compiled
-    """``f(t, y) = (velocities, accelerations)`` as a new array (what ``solve_ivp`` wants)."""
-    m = y.shape[0]
-    nq = m // 2
-    out = np.empty(m)
-    for k in range(nq):
-        out[k] = y[nq + k]
-    accelerations(y[:nq], y[nq:], t, drv, out[nq:], lat)
-    return out
+    """``f(t, y) = (velocities, accelerations)`` as a new array (what ``solve_ivp`` wants):
+    :func:`evs.models.integrators.first_order` with :func:`accelerations`."""
+    return integrators.first_order(accelerations, lat, t, y, drv)
 
 
 @numba.njit(cache=True)
