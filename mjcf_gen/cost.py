@@ -34,6 +34,15 @@ from evs.mjcf_gen.scene import Scene
 # reserves an arena that grows ~48 nv^2 bytes (1.7 GB at 20x100) but touches little of it; from
 # 60x300 on it could not be allocated (the benchmark's compile failed, and passed with a 512 MiB
 # arena): the estimate is resident memory.
+# The engine's mjData arena (MuJoCo's stack and constraint memory), sized from the model's need
+# rather than MuJoCo's automatic ~48 nv^2 bytes: without contact, mj_forward, mj_step (Euler,
+# implicitfast, MuJoCo's RK4), the energies and the sparse stability analysis use at most 201
+# bytes a dof (measured with mjData.maxuse_arena at 6x40 to 40x200, nv 708 to 23920, every
+# integrator; benchmarks/arena.py), so the arena is ARENA_BYTES_PER_DOF, 5x that, a dof and
+# ARENA_FLOOR_BYTES more. A scene with contact keeps the automatic arena: its need grows with
+# the contacts a run makes (0.47 kB to 4.2 kB a dof before any, at nv 708 to 8940).
+ARENA_BYTES_PER_DOF = 1024
+ARENA_FLOOR_BYTES = 2**21
 SPEC_S_LAW = (1.02e-3, 0.892)  # (s, exponent)
 COMPILE_S_LAW = (2.20e-7, 1.928)  # (s, exponent)
 STABILITY_S_LAW = (4.14e-5, 1.081)  # (s, exponent)
@@ -127,7 +136,18 @@ def build_cost(scene: Scene, *, what: str = "engine model", stability: bool = Tr
         c, e = STABILITY_S_LAW
         seconds += c * n**e
     mib = BUILD_MIB_LAW[0] + BUILD_MIB_LAW[1] * n
-    return Cost(f"building {scene.rows}x{scene.columns} {what}", seconds, mib * 2**20)
+    arena = arena_bytes(scene) or 0  # the automatic arena is reserved, little of it touched
+    return Cost(f"building {scene.rows}x{scene.columns} {what}", seconds, mib * 2**20 + arena)
+
+
+def arena_bytes(scene: Scene) -> int | None:
+    """The engine's mjData arena for ``scene``, bytes (``MjSpec.memory``): ``ARENA_FLOOR_BYTES``
+    and ``ARENA_BYTES_PER_DOF`` for each of its at most ``rows x columns x len(dofs)`` dofs;
+    None (MuJoCo's automatic arena) for a scene with contact."""
+    if scene.physics.contact:
+        return None
+    dofs = scene.rows * scene.columns * len(scene.physics.dofs)
+    return ARENA_FLOOR_BYTES + ARENA_BYTES_PER_DOF * dofs
 
 
 def physical_memory() -> float | None:

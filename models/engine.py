@@ -68,7 +68,7 @@ from evs.mjcf_gen.build import (
     set_fields,
     structure_key,
 )
-from evs.mjcf_gen.cost import Cost, announce, build_cost
+from evs.mjcf_gen.cost import Cost, announce, arena_bytes, build_cost
 from evs.mjcf_gen.scene import INTEGRATORS, Scene, grid_timestep, parse_timestep
 from evs.mjcf_gen.stability import LIMIT, free_dof_indices, max_frequency
 from evs.models import integrators
@@ -117,7 +117,11 @@ class Structure:
     def compile(cls, scene: Scene) -> Structure:
         """Build and compile the scene's MjSpec (the same model ``evs gen`` writes as MJCF)."""
         t0 = time.perf_counter()
-        model = build_spec(scene, timestep=1e-5)[0].compile()
+        spec = build_spec(scene, timestep=1e-5)[0]
+        arena = arena_bytes(scene)
+        if arena is not None:  # the model's own need, not MuJoCo's ~48 nv^2 bytes
+            spec.memory = arena
+        model = spec.compile()
         adr = joint_addresses(model, scene.rows, scene.columns)
         return cls(
             key=structure_key(scene),
