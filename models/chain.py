@@ -311,7 +311,8 @@ class Chain:
             U0, theta0, V0, omega0: (n,) the state at ``T0`` (default at rest); entries of a
                 driven square are replaced by the drive.
             T_eval: (nt,) output times in [T0, T_end]; default 201 equally spaced.
-            method, rtol, atol, max_step: passed to ``solve_ivp``.
+            method, rtol, atol, max_step: passed to ``solve_ivp`` (atol a number, or one per
+                entry of the free state).
             T0: the start, normalised time.
         """
         if not (np.isfinite(T_end) and T_end > 0):
@@ -321,7 +322,7 @@ class Chain:
         if method not in METHODS:
             raise ValueError(f"unknown method {method!r}: allowed {', '.join(METHODS)}")
         for name, tol in (("rtol", rtol), ("atol", atol)):
-            if not tol > 0:
+            if not np.all(np.asarray(tol) > 0):
                 raise ValueError(f"{name} = {tol!r} is out of range: allowed {name} > 0")
         n = self.n
         first = 0 if drive is None else 1

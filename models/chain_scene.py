@@ -23,6 +23,7 @@ from evs.mjcf_gen.scene import Scene, grid_timestep
 from evs.models import chain_fast
 from evs.models.chain import ATOL, DEFAULT_METHOD, METHODS, RTOL, Chain
 from evs.models.drives import Scaled
+from evs.models.lattice_ode import LatticeODE
 from evs.models.model import (
     CostLaws,
     Model,
@@ -46,6 +47,34 @@ def state_layout(scene: Scene) -> str:
     free = n - 2 if scene.right_driven else n - 1
     ends = f"squares 0 and {n - 1}" if scene.right_driven else "square 0"
     return f"chain of {n} squares, driven {ends}: U, theta of the {free} free squares"
+
+
+# the units of a chain state's entries (U, theta, then their rates in T = t sqrt(k/m)), for a
+# tolerance given per unit
+UNITS = ("a", "rad", "a/T", "rad/T")
+
+
+def state_scales(scene: Scene, state: State | None = None) -> dict[str, float]:
+    """The chain state's scale per unit (:data:`UNITS`): the lattice ODE's
+    (:meth:`evs.models.lattice_ode.LatticeODE.state_scales`: from the drives, or ``state``)
+    in the chain's units, what atol is scaled by when only rtol is given."""
+    p = scene.params
+    ts = p.time_scale
+    if scene.drive.kind == "none" and not scene.right_driven and state is not None:
+        nf = len(state.q) // 2
+        return {
+            "a": float(np.abs(state.q[:nf]).max(initial=0.0)) or 1e-3,
+            "rad": float(np.abs(state.q[nf:]).max(initial=0.0)) or 1e-3,
+            "a/T": float(np.abs(state.v[:nf]).max(initial=0.0)) or 1e-3,
+            "rad/T": float(np.abs(state.v[nf:]).max(initial=0.0)) or 1e-3,
+        }
+    si = LatticeODE(scene).state_scales()
+    return {
+        "a": si["m"] / p.a,
+        "rad": si["rad"],
+        "a/T": si["m/s"] * ts / p.a,
+        "rad/T": si["rad/s"] * ts,
+    }
 
 
 def run_scene(
@@ -116,6 +145,11 @@ def run_scene(
         )
         sol.meta.update(timestep=h, timestep_given=timestep, omega_max=sol.meta["omega_max"])
     else:
+        per_unit = None
+        if rtol is not None and atol is None:  # atol from rtol and the state's scale
+            per_unit = {u: rtol * x for u, x in state_scales(scene, initial_state).items()}
+            nf = stop - 1
+            atol = np.repeat([per_unit[u] for u in UNITS], nf)
         sol = ch.simulate(
             float(T[-1]),
             method=method,
@@ -124,6 +158,8 @@ def run_scene(
             **common,
             **state0,
         )
+        if per_unit is not None:
+            sol.meta["atol"] = per_unit
     wall = time.perf_counter() - wall
     rows = scene.rows
     shape = (len(t_eval), rows, n)

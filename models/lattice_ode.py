@@ -89,6 +89,8 @@ METHODS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
 DEFAULT_METHOD = "DOP853"
 RTOL, ATOL = 1e-10, 1e-14
 FIXED_STEP = ("RK4",)
+# the units of the free state's entries, for a tolerance given per unit (LatticeODE.per_dof)
+UNITS = ("m", "rad", "m/s", "rad/s")
 RHS = ("numba", "numpy")
 
 # omega_max of the lattices analysed in this process, by _omega_key (oldest dropped first)
@@ -556,7 +558,8 @@ class LatticeODE:
             method: a ``solve_ivp`` method (:data:`METHODS`) or ``"RK4"``, the compiled
                 fixed-step classical Runge-Kutta.
             rtol, atol: passed to ``solve_ivp``; atol in the state's SI units (m, rad, m/s,
-                rad/s), so 1e-14 is far below the ~1e-3 m pulse. Unused by RK4.
+                rad/s), so 1e-14 is far below the ~1e-3 m pulse, or a dict of one per unit
+                (:data:`UNITS`, as :meth:`state_scales` gives them). Unused by RK4.
             t_eval: (nt,) s; default every record period from 0 to the duration. ``solve_ivp``
                 methods only: RK4 records at the scene's record times.
             y0: initial free state at t = 0 (default at rest).
@@ -662,6 +665,7 @@ class LatticeODE:
                 t_eval = record_t[start:]
             fun = self.rhs
             compile_s = 0.0
+            atol_arg = self.per_dof(atol) if isinstance(atol, dict) else atol
             if rhs == "numba":
                 fun = self.rhs_numba
                 compile_s = lattice_fast.compile_rhs(self._lat)
@@ -673,7 +677,7 @@ class LatticeODE:
                 method=method,
                 t_eval=t_eval,
                 rtol=rtol,
-                atol=atol,
+                atol=atol_arg,
             )
             wall = time.perf_counter() - wall
             if not sol.success:
@@ -725,6 +729,46 @@ class LatticeODE:
             meta=meta,
             state=final,
             **{k: a.reshape(shape) for k, a in rates.items()},
+        )
+
+    def state_scales(self, state: State | None = None) -> dict[str, float]:
+        """The state's scale per unit (:data:`UNITS`), from the drives over the run: the
+        largest ``|u_1|`` (m) and ``|du_1/dt|`` (m/s) of the driven columns, their largest
+        rotation and its rate where they rotate (else the displacement's over the spacing a:
+        u/a rad, (du/dt)/a rad/s, a strain's rotation); with no drive moving, the largest of
+        ``state``'s values of each unit (a run from a state); a length of 1e-3 a, and its
+        rotation and rates over sqrt(m/k), where both are 0. What a tolerance derived from
+        rtol alone is scaled by (the front door: atol = rtol x scale)."""
+        t = np.linspace(0.0, self.scene.run.duration, 4097)
+        u = v = th = om = 0.0
+        for drive, _ in self._drives():
+            uu, vv, _ = drive.displacement(t)
+            u, v = max(u, float(np.abs(uu).max())), max(v, float(np.abs(vv).max()))
+            if self._rotates:
+                tt, ww, _ = drive.rotation(t)
+                th, om = max(th, float(np.abs(tt).max())), max(om, float(np.abs(ww).max()))
+        if u == 0.0 and state is not None:
+            x = self.nx + self.ny  # the translations, then the rotations
+            u = float(np.abs(state.q[:x]).max(initial=0.0))
+            v = float(np.abs(state.v[:x]).max(initial=0.0))
+            th = float(np.abs(state.q[x:]).max(initial=0.0))
+            om = float(np.abs(state.v[x:]).max(initial=0.0))
+        a, ts = self.p.a, self.p.time_scale
+        u = u or 1e-3 * a
+        v = v or u / ts
+        return {"m": u, "rad": th or u / a, "m/s": v, "rad/s": om or v / a}
+
+    def per_dof(self, values: dict[str, float]) -> np.ndarray:
+        """A value per unit (:data:`UNITS`) as one per entry of the free state (2 nq,): x and
+        y in m, rz in rad, then their rates."""
+        x, r = self.nx + self.ny, self.nrz
+        return np.concatenate(
+            [
+                np.full(x, values["m"]),
+                np.full(r, values["rad"]),
+                np.full(x, values["m/s"]),
+                np.full(r, values["rad/s"]),
+            ]
         )
 
     def state_layout(self) -> str:
@@ -813,6 +857,9 @@ def _run(scene: Scene, s, progress: bool | None, initial_state: State | None) ->
     if s.method == "RK4":  # records on the scene's grid itself
         kw["timestep"] = s.timestep
         kw["check_timestep"] = s.check_timestep
+    elif s.rtol is not None and s.atol is None:  # atol from rtol and the state's scale
+        kw["rtol"] = s.rtol
+        kw["atol"] = {u: s.rtol * x for u, x in ode.state_scales(initial_state).items()}
     else:
         kw["rtol"] = s.rtol if s.rtol is not None else RTOL
         kw["atol"] = s.atol if s.atol is not None else ATOL

@@ -96,3 +96,27 @@ def test_chain_error_is_scaled_by_the_requested_tolerance(chain_case, variant, r
     assert sol.meta["rtol"] == rtol and sol.meta["atol"] == atol
     ratio = _ratio(np.stack([sol.U, sol.theta, sol.V, sol.omega]), ref, rtol, atol)
     assert 1.0 < ratio <= CHAIN_C
+
+
+@pytest.mark.parametrize(
+    ("name", "model", "bound"),
+    # measured err / rtol on u, rtol 1e-4 to 1e-8: lattice 0.12-0.28, chain 0.06-0.11
+    [("sample_6x40", "lattice", 5.0), ("chain_40", "chain", 2.0)],
+)
+@pytest.mark.parametrize("rtol", (1e-5, 1e-7))
+def test_rtol_alone_sets_the_error(name, model, bound, rtol):
+    """With rtol alone, atol comes from rtol and the state's scale per unit (m, rad, m/s,
+    rad/s; the chain's a, rad and their T-rates: ``LatticeODE.state_scales``): the error in u
+    against a tight run is then of the size asked for, ``bound`` times rtol at most and above
+    rtol / 100 (the fixed default atol, 1e-14 m, made it 0.008 rtol at rtol 1e-5: the rtol
+    was not what set the accuracy); and ``meta["atol"]`` says what was used."""
+    from evs.models.runs import simulate
+
+    scene = load_scene(name, {"run.duration_ms": 10.0})
+    ref = simulate(scene, model=model, rtol=1e-12, atol=1e-15)
+    traj = simulate(scene, model=model, rtol=rtol)
+    err = np.abs(traj.u - ref.u).max() / np.abs(ref.u).max()
+    assert rtol / 100 < err <= bound * rtol
+    atol = traj.meta["atol"]
+    assert traj.meta["rtol"] == rtol and isinstance(atol, dict) and len(atol) == 4
+    assert all(v > 0 for v in atol.values())
