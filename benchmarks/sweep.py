@@ -26,7 +26,11 @@ a. a warm lattice run, ``simulate(sample_6x40, model="lattice", method="RK4",
    of 21 warm calls (target <= 1.15), and what the call spends outside the loop, part by part;
 b. the lattice sweep (1000 impacts) on 1 and on 2 workers: the scaling (target >= 1.85), and,
    where the tree batches runs, the same on 2 workers one run at a time; 3 rounds in turn,
-   medians; also the scaling the CPU seconds allow (2 x those of 1 worker over those of 2);
+   medians; also the scaling the CPU seconds allow (2 x those of 1 worker over those of 2),
+   and the scaling over the machine's capacity measured around it in the same round
+   (:func:`capacity`: a fixed CPU-bound job alone and as two at once, 2.0 on two free cores:
+   the raw scaling / capacity x 2 is what the pool achieves of what the machine could give),
+   and the pool's overhead per run apart from the runs;
 c. the engine sweep (1000 impacts) on 2 workers against MuJoCo's floor, ``mj_forward`` x 4
    stages x steps x runs / 2 (target <= 1.25; the floor measured before and after it), and 20
    single runs in this process, each against the floor measured right after it (median), and
@@ -236,6 +240,39 @@ def _cpu_scaling(one: dict, two: dict) -> float:
     )
 
 
+def _burn(seconds: float) -> float:
+    """A fixed CPU-bound job (a numpy loop that fits in cache), about ``seconds`` long on one
+    free core of this machine: its own wall time, s."""
+    x = np.linspace(0.0, 1.0, 4096)
+    t = time.perf_counter()
+    for _ in range(int(seconds * 6000)):
+        x = np.sin(x) * 0.999 + 0.001
+    return time.perf_counter() - t
+
+
+def capacity(seconds: float = 1.0, repeats: int = 3) -> dict:
+    """The machine's capacity for two CPU-bound processes, measured now: the same fixed job
+    alone and as two at once (two worker processes), ``2 t_alone / t_two``: 2.0 on two free
+    cores, less while other work runs. The median of ``repeats`` rounds, each its pair."""
+    import concurrent.futures as cf
+
+    with cf.ProcessPoolExecutor(2) as pool:
+        list(pool.map(_burn, [0.05, 0.05]))  # the workers started
+        rounds = []
+        for _ in range(repeats):
+            alone = pool.submit(_burn, seconds).result()
+            t = time.perf_counter()
+            list(pool.map(_burn, [seconds, seconds]))
+            two = time.perf_counter() - t
+            rounds.append({"alone_s": alone, "two_s": two, "capacity": 2 * alone / two})
+    return {
+        "job": f"numpy sin loop, ~{seconds:g} s on a free core",
+        "rounds": rounds,
+        "capacity": statistics.median(r["capacity"] for r in rounds),
+        "load": _load(),
+    }
+
+
 def lattice_scaling(tmp: Path, repeats: int = 3) -> dict:
     """(b) The lattice sweep on 1 and 2 workers (and, where this tree batches runs, 2 workers
     one run at a time), ``repeats`` times in turn: the scalings of each round and their
@@ -246,8 +283,10 @@ def lattice_scaling(tmp: Path, repeats: int = 3) -> dict:
     batches = hasattr(results_file, "BATCH_S")  # this tree batches runs
     out: dict = {"load_before": _load(), "repeats": repeats, "rounds": []}
     for k in range(repeats):
+        cap = capacity()
         rnd = {"workers_1": _sweep_run(name, 1, tmp, f"-{k}"), "load": _load()}
         rnd["workers_2"] = _sweep_run(name, 2, tmp, f"-{k}")
+        rnd["capacity"] = statistics.median([cap["capacity"], capacity()["capacity"]])
         if batches:
             batch_s = results_file.BATCH_S
             results_file.BATCH_S = 0.0
@@ -261,12 +300,26 @@ def lattice_scaling(tmp: Path, repeats: int = 3) -> dict:
                 tag = key.removeprefix("workers_2")
                 rnd[f"scaling_1_to_2{tag}"] = one["wall_s"] / rnd[key]["wall_s"]
                 rnd[f"scaling_from_cpu_time{tag}"] = _cpu_scaling(one, rnd[key])
+                # the scaling over what the machine could give two processes just then
+                rnd[f"scaling_over_capacity{tag}"] = (
+                    rnd[f"scaling_1_to_2{tag}"] / rnd["capacity"] * 2.0
+                )
+        # what the pool adds to each run, apart from the runs themselves: the sweep's wall
+        # time x workers less the runs' own (each run's wall_s), per run
+        for key, workers in (("workers_1", 1), ("workers_2", 2)):
+            r = rnd[key]
+            r["overhead_per_run_ms"] = (
+                (r["wall_s"] * workers - r["median_run_s"] * r["runs"]) / r["runs"] * 1e3
+            )
         out["rounds"].append(rnd)
     for key in (
         "scaling_1_to_2",
         "scaling_from_cpu_time",
+        "scaling_over_capacity",
+        "capacity",
         "scaling_1_to_2_one_run_at_a_time",
         "scaling_from_cpu_time_one_run_at_a_time",
+        "scaling_over_capacity_one_run_at_a_time",
     ):
         if key in out["rounds"][0]:
             out[key] = statistics.median(r[key] for r in out["rounds"])
