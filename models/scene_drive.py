@@ -32,7 +32,10 @@ def from_spec(spec: DriveSpec, params: Params) -> Drive:
     """
     drive = kind(spec.kind).signal(spec.values, params)
     if not spec.rotates and type(drive).rotation is not Drive.rotation:
-        drive = Unrotated(drive)
+        # a signal with a rotation of its own (a kind that says it does not rotate): held
+        probe = np.linspace(0.0, 10.0, 1001) * params.time_scale * 100  # 0 .. 1000 T
+        if np.any(drive.rotation(probe)[0] != 0.0):
+            drive = Unrotated(drive)
     return drive
 
 

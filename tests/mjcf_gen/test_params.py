@@ -65,7 +65,7 @@ def test_drawn_mass_is_close_to_measured_mass():
 @pytest.mark.parametrize(
     ("field", "value", "match"),
     [
-        ("theta0", 0.0, "theta0 = 0.0 rad"),
+        ("theta0", -0.1, "theta0 = -0.1 rad"),
         ("theta0", math.radians(45.0), "allowed 0 <= theta0 < pi/4"),
         ("k", -1.0, "k = -1.0 N/m is out of range: allowed k > 0"),
         ("J", 0.0, "J = 0.0 kg m"),

@@ -1026,7 +1026,8 @@ def test_e_plot_of_a_column_that_is_not_numeric(tmp_path, capsys, axis):
             "u_max_mm = 4.10",
             "u_max_mm = 4.10\namplitude_rad = 0.1",
             "drive.amplitude_rad is not a key for kind = 'impact' (it is for kind = 'soliton'): "
-            "allowed kind, u_max_m, u_max_mm, v_max_m_s, v_max_mm_s, t0_s, t0_ms",
+            "allowed kind, polarity, u_max_m, u_max_mm, v_max_m_s, v_max_mm_s, t0_s, t0_ms, "
+            "rotation_rad",
         ),
     ],
 )
