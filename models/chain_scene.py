@@ -23,7 +23,6 @@ from evs.mjcf_gen.scene import Scene, grid_timestep
 from evs.models import chain_fast
 from evs.models.chain import ATOL, DEFAULT_METHOD, METHODS, RTOL, Chain
 from evs.models.drives import Scaled
-from evs.models.lattice_ode import LatticeODE
 from evs.models.model import (
     CostLaws,
     Model,
@@ -33,7 +32,7 @@ from evs.models.model import (
     run_cost,
     start_record,
 )
-from evs.models.scene_drive import drive_of, drive_right_of
+from evs.models.scene_drive import drive_of, drive_right_of, motion_scales
 from evs.models.state import State
 from evs.models.trajectory import VELOCITIES, Trajectory
 
@@ -55,24 +54,26 @@ UNITS = ("a", "rad", "a/T", "rad/T")
 
 
 def state_scales(scene: Scene, state: State | None = None) -> dict[str, float]:
-    """The chain state's scale per unit (:data:`UNITS`): the lattice ODE's
-    (:meth:`evs.models.lattice_ode.LatticeODE.state_scales`: from the drives, or ``state``)
-    in the chain's units, what atol is scaled by when only rtol is given."""
+    """The chain state's scale per unit (:data:`UNITS`): the scene's motion's
+    (:func:`evs.models.scene_drive.motion_scales`, SI: from the drives, or where none moves from
+    ``state``'s largest values) in the chain's units; what atol is scaled by when only rtol is
+    given."""
     p = scene.params
-    ts = p.time_scale
-    if scene.drive.kind == "none" and not scene.right_driven and state is not None:
+    a, ts = p.a, p.time_scale
+    measured = None
+    if state is not None:
         nf = len(state.q) // 2
-        return {
-            "a": float(np.abs(state.q[:nf]).max(initial=0.0)) or 1e-3,
-            "rad": float(np.abs(state.q[nf:]).max(initial=0.0)) or 1e-3,
-            "a/T": float(np.abs(state.v[:nf]).max(initial=0.0)) or 1e-3,
-            "rad/T": float(np.abs(state.v[nf:]).max(initial=0.0)) or 1e-3,
+        measured = {
+            "m": float(np.abs(state.q[:nf]).max(initial=0.0)) * a,
+            "rad": float(np.abs(state.q[nf:]).max(initial=0.0)),
+            "m/s": float(np.abs(state.v[:nf]).max(initial=0.0)) * a / ts,
+            "rad/s": float(np.abs(state.v[nf:]).max(initial=0.0)) / ts,
         }
-    si = LatticeODE(scene).state_scales()
+    si = motion_scales(scene, measured)
     return {
-        "a": si["m"] / p.a,
+        "a": si["m"] / a,
         "rad": si["rad"],
-        "a/T": si["m/s"] * ts / p.a,
+        "a/T": si["m/s"] * ts / a,
         "rad/T": si["rad/s"] * ts,
     }
 

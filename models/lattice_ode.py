@@ -80,7 +80,7 @@ from evs.models.model import (
     runs_everything,
     start_record,
 )
-from evs.models.scene_drive import from_spec
+from evs.models.scene_drive import from_spec, motion_scales
 from evs.models.state import State
 from evs.models.trajectory import VELOCITIES, Trajectory, model_meta, versions
 
@@ -732,31 +732,20 @@ class LatticeODE:
         )
 
     def state_scales(self, state: State | None = None) -> dict[str, float]:
-        """The state's scale per unit (:data:`UNITS`), from the drives over the run: the
-        largest ``|u_1|`` (m) and ``|du_1/dt|`` (m/s) of the driven columns, their largest
-        rotation and its rate where they rotate (else the displacement's over the spacing a:
-        u/a rad, (du/dt)/a rad/s, a strain's rotation); with no drive moving, the largest of
-        ``state``'s values of each unit (a run from a state); a length of 1e-3 a, and its
-        rotation and rates over sqrt(m/k), where both are 0. What a tolerance derived from
-        rtol alone is scaled by (the front door: atol = rtol x scale)."""
-        t = np.linspace(0.0, self.scene.run.duration, 4097)
-        u = v = th = om = 0.0
-        for drive, _ in self._drives():
-            uu, vv, _ = drive.displacement(t)
-            u, v = max(u, float(np.abs(uu).max())), max(v, float(np.abs(vv).max()))
-            if self._rotates:
-                tt, ww, _ = drive.rotation(t)
-                th, om = max(th, float(np.abs(tt).max())), max(om, float(np.abs(ww).max()))
-        if u == 0.0 and state is not None:
+        """The state's scale per unit (:data:`UNITS`): the scene's motion's
+        (:func:`evs.models.scene_drive.motion_scales`: from the drives, or where none moves
+        from ``state``'s largest values of each unit). What a tolerance derived from rtol
+        alone is scaled by (the front door: atol = rtol x scale)."""
+        measured = None
+        if state is not None:
             x = self.nx + self.ny  # the translations, then the rotations
-            u = float(np.abs(state.q[:x]).max(initial=0.0))
-            v = float(np.abs(state.v[:x]).max(initial=0.0))
-            th = float(np.abs(state.q[x:]).max(initial=0.0))
-            om = float(np.abs(state.v[x:]).max(initial=0.0))
-        a, ts = self.p.a, self.p.time_scale
-        u = u or 1e-3 * a
-        v = v or u / ts
-        return {"m": u, "rad": th or u / a, "m/s": v, "rad/s": om or v / a}
+            measured = {
+                "m": float(np.abs(state.q[:x]).max(initial=0.0)),
+                "m/s": float(np.abs(state.v[:x]).max(initial=0.0)),
+                "rad": float(np.abs(state.q[x:]).max(initial=0.0)),
+                "rad/s": float(np.abs(state.v[x:]).max(initial=0.0)),
+            }
+        return motion_scales(self.scene, measured)
 
     def per_dof(self, values: dict[str, float]) -> np.ndarray:
         """A value per unit (:data:`UNITS`) as one per entry of the free state (2 nq,): x and

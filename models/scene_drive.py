@@ -128,3 +128,30 @@ def drive_reach(scene: Scene, end: str = "drive") -> DriveReach | None:
         raise ValueError(f"end {end!r}: allowed drive, drive_right")
     spec = scene.drive if end == "drive" else scene.drive_right
     return reach_of(spec, scene.params, scene.run.record_times(), end)
+
+
+def motion_scales(scene: Scene, measured: dict[str, float] | None = None) -> dict[str, float]:
+    """The scale of a scene's motion per unit, SI: from its drives over the run, the largest
+    ``|u_1|`` (``"m"``) and ``|du_1/dt|`` (``"m/s"``) of the driven columns, and their largest
+    rotation (``"rad"``) and its rate (``"rad/s"``) where a drive rotates its column, else the
+    displacement's over the spacing a (a strain's rotation); where no drive moves, the
+    ``measured`` values (a state's largest, per unit) where given; where those are 0 too, a
+    length of 1e-3 a and its rate over sqrt(m/k). What a tolerance given as rtol alone is
+    scaled by (atol = rtol x scale)."""
+    t = np.linspace(0.0, scene.run.duration, 4097)
+    u = v = th = om = 0.0
+    ends = [(scene.drive, drive_of(scene))]
+    if scene.right_driven:
+        ends.append((scene.drive_right, drive_right_of(scene)))
+    for spec, drive in ends:
+        uu, vv, _ = drive.displacement(t)
+        u, v = max(u, float(np.abs(uu).max())), max(v, float(np.abs(vv).max()))
+        if spec.rotates:
+            tt, ww, _ = drive.rotation(t)
+            th, om = max(th, float(np.abs(tt).max())), max(om, float(np.abs(ww).max()))
+    if u == 0.0 and measured is not None:
+        u, v, th, om = measured["m"], measured["m/s"], measured["rad"], measured["rad/s"]
+    a, ts = scene.params.a, scene.params.time_scale
+    u = u or 1e-3 * a
+    v = v or u / ts
+    return {"m": u, "rad": th or u / a, "m/s": v, "rad/s": om or v / a}
