@@ -1,0 +1,527 @@
+"""A continuum derived from the chain, not copied from the SM: (S13) against the chain's forces.
+
+Three checks, each of them independent of the others (docs/physics.md, "The continuum limit,
+derived from the chain", and errata E8, E9):
+
+1. **The coefficients.** The long-wave expansion of the chain's own right-hand side
+   (:meth:`evs.models.chain.Chain.accelerations`), measured term by term on smooth fields
+   (:mod:`evs.analysis.procedures.taylor`), against the derivation
+   (:func:`evs.models.longwave.derived`) and against (S13) as printed
+   (:func:`evs.models.longwave.printed_S13`).
+2. **The linear dispersion.** ``c_p(mu) = c_lin - gamma mu^2`` of the lower band (S33)
+   (:mod:`evs.models.dispersion`) against the gamma that each continuum's travelling-wave
+   reduction implies (:func:`evs.models.longwave.dispersion_gamma`).
+3. **Along the paper's cut.** c and W of the discrete chain (the committed maps
+   ``cut-<variant>-25`` of :mod:`evs.analysis.procedures.maps`, read through
+   :func:`evs.analysis.procedures.maps.result_of`: computed into the cache if missing, a few
+   seconds) against (S24) and against the derived continuum's travelling wave
+   (:func:`evs.models.longwave.reduce`), at the drive's A and at the fitted A'. Then the chain
+   launched with each continuum's own soliton at :data:`LAUNCH_A` (compiled RK4, the maps'
+   settings; fits at T = 10, 20, 30 after the peak passes), to see which speed the chain's pulse
+   keeps and whether its width can tell the two apart.
+
+Runs in about 10 s (2 cores; the launches and the first compile of the chain's RK4).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from evs.analysis.experiments import fig3_discrete_cut
+from evs.analysis.experiments.result import Result as _Result
+from evs.analysis.experiments.result import plain
+from evs.analysis.procedures import maps
+from evs.analysis.procedures.discrete_soliton import LEAD_WIDTHS
+from evs.analysis.procedures.map_points import (
+    FIT_TIMES,
+    MIN_WIDTH_GUESS,
+    chain_length,
+    chain_timestep,
+    norm_at,
+)
+from evs.analysis.procedures.maps import Map
+from evs.analysis.procedures.taylor import EPS0, LEVELS, N0, PROBES, SYMMETRY_ZEROS, measure
+from evs.analysis.profiles import fit_front, fit_sech2, speed_from_centres
+from evs.mjcf_gen.params import Normalized, normalized_preset
+from evs.models import chain_fast, continuum, dispersion, longwave
+from evs.models.chain import COMPARED, Chain
+from evs.models.drives import SolitonMatched
+
+VARIANTS = COMPARED  # printed first, as the paper
+# where a derived coefficient differs from (S13): the erratum that says why
+ERRATA = {
+    "U.theta_X": "E3",
+    "U.theta*theta_X": "E8",
+    "theta.theta^2": "E8",
+    "U.U_XXXX": "E9",
+    "U.theta_XXX": "E9",
+    "theta.U_XXX": "E9",
+}
+# printed and derived agree where they differ by less than this: the numbers are the same
+# expressions in floating point, and anything that differs, differs by 1e-2 or more
+SAME = 1e-12
+DISPERSION_MU = (0.02, 0.01)  # the bands' gamma: (c_lin - c_p)/mu^2 at these, Richardson
+LAUNCH_A = (0.01, 0.05, 0.1, 0.2)
+CONTINUA = ("S24", "derived")
+
+
+@dataclass(frozen=True)
+class Coefficient:
+    """One term of one variant: (S13) as printed (its f as the variant's, E3), derived, and
+    measured on the chain's forces with its error; ``note``: ``agrees`` or the erratum."""
+
+    variant: str
+    key: str
+    term: str
+    equation: str
+    printed: float
+    derived: float
+    numerical: float
+    error: float
+    note: str
+
+
+def coefficients(norm: Normalized) -> tuple[list[Coefficient], dict[str, dict[str, float]]]:
+    """Every term of :data:`PROBES` for each variant, and the terms the reflection forbids
+    (variant -> term -> measured value)."""
+    rows, zeros = [], {}
+    for v in VARIANTS:
+        der, pr = longwave.derived(norm, v), longwave.printed_S13(norm)
+        for key, (eq, factors) in PROBES.items():
+            num, err = measure(norm, v, eq, factors)
+            same = abs(pr[key] - der[key]) < SAME
+            note = "agrees" if same else ERRATA[key]
+            term = longwave.TERMS[key][1]
+            rows.append(Coefficient(v, key, term, eq, pr[key], der[key], num, err, note))
+        zeros[v] = {k: measure(norm, v, eq, f)[0] for k, (eq, f) in SYMMETRY_ZEROS.items()}
+    return rows, zeros
+
+
+def bands_gamma(norm: Normalized, variant: str) -> float:
+    """gamma of the chain's lower band (S33): ``(c_lin - c_p(mu))/mu^2`` at
+    :data:`DISPERSION_MU`, extrapolated to mu -> 0 (its error is O(mu^2))."""
+    c_lin = dispersion.longwave_speed(norm, variant)
+    mu = np.asarray(DISPERSION_MU)
+    g = (c_lin - dispersion.phase_velocity(mu, norm, variant)[:, 0]) / mu**2
+    return float((4 * g[1] - g[0]) / 3)
+
+
+@dataclass(frozen=True)
+class Cut:
+    """One variant along the paper's cut (arrays over the cut's amplitudes A): the chain's
+    fits (c, W of the theta and the U fit, the fitted amplitude ``A_fit``) and each continuum's
+    c and W at the drive's A (``c_S24``, ``W_S24``, ``c_derived``, ``W_derived``) and c at the
+    fitted amplitude (``c_S24_fit``, ``c_derived_fit``)."""
+
+    A: np.ndarray
+    A_fit: np.ndarray
+    c: np.ndarray
+    W: np.ndarray
+    W_U: np.ndarray
+    c_S24: np.ndarray
+    W_S24: np.ndarray
+    c_derived: np.ndarray
+    W_derived: np.ndarray
+    c_S24_fit: np.ndarray
+    c_derived_fit: np.ndarray
+
+    def deviation(self, quantity: str, continuum_name: str, *, fit: bool = False) -> np.ndarray:
+        """``discrete / continuum - 1`` of ``c``, ``W`` or ``W_U`` against ``S24`` or
+        ``derived`` (c only: at the fitted amplitude with ``fit``)."""
+        model = "W" if quantity == "W_U" else quantity
+        ref = getattr(self, f"{model}_{continuum_name}" + ("_fit" if fit else ""))
+        return getattr(self, quantity) / ref - 1.0
+
+
+def cut_of(m: Map, norm: Normalized) -> Cut:
+    """The :class:`Cut` of one committed cut map (its one row)."""
+    ok = m.ok[0]
+    if not ok.all():
+        raise ValueError(f"{m.spec.name}: {int((~ok).sum())} points not fitted")
+    A, A_fit = m.A, m["amplitude"][0]
+    printed = longwave.printed_S13(norm, m.spec.variant)
+    der = longwave.derived(norm, m.spec.variant)
+    s24, d = longwave.reduce(printed, A), longwave.reduce(der, A)
+    return Cut(
+        A=A,
+        A_fit=A_fit,
+        c=m["c"][0],
+        W=m["W"][0],
+        W_U=m["W_U"][0],
+        c_S24=s24.c,
+        W_S24=s24.W,
+        c_derived=d.c,
+        W_derived=d.W,
+        c_S24_fit=longwave.reduce(printed, A_fit).c,
+        c_derived_fit=longwave.reduce(der, A_fit).c,
+    )
+
+
+@dataclass(frozen=True)
+class Launch:
+    """The chain driven by one continuum's soliton of amplitude A: the model's c and W, and the
+    chain's fitted c, W (theta and U fits) and amplitude A' at T = 10, 20, 30."""
+
+    variant: str
+    continuum: str
+    A: float
+    c_model: float
+    W_model: float
+    c: float
+    W: float
+    W_U: float
+    A_fit: float
+
+
+def launch(sol: continuum.Soliton, norm: Normalized, name: str) -> Launch:
+    """The chain of ``sol``'s variant driven by ``sol`` as the maps drive theirs (compiled RK4
+    at the maps' step, chain length, peak at ``LEAD_WIDTHS`` W/c), fitted at ``FIT_TIMES``."""
+    times = np.asarray(FIT_TIMES)
+    T_peak = LEAD_WIDTHS * sol.W / sol.c
+    n = chain_length(sol, norm, times[-1])
+    chain = Chain(n=n, norm=norm, variant=sol.variant)
+    res = chain_fast.simulate(
+        chain,
+        T_peak + times[-1],
+        timestep=chain_timestep(chain),
+        drive=SolitonMatched.of(sol, T_peak),
+        T_eval=T_peak + times,
+    )
+    X, guess = np.arange(n, dtype=float), max(sol.W, MIN_WIDTH_GUESS)
+    th = [fit_sech2(X, p, width_guess=guess) for p in res.theta]
+    fu = [
+        fit_front(X, p, centre_guess=f.centre, width_guess=guess)
+        for p, f in zip(res.U, th, strict=True)
+    ]
+    return Launch(
+        variant=sol.variant,
+        continuum=name,
+        A=sol.A,
+        c_model=sol.c,
+        W_model=sol.W,
+        c=speed_from_centres(times, [f.centre for f in th]),
+        W=float(np.mean([f.width for f in th])),
+        W_U=float(np.mean([f.width for f in fu])),
+        A_fit=float(np.mean([f.amplitude for f in th])),
+    )
+
+
+def launches(norm: Normalized) -> list[Launch]:
+    """Each variant's chain launched with the (S24) and the derived soliton at :data:`LAUNCH_A`."""
+    out = []
+    for v in VARIANTS:
+        for A in LAUNCH_A:
+            out.append(launch(continuum.soliton(A, norm, v), norm, "S24"))
+            out.append(launch(longwave.soliton(A, norm, v), norm, "derived"))
+    return out
+
+
+def _pct(x: float, digits: int = 2) -> str:
+    return f"{100 * x:+.{digits}f}%"
+
+
+@dataclass(frozen=True)
+class Result(_Result):
+    """The three checks (module docstring): the coefficient rows, the forbidden terms' measured
+    values (variant -> term -> value), gamma (variant -> chain / S13 / derived), the cuts
+    (variant -> :class:`Cut`), whether the chain's coefficients cut down to (S13)'s terms give a
+    wave of positive A anywhere on the cut (``kept_exists``) or of negative A (``kept_negative``),
+    with the largest Q of the former, and the launches."""
+
+    figures = ("continuum_check",)
+
+    norm: Normalized
+    coefficients: list[Coefficient]
+    symmetry_zeros: dict[str, dict[str, float]]
+    gamma: dict[str, dict[str, float]]
+    cuts: dict[str, Cut]
+    kept_exists: dict[str, bool]
+    kept_negative: dict[str, bool]
+    kept_Q_max: dict[str, float]
+    dispersion_factor: dict[str, tuple[float, float]]
+    launches: list[Launch]
+
+    # ---- summaries ----------------------------------------------------------------------
+    def largest_numerical_difference(self) -> float:
+        """The largest ``|numerical - derived|`` over every term and variant (the forbidden
+        terms included, whose derived value is 0)."""
+        d = [abs(r.numerical - r.derived) for r in self.coefficients]
+        d += [abs(x) for z in self.symmetry_zeros.values() for x in z.values()]
+        return max(d)
+
+    def largest_error(self) -> float:
+        """The largest extrapolation error of a measured coefficient."""
+        return max(r.error for r in self.coefficients)
+
+    def largest(
+        self, variant: str, quantity: str, name: str, *, fit: bool = False
+    ) -> tuple[float, float]:
+        """``(deviation, A)`` where ``|discrete / continuum - 1|`` is largest along the cut."""
+        cut = self.cuts[variant]
+        dev = cut.deviation(quantity, name, fit=fit)
+        k = int(np.nanargmax(np.abs(dev)))
+        return float(dev[k]), float(cut.A[k])
+
+    def continuum_part(self, variant: str) -> tuple[float, float, float]:
+        """At the cut's amplitude where c deviates most from (S24): ``(c / c_S24 - 1,
+        c_derived / c_S24 - 1, c / c_derived - 1)``: the deviation, the continuum's own part
+        of it (the derived continuum against (S24)) and what is left."""
+        cut = self.cuts[variant]
+        k = int(np.argmax(np.abs(cut.deviation("c", "S24"))))
+        total = float(cut.c[k] / cut.c_S24[k] - 1)
+        part = float(cut.c_derived[k] / cut.c_S24[k] - 1)
+        return total, part, float(cut.c[k] / cut.c_derived[k] - 1)
+
+    # ---- tables ---------------------------------------------------------------------------
+    def coefficient_table(self) -> str:
+        """The terms: (S13) as printed, derived (its value in each variant), and the chain's
+        forces against the derivation."""
+        by = {(r.variant, r.key): r for r in self.coefficients}
+        head = (
+            "| equation | term | (S13) as printed | derived | derived, printed | derived, energy "
+            "| chain's forces − derived, largest | (S13) against the derivation |"
+        )
+        lines = [head, "|---|---|---|---|---|---|---|---|"]
+        for key, (eq, term) in longwave.TERMS.items():
+            rows = [by[(v, key)] for v in VARIANTS]
+            d = max(abs(r.numerical - r.derived) for r in rows)
+            notes = {r.variant: r.note for r in rows}
+            note = notes["printed"]
+            if notes["energy"] != notes["printed"]:
+                note = f"printed: {notes['printed']}; energy: {notes['energy']} (f = 1)"
+            derived, printed = longwave.FORMULAS[key]
+            values = " | ".join(f"{by[(v, key)].derived:.6g}" for v in VARIANTS)
+            lines.append(
+                f"| {eq}_TT | {term} | {printed} | {derived} | {values} | {d:.1e} | {note} |"
+            )
+        return "\n".join(lines)
+
+    def consequence_table(self) -> str:
+        """gamma of the lower band, and the cut's largest deviations from each continuum."""
+        g = self.gamma
+
+        def row(label: str, cell) -> str:
+            return f"| {label} | " + " | ".join(cell(v) for v in VARIANTS) + " |"
+
+        def dev(q: str, name: str, fit: bool = False, digits: int = 3):
+            def cell(v: str) -> str:
+                d, A = self.largest(v, q, name, fit=fit)
+                return f"{_pct(d, digits)} at A = {A:.2g}"
+
+            return cell
+
+        def part(v: str) -> str:
+            total, own, rest = self.continuum_part(v)
+            return f"{_pct(total, 3)} = {_pct(own, 3)} (continuum) {_pct(rest, 3)} (left)"
+
+        lines = [
+            "| | printed | energy |",
+            "|---|---|---|",
+            row(
+                "γ of the lower band, c_p = c_lin − γ μ², chain (S33)",
+                lambda v: f"{g[v]['chain']:.5f}",
+            ),
+        ]
+        for name, label in (("S13", "(S13)'s"), ("derived", "the derived continuum's")):
+            lines.append(
+                row(
+                    f"γ from {label} travelling-wave reduction",
+                    lambda v, n=name: f"{g[v][n]:.5f} ({_pct(g[v][n] / g[v]['chain'] - 1, 3)})",
+                )
+            )
+        lines.append(
+            row(
+                "the reduction's dispersion factor at c_lin: (S13), derived",
+                lambda v: " → ".join(f"{x:.4f}" for x in self.dispersion_factor[v]),
+            )
+        )
+        models = (("S24", "(S24)"), ("derived", "the derived continuum"))
+        for name, label in models:
+            lines.append(row(f"c on the cut: largest c / c_model − 1, {label}", dev("c", name)))
+        for name, label in models:
+            lines.append(row(f"the same at the fitted amplitude A′, {label}", dev("c", name, True)))
+        lines.append(
+            row(
+                "where c deviates most from (S24): that deviation, the continuum's part "
+                "(c_derived / c_S24 − 1) and what is left",
+                part,
+            )
+        )
+        for q, label in (("W_U", "W (U fit)"), ("W", "W (θ fit)")):
+            for name, mlabel in models:
+                lines.append(
+                    row(f"{label} on the cut: largest deviation, {mlabel}", dev(q, name, digits=2))
+                )
+        return "\n".join(lines)
+
+    def launch_table(self) -> str:
+        """The chain launched with each continuum's soliton."""
+        lines = [
+            "| variant | A | launched with | c model | chain's c | W model | chain's W, U fit "
+            "| chain's W, θ fit | A′ / A − 1 |",
+            "|---|---|---|---|---|---|---|---|---|",
+        ]
+        for s in self.launches:
+            lines.append(
+                f"| {s.variant} | {s.A:g} | {s.continuum} | {s.c_model:.5f} | {s.c:.5f} "
+                f"({_pct(s.c / s.c_model - 1, 3)}) | {s.W_model:.3f} | {s.W_U:.3f} "
+                f"({_pct(s.W_U / s.W_model - 1)}) | {s.W:.3f} ({_pct(s.W / s.W_model - 1)}) "
+                f"| {_pct(s.A_fit / s.A - 1)} |"
+            )
+        return "\n".join(lines)
+
+    def markdown(self) -> str:
+        n = len(self.coefficients) // len(VARIANTS)
+        return "\n".join(
+            [
+                f"The {n} terms of the long-wave continuum at (θ0, K, α) = "
+                f"({math.degrees(self.norm.theta0):g}°, {self.norm.K:g}, {self.norm.alpha:g}), "
+                "each the factor of its term on the right-hand side of U_TT = … or θ_TT = … "
+                "(α² included; f = 1 − K printed, 1 energy). The chain's forces: "
+                f"{LEVELS} levels from eps = {EPS0:g} on a ring of {N0} squares, largest "
+                f"extrapolation error {self.largest_error():.1e}; the terms that the "
+                "reflection X → −X forbids measure at most "
+                f"{max(abs(x) for z in self.symmetry_zeros.values() for x in z.values()):.1e}.",
+                "",
+                self.coefficient_table(),
+                "",
+                "What the differences do, and the paper's cut (A from "
+                f"{self.cuts[VARIANTS[0]].A[0]:g} to {self.cuts[VARIANTS[0]].A[-1]:.2g}, "
+                "the committed maps `cut-<variant>-25`):",
+                "",
+                self.consequence_table(),
+                "",
+                "The chain launched with each continuum's soliton (fits at T = 10, 20, 30):",
+                "",
+                self.launch_table(),
+            ]
+        )
+
+    def section(self) -> str:
+        total, part, rest = self.continuum_part("printed")
+        _, A_max = self.largest("printed", "c", "S24")
+        d_der = {v: self.largest(v, "c", "derived")[0] for v in VARIANTS}
+        kept = ", ".join(f"{v} {self.kept_Q_max[v]:.3g}" for v in VARIANTS)
+        return (
+            "The continuum (S13) is derived here again from the chain (S8) (docs/physics.md, "
+            '"The continuum limit, derived from the chain") and every coefficient measured on '
+            "the chain's own forces: the measured ones equal the derivation to "
+            f"{self.largest_numerical_difference():.1e}. Of (S13)'s seven terms six agree "
+            "(for the energy chain the coupling has f = 1 by design, E3); the θ² term is "
+            "−6 α² sin 2θ0, not −4 α² sin 2θ0 (E8), and the same truncation of (S12) drops "
+            "f θ θ_X from the U equation. (S13) also leaves out U_XXXX/12, f tan θ0 θ_XXX/6 and "
+            "−(α²/3) sin 2θ0 U_XXX, which enter the travelling wave at the order of the terms it "
+            "keeps (E9): the reduction of (S13) misses the lower band's γ by "
+            f"{_pct(self.gamma['printed']['S13'] / self.gamma['printed']['chain'] - 1, 0)}, the "
+            "derived one matches it. With E8 corrected alone, in (S13)'s terms, no wave of "
+            "positive A exists on the cut (its largest Q: "
+            f"{kept}; a negative-A wave does: {self.kept_negative['printed']}). The derived "
+            "continuum, every term of the order kept, has c(A) = c_(S24)(3A/2) and the "
+            "dispersion factor of its travelling wave raised (table).\n\n"
+            "Along the paper's cut the discrete chain's c deviates from (S24) by up to "
+            f"{_pct(total)} (printed, A = {A_max:.2g}); {_pct(part)} of that is the continuum's "
+            f"own error (c_derived / c_S24 − 1), {_pct(rest)} is left. Against the derived "
+            f"continuum the chain's c is within {_pct(d_der['printed'], 3)} (printed) and "
+            f"{_pct(d_der['energy'], 3)} (energy) over the whole cut. The widths do not decide "
+            "between the two: launched with either continuum's soliton the chain keeps that "
+            "soliton's W (U fit) to a fraction of a per cent over the fit window, so the "
+            "committed cut, launched with (S24)'s, shows (S24)'s W.\n\n" + self.markdown()
+        )
+
+    def to_json(self) -> dict:
+        cuts = self.cuts
+        per = {
+            name: {v: getattr(cuts[v], attr) for v in VARIANTS}
+            for name, attr in (
+                ("c_discrete", "c"),
+                ("c_S24", "c_S24"),
+                ("c_derived", "c_derived"),
+                ("W_discrete", "W"),
+                ("W_U_discrete", "W_U"),
+                ("W_S24", "W_S24"),
+                ("W_derived", "W_derived"),
+                ("A_fit", "A_fit"),
+                ("c_S24_at_A_fit", "c_S24_fit"),
+                ("c_derived_at_A_fit", "c_derived_fit"),
+            )
+        }
+        summary = {}
+        for v in VARIANTS:
+            total, part, rest = self.continuum_part(v)
+            summary[v] = {
+                "c_largest_deviation_S24": self.largest(v, "c", "S24")[0],
+                "c_largest_deviation_derived": self.largest(v, "c", "derived")[0],
+                "c_deviation_where_S24_largest": total,
+                "continuum_part": part,
+                "left": rest,
+            }
+        out = {
+            "coefficients": [
+                {
+                    "variant": r.variant,
+                    "equation": r.equation,
+                    "term": r.term,
+                    "printed": r.printed,
+                    "derived": r.derived,
+                    "numerical": r.numerical,
+                    "error": r.error,
+                    "note": r.note,
+                }
+                for r in self.coefficients
+            ],
+            "cut": {"A": cuts[VARIANTS[0]].A} | per,
+            "cut_summary": summary,
+            "symmetry_zeros": self.symmetry_zeros,
+            "gamma": self.gamma,
+            "kept_by_S13": {
+                "exists_positive": self.kept_exists,
+                "exists_negative": self.kept_negative,
+                "Q_max": self.kept_Q_max,
+            },
+            "launches": self.launches,
+        }
+        return plain(out)
+
+
+def compute(cuts: dict[str, Map] | None = None) -> Result:
+    """The three checks (module docstring) at the paper's (theta0, K, alpha). ``cuts``: the cut
+    maps by variant (default: :func:`evs.analysis.experiments.fig3_discrete_cut.compute`'s,
+    from the cache or computed into it)."""
+    norm = normalized_preset("prl2017")
+    if cuts is None:
+        cuts = fig3_discrete_cut.compute().cuts
+    rows, zeros = coefficients(norm)
+    cut_norm = norm_at("K", maps.cut_spec(VARIANTS[0]).Y[0])
+    gam = {
+        v: {
+            "chain": bands_gamma(norm, v),
+            "S13": longwave.dispersion_gamma(longwave.printed_S13(norm, v)),
+            "derived": longwave.dispersion_gamma(longwave.derived(norm, v)),
+        }
+        for v in VARIANTS
+    }
+    kept = {v: longwave.kept_by_S13(longwave.derived(norm, v)) for v in VARIANTS}
+    pos = {v: longwave.reduce(kept[v], cuts[v].A) for v in VARIANTS}
+    neg = {v: longwave.reduce(kept[v], -cuts[v].A) for v in VARIANTS}
+    factor = {
+        v: tuple(
+            longwave.dispersion_factor(c, longwave.longwave_speed(c))
+            for c in (longwave.printed_S13(norm, v), longwave.derived(norm, v))
+        )
+        for v in VARIANTS
+    }
+    return Result(
+        norm=norm,
+        dispersion_factor=factor,
+        coefficients=rows,
+        symmetry_zeros=zeros,
+        gamma=gam,
+        cuts={v: cut_of(cuts[v], cut_norm) for v in VARIANTS},
+        kept_exists={v: bool(np.any(pos[v].exists)) for v in VARIANTS},
+        kept_negative={v: bool(np.all(neg[v].exists)) for v in VARIANTS},
+        kept_Q_max={v: float(np.max(pos[v].Q)) for v in VARIANTS},
+        launches=launches(norm),
+    )
