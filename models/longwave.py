@@ -32,6 +32,7 @@ import numpy as np
 
 from evs.mjcf_gen.params import Normalized
 from evs.models import continuum
+from evs.models.drives.base import Drive, Triple
 
 ArrayLike = float | np.ndarray
 
@@ -141,7 +142,8 @@ class TravellingWave:
         A: amplitudes, rad.
         c, W: speed (a sqrt(k/m)) and width (a); W is NaN where no wave exists.
         P, Q: ``theta'' + P theta + Q theta^2 = 0``, (S18).
-        g: ``U_zeta = -g theta`` at leading order, (S17).
+        g, h, m: ``U_zeta = -g theta - h theta_zz - m theta^2`` (:func:`reduce`; (S17) is
+            ``-g theta``).
         exists: (S25), ``P < 0`` and ``A Q > 0`` (``Q > 0`` for the SM's A > 0).
     """
 
@@ -151,6 +153,8 @@ class TravellingWave:
     P: np.ndarray
     Q: np.ndarray
     g: np.ndarray
+    h: np.ndarray
+    m: np.ndarray
     exists: np.ndarray
 
 
@@ -204,7 +208,7 @@ def reduce(coefficients: dict[str, float], A: ArrayLike) -> TravellingWave:
         exists = (P < 0) & (A * Q > 0) & (c2 > 0)
         W = np.where(exists, np.sqrt(-4.0 / np.where(exists, P, -1.0)), np.nan)
         c = np.sqrt(np.where(c2 > 0, c2, np.nan))
-    return TravellingWave(A=A, c=c, W=W, P=P, Q=Q, g=g, exists=exists)
+    return TravellingWave(A=A, c=c, W=W, P=P, Q=Q, g=g, h=h, m=m, exists=exists)
 
 
 def longwave_speed(coefficients: dict[str, float]) -> float:
@@ -242,9 +246,8 @@ def dispersion_gamma(coefficients: dict[str, float]) -> float:
 
 def soliton(A: float, norm: Normalized, variant: str = "printed") -> continuum.Soliton:
     """The derived continuum's sech^2 wave of amplitude ``A`` as a
-    :class:`evs.models.continuum.Soliton` (its profiles (9), (11) with the derived c, W and the
-    leading-order g), e.g. to drive a chain with
-    :meth:`evs.models.drives.SolitonMatched.of`.
+    :class:`evs.models.continuum.Soliton`: the derived c, W, P, Q and the leading-order g (its
+    U profile is then (11)'s, without the terms of :class:`SolitonDrive`).
 
     Raises:
         ValueError: an unknown variant.
@@ -261,3 +264,62 @@ def soliton(A: float, norm: Normalized, variant: str = "printed") -> continuum.S
         g=float(w.g),
         exists=bool(w.exists),
     )
+
+
+@dataclass(frozen=True)
+class SolitonDrive(Drive):
+    """The derived continuum's wave at the driven square X = 0, ``zeta = -c (T - T_peak)``:
+    ``theta = A sech^2(zeta/W)`` and, integrating ``U_zeta = -g theta - h theta_zz - m theta^2``
+    from ``U(+inf) = 0`` (:func:`reduce`),
+
+        U = g A W (1 - t) + 2 h (A/W) s t + m A^2 W (2/3 - t + t^3/3),
+        t = tanh(zeta/W), s = sech^2(zeta/W),
+
+    so ``U(-inf) = 2 g A W + 4/3 m A^2 W``: the (S26) U^max raised by ``A/(3 tan theta0)``
+    relative (``m/g = 1/(2 tan theta0)``). Normalised units.
+
+    Attributes:
+        A, c, W, g, h, m: amplitude (rad), speed, width and the U profile's factors.
+        T_peak: time at which the rotation peak passes the driven square.
+    """
+
+    A: float
+    c: float
+    W: float
+    g: float
+    h: float
+    m: float
+    T_peak: float
+
+    @classmethod
+    def of(cls, A: float, norm: Normalized, variant: str, T_peak: float) -> SolitonDrive:
+        """The derived wave of amplitude ``A`` of ``variant``'s chain.
+
+        Raises:
+            ValueError: no wave exists there ((S25) fails), or an unknown variant.
+        """
+        w = reduce(derived(norm, variant), A)
+        if not bool(w.exists):
+            raise ValueError(f"no derived wave exists for A = {A} ({variant}): (S25) fails")
+        g, h, m = float(w.g), float(w.h), float(w.m)
+        return cls(A=float(A), c=float(w.c), W=float(w.W), g=g, h=h, m=m, T_peak=T_peak)
+
+    def _tk(self, t):
+        x = -self.c * (np.asarray(t, dtype=float) - self.T_peak) / self.W
+        th = np.tanh(x)
+        return th, 1.0 - th**2, self.c / self.W  # tanh, sech^2, -dx/dT
+
+    def rotation(self, t) -> Triple:
+        th, s, k = self._tk(t)
+        A = self.A
+        return A * s, A * 2.0 * s * th * k, A * k**2 * s * (4.0 * th**2 - 2.0 * s)
+
+    def displacement(self, t) -> Triple:
+        th, s, k = self._tk(t)
+        A, W, g, h, m = self.A, self.W, self.g, self.h, self.m
+        e = 2.0 * h * A / W
+        u = g * A * W * (1 - th) + e * s * th + m * A**2 * W * (2 / 3 - th + th**3 / 3)
+        du = -g * A * W * s + e * (s**2 - 2 * s * th**2) - m * A**2 * W * s**2  # d/dx
+        d2u = 2 * g * A * W * s * th + e * (4 * s * th**3 - 8 * s**2 * th)
+        d2u = d2u + 4 * m * A**2 * W * s**2 * th
+        return u, -k * du, k**2 * d2u

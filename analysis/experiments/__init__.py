@@ -84,6 +84,7 @@ EXPERIMENTS: dict[str, Experiment] = {
         Experiment("pairings", "Which chain did the paper integrate?"),
         Experiment("strip_wave", "The free strip's own solitary waves"),
         Experiment("collisions", "Head-on collisions of vector solitons"),
+        Experiment("continuum_check", "A continuum derived from the chain, not copied from the SM"),
     )
 }
 

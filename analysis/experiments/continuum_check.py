@@ -64,8 +64,10 @@ ERRATA = {
 # expressions in floating point, and anything that differs, differs by 1e-2 or more
 SAME = 1e-12
 DISPERSION_MU = (0.02, 0.01)  # the bands' gamma: (c_lin - c_p)/mu^2 at these, Richardson
-LAUNCH_A = (0.01, 0.05, 0.1, 0.2)
-CONTINUA = ("S24", "derived")
+MU = np.linspace(0.0, 0.8, 81)  # the figure's wavenumbers (rad per square)
+LAUNCH_A = (0.01, 0.05, 0.2)
+# the launches: (S24)'s soliton; the derived c, W with (11)'s U; the derived wave, its own U
+LAUNCHES = ("S24", "derived, (11)'s U", "derived")
 
 
 @dataclass(frozen=True)
@@ -162,8 +164,9 @@ def cut_of(m: Map, norm: Normalized) -> Cut:
 
 @dataclass(frozen=True)
 class Launch:
-    """The chain driven by one continuum's soliton of amplitude A: the model's c and W, and the
-    chain's fitted c, W (theta and U fits) and amplitude A' at T = 10, 20, 30."""
+    """The chain driven by one continuum's soliton of amplitude A (``continuum``, one of
+    :data:`LAUNCHES`): the model's c and W, and the chain's fitted c, W (theta and U fits) and
+    amplitude A' at T = 10, 20, 30."""
 
     variant: str
     continuum: str
@@ -177,18 +180,22 @@ class Launch:
 
 
 def launch(sol: continuum.Soliton, norm: Normalized, name: str) -> Launch:
-    """The chain of ``sol``'s variant driven by ``sol`` as the maps drive theirs (compiled RK4
-    at the maps' step, chain length, peak at ``LEAD_WIDTHS`` W/c), fitted at ``FIT_TIMES``."""
+    """The chain of ``sol``'s variant driven as the maps drive theirs (compiled RK4 at the
+    maps' step, chain length, peak at ``LEAD_WIDTHS`` W/c), fitted at ``FIT_TIMES``: by ``sol``
+    itself (:class:`evs.models.drives.SolitonMatched`, the U profile (11)) or, for ``name``
+    ``derived``, by the derived wave with its whole U profile
+    (:class:`evs.models.longwave.SolitonDrive`)."""
     times = np.asarray(FIT_TIMES)
     T_peak = LEAD_WIDTHS * sol.W / sol.c
     n = chain_length(sol, norm, times[-1])
     chain = Chain(n=n, norm=norm, variant=sol.variant)
+    if name == "derived":
+        drive = longwave.SolitonDrive.of(sol.A, norm, sol.variant, T_peak)
+    else:
+        drive = SolitonMatched.of(sol, T_peak)
+    step = chain_timestep(chain)
     res = chain_fast.simulate(
-        chain,
-        T_peak + times[-1],
-        timestep=chain_timestep(chain),
-        drive=SolitonMatched.of(sol, T_peak),
-        T_eval=T_peak + times,
+        chain, T_peak + times[-1], timestep=step, drive=drive, T_eval=T_peak + times
     )
     X, guess = np.arange(n, dtype=float), max(sol.W, MIN_WIDTH_GUESS)
     th = [fit_sech2(X, p, width_guess=guess) for p in res.theta]
@@ -210,12 +217,13 @@ def launch(sol: continuum.Soliton, norm: Normalized, name: str) -> Launch:
 
 
 def launches(norm: Normalized) -> list[Launch]:
-    """Each variant's chain launched with the (S24) and the derived soliton at :data:`LAUNCH_A`."""
+    """Each variant's chain launched at :data:`LAUNCH_A` with the (S24) soliton, the derived
+    wave with (11)'s U profile, and the derived wave with its own (:data:`LAUNCHES`)."""
     out = []
     for v in VARIANTS:
         for A in LAUNCH_A:
-            out.append(launch(continuum.soliton(A, norm, v), norm, "S24"))
-            out.append(launch(longwave.soliton(A, norm, v), norm, "derived"))
+            out.append(launch(continuum.soliton(A, norm, v), norm, LAUNCHES[0]))
+            out += [launch(longwave.soliton(A, norm, v), norm, name) for name in LAUNCHES[1:]]
     return out
 
 
@@ -228,8 +236,10 @@ class Result(_Result):
     """The three checks (module docstring): the coefficient rows, the forbidden terms' measured
     values (variant -> term -> value), gamma (variant -> chain / S13 / derived), the cuts
     (variant -> :class:`Cut`), whether the chain's coefficients cut down to (S13)'s terms give a
-    wave of positive A anywhere on the cut (``kept_exists``) or of negative A (``kept_negative``),
-    with the largest Q of the former, and the launches."""
+    wave of positive A anywhere on the cut (``kept_exists``) or of negative A at every -A
+    (``kept_negative``), with the largest Q of the former, the travelling wave's dispersion
+    factor ((S13), derived), the launches, and the lower band's phase velocity on ``mu`` with
+    the long-wave speed (for the figure)."""
 
     figures = ("continuum_check",)
 
@@ -243,6 +253,9 @@ class Result(_Result):
     kept_Q_max: dict[str, float]
     dispersion_factor: dict[str, tuple[float, float]]
     launches: list[Launch]
+    mu: np.ndarray
+    phase_velocity: dict[str, np.ndarray]
+    longwave_speed: dict[str, float]
 
     # ---- summaries ----------------------------------------------------------------------
     def largest_numerical_difference(self) -> float:
@@ -265,15 +278,16 @@ class Result(_Result):
         k = int(np.nanargmax(np.abs(dev)))
         return float(dev[k]), float(cut.A[k])
 
-    def continuum_part(self, variant: str) -> tuple[float, float, float]:
-        """At the cut's amplitude where c deviates most from (S24): ``(c / c_S24 - 1,
-        c_derived / c_S24 - 1, c / c_derived - 1)``: the deviation, the continuum's own part
-        of it (the derived continuum against (S24)) and what is left."""
+    def continuum_part(self, variant: str, *, fit: bool = False) -> tuple[float, float, float]:
+        """Where c deviates most from (S24) along the cut (at the drive's A, or with ``fit`` at
+        the fitted A'): ``(c / c_S24 - 1, c_derived / c_S24 - 1, c / c_derived - 1)``, the
+        deviation, the continuum's own part of it (the derived continuum against (S24)) and
+        what is left."""
         cut = self.cuts[variant]
-        k = int(np.argmax(np.abs(cut.deviation("c", "S24"))))
-        total = float(cut.c[k] / cut.c_S24[k] - 1)
-        part = float(cut.c_derived[k] / cut.c_S24[k] - 1)
-        return total, part, float(cut.c[k] / cut.c_derived[k] - 1)
+        k = int(np.argmax(np.abs(cut.deviation("c", "S24", fit=fit))))
+        s24 = (cut.c_S24_fit if fit else cut.c_S24)[k]
+        der = (cut.c_derived_fit if fit else cut.c_derived)[k]
+        return float(cut.c[k] / s24 - 1), float(der / s24 - 1), float(cut.c[k] / der - 1)
 
     # ---- tables ---------------------------------------------------------------------------
     def coefficient_table(self) -> str:
@@ -313,9 +327,12 @@ class Result(_Result):
 
             return cell
 
-        def part(v: str) -> str:
-            total, own, rest = self.continuum_part(v)
-            return f"{_pct(total, 3)} = {_pct(own, 3)} (continuum) {_pct(rest, 3)} (left)"
+        def part(fit: bool):
+            def cell(v: str) -> str:
+                total, own, rest = self.continuum_part(v, fit=fit)
+                return f"{_pct(total, 3)} = {_pct(own, 3)} (continuum) {_pct(rest, 3)} (left)"
+
+            return cell
 
         lines = [
             "| | printed | energy |",
@@ -347,9 +364,10 @@ class Result(_Result):
             row(
                 "where c deviates most from (S24): that deviation, the continuum's part "
                 "(c_derived / c_S24 − 1) and what is left",
-                part,
+                part(False),
             )
         )
+        lines.append(row("the same at the fitted amplitude A′", part(True)))
         for q, label in (("W_U", "W (U fit)"), ("W", "W (θ fit)")):
             for name, mlabel in models:
                 lines.append(
@@ -400,35 +418,63 @@ class Result(_Result):
             ]
         )
 
+    def launched(self, variant: str, name: str, A: float) -> Launch:
+        """The launch of ``variant``'s chain with ``name`` (:data:`LAUNCHES`) at amplitude A."""
+        for s in self.launches:
+            if (s.variant, s.continuum, s.A) == (variant, name, A):
+                return s
+        raise KeyError((variant, name, A))
+
     def section(self) -> str:
         total, part, rest = self.continuum_part("printed")
         _, A_max = self.largest("printed", "c", "S24")
+        ftotal, fpart, frest = self.continuum_part("printed", fit=True)
         d_der = {v: self.largest(v, "c", "derived")[0] for v in VARIANTS}
         kept = ", ".join(f"{v} {self.kept_Q_max[v]:.3g}" for v in VARIANTS)
+        negative = (
+            "waves of negative A only" if all(self.kept_negative.values()) else "nor of A < 0"
+        )
+        g = self.gamma["printed"]
+        k = int(np.argmax(np.abs(self.cuts["printed"].deviation("c", "S24", fit=True))))
+        W_k = self.cuts["printed"].W[k]
+        A = LAUNCH_A[1]
+        s24, der = self.launched("printed", "S24", A), self.launched("printed", "derived", A)
+
+        def dev(s: Launch) -> str:
+            return (
+                f"c {_pct(s.c / s.c_model - 1, 3)}, W {_pct(s.W / s.W_model - 1)}, "
+                f"amplitude {_pct(s.A_fit / s.A - 1)}"
+            )
+
         return (
-            "The continuum (S13) is derived here again from the chain (S8) (docs/physics.md, "
-            '"The continuum limit, derived from the chain") and every coefficient measured on '
-            "the chain's own forces: the measured ones equal the derivation to "
-            f"{self.largest_numerical_difference():.1e}. Of (S13)'s seven terms six agree "
-            "(for the energy chain the coupling has f = 1 by design, E3); the θ² term is "
-            "−6 α² sin 2θ0, not −4 α² sin 2θ0 (E8), and the same truncation of (S12) drops "
-            "f θ θ_X from the U equation. (S13) also leaves out U_XXXX/12, f tan θ0 θ_XXX/6 and "
-            "−(α²/3) sin 2θ0 U_XXX, which enter the travelling wave at the order of the terms it "
-            "keeps (E9): the reduction of (S13) misses the lower band's γ by "
-            f"{_pct(self.gamma['printed']['S13'] / self.gamma['printed']['chain'] - 1, 0)}, the "
-            "derived one matches it. With E8 corrected alone, in (S13)'s terms, no wave of "
-            "positive A exists on the cut (its largest Q: "
-            f"{kept}; a negative-A wave does: {self.kept_negative['printed']}). The derived "
-            "continuum, every term of the order kept, has c(A) = c_(S24)(3A/2) and the "
-            "dispersion factor of its travelling wave raised (table).\n\n"
-            "Along the paper's cut the discrete chain's c deviates from (S24) by up to "
-            f"{_pct(total)} (printed, A = {A_max:.2g}); {_pct(part)} of that is the continuum's "
-            f"own error (c_derived / c_S24 − 1), {_pct(rest)} is left. Against the derived "
-            f"continuum the chain's c is within {_pct(d_der['printed'], 3)} (printed) and "
-            f"{_pct(d_der['energy'], 3)} (energy) over the whole cut. The widths do not decide "
-            "between the two: launched with either continuum's soliton the chain keeps that "
-            "soliton's W (U fit) to a fraction of a per cent over the fit window, so the "
-            "committed cut, launched with (S24)'s, shows (S24)'s W.\n\n" + self.markdown()
+            "The continuum (S13) is derived again from the chain (S8) (docs/physics.md, "
+            '"The continuum limit, derived from the chain"), and each coefficient is measured '
+            "on the chain's own forces: measured and derived agree to "
+            f"{self.largest_numerical_difference():.1e}. Of (S13)'s seven terms six agree with "
+            "the derivation (for the energy chain the coupling has f = 1, by design: E3). The θ² "
+            "term is −6 α² sin 2θ0, not −4 α² sin 2θ0, and the same truncation of (S12) drops "
+            "f θ θ_X from the U equation (E8). (S13) also leaves out U_XXXX/12, "
+            "f tan θ0 θ_XXX/6 and −(α²/3) sin 2θ0 U_XXX, which enter the travelling wave at the "
+            "order of the terms it keeps (E9): the travelling wave of (S13) has the lower band's "
+            f"γ {_pct(g['S13'] / g['chain'] - 1, 0)} off, the derived one has it. Correcting E8 "
+            "alone, within (S13)'s terms, leaves no wave of positive A on the cut (largest Q: "
+            f"{kept}), {negative}. The derived continuum, every term of the "
+            "order kept, has c(A) = c_(S24)(3A/2) and a larger dispersion factor "
+            "(table).\n\n"
+            "Along the paper's cut the discrete chain's c deviates from (S24) at the drive's "
+            f"amplitude by up to {_pct(total)} (printed, A = {A_max:.2g}); {_pct(part)} of that "
+            f"is the continuum's own error (c_derived / c_S24 − 1) and {_pct(rest)} is left. "
+            "Against the derived continuum the chain's c is within "
+            f"{_pct(d_der['printed'], 3)} (printed) and {_pct(d_der['energy'], 3)} (energy) "
+            "over the whole cut. That is partly luck: the chain's pulse is smaller than the "
+            "drive's A, and at its fitted amplitude A′ the deviation from (S24) is "
+            f"{_pct(ftotal)}, of which {_pct(fpart)} is the continuum's and {_pct(frest)} is "
+            f"left, where the pulse is {W_k:.1f} squares wide. The committed cut "
+            "cannot tell the widths apart: it was launched with (S24)'s soliton, and the chain "
+            "keeps a launched width over the fit window. Launched with each continuum's own "
+            f"wave at A = {A:g} (printed), the chain's pulse differs from (S24)'s by {dev(s24)}, "
+            f"and from the derived wave, launched with its whole U profile, by {dev(der)}.\n\n"
+            + self.markdown()
         )
 
     def to_json(self) -> dict:
@@ -450,14 +496,16 @@ class Result(_Result):
         }
         summary = {}
         for v in VARIANTS:
-            total, part, rest = self.continuum_part(v)
-            summary[v] = {
-                "c_largest_deviation_S24": self.largest(v, "c", "S24")[0],
-                "c_largest_deviation_derived": self.largest(v, "c", "derived")[0],
-                "c_deviation_where_S24_largest": total,
-                "continuum_part": part,
-                "left": rest,
-            }
+            summary[v] = {}
+            for base, fit in (("A", False), ("A_fit", True)):
+                total, part, rest = self.continuum_part(v, fit=fit)
+                summary[v][base] = {
+                    "c_largest_deviation_S24": self.largest(v, "c", "S24", fit=fit)[0],
+                    "c_largest_deviation_derived": self.largest(v, "c", "derived", fit=fit)[0],
+                    "c_deviation_where_S24_largest": total,
+                    "continuum_part": part,
+                    "left": rest,
+                }
         out = {
             "coefficients": [
                 {
@@ -524,4 +572,7 @@ def compute(cuts: dict[str, Map] | None = None) -> Result:
         kept_negative={v: bool(np.all(neg[v].exists)) for v in VARIANTS},
         kept_Q_max={v: float(np.max(pos[v].Q)) for v in VARIANTS},
         launches=launches(norm),
+        mu=MU,
+        phase_velocity={v: dispersion.phase_velocity(MU, norm, v)[:, 0] for v in VARIANTS},
+        longwave_speed={v: dispersion.longwave_speed(norm, v) for v in VARIANTS},
     )
