@@ -63,7 +63,7 @@ ERRATA = {
 # printed and derived agree where they differ by less than this: the numbers are the same
 # expressions in floating point, and anything that differs, differs by 1e-2 or more
 SAME = 1e-12
-DISPERSION_MU = (0.02, 0.01)  # the bands' gamma: (c_lin - c_p)/mu^2 at these, Richardson
+DISPERSION_MU = (0.16, 0.08, 0.04)  # the bands' gamma: (c_lin - c_p)/mu^2 here, extrapolated
 MU = np.linspace(0.0, 0.8, 81)  # the figure's wavenumbers (rad per square)
 LAUNCH_A = (0.01, 0.05, 0.2)
 # the launches: (S24)'s soliton; the derived c, W with (11)'s U; the derived wave, its own U
@@ -102,13 +102,17 @@ def coefficients(norm: Normalized) -> tuple[list[Coefficient], dict[str, dict[st
     return rows, zeros
 
 
-def bands_gamma(norm: Normalized, variant: str) -> float:
-    """gamma of the chain's lower band (S33): ``(c_lin - c_p(mu))/mu^2`` at
-    :data:`DISPERSION_MU`, extrapolated to mu -> 0 (its error is O(mu^2))."""
+def bands_gamma(norm: Normalized, variant: str) -> tuple[float, float]:
+    """gamma of the chain's lower band (S33), ``(c_lin - c_p(mu))/mu^2`` at
+    :data:`DISPERSION_MU` (halving), extrapolated to mu -> 0 (Richardson, twice: its errors
+    ``mu^2``, ``mu^4``), and its error, the last extrapolation's change. Smaller mu lose digits:
+    c_lin - c_p is then a difference of nearly equal numbers."""
     c_lin = dispersion.longwave_speed(norm, variant)
     mu = np.asarray(DISPERSION_MU)
     g = (c_lin - dispersion.phase_velocity(mu, norm, variant)[:, 0]) / mu**2
-    return float((4 * g[1] - g[0]) / 3)
+    r1 = (4 * g[1:] - g[:-1]) / 3
+    r2 = (16 * r1[1] - r1[0]) / 15
+    return float(r2), float(abs(r2 - r1[1]))
 
 
 @dataclass(frozen=True)
@@ -545,7 +549,8 @@ def compute(cuts: dict[str, Map] | None = None) -> Result:
     cut_norm = norm_at("K", maps.cut_spec(VARIANTS[0]).Y[0])
     gam = {
         v: {
-            "chain": bands_gamma(norm, v),
+            "chain": bands_gamma(norm, v)[0],
+            "chain_error": bands_gamma(norm, v)[1],
             "S13": longwave.dispersion_gamma(longwave.printed_S13(norm, v)),
             "derived": longwave.dispersion_gamma(longwave.derived(norm, v)),
         }
