@@ -70,7 +70,7 @@ def test_S13_terms_alone_give_no_positive_wave_E8(norm):
 
 
 def test_unknown_term_is_refused(norm):
-    with pytest.raises(ValueError, match="unknown term 'U.x': allowed U.U_XX"):
+    with pytest.raises(ValueError, match=r"unknown term 'U\.x': allowed U\.U_XX"):
         longwave.reduce({"U.x": 1.0}, 0.05)
 
 
@@ -81,7 +81,7 @@ def test_drive_derivatives_and_Umax(norm, variant):
     d = longwave.SolitonDrive.of(0.1, norm, variant, T_peak=20.0)
     T, h = np.linspace(0.0, 40.0, 801), 1e-5
     for f in (d.displacement, d.rotation):
-        x, v, a = f(T)
+        _, v, a = f(T)
         assert_allclose((f(T + h)[0] - f(T - h)[0]) / (2 * h), v, atol=DRIVE_ATOL)
         assert_allclose((f(T + h)[1] - f(T - h)[1]) / (2 * h), a, atol=DRIVE_ATOL)
     far = d.displacement(np.array([1e6]))[0][0]

@@ -22,7 +22,7 @@ from evs.analysis.paper import paper_value
 from evs.mjcf_gen import scene as scene_module
 from evs.mjcf_gen.params import PRESETS, Normalized, normalized_preset, preset, square_of_inertia
 from evs.mjcf_gen.scene import Scene, SceneError
-from evs.models import dispersion
+from evs.models import dispersion, longwave
 from evs.models.continuum import soliton
 from evs.models.drives import DRIVE_KINDS, Impact, start_from_rest
 from tests import docs_blocks
@@ -102,6 +102,23 @@ def _bands(name: str):
     return dispersion.summary(normalized_preset(name), preset(name), "printed")
 
 
+def _dispersion_factor(coefficients: dict[str, float]) -> float:
+    """The factor of theta_zz in the travelling wave at c_lin, over alpha^2 (E9)."""
+    c = longwave.longwave_speed(coefficients)
+    return longwave.dispersion_factor(coefficients, c) / NORM.alpha**2
+
+
+def _gamma(which: str) -> float:
+    """gamma of the printed chain's lower band: its bands' (``chain``, extrapolated as
+    continuum_check does) or the reduction of (S13) (``S13``)."""
+    if which == "S13":
+        return longwave.dispersion_gamma(longwave.printed_S13(NORM, "printed"))
+    c = dispersion.longwave_speed(NORM, "printed")
+    mu = np.array([0.08, 0.04])
+    g = (c - dispersion.phase_velocity(mu, NORM, "printed")[:, 0]) / mu**2
+    return float((4 * g[1] - g[0]) / 3)
+
+
 P, PRINTED, NORM = preset("prl2017"), preset("prl2017-printed"), normalized_preset("prl2017")
 SAMPLE_IMPACT = Impact(u_max=4.10e-3, v_max=1.166)
 
@@ -171,6 +188,16 @@ NUMBERS: dict[str, Callable[[], float | tuple[float, ...]]] = {
     "0.43": lambda: (P.m * P.l**2 / 3 - 18.11e-9) / (P.l**2 / 3 - P.copper_radius**2 / 2) * 1e3,
     "7.8": lambda: P.edge * 1e3,
     "2.447": lambda: preset("prl2017-geometric").alpha,
+    # E8, E9 and "The continuum limit, derived from the chain" (models/longwave.py)
+    "0.8133": lambda: longwave.soliton(0.05, NORM, "printed").c,
+    "0.7967": lambda: longwave.soliton(0.05, NORM, "energy").c,
+    "6.014": lambda: longwave.soliton(0.05, NORM, "printed").W,
+    "6.270": lambda: longwave.soliton(0.05, NORM, "energy").W,
+    "3.6": lambda: 100 * 0.05 / (3 * math.tan(NORM.theta0)),  # U^max raised, %
+    "0.570": lambda: _dispersion_factor(longwave.printed_S13(NORM, "printed")),
+    "0.731": lambda: _dispersion_factor(longwave.derived(NORM, "printed")),
+    "12": lambda: 1 / longwave.derived(NORM, "printed")["U.U_XXXX"],
+    "32": lambda: 100 * (1 - _gamma("S13") / _gamma("chain")),  # %
     # rounding
     "5.9071": _pv("continuum.W_A005"),
     "5.9105": lambda: _printed_chain_soliton(P.K).W,

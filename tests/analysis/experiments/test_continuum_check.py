@@ -4,6 +4,7 @@ against the derivation (models/longwave.py) and (S13), the bands' dispersion, th
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -49,17 +50,17 @@ def test_measured_coefficients_equal_the_derivation(result):
 
 
 def test_the_probe_truncation_shrinks_as_designed(norm):
-    """One extrapolation level: a probe's error falls about 16x per level (eps^2, L^-2 both
-    4x per level before the first Richardson step), so the error estimate is a measurement."""
+    """After the first Richardson step a probe's error falls about 16x per level (eps^2 and
+    L^-2 both 4x per level before it), as taylor.measure's second step assumes."""
     eq, factors = taylor.PROBES["theta.theta^2"]
     want = longwave.derived(norm, "printed")["theta.theta^2"]
     s = [
         taylor.probe(Chain(taylor.N0 * 2**k, norm, "printed", periodic=True), eq, factors, e)
         for k, e in enumerate(taylor.EPS0 / 2 ** np.arange(4))
     ]
-    r1 = [(4 * b - a) / 3 - want for a, b in zip(s, s[1:], strict=False)]
-    ratios = [abs(a / b) for a, b in zip(r1, r1[1:], strict=False)]
-    assert all(12 < x < 20 for x in ratios), ratios  # measured 15.0 and 15.5
+    r1 = [(4 * b - a) / 3 - want for a, b in itertools.pairwise(s)]
+    ratios = [abs(a / b) for a, b in itertools.pairwise(r1)]
+    assert all(12 < x < 20 for x in ratios), ratios  # measured 15.98 and 15.97
 
 
 def test_S13_differs_where_the_errata_say(result):
