@@ -26,9 +26,11 @@ continuum derived here. All ``reduce`` outputs are vectorised over the amplitude
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy.optimize import brentq
 
 from evs.mjcf_gen.params import Normalized
 from evs.models import continuum
@@ -323,3 +325,34 @@ class SolitonDrive(Drive):
         d2u = 2 * g * A * W * s * th + e * (4 * s * th**3 - 8 * s**2 * th)
         d2u = d2u + 4 * m * A**2 * W * s**2 * th
         return u, -k * du, k**2 * d2u
+
+
+def exists_for_all_amplitudes(coefficients: dict[str, float], theta0: float, n: int = 2000) -> bool:
+    """(S25) at every amplitude ``0 < A < pi/4 - theta0`` (``n`` of them), as the SM reads its
+    existence limits (after (S25)); ``theta0`` rad, that of the coefficients."""
+    A = np.linspace(0.0, continuum.amplitude_limit(theta0), n + 1)[1:] * (1 - 1e-12)
+    return bool(np.all(reduce(coefficients, A).exists))
+
+
+def existence_edges(
+    coefficients_of: Callable[[Normalized], dict[str, float]],
+    norm: Normalized,
+    axis: str,
+    grid: np.ndarray,
+) -> list[tuple[float, bool]]:
+    """The values of ``axis`` (``theta0`` rad, ``K`` or ``alpha``; the others as in ``norm``)
+    where :func:`exists_for_all_amplitudes` of ``coefficients_of(parameters)`` switches, each
+    with whether the wave exists below it: every switch on ``grid`` refined by bisection to
+    1e-10."""
+
+    def ok(x: float) -> bool:
+        p = replace(norm, **{axis: float(x)})
+        return exists_for_all_amplitudes(coefficients_of(p), p.theta0)
+
+    flags = [ok(x) for x in grid]
+    edges = []
+    for lo, hi, a, b in zip(grid, grid[1:], flags, flags[1:], strict=False):
+        if a != b:
+            x = brentq(lambda x, a=a: 0.5 - float(ok(x) == a), lo, hi, xtol=1e-10)
+            edges.append((float(x), a))
+    return edges

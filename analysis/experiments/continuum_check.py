@@ -26,29 +26,30 @@ Runs in about 10 s (2 cores; the launches and the first compile of the chain's R
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy.optimize import brentq
 
 from evs.analysis.experiments import fig3_discrete_cut
 from evs.analysis.experiments.result import Result as _Result
 from evs.analysis.experiments.result import plain
 from evs.analysis.procedures import maps
-from evs.analysis.procedures.discrete_soliton import LEAD_WIDTHS
-from evs.analysis.procedures.map_points import (
-    FIT_TIMES,
-    MIN_WIDTH_GUESS,
-    chain_length,
-    chain_timestep,
-    norm_at,
-)
+from evs.analysis.procedures.map_points import norm_at
 from evs.analysis.procedures.maps import Map
-from evs.analysis.procedures.taylor import EPS0, LEVELS, N0, PROBES, SYMMETRY_ZEROS, measure
-from evs.analysis.profiles import fit_front, fit_sech2, speed_from_centres
+from evs.analysis.procedures.taylor import (
+    EPS0,
+    LEVELS,
+    N0,
+    PROBES,
+    SYMMETRY_ZEROS,
+    bands_gamma,
+    measure,
+)
+from evs.analysis.procedures.wave_launch import LAUNCHES, Launch, launch
 from evs.mjcf_gen.params import Normalized, normalized_preset
-from evs.models import chain_fast, continuum, dispersion, longwave
-from evs.models.chain import COMPARED, Chain
-from evs.models.drives import SolitonMatched
+from evs.models import continuum, dispersion, longwave
+from evs.models.chain import COMPARED
 
 VARIANTS = COMPARED  # printed first, as the paper
 # where a derived coefficient differs from (S13): the erratum that says why
@@ -63,11 +64,8 @@ ERRATA = {
 # printed and derived agree where they differ by less than this: the numbers are the same
 # expressions in floating point, and anything that differs, differs by 1e-2 or more
 SAME = 1e-12
-DISPERSION_MU = (0.16, 0.08, 0.04)  # the bands' gamma: (c_lin - c_p)/mu^2 here, extrapolated
 MU = np.linspace(0.0, 0.8, 81)  # the figure's wavenumbers (rad per square)
 LAUNCH_A = (0.01, 0.05, 0.2)
-# the launches: (S24)'s soliton; the derived c, W with (11)'s U; the derived wave, its own U
-LAUNCHES = ("S24", "derived, (11)'s U", "derived")
 
 
 @dataclass(frozen=True)
@@ -102,17 +100,46 @@ def coefficients(norm: Normalized) -> tuple[list[Coefficient], dict[str, dict[st
     return rows, zeros
 
 
-def bands_gamma(norm: Normalized, variant: str) -> tuple[float, float]:
-    """gamma of the chain's lower band (S33), ``(c_lin - c_p(mu))/mu^2`` at
-    :data:`DISPERSION_MU` (halving), extrapolated to mu -> 0 (Richardson, twice: its errors
-    ``mu^2``, ``mu^4``), and its error, the last extrapolation's change. Smaller mu lose digits:
-    c_lin - c_p is then a difference of nearly equal numbers."""
-    c_lin = dispersion.longwave_speed(norm, variant)
-    mu = np.asarray(DISPERSION_MU)
-    g = (c_lin - dispersion.phase_velocity(mu, norm, variant)[:, 0]) / mu**2
-    r1 = (4 * g[1:] - g[:-1]) / 3
-    r2 = (16 * r1[1] - r1[0]) / 15
-    return float(r2), float(abs(r2 - r1[1]))
+# where existence over every amplitude (the SM's reading of (S25)) is searched: the grid on
+# which its switches are bracketed, and the brackets of the bands' gamma = 0
+EXISTENCE_GRID = {
+    "theta0": np.radians(np.linspace(0.5, 44.9, 90)),
+    "K": np.linspace(0.0005, 1.0, 100),
+    "alpha": np.linspace(0.05, 20.0, 100),
+}
+GAMMA_ZERO_BRACKET = {
+    "theta0": (np.radians(2.0), np.radians(20.0)),
+    "K": (0.05, 0.35),
+    "alpha": (0.3, 1.5),
+}
+
+
+def existence(norm: Normalized, variant: str) -> dict[str, dict[str, list[str]]]:
+    """Where a wave exists at every amplitude below pi/4 - theta0, along theta0 (deg), K and
+    alpha from ``norm``: the bounds (``"<= x"``, ``">= x"``) for (S13) as printed (that is
+    (S24), (S25)) and for the derived continuum, and where the chain's own lower band (S33)
+    changes the sign of gamma (``"= x"``)."""
+
+    def text(axis: str, x: float, op: str) -> str:
+        return f"{op} {math.degrees(x):.4g}°" if axis == "theta0" else f"{op} {x:.4g}"
+
+    out: dict[str, dict[str, list[str]]] = {}
+    for name, of in (("S24", longwave.printed_S13), ("derived", longwave.derived)):
+        out[name] = {}
+        for axis, grid in EXISTENCE_GRID.items():
+            edges = longwave.existence_edges(lambda p, of=of: of(p, variant), norm, axis, grid)
+            out[name][axis] = [text(axis, x, "≤" if below else "≥") for x, below in edges]
+    out["bands_gamma_zero"] = {}
+    for axis, (lo, hi) in GAMMA_ZERO_BRACKET.items():
+
+        def gamma(x: float, axis: str = axis) -> float:
+            return bands_gamma(replace(norm, **{axis: float(x)}), variant)[0]
+
+        zero = gamma(lo) * gamma(hi) < 0
+        out["bands_gamma_zero"][axis] = (
+            [text(axis, brentq(gamma, lo, hi, xtol=1e-10), "=")] if zero else []
+        )
+    return out
 
 
 @dataclass(frozen=True)
@@ -166,60 +193,6 @@ def cut_of(m: Map, norm: Normalized) -> Cut:
     )
 
 
-@dataclass(frozen=True)
-class Launch:
-    """The chain driven by one continuum's soliton of amplitude A (``continuum``, one of
-    :data:`LAUNCHES`): the model's c and W, and the chain's fitted c, W (theta and U fits) and
-    amplitude A' at T = 10, 20, 30."""
-
-    variant: str
-    continuum: str
-    A: float
-    c_model: float
-    W_model: float
-    c: float
-    W: float
-    W_U: float
-    A_fit: float
-
-
-def launch(sol: continuum.Soliton, norm: Normalized, name: str) -> Launch:
-    """The chain of ``sol``'s variant driven as the maps drive theirs (compiled RK4 at the
-    maps' step, chain length, peak at ``LEAD_WIDTHS`` W/c), fitted at ``FIT_TIMES``: by ``sol``
-    itself (:class:`evs.models.drives.SolitonMatched`, the U profile (11)) or, for ``name``
-    ``derived``, by the derived wave with its whole U profile
-    (:class:`evs.models.longwave.SolitonDrive`)."""
-    times = np.asarray(FIT_TIMES)
-    T_peak = LEAD_WIDTHS * sol.W / sol.c
-    n = chain_length(sol, norm, times[-1])
-    chain = Chain(n=n, norm=norm, variant=sol.variant)
-    if name == "derived":
-        drive = longwave.SolitonDrive.of(sol.A, norm, sol.variant, T_peak)
-    else:
-        drive = SolitonMatched.of(sol, T_peak)
-    step = chain_timestep(chain)
-    res = chain_fast.simulate(
-        chain, T_peak + times[-1], timestep=step, drive=drive, T_eval=T_peak + times
-    )
-    X, guess = np.arange(n, dtype=float), max(sol.W, MIN_WIDTH_GUESS)
-    th = [fit_sech2(X, p, width_guess=guess) for p in res.theta]
-    fu = [
-        fit_front(X, p, centre_guess=f.centre, width_guess=guess)
-        for p, f in zip(res.U, th, strict=True)
-    ]
-    return Launch(
-        variant=sol.variant,
-        continuum=name,
-        A=sol.A,
-        c_model=sol.c,
-        W_model=sol.W,
-        c=speed_from_centres(times, [f.centre for f in th]),
-        W=float(np.mean([f.width for f in th])),
-        W_U=float(np.mean([f.width for f in fu])),
-        A_fit=float(np.mean([f.amplitude for f in th])),
-    )
-
-
 def launches(norm: Normalized) -> list[Launch]:
     """Each variant's chain launched at :data:`LAUNCH_A` with the (S24) soliton, the derived
     wave with (11)'s U profile, and the derived wave with its own (:data:`LAUNCHES`)."""
@@ -260,6 +233,7 @@ class Result(_Result):
     mu: np.ndarray
     phase_velocity: dict[str, np.ndarray]
     longwave_speed: dict[str, float]
+    existence: dict[str, dict[str, dict[str, list[str]]]]
 
     # ---- summaries ----------------------------------------------------------------------
     def largest_numerical_difference(self) -> float:
@@ -379,6 +353,21 @@ class Result(_Result):
                 )
         return "\n".join(lines)
 
+    def existence_table(self) -> str:
+        """Where a wave exists at every A < pi/4 - theta0, the others at the paper's values."""
+        lines = [
+            "| variant | along | (S24), (S25) | derived continuum | chain's lower band: γ = 0 |",
+            "|---|---|---|---|---|",
+        ]
+        for v in VARIANTS:
+            e = self.existence[v]
+            for axis in EXISTENCE_GRID:
+                cells = [
+                    ", ".join(e[k][axis]) or "none" for k in ("S24", "derived", "bands_gamma_zero")
+                ]
+                lines.append(f"| {v} | {axis} | " + " | ".join(cells) + " |")
+        return "\n".join(lines)
+
     def launch_table(self) -> str:
         """The chain launched with each continuum's soliton."""
         lines = [
@@ -416,6 +405,12 @@ class Result(_Result):
                 "",
                 self.consequence_table(),
                 "",
+                "Existence at every amplitude A < π/4 − θ0 ((S25) as the SM reads it), one "
+                "parameter varied from the paper's point (θ0 from 0.5° to 44.9°, K to 1, α to "
+                "20): the bounds, and where the chain's own lower band changes the sign of γ:",
+                "",
+                self.existence_table(),
+                "",
                 "The chain launched with each continuum's soliton (fits at T = 10, 20, 30):",
                 "",
                 self.launch_table(),
@@ -439,6 +434,7 @@ class Result(_Result):
             "waves of negative A only" if all(self.kept_negative.values()) else "nor of A < 0"
         )
         g = self.gamma["printed"]
+        e = self.existence["printed"]
         k = int(np.argmax(np.abs(self.cuts["printed"].deviation("c", "S24", fit=True))))
         W_k = self.cuts["printed"].W[k]
         A = LAUNCH_A[1]
@@ -478,29 +474,26 @@ class Result(_Result):
             "keeps a launched width over the fit window. Launched with each continuum's own "
             f"wave at A = {A:g} (printed), the chain's pulse differs from (S24)'s by {dev(s24)}, "
             f"and from the derived wave, launched with its whole U profile, by {dev(der)}.\n\n"
-            + self.markdown()
+            "E9 moves the existence limits that the SM reads off (S25) (every A < π/4 − θ0, "
+            "one parameter varied): for the derived continuum they fall where the chain's own "
+            "lower band changes the sign of its long-wave dispersion γ, which (S13)'s travelling "
+            f"wave gets wrong; printed: K {e['derived']['K'][0]} (bands: γ = 0 at K "
+            f"{e['bands_gamma_zero']['K'][0].removeprefix('= ')}) against (S24)'s "
+            f"{e['S24']['K'][0]}, θ0 {e['derived']['theta0'][0]} against {e['S24']['theta0'][0]}, "
+            f"α {e['derived']['alpha'][0]} against {e['S24']['alpha'][0]}.\n\n" + self.markdown()
         )
 
     def to_json(self) -> dict:
-        cuts = self.cuts
-        per = {
-            name: {v: getattr(cuts[v], attr) for v in VARIANTS}
-            for name, attr in (
-                ("c_discrete", "c"),
-                ("c_S24", "c_S24"),
-                ("c_derived", "c_derived"),
-                ("W_discrete", "W"),
-                ("W_U_discrete", "W_U"),
-                ("W_S24", "W_S24"),
-                ("W_derived", "W_derived"),
-                ("A_fit", "A_fit"),
-                ("c_S24_at_A_fit", "c_S24_fit"),
-                ("c_derived_at_A_fit", "c_derived_fit"),
-            )
-        }
-        summary = {}
+        """Every field (:meth:`Result.to_json`), the coefficient rows with the keys ``term``,
+        ``printed``, ``derived``, ``numerical``, and ``cut`` as ``{"A", "c_discrete",
+        "c_S24", "c_derived", ...}``, each but A by variant, with ``cut_summary``."""
+        names = {"c_discrete": "c", "W_discrete": "W", "W_U_discrete": "W_U"}
+        names |= {f: f for f in ("c_S24", "c_derived", "W_S24", "W_derived", "A_fit")}
+        names |= {"c_S24_at_A_fit": "c_S24_fit", "c_derived_at_A_fit": "c_derived_fit"}
+        cut = {"A": self.cuts[VARIANTS[0]].A}
+        cut |= {k: {v: getattr(self.cuts[v], a) for v in VARIANTS} for k, a in names.items()}
+        summary: dict[str, dict] = {v: {} for v in VARIANTS}
         for v in VARIANTS:
-            summary[v] = {}
             for base, fit in (("A", False), ("A_fit", True)):
                 total, part, rest = self.continuum_part(v, fit=fit)
                 summary[v][base] = {
@@ -510,32 +503,9 @@ class Result(_Result):
                     "continuum_part": part,
                     "left": rest,
                 }
-        out = {
-            "coefficients": [
-                {
-                    "variant": r.variant,
-                    "equation": r.equation,
-                    "term": r.term,
-                    "printed": r.printed,
-                    "derived": r.derived,
-                    "numerical": r.numerical,
-                    "error": r.error,
-                    "note": r.note,
-                }
-                for r in self.coefficients
-            ],
-            "cut": {"A": cuts[VARIANTS[0]].A} | per,
-            "cut_summary": summary,
-            "symmetry_zeros": self.symmetry_zeros,
-            "gamma": self.gamma,
-            "kept_by_S13": {
-                "exists_positive": self.kept_exists,
-                "exists_negative": self.kept_negative,
-                "Q_max": self.kept_Q_max,
-            },
-            "launches": self.launches,
-        }
-        return plain(out)
+        out = plain(self)
+        out.pop("cuts")
+        return out | plain({"cut": cut, "cut_summary": summary})
 
 
 def compute(cuts: dict[str, Map] | None = None) -> Result:
@@ -580,4 +550,5 @@ def compute(cuts: dict[str, Map] | None = None) -> Result:
         mu=MU,
         phase_velocity={v: dispersion.phase_velocity(MU, norm, v)[:, 0] for v in VARIANTS},
         longwave_speed={v: dispersion.longwave_speed(norm, v) for v in VARIANTS},
+        existence={v: existence(norm, v) for v in VARIANTS},
     )

@@ -12,6 +12,9 @@ from the next nonlinear order and O(L^-2) from the next derivative, shrink 4x pe
 error of a coefficient is the change between the last two extrapolations. Only the squares
 -1, 0, 1 enter the acceleration at X = 0, so the fields' size far from X = 0 does not matter.
 
+The linear part has a second, independent measure: :func:`bands_gamma`, the long-wave
+dispersion ``c_p(mu) = c_lin - gamma mu^2`` of the chain's lower band (S33).
+
 The fields follow the chain's conventions: U in units of a, theta in the chain's alternating
 sign convention (a pulse has one sign of theta), X = j.
 """
@@ -24,6 +27,7 @@ import math
 import numpy as np
 
 from evs.mjcf_gen.params import Normalized
+from evs.models import dispersion
 from evs.models.chain import Chain
 
 # This procedure's version (evs.analysis.cache, "procedures"): it keeps nothing, the int is
@@ -54,6 +58,7 @@ SYMMETRY_ZEROS: dict[str, tuple[str, tuple[tuple[str, int], ...]]] = {
     "theta.U_XX": ("theta", (("U", 2),)),
     "theta.theta*theta_X": ("theta", (("theta", 0), ("theta", 1))),
 }
+DISPERSION_MU = (0.16, 0.08, 0.04)  # the bands' gamma: (c_lin - c_p)/mu^2 here, extrapolated
 EPS0, N0, LEVELS = 0.01, 64, 4  # first level's eps and ring (L = 10.2); each level eps/2, 2L
 
 
@@ -110,3 +115,16 @@ def measure(
     r1 = [(4 * b - a) / 3 for a, b in itertools.pairwise(s)]
     r2 = [(16 * b - a) / 15 for a, b in itertools.pairwise(r1)]
     return r2[-1], abs(r2[-1] - r2[-2])
+
+
+def bands_gamma(norm: Normalized, variant: str) -> tuple[float, float]:
+    """gamma of the chain's lower band (S33), ``(c_lin - c_p(mu))/mu^2`` at
+    :data:`DISPERSION_MU` (halving), extrapolated to mu -> 0 (Richardson, twice: its errors
+    ``mu^2``, ``mu^4``), and its error, the last extrapolation's change. Smaller mu lose digits:
+    c_lin - c_p is then a difference of nearly equal numbers."""
+    c_lin = dispersion.longwave_speed(norm, variant)
+    mu = np.asarray(DISPERSION_MU)
+    g = (c_lin - dispersion.phase_velocity(mu, norm, variant)[:, 0]) / mu**2
+    r1 = (4 * g[1:] - g[:-1]) / 3
+    r2 = (16 * r1[1] - r1[0]) / 15
+    return float(r2), float(abs(r2 - r1[1]))
