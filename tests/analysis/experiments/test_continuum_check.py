@@ -139,7 +139,7 @@ def test_figure(result):
     assert set(figure.CAPTIONS) == set(continuum_check.Result.figures)
 
 
-def test_existence_limits_follow_the_bands_E9(result):
+def test_existence_limits_follow_the_bands_E9(result, pv):
     """(S24)'s existence limits are the SM's (K 0.336, theta0 36.7 deg, alpha 1.09, printed);
     the derived continuum's K and alpha limits fall where the chain's lower band has gamma = 0
     (measured 4e-5 and 3e-5 apart: the amplitude grid), its theta0 limit near it (0.02 deg)."""
@@ -147,8 +147,8 @@ def test_existence_limits_follow_the_bands_E9(result):
         k: {a: float(x[0].split()[1].rstrip("°")) for a, x in d.items()}
         for k, d in result.existence["printed"].items()
     }
-    assert e["S24"]["K"] == pytest.approx(0.336, abs=1e-3)
-    assert e["S24"]["theta0"] == pytest.approx(36.7, abs=0.05)
-    assert e["S24"]["alpha"] == pytest.approx(1.09, abs=0.01)
+    for axis, key in (("K", "K_max"), ("theta0", "theta0_max"), ("alpha", "alpha_min")):
+        paper = pv(f"continuum.{key}")  # the SM's limits, with their printed digits
+        assert e["S24"][axis] == pytest.approx(paper.value, abs=paper.atol), axis
     for axis, tol in (("K", 1e-3), ("alpha", 1e-3), ("theta0", 0.1)):
         assert e["derived"][axis] == pytest.approx(e["bands_gamma_zero"][axis], abs=tol), axis
