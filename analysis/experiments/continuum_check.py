@@ -414,6 +414,7 @@ class Result(_Result):
                 "The chain launched with each continuum's soliton (fits at T = 10, 20, 30):",
                 "",
                 self.launch_table(),
+                "",
             ]
         )
 

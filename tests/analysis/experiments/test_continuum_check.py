@@ -90,13 +90,17 @@ def test_reduction_gamma_is_the_bands_E9(result):
 def test_cut_c_is_the_derived_continuum(result):
     """docs/results.md: along the cut the chain's c is within 0.1% of the derived continuum's
     at the drive's A (measured 0.095% printed, 0.072% energy) and up to about 1% off (S24)'s,
-    most of which (S24)'s own error; at the fitted A' the derived leaves up to 0.6%."""
+    most of which (S24)'s own error; at the fitted A' the derived leaves up to 0.6% (0.58%),
+    below 0.08% at A <= 0.05."""
     for v in continuum_check.VARIANTS:
         assert abs(result.largest(v, "c", "derived")[0]) < 1e-3, v
         assert abs(result.largest(v, "c", "S24")[0]) > 9e-3, v
         total, part, rest = result.continuum_part(v)
         assert abs(part) > 0.85 * abs(total) and abs(rest) < 1e-3, v
         assert abs(result.largest(v, "c", "derived", fit=True)[0]) < 6e-3, v
+        small = result.cuts[v].A <= 0.05  # measured 0.062% (printed), 0.071%; (S24) 0.25%
+        assert np.max(np.abs(result.cuts[v].deviation("c", "derived", fit=True)[small])) < 8e-4
+        assert np.max(np.abs(result.cuts[v].deviation("c", "S24", fit=True)[small])) > 2e-3
         # the cut's continuum columns are (S24) itself
         cut = result.cuts[v]
         m = maps.read_map(
