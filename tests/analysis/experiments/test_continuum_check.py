@@ -5,6 +5,7 @@ against the derivation (models/longwave.py) and (S13), the bands' dispersion, th
 from __future__ import annotations
 
 import itertools
+import math
 from pathlib import Path
 
 import numpy as np
@@ -13,14 +14,16 @@ import pytest
 from evs.analysis.experiments import continuum_check
 from evs.analysis.figures import continuum_check as figure
 from evs.analysis.procedures import maps, taylor
+from evs.mjcf_gen.params import Normalized
 from evs.models import longwave
 from evs.models.chain import Chain
 from tests.docs_blocks import block
 
 ROOT = Path(__file__).resolve().parents[3]
 # |measured - derived| over every term: the extrapolation's own error, measured (its last step's
-# change, taylor.measure) at most 1.6e-9 (the theta^2 term; the rest 2e-13 to 2.4e-10), the
-# differences 1.5e-10: 20x the largest error
+# change, taylor.measure) at most 1.6e-9 at the paper's point (the theta^2 term; the rest 2e-13
+# to 2.4e-10) and 2.5e-9 at the other points tested, the differences 1.5e-10 and 3.7e-10:
+# 20x and 12x the largest error
 COEFFICIENT_ATOL = 3e-8
 # gamma of the bands against the derived reduction: the bands' extrapolation error, measured
 # 2.9e-6 relative (the two agree to 3.6e-8): 10x
@@ -156,3 +159,21 @@ def test_existence_limits_follow_the_bands_E9(result, pv):
         assert e["S24"][axis] == pytest.approx(paper.value, abs=paper.atol), axis
     for axis, tol in (("K", 1e-3), ("alpha", 1e-3), ("theta0", 0.1)):
         assert e["derived"][axis] == pytest.approx(e["bands_gamma_zero"][axis], abs=tol), axis
+
+
+@pytest.mark.parametrize(
+    "other",
+    [
+        Normalized(math.radians(15.0), 0.2, 2.5),
+        Normalized(math.radians(35.0), 0.01, 1.1),
+    ],
+)
+@pytest.mark.parametrize("variant", ["printed", "energy", "eq1"])
+def test_measured_coefficients_equal_the_derivation_elsewhere(other, variant):
+    """The derived formulas hold off the paper's point too, in every variant (the same
+    tolerance: the extrapolation errors measured there are at most 2.5e-9)."""
+    der = longwave.derived(other, variant)
+    for key, (eq, factors) in taylor.PROBES.items():
+        num, err = taylor.measure(other, variant, eq, factors)
+        assert err <= COEFFICIENT_ATOL, key
+        assert abs(num - der[key]) <= COEFFICIENT_ATOL, key
