@@ -96,3 +96,18 @@ def test_drive_derivatives_and_Umax(norm, variant):
 def test_no_drive_where_no_wave(norm):
     with pytest.raises(ValueError, match=r"no derived wave exists for A = 0.05 \(printed\)"):
         longwave.SolitonDrive.of(0.05, Normalized(norm.theta0, 0.5, norm.alpha), "printed", 1.0)
+
+
+@pytest.mark.parametrize("norm", PARAMETERS)
+@pytest.mark.parametrize("variant", ["printed", "energy"])
+def test_derived_width_is_the_closed_form_of_physics_md(norm, variant):
+    """W^2 = (1 - c^2)(alpha^2 [cos 2theta0 - K + f sin^2 theta0 (3 - 4c^2)/(3 (1 - c^2)^2)]
+    - c^2) / (alpha^2 [2 (1 - c^2) K - D sin^2 theta0]), D = 2c^2 - 2 + f (docs/physics.md)."""
+    f = continuum.coupling(variant, norm.K)
+    w = longwave.reduce(longwave.derived(norm, variant), AMPLITUDES)
+    c2, s2, a2 = w.c**2, math.sin(norm.theta0) ** 2, norm.alpha**2
+    D = 2 * c2 - 2 + f
+    disp = math.cos(2 * norm.theta0) - norm.K + f * s2 * (3 - 4 * c2) / (3 * (1 - c2) ** 2)
+    W2 = (1 - c2) * (a2 * disp - c2) / (a2 * (2 * (1 - c2) * norm.K - D * s2))
+    ok = w.exists
+    assert_allclose(w.W[ok] ** 2, W2[ok], rtol=ALGEBRA_RTOL)
