@@ -16,11 +16,9 @@ MU_SHOWN = 0.4  # rad per square: where c_lin - gamma mu^2 still describes the b
 
 CAPTIONS = {  # one line under each figure in the report
     "continuum_check": (
-        "(a) The discrete chain's c along the paper's cut (committed maps) against (S24) and the"
-        " continuum derived from the chain, at the drive's A; (b) the chain launched with each"
-        " continuum's wave ((S24)'s, and the derived one with its whole U profile): its θ-fit width"
-        " (filled) and amplitude (open) against the launched ones; (c) the"
-        " lower band's phase velocity (S33) against c_lin − γ μ² of each travelling wave (E9)."
+        "(a) The chain's c along the paper's cut against (S24) and the derived continuum; (b) the"
+        " chain launched with each one's wave: θ-fit width (filled) and amplitude (open); (c)"
+        " the lower band's phase velocity (S33) against each travelling wave's c_lin − γ μ²."
     ),
 }
 
