@@ -20,7 +20,8 @@ derived from the chain", and errata E8, E9):
    settings; fits at T = 10, 20, 30 after the peak passes), to see which speed the chain's pulse
    keeps and whether its width can tell the two apart.
 
-Runs in about 10 s (2 cores; the launches and the first compile of the chain's RK4).
+Runs in about 2 s on 2 cores with the cut's maps in the cache and the chain's RK4 compiled;
+from a cold cache (the maps computed, the RK4 compiled) about 20 s.
 """
 
 from __future__ import annotations
